@@ -1,0 +1,5 @@
+"""Command line: ``python -m bouncing reproduce [--section S] [--json FILE]``."""
+
+from .cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,148 @@
+"""Fixed-step fourth-order Runge-Kutta kernels (compiled with numba).
+
+Only scalar, elementwise arithmetic happens inside the loops: no BLAS calls
+and no reductions, so a given input produces bit-identical output on every
+run and every machine (numba is used without ``fastmath``, so the compiler may
+not contract or reorder floating-point operations).
+
+Mode selection inside a step (``per_stage``):
+
+* ``True`` ("stage"): the right-hand side tests the contact condition at
+  every one of the four stage evaluations, as a derivative subroutine with an
+  ``if x2 <= 0`` does;
+* ``False`` ("step"): the mode is chosen once per step from the state at the
+  start of the step and kept for all four stages.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+__all__ = ["rk4_one_dof", "rk4_two_dof"]
+
+
+@njit(cache=True, inline="always")
+def _accel_one_dof(x, v, ground, M, K, C, g):
+    if ground:
+        return -g - (K * x + C * v) / M
+    return -g
+
+
+@njit(cache=True)
+def rk4_one_dof(M, K, C, g, x0, v0, dt, n_steps, per_stage):
+    """Integrate the one-DOF system; return ``(x, v)`` at the n_steps + 1 samples."""
+    x = np.empty(n_steps + 1)
+    v = np.empty(n_steps + 1)
+    x[0] = x0
+    v[0] = v0
+    xi = x0
+    vi = v0
+    half = 0.5 * dt
+    sixth = dt / 6.0
+    for i in range(n_steps):
+        mode = xi <= 0.0
+        k1x = vi
+        k1v = _accel_one_dof(xi, vi, mode, M, K, C, g)
+        xs = xi + half * k1x
+        vs = vi + half * k1v
+        if per_stage:
+            mode = xs <= 0.0
+        k2x = vs
+        k2v = _accel_one_dof(xs, vs, mode, M, K, C, g)
+        xs = xi + half * k2x
+        vs = vi + half * k2v
+        if per_stage:
+            mode = xs <= 0.0
+        k3x = vs
+        k3v = _accel_one_dof(xs, vs, mode, M, K, C, g)
+        xs = xi + dt * k3x
+        vs = vi + dt * k3v
+        if per_stage:
+            mode = xs <= 0.0
+        k4x = vs
+        k4v = _accel_one_dof(xs, vs, mode, M, K, C, g)
+        xi = xi + sixth * (k1x + 2.0 * k2x + 2.0 * k3x + k4x)
+        vi = vi + sixth * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
+        x[i + 1] = xi
+        v[i + 1] = vi
+    return x, v
+
+
+@njit(cache=True, inline="always")
+def _accel_two_dof(x1, x2, v2, ground, M1, M2, K1, K2, C2, g):
+    leg = K1 * (x1 - x2)  # leg spring force, positive when the leg is stretched
+    a1 = -g - leg / M1
+    if ground:
+        a2 = -g + (leg - K2 * x2 - C2 * v2) / M2
+    else:
+        a2 = -g + leg / M2
+    return a1, a2
+
+
+@njit(cache=True)
+def _rk4_two_dof_into(out, M1, M2, K1, K2, C2, g, x10, x20, v10, v20, dt, n_steps, per_stage):
+    """RK4 for one two-DOF trajectory, writing samples into ``out`` (n+1, 4)."""
+    x1 = x10
+    x2 = x20
+    v1 = v10
+    v2 = v20
+    out[0, 0] = x1
+    out[0, 1] = x2
+    out[0, 2] = v1
+    out[0, 3] = v2
+    half = 0.5 * dt
+    sixth = dt / 6.0
+    for i in range(n_steps):
+        mode = x2 <= 0.0
+        k1x1 = v1
+        k1x2 = v2
+        k1v1, k1v2 = _accel_two_dof(x1, x2, v2, mode, M1, M2, K1, K2, C2, g)
+
+        s1 = x1 + half * k1x1
+        s2 = x2 + half * k1x2
+        u1 = v1 + half * k1v1
+        u2 = v2 + half * k1v2
+        if per_stage:
+            mode = s2 <= 0.0
+        k2x1 = u1
+        k2x2 = u2
+        k2v1, k2v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g)
+
+        s1 = x1 + half * k2x1
+        s2 = x2 + half * k2x2
+        u1 = v1 + half * k2v1
+        u2 = v2 + half * k2v2
+        if per_stage:
+            mode = s2 <= 0.0
+        k3x1 = u1
+        k3x2 = u2
+        k3v1, k3v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g)
+
+        s1 = x1 + dt * k3x1
+        s2 = x2 + dt * k3x2
+        u1 = v1 + dt * k3v1
+        u2 = v2 + dt * k3v2
+        if per_stage:
+            mode = s2 <= 0.0
+        k4x1 = u1
+        k4x2 = u2
+        k4v1, k4v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g)
+
+        x1 = x1 + sixth * (k1x1 + 2.0 * k2x1 + 2.0 * k3x1 + k4x1)
+        x2 = x2 + sixth * (k1x2 + 2.0 * k2x2 + 2.0 * k3x2 + k4x2)
+        v1 = v1 + sixth * (k1v1 + 2.0 * k2v1 + 2.0 * k3v1 + k4v1)
+        v2 = v2 + sixth * (k1v2 + 2.0 * k2v2 + 2.0 * k3v2 + k4v2)
+        out[i + 1, 0] = x1
+        out[i + 1, 1] = x2
+        out[i + 1, 2] = v1
+        out[i + 1, 3] = v2
+
+
+@njit(cache=True)
+def rk4_two_dof(M1, M2, K1, K2, C2, g, x10, x20, v10, v20, dt, n_steps, per_stage):
+    """Integrate the two-DOF system; return samples as an (n_steps + 1, 4) array
+    with columns ``x1, x2, v1, v2``."""
+    out = np.empty((n_steps + 1, 4))
+    _rk4_two_dof_into(out, M1, M2, K1, K2, C2, g, x10, x20, v10, v20, dt, n_steps, per_stage)
+    return out

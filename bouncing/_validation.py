@@ -1,0 +1,50 @@
+"""Argument checks shared by the public API.
+
+Every check raises :class:`ValueError` naming the parameter, the value it
+received and the allowed range, so a bad input never turns into a silent NaN
+or a traceback from deep inside numpy.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+
+__all__ = ["check_real", "check_positive", "check_nonnegative", "check_choice"]
+
+
+def check_real(name: str, value) -> float:
+    """Return ``value`` as a finite float, or raise ``ValueError`` naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(
+            f"{name} must be a finite real number, got {value!r} "
+            f"(type {type(value).__name__})"
+        )
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return value
+
+
+def check_positive(name: str, value) -> float:
+    """Return ``value`` as a float if it is finite and > 0."""
+    value = check_real(name, value)
+    if value <= 0.0:
+        raise ValueError(f"{name} must be > 0 (allowed range (0, inf)), got {value!r}")
+    return value
+
+
+def check_nonnegative(name: str, value) -> float:
+    """Return ``value`` as a float if it is finite and >= 0."""
+    value = check_real(name, value)
+    if value < 0.0:
+        raise ValueError(f"{name} must be >= 0 (allowed range [0, inf)), got {value!r}")
+    return value
+
+
+def check_choice(name: str, value, choices) -> str:
+    """Return ``value`` if it is one of ``choices``."""
+    if not isinstance(value, str) or value not in choices:
+        allowed = ", ".join(repr(c) for c in choices)
+        raise ValueError(f"{name} must be one of {allowed}, got {value!r}")
+    return value

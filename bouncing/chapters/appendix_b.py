@@ -1,0 +1,119 @@
+"""Appendix B: ground- and flight-mode periods of the one-DOF system, in
+closed form (Eqs. B.1-B.3) and measured from simulation, beside the periods
+the thesis read off its period diagrams (Tables 3.5, 3.9, 3.14, 3.18, 3.23,
+3.27; M = M1 + M2 = 11 kg, K = K2)."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from .. import analytic, thesis
+from ..events import mode_intervals
+from ..integrators import simulate
+from ..models import OneDOF
+from ..reproduce import Comparison, register
+
+__all__ = ["measured_periods", "period_table", "comparisons", "DURATION", "DT"]
+
+#: The thesis's period diagrams span about 14 s; its time step is 1 ms.
+DURATION = 14.0
+DT = 1e-3
+
+
+def measured_periods(system: OneDOF, h: float, duration=DURATION, dt=DT) -> dict:
+    """Mean, min and max of the complete ground and flight intervals of a
+    simulated drop (RK4), with switch times interpolated between samples."""
+    intervals = mode_intervals(simulate(system, h, duration, dt=dt))
+    out = {}
+    for mode, ground in (("ground", True), ("flight", False)):
+        p = intervals.periods(ground)
+        out[mode] = {"mean": float(np.mean(p)), "min": float(p.min()), "max": float(p.max()), "n": len(p)}
+    return out
+
+
+@lru_cache(maxsize=None)
+def _period_table():
+    rows = []
+    for row in thesis.period_diagram_rows():
+        system = OneDOF(M=row["M"], K=row["K"])
+        measured = measured_periods(system, row["h"])
+        rows.append(
+            {
+                **row,
+                "closed_ground": analytic.ground_period(system, row["h"]),
+                "closed_flight": analytic.flight_period(row["h"], system.g),
+                "sim_ground": measured["ground"]["mean"],
+                "sim_flight": measured["flight"]["mean"],
+                "sim_ground_spread": measured["ground"]["max"] - measured["ground"]["min"],
+                "sim_flight_spread": measured["flight"]["max"] - measured["flight"]["min"],
+            }
+        )
+    return rows
+
+
+def period_table() -> list[dict]:
+    """One row per period-diagram table: thesis periods and frequencies, the
+    closed-form periods and the simulated ones (s)."""
+    return [dict(r) for r in _period_table()]
+
+
+def _note(row, mode, what) -> str:
+    """Explanation attached to a comparison, built from computed values."""
+    if row["table"] == "3.14" and mode == "ground":
+        if what == "period":
+            return (
+                "the thesis did not read this period: it states that the ground and flight "
+                f"periods are exactly the same ({row['flight_period']} s); Eq. B.2 gives "
+                f"{row['closed_ground']:.4f} s for the ground mode and Eq. B.3 "
+                f"{row['closed_flight']:.4f} s for the flight mode"
+            )
+        return "follows from the assumed ground period (see the period row)"
+    if not row[f"{mode}_consistent"] and what == "frequency":
+        return (
+            f"the thesis prints {row[f'{mode}_f']} Hz for a {row[f'{mode}_period']} s period, "
+            f"but 1/{row[f'{mode}_period']} s = {1.0 / row[f'{mode}_period']:.4f} Hz: an "
+            "inconsistency within the thesis (TH-01), not a failure of the simulation"
+        )
+    return ""
+
+
+@register("appendix_b")
+def comparisons() -> list[Comparison]:
+    """Period-diagram periods and frequencies against the simulated periods."""
+    dt = DT
+    items = []
+    for row in _period_table():
+        tab = row["table"].replace(".", "_")
+        case = f"M = {row['M']} kg, K = {row['K']} N/m, h = {row['h']} m"
+        for mode in ("ground", "flight"):
+            period = row[f"sim_{mode}"]
+            items.append(
+                Comparison(
+                    key=f"table_{tab}.{mode}.period",
+                    where=f"Table {row['table']} (Figure {row['figure']})",
+                    quantity=f"one-DOF {mode}-mode period ({case})",
+                    unit="s",
+                    thesis=row[f"{mode}_period"],
+                    book=round(period, 6),
+                    tolerance=dt,
+                    tolerance_reason="the thesis read periods off diagrams sampled every 1 ms",
+                    note=_note(row, mode, "period"),
+                )
+            )
+            freq = 1.0 / period
+            items.append(
+                Comparison(
+                    key=f"table_{tab}.{mode}.frequency",
+                    where=f"Table {row['table']}",
+                    quantity=f"one-DOF {mode}-mode frequency from the period diagram ({case})",
+                    unit="Hz",
+                    thesis=row[f"{mode}_f"],
+                    book=round(freq, 6),
+                    tolerance=round(freq * freq * dt, 6),
+                    tolerance_reason="one 1 ms sample of period, propagated: f^2 * dt",
+                    note=_note(row, mode, "frequency"),
+                )
+            )
+    return items

@@ -1,0 +1,156 @@
+"""Chapter 2: phase planes of the one- and two-DOF bouncing systems
+(Figures 2.2-2.11), and a measured verdict on each two-DOF case."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from .. import thesis
+from ..events import mode_intervals
+from ..indicators import finite_time_lyapunov, verdict
+from ..integrators import simulate
+from ..models import OneDOF, TwoDOF
+from ..reproduce import Comparison, register
+
+__all__ = [
+    "PHASE_PLANE_DURATION",
+    "REPEATED_SPREAD",
+    "LYAPUNOV_DURATION",
+    "one_dof_runs",
+    "two_dof_runs",
+    "one_dof_regularity",
+    "two_dof_verdicts",
+    "comparisons",
+]
+
+#: Length of the phase-plane runs in s (the thesis's time axes span ~14 s).
+PHASE_PLANE_DURATION = 14.0
+#: Length of the Lyapunov runs in s: long enough that ln(T)/T = 0.007 1/s is
+#: well below the chaos threshold.
+LYAPUNOV_DURATION = 1000.0
+
+#: the thesis's word for a regular two-DOF orbit
+_THESIS_WORD = {"chaotic": "chaotic", "regular": "repeated bouncing", "undecided": "undecided"}
+
+
+def one_dof_runs(duration=PHASE_PLANE_DURATION):
+    """``(case, trajectory)`` for the six one-DOF cases of Figures 2.2-2.4."""
+    return [
+        (case, simulate(OneDOF(M=case["M"], K=case["K"]), case["h"], duration))
+        for case in thesis.one_dof_cases()
+    ]
+
+
+def two_dof_runs(duration=PHASE_PLANE_DURATION):
+    """``(case, trajectory)`` for the six two-DOF cases of Figures 2.6-2.11."""
+    return [
+        (case, simulate(TwoDOF(K2=case["K2"]), case["h"], duration))
+        for case in thesis.two_dof_cases()
+    ]
+
+
+#: Largest relative spread of interval lengths still called repeated bouncing.
+#: RK4's energy error makes the intervals of an exactly periodic motion
+#: drift by ~1e-5 of their length over 14 s; a chaotic run spreads by tens of %.
+REPEATED_SPREAD = 1e-3
+
+
+def one_dof_regularity(traj) -> float:
+    """Largest relative spread ((max - min) / mean) of the ground- or
+    flight-mode durations of a run: zero for exactly repeated bouncing."""
+    intervals = mode_intervals(traj)
+    spreads = []
+    for ground in (True, False):
+        p = intervals.periods(ground)
+        if len(p) == 0:
+            raise ValueError("the run has no complete interval of one mode; simulate longer")
+        spreads.append(float((p.max() - p.min()) / p.mean()))
+    return max(spreads)
+
+
+@lru_cache(maxsize=None)
+def _lyapunov(K2, h):
+    return finite_time_lyapunov(TwoDOF(K2=K2), h, LYAPUNOV_DURATION)
+
+
+def two_dof_verdicts(extra=((570, 0.2),)) -> list[dict]:
+    """Thesis verdict and measured Lyapunov verdict of each two-DOF case.
+
+    ``extra`` adds cases that are not in Chapter 2 (by default K2 = 570 N/m at
+    h = 0.2 m, the value Chapters 3 and 4 use where Chapter 2 uses 575).
+    """
+    rows = []
+    cases = thesis.two_dof_cases() + [
+        {"figure": None, "h": h, "K2": k2, "behaviour": None} for k2, h in extra
+    ]
+    for case in cases:
+        est = _lyapunov(case["K2"], case["h"])
+        label = verdict(est)
+        rows.append(
+            {
+                **case,
+                "exponent": est.exponent,
+                "exponent_half": est.exponent_half,
+                "verdict": label,
+                "book_behaviour": _THESIS_WORD[label],
+            }
+        )
+    return rows
+
+
+def _note(row, rows) -> str:
+    """Where the thesis and the measured verdict differ, say what that hinges on."""
+    if row["book_behaviour"] == row["behaviour"]:
+        return ""
+    if row["K2"] == 575:
+        alt = next(r for r in rows if r["K2"] == 570 and r["h"] == row["h"])
+        return (
+            f"finite-time Lyapunov exponent {row['exponent']:.3f} 1/s at K2 = 575 N/m "
+            f"({row['verdict']}); at K2 = 570 N/m, the value of Chapters 3-4, it is "
+            f"{alt['exponent']:.3f} 1/s ({alt['verdict']})"
+        )
+    return f"finite-time Lyapunov exponent {row['exponent']:.3f} 1/s ({row['verdict']})"
+
+
+@register("chapter2")
+def comparisons() -> list[Comparison]:
+    """The thesis's verdicts on the Chapter 2 cases against measured ones."""
+    items = []
+    for case, traj in one_dof_runs():
+        spread = one_dof_regularity(traj)
+        label = "stable repeated bouncing" if spread < REPEATED_SPREAD else "irregular"
+        fig = case["figure"].replace(".", "_").replace("(", "").replace(")", "")
+        items.append(
+            Comparison(
+                key=f"figure_{fig}.behaviour",
+                where=f"Figure {case['figure']}, Section 2.3",
+                quantity=f"one-DOF behaviour (M = {case['M']} kg, K = {case['K']} N/m, h = {case['h']} m)",
+                unit="",
+                thesis=case["behaviour"],
+                book=label,
+                tolerance=None,
+                tolerance_reason="label: repeated when the ground and flight intervals "
+                "of a 14 s run agree to 0.1 % of their length",
+                thesis_printed=case["printed_caption"] if case["ocr_notes"] else None,
+            )
+        )
+    rows = two_dof_verdicts()
+    for row in rows:
+        if row["figure"] is None:
+            continue  # not a thesis case
+        fig = row["figure"].replace(".", "_")
+        items.append(
+            Comparison(
+                key=f"figure_{fig}.behaviour",
+                where=f"Figure {row['figure']}, Section 2.5",
+                quantity=f"two-DOF behaviour (K2 = {row['K2']} N/m, h = {row['h']} m)",
+                unit="",
+                thesis=row["behaviour"],
+                book=row["book_behaviour"],
+                tolerance=None,
+                tolerance_reason="label from the finite-time Lyapunov exponent over 1000 s "
+                "(chaotic above 0.05 1/s at T and T/2, regular below 0.025 1/s)",
+                note=_note(row, rows),
+            )
+        )
+    return items

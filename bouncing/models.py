@@ -1,0 +1,171 @@
+"""The thesis's bouncing systems as frozen parameter objects.
+
+Both systems have two linear modes (thesis Section 2.2 and 2.4):
+
+* **ground mode**: the contact spring touches the ground (``x <= 0`` for the
+  one-DOF system, foot displacement ``x2 <= 0`` for the two-DOF system);
+* **flight mode**: it does not, and gravity is the only external force.
+
+Displacements are measured from the positions at the instant the contact
+spring first touches the ground (thesis Eqs. 2.1-2.6), so the springs are
+unstretched at ``x = 0``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validation import check_nonnegative, check_positive
+
+__all__ = ["OneDOF", "TwoDOF", "natural_frequencies", "mode_matrix"]
+
+#: Standard gravity used throughout; the thesis's printed numbers imply 9.81 m/s^2.
+G = 9.81
+
+
+@dataclass(frozen=True)
+class OneDOF:
+    """One-degree-of-freedom bouncing system (thesis Figure 2.1, Eqs. 2.1-2.2).
+
+    Parameters
+    ----------
+    M : float
+        Body mass in kg (> 0).
+    K : float
+        Leg (contact) spring stiffness in N/m (> 0).
+    C : float, optional
+        Viscous damper parallel to the spring, in N s/m (>= 0); it acts only
+        in ground mode, like the spring.
+    g : float, optional
+        Gravitational acceleration in m/s^2 (> 0).
+    """
+
+    M: float  # body mass [kg]
+    K: float  # leg spring stiffness [N/m], acts only in ground mode
+    C: float = 0.0  # damper parallel to the leg spring [N s/m], ground mode only
+    g: float = G  # gravitational acceleration [m/s^2]
+
+    def __post_init__(self):
+        object.__setattr__(self, "M", check_positive("M", self.M))
+        object.__setattr__(self, "K", check_positive("K", self.K))
+        object.__setattr__(self, "C", check_nonnegative("C", self.C))
+        object.__setattr__(self, "g", check_positive("g", self.g))
+
+    dof = 1
+
+    @property
+    def omega_n(self) -> float:
+        """Undamped ground-mode natural frequency sqrt(K/M) in rad/s."""
+        return float(np.sqrt(self.K / self.M))
+
+    def matrices(self, ground: bool):
+        """Mass, stiffness and damping matrices of one mode, as 1x1 arrays."""
+        k = self.K if ground else 0.0
+        c = self.C if ground else 0.0
+        return np.array([[self.M]]), np.array([[k]]), np.array([[c]])
+
+    @property
+    def masses(self) -> np.ndarray:
+        """Masses per degree of freedom in kg."""
+        return np.array([self.M])
+
+
+@dataclass(frozen=True)
+class TwoDOF:
+    """Two-degree-of-freedom body + foot bouncing system (thesis Figure 2.5).
+
+    Parameters
+    ----------
+    K2 : float
+        Foot stiffness in N/m (> 0); acts only in ground mode (``x2 <= 0``).
+    M1 : float, optional
+        Body mass in kg (> 0).
+    M2 : float, optional
+        Foot mass in kg (> 0).
+    K1 : float, optional
+        Leg stiffness between body and foot in N/m (> 0).
+    C2 : float, optional
+        Foot damper parallel to the foot spring in N s/m (>= 0); acts only in
+        ground mode (thesis Section 4.3).
+    g : float, optional
+        Gravitational acceleration in m/s^2 (> 0).
+    """
+
+    K2: float  # foot stiffness [N/m], acts only while x2 <= 0
+    M1: float = 10.0  # body mass [kg]
+    M2: float = 1.0  # foot mass [kg]
+    K1: float = 1000.0  # leg stiffness [N/m]
+    C2: float = 0.0  # foot damper [N s/m], ground mode only
+    g: float = G  # gravitational acceleration [m/s^2]
+
+    def __post_init__(self):
+        for name in ("K2", "M1", "M2", "K1", "g"):
+            object.__setattr__(self, name, check_positive(name, getattr(self, name)))
+        object.__setattr__(self, "C2", check_nonnegative("C2", self.C2))
+
+    dof = 2
+
+    def matrices(self, ground: bool):
+        """Mass, stiffness and damping matrices (2x2) of one mode (Eqs. 2.3-2.6)."""
+        k2 = self.K2 if ground else 0.0
+        c2 = self.C2 if ground else 0.0
+        mass = np.diag([self.M1, self.M2])
+        stiffness = np.array([[self.K1, -self.K1], [-self.K1, self.K1 + k2]])
+        damping = np.array([[0.0, 0.0], [0.0, c2]])
+        return mass, stiffness, damping
+
+    @property
+    def masses(self) -> np.ndarray:
+        """Masses per degree of freedom in kg."""
+        return np.array([self.M1, self.M2])
+
+    def one_dof_equivalent(self) -> OneDOF:
+        """System c of the thesis: M = M1 + M2 on the foot spring K = K2 (Section 3.2)."""
+        return OneDOF(M=self.M1 + self.M2, K=self.K2, C=self.C2, g=self.g)
+
+
+def mode_matrix(system, ground: bool) -> np.ndarray:
+    """First-order system matrix ``A`` of one mode, with state ``(x, v)``.
+
+    ``d(x, v)/dt = A (x, v) + (0, -g)``. Used for stability checks and modal
+    analysis, never inside the time-stepping loop.
+    """
+    mass, stiffness, damping = system.matrices(ground)
+    n = mass.shape[0]
+    minv = np.diag(1.0 / np.diag(mass))
+    a = np.zeros((2 * n, 2 * n))
+    a[:n, n:] = np.eye(n)
+    a[n:, :n] = -minv @ stiffness
+    a[n:, n:] = -minv @ damping
+    return a
+
+
+def natural_frequencies(system: TwoDOF) -> dict:
+    """Natural frequencies in Hz of the thesis's systems a, b and c.
+
+    Parameters
+    ----------
+    system : TwoDOF
+        The two-DOF system; its damping is ignored (undamped frequencies).
+
+    Returns
+    -------
+    dict
+        ``a1``, ``a2`` (system a: two-DOF in ground mode, Eq. 3.1), ``b``
+        (system b: the non-zero frequency of the free two-DOF system in flight,
+        Eq. 3.2) and ``c`` (system c: M1 + M2 on K2, Eq. 3.3), all in Hz.
+    """
+    if not isinstance(system, TwoDOF):
+        raise ValueError(f"system must be a TwoDOF, got {type(system).__name__}")
+    m1, m2, k1, k2 = system.M1, system.M2, system.K1, system.K2
+    s = k1 * m1 + k2 * m1 + k1 * m2
+    root = np.sqrt(s * s - 4.0 * m1 * m2 * k1 * k2)
+    two_pi = 2.0 * np.pi
+    return {
+        "a1": float(np.sqrt((s - root) / (2.0 * m1 * m2)) / two_pi),
+        "a2": float(np.sqrt((s + root) / (2.0 * m1 * m2)) / two_pi),
+        "b": float(np.sqrt((m1 + m2) * k1 / (m1 * m2)) / two_pi),
+        "c": float(np.sqrt(k2 / (m1 + m2)) / two_pi),
+    }

@@ -1,0 +1,216 @@
+"""The registry of comparisons: every published number beside this book's.
+
+Each chapter module in :mod:`bouncing.chapters` registers a provider, a
+function returning a list of :class:`Comparison` records computed by the
+package. The notebooks show a chapter's records as a "thesis vs. this book"
+table, and ``python -m bouncing reproduce`` prints or writes all of them, so
+the book and the command line can never disagree.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+import math
+from dataclasses import asdict, dataclass
+
+__all__ = [
+    "Comparison",
+    "register",
+    "sections",
+    "collect",
+    "records",
+    "ComparisonTable",
+    "table",
+    "STATUSES",
+]
+
+STATUSES = ("reproduced", "differs", "not-attempted")
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """One published quantity of the thesis beside this book's value.
+
+    Attributes
+    ----------
+    key : str
+        Thesis location and quantity, e.g. ``table_3_1.K2_570.omega_a1``.
+    where : str
+        Where it appears in the thesis, e.g. ``Table 3.1`` or ``Section 3.3.1``.
+    quantity : str
+        What it is, in words.
+    unit : str
+        Unit of ``thesis`` and ``book`` ("" for labels).
+    thesis : float or str
+        The thesis's value (OCR-corrected where the transcription says so).
+    book : float, str or None
+        This book's value; None when not attempted.
+    tolerance : float or None
+        Largest ``|book - thesis|`` that counts as reproduced; None for labels,
+        which must match exactly.
+    tolerance_reason : str
+        Why that tolerance.
+    note : str
+        Explanation of a difference, or a correction applied to the thesis value.
+    thesis_printed : str or None
+        The value as printed, where it differs from ``thesis``.
+    """
+
+    key: str
+    where: str
+    quantity: str
+    unit: str
+    thesis: object
+    book: object
+    tolerance: float | None
+    tolerance_reason: str
+    note: str = ""
+    thesis_printed: str | None = None
+
+    @property
+    def status(self) -> str:
+        """``reproduced``, ``differs`` or ``not-attempted``."""
+        if self.book is None:
+            return "not-attempted"
+        if self.tolerance is None:
+            return "reproduced" if self.book == self.thesis else "differs"
+        if isinstance(self.book, float) and not math.isfinite(self.book):
+            return "differs"
+        return "reproduced" if abs(self.book - self.thesis) <= self.tolerance else "differs"
+
+    def record(self) -> dict:
+        """The comparison as a JSON-ready dict, status included."""
+        out = asdict(self)
+        out["status"] = self.status
+        return out
+
+
+_PROVIDERS: dict = {}
+
+
+def register(section: str):
+    """Decorator registering ``func() -> list[Comparison]`` under ``section``."""
+
+    def wrap(func):
+        _PROVIDERS[section] = func
+        return func
+
+    return wrap
+
+
+def _load_chapters():
+    from . import chapters  # noqa: F401  (importing registers the providers)
+
+
+def sections() -> list[str]:
+    """Names of the registered sections, in book order."""
+    _load_chapters()
+    return list(_PROVIDERS)
+
+
+def collect(section: str | None = None) -> list[Comparison]:
+    """All comparisons, or those of one section."""
+    _load_chapters()
+    if section is None:
+        return [c for name in _PROVIDERS for c in _PROVIDERS[name]()]
+    if section not in _PROVIDERS:
+        raise ValueError(f"section must be one of {', '.join(_PROVIDERS)}, got {section!r}")
+    return list(_PROVIDERS[section]())
+
+
+def records(section: str | None = None) -> list[dict]:
+    """JSON-ready records of :func:`collect`."""
+    return [c.record() for c in collect(section)]
+
+
+def _fmt(value, digits):
+    if value is None:
+        return "-"
+    if isinstance(value, float):
+        return f"{value:.{digits}f}"
+    return str(value)
+
+
+class ComparisonTable:
+    """A list of comparisons that shows itself as a table.
+
+    Plain text in a terminal (and in nbval's comparisons), HTML in the book.
+    """
+
+    columns = ("key", "where", "quantity", "thesis", "book", "unit", "tolerance", "status")
+
+    def __init__(self, comparisons, digits=4):
+        self.comparisons = list(comparisons)
+        self.digits = digits
+
+    def rows(self):
+        d = self.digits
+        return [
+            (
+                c.key,
+                c.where,
+                c.quantity,
+                _fmt(c.thesis, d),
+                _fmt(c.book, d),
+                c.unit,
+                _fmt(c.tolerance, d) if c.tolerance is not None else "equal",
+                c.status,
+            )
+            for c in self.comparisons
+        ]
+
+    def counts(self) -> dict:
+        """Number of comparisons per status."""
+        out = {s: 0 for s in STATUSES}
+        for c in self.comparisons:
+            out[c.status] += 1
+        return out
+
+    def summary(self) -> str:
+        n = self.counts()
+        return (
+            f"{len(self.comparisons)} comparisons: {n['reproduced']} reproduced, "
+            f"{n['differs']} differ, {n['not-attempted']} not attempted"
+        )
+
+    def __str__(self):
+        rows = [self.columns] + self.rows()
+        widths = [max(len(r[i]) for r in rows) for i in range(len(self.columns))]
+        lines = ["  ".join(cell.ljust(w) for cell, w in zip(r, widths)).rstrip() for r in rows]
+        lines.insert(1, "  ".join("-" * w for w in widths))
+        notes = [f"[{c.key}] {c.note}" for c in self.comparisons if c.note]
+        return "\n".join(lines + [self.summary()] + notes)
+
+    __repr__ = __str__
+
+    def _repr_html_(self):
+        head = "".join(f"<th>{html.escape(c)}</th>" for c in self.columns)
+        body = []
+        for c, row in zip(self.comparisons, self.rows()):
+            cells = "".join(f"<td>{html.escape(v)}</td>" for v in row)
+            body.append(f'<tr class="status-{c.status}" title="{html.escape(c.note)}">{cells}</tr>')
+        notes = "".join(
+            f"<li><code>{html.escape(c.key)}</code>: {html.escape(c.note)}</li>"
+            for c in self.comparisons
+            if c.note
+        )
+        return (
+            f'<table class="comparison"><thead><tr>{head}</tr></thead>'
+            f"<tbody>{''.join(body)}</tbody></table>"
+            f"<p>{html.escape(self.summary())}</p>" + (f"<ul>{notes}</ul>" if notes else "")
+        )
+
+
+def table(section: str | None = None, digits: int = 4) -> ComparisonTable:
+    """The comparisons of ``section`` (or all) as a :class:`ComparisonTable`."""
+    return ComparisonTable(collect(section), digits=digits)
+
+
+def write_json(path, section: str | None = None) -> int:
+    """Write :func:`records` to ``path``; return the number of records."""
+    recs = records(section)
+    with open(path, "w", encoding="utf-8") as fh:
+        json.dump(recs, fh, indent=1)
+        fh.write("\n")
+    return len(recs)

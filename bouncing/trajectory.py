@@ -1,0 +1,87 @@
+"""The result of a simulation: samples on a uniform time grid."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+__all__ = ["Trajectory"]
+
+
+@dataclass(frozen=True, eq=False)
+class Trajectory:
+    """Sampled motion of a bouncing system.
+
+    Attributes
+    ----------
+    t : ndarray, shape (n,)
+        Sample times in s, ``t[k] = k * dt``.
+    x, v : ndarray, shape (n, dof)
+        Displacements (m) and velocities (m/s); column 0 is the body
+        (``x1``), column 1 the foot (``x2``) for a two-DOF system.
+    contact : ndarray of bool, shape (n,)
+        True where the sample is in ground mode (contact coordinate <= 0).
+    system : OneDOF or TwoDOF
+        The simulated system.
+    h : float or None
+        Dropping height in m, or None for a trajectory started from an
+        arbitrary state (:func:`bouncing.integrate`).
+    dt : float
+        Time step in s.
+    method : str
+        Integrator name.
+    options : dict
+        Integrator options (for RK4: ``mode_selection``).
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    v: np.ndarray
+    contact: np.ndarray
+    system: object
+    h: float | None
+    dt: float
+    method: str = "rk4"
+    options: dict = field(default_factory=dict)
+
+    @property
+    def n(self) -> int:
+        """Number of samples."""
+        return self.t.shape[0]
+
+    @property
+    def contact_coordinate(self) -> np.ndarray:
+        """Displacement of the contact spring's end: ``x`` (one-DOF) or ``x2``."""
+        return self.x[:, self.system.dof - 1]
+
+    @property
+    def contact_velocity(self) -> np.ndarray:
+        """Velocity of the contact spring's end."""
+        return self.v[:, self.system.dof - 1]
+
+    def energy(self) -> np.ndarray:
+        """Total mechanical energy per sample in J.
+
+        Kinetic plus gravitational (zero at the reference positions) plus
+        spring energy; the contact spring stores energy only in ground mode.
+        """
+        s = self.system
+        g = s.g
+        if s.dof == 1:
+            x = self.x[:, 0]
+            v = self.v[:, 0]
+            spring = np.where(self.contact, 0.5 * s.K * x * x, 0.0)
+            return 0.5 * s.M * v * v + s.M * g * x + spring
+        x1, x2 = self.x[:, 0], self.x[:, 1]
+        v1, v2 = self.v[:, 0], self.v[:, 1]
+        leg = 0.5 * s.K1 * (x1 - x2) ** 2
+        foot = np.where(self.contact, 0.5 * s.K2 * x2 * x2, 0.0)
+        kinetic = 0.5 * s.M1 * v1 * v1 + 0.5 * s.M2 * v2 * v2
+        return kinetic + s.M1 * g * x1 + s.M2 * g * x2 + leg + foot
+
+    def __repr__(self) -> str:  # short and free of memory addresses (nbval-safe)
+        return (
+            f"Trajectory({self.system!r}, h={self.h}, n={self.n}, dt={self.dt}, "
+            f"method={self.method!r})"
+        )
