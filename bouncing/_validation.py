@@ -17,8 +17,7 @@ def check_real(name: str, value) -> float:
     """Return ``value`` as a finite float, or raise ``ValueError`` naming ``name``."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise ValueError(
-            f"{name} must be a finite real number, got {value!r} "
-            f"(type {type(value).__name__})"
+            f"{name} must be a finite real number, got {value!r} (type {type(value).__name__})"
         )
     value = float(value)
     if not math.isfinite(value):

@@ -108,9 +108,7 @@ def mode_intervals(traj: Trajectory) -> ModeIntervals:
     ground[0] = bool(traj.contact[0])
     ground[1:] = to_ground
     complete = np.ones(start.shape, dtype=bool)
-    starts_at_touchdown = (
-        traj.contact_coordinate[0] == 0.0 and traj.contact_velocity[0] < 0.0
-    )
+    starts_at_touchdown = traj.contact_coordinate[0] == 0.0 and traj.contact_velocity[0] < 0.0
     complete[0] = starts_at_touchdown and len(times) > 0
     complete[-1] = False
     return ModeIntervals(start=start, end=end, ground=ground, complete=complete)

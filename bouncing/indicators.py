@@ -17,8 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_positive
-from ._validation import check_choice
+from ._validation import check_choice, check_positive
 from .integrators import MODE_SELECTIONS, check_step, check_system, propagate, release_velocity
 
 __all__ = ["LyapunovEstimate", "finite_time_lyapunov", "verdict", "CHAOTIC_ABOVE", "REGULAR_BELOW"]
@@ -79,8 +78,7 @@ def finite_time_lyapunov(
     n_chunks = int(round(duration / tau))
     if n_chunks < 2 or abs(n_chunks * tau - duration) > 1e-9 * duration:
         raise ValueError(
-            f"duration = {duration!r} s must be a multiple (>= 2) of "
-            f"renormalize_every = {tau!r} s"
+            f"duration = {duration!r} s must be a multiple (>= 2) of renormalize_every = {tau!r} s"
         )
     _, dt, steps = check_step(system, tau, dt)
     per_stage = mode_selection == "stage"

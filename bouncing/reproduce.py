@@ -21,6 +21,7 @@ __all__ = [
     "collect",
     "records",
     "ComparisonTable",
+    "NumberedTable",
     "table",
     "STATUSES",
 ]
@@ -177,7 +178,10 @@ class ComparisonTable:
     def __str__(self):
         rows = [self.columns] + self.rows()
         widths = [max(len(r[i]) for r in rows) for i in range(len(self.columns))]
-        lines = ["  ".join(cell.ljust(w) for cell, w in zip(r, widths)).rstrip() for r in rows]
+        lines = [
+            "  ".join(cell.ljust(w) for cell, w in zip(r, widths, strict=True)).rstrip()
+            for r in rows
+        ]
         lines.insert(1, "  ".join("-" * w for w in widths))
         notes = [f"[{c.key}] {c.note}" for c in self.comparisons if c.note]
         return "\n".join(lines + [self.summary()] + notes)
@@ -187,7 +191,7 @@ class ComparisonTable:
     def _repr_html_(self):
         head = "".join(f"<th>{html.escape(c)}</th>" for c in self.columns)
         body = []
-        for c, row in zip(self.comparisons, self.rows()):
+        for c, row in zip(self.comparisons, self.rows(), strict=True):
             cells = "".join(f"<td>{html.escape(v)}</td>" for v in row)
             body.append(f'<tr class="status-{c.status}" title="{html.escape(c.note)}">{cells}</tr>')
         notes = "".join(
@@ -200,6 +204,59 @@ class ComparisonTable:
             f"<tbody>{''.join(body)}</tbody></table>"
             f"<p>{html.escape(self.summary())}</p>" + (f"<ul>{notes}</ul>" if notes else "")
         )
+
+    def numbered(self, name: str, caption: str) -> NumberedTable:
+        """The table as a numbered MyST table for the book (see :class:`NumberedTable`)."""
+        return NumberedTable(self, name, caption)
+
+
+def _md_cell(text: str) -> str:
+    return text.replace("|", "\\|").replace("\n", " ")
+
+
+class NumberedTable:
+    """A :class:`ComparisonTable` rendered as a MyST ``{list-table}`` with a
+    name and caption, so the book numbers it and can reference it.
+
+    A notebook cell that ends with this object gives a ``text/markdown``
+    output, which myst-nb parses as MyST (``nb_render_markdown_format: myst``).
+    """
+
+    def __init__(self, table: ComparisonTable, name: str, caption: str):
+        self.table = table
+        self.name = name
+        self.caption = caption
+
+    def __str__(self):
+        return str(self.table)
+
+    __repr__ = __str__
+
+    def _repr_markdown_(self):
+        cols = ("quantity", "where", "thesis", "this book", "unit", "tolerance", "status")
+        lines = [
+            f"```{{list-table}} {self.caption}",
+            f":name: {self.name}",
+            ":header-rows: 1",
+            ":class: comparison",
+            "",
+            "* - " + "\n  - ".join(cols),
+        ]
+        for c, row in zip(self.table.comparisons, self.table.rows(), strict=True):
+            _, where, quantity, thesis, book, unit, tol, status = row
+            if c.thesis_printed:
+                thesis = f"{thesis} (printed {c.thesis_printed})"
+            cells = [quantity, where, thesis, book, unit or "-", tol, f"**{status}**"]
+            lines.append("* - " + "\n  - ".join(_md_cell(x) for x in cells))
+        lines.append("```")
+        lines.append("")
+        lines.append(self.table.summary() + ".")
+        notes = [c for c in self.table.comparisons if c.note]
+        if notes:
+            lines.append("")
+            for c in notes:
+                lines.append(f"- `{c.key}`: {_md_cell(c.note)}")
+        return "\n".join(lines) + "\n"
 
 
 def table(section: str | None = None, digits: int = 4) -> ComparisonTable:

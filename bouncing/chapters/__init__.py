@@ -4,6 +4,6 @@ Importing this package registers every chapter's comparisons with
 :mod:`bouncing.reproduce`, in book order.
 """
 
-from . import chapter2, chapter3, appendix_b  # noqa: F401  (order = book order)
+from . import appendix_b, chapter2, chapter3  # noqa: F401  (order = book order)
 
 __all__ = ["chapter2", "chapter3", "appendix_b"]

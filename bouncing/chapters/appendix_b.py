@@ -5,7 +5,7 @@ the thesis read off its period diagrams (Tables 3.5, 3.9, 3.14, 3.18, 3.23,
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
@@ -15,7 +15,14 @@ from ..integrators import simulate
 from ..models import OneDOF
 from ..reproduce import Comparison, register
 
-__all__ = ["measured_periods", "period_table", "comparisons", "DURATION", "DT"]
+__all__ = [
+    "measured_periods",
+    "period_table",
+    "period_error_vs_dt",
+    "comparisons",
+    "DURATION",
+    "DT",
+]
 
 #: The thesis's period diagrams span about 14 s; its time step is 1 ms.
 DURATION = 14.0
@@ -29,11 +36,16 @@ def measured_periods(system: OneDOF, h: float, duration=DURATION, dt=DT) -> dict
     out = {}
     for mode, ground in (("ground", True), ("flight", False)):
         p = intervals.periods(ground)
-        out[mode] = {"mean": float(np.mean(p)), "min": float(p.min()), "max": float(p.max()), "n": len(p)}
+        out[mode] = {
+            "mean": float(np.mean(p)),
+            "min": float(p.min()),
+            "max": float(p.max()),
+            "n": len(p),
+        }
     return out
 
 
-@lru_cache(maxsize=None)
+@cache
 def _period_table():
     rows = []
     for row in thesis.period_diagram_rows():
@@ -117,3 +129,20 @@ def comparisons() -> list[Comparison]:
                 )
             )
     return items
+
+
+def period_error_vs_dt(system: OneDOF, h: float, dts, duration=DURATION) -> dict:
+    """Largest error (s) of the simulated ground and flight intervals against
+    Eqs. B.2 and B.3, for each time step in ``dts``."""
+    exact = {
+        "ground": analytic.ground_period(system, h),
+        "flight": analytic.flight_period(h, system.g),
+    }
+    errors = {"dt": np.asarray(dts, dtype=float), "ground": [], "flight": []}
+    for dt in errors["dt"]:
+        intervals = mode_intervals(simulate(system, h, duration, dt=float(dt)))
+        for mode, ground in (("ground", True), ("flight", False)):
+            errors[mode].append(float(np.max(np.abs(intervals.periods(ground) - exact[mode]))))
+    errors["ground"] = np.array(errors["ground"])
+    errors["flight"] = np.array(errors["flight"])
+    return errors

@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 from .. import thesis
 from ..events import mode_intervals
@@ -68,7 +68,7 @@ def one_dof_regularity(traj) -> float:
     return max(spreads)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _lyapunov(K2, h):
     return finite_time_lyapunov(TwoDOF(K2=K2), h, LYAPUNOV_DURATION)
 
@@ -124,7 +124,10 @@ def comparisons() -> list[Comparison]:
             Comparison(
                 key=f"figure_{fig}.behaviour",
                 where=f"Figure {case['figure']}, Section 2.3",
-                quantity=f"one-DOF behaviour (M = {case['M']} kg, K = {case['K']} N/m, h = {case['h']} m)",
+                quantity=(
+                    f"one-DOF behaviour (M = {case['M']} kg, K = {case['K']} N/m, "
+                    f"h = {case['h']} m)"
+                ),
                 unit="",
                 thesis=case["behaviour"],
                 book=label,

@@ -1,0 +1,65 @@
+# bouncing-book: `make book` builds the site, `make test` runs every check.
+# Both create the virtual environment first, so each works on a fresh clone.
+
+PYTHON ?= python3.11
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+NOTEBOOKS := $(wildcard book/*.ipynb)
+
+# Fingerprint of everything the notebooks' results depend on besides the
+# notebooks themselves; jupyter-cache only watches the notebooks.
+FINGERPRINT = $(shell cat $(sort $(wildcard bouncing/*.py bouncing/*/*.py bouncing/data/*)) requirements.txt | sha256sum | cut -c1-16)
+
+.PHONY: venv book test lint notebooks lab clean lock
+
+venv: $(STAMP)
+
+# Rebuilt only when the pins or the package metadata change.
+$(STAMP): requirements.txt pyproject.toml
+	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found; run 'make PYTHON=/path/to/python3.11 ...'"; exit 1; }
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade "pip==26.3"
+	$(BIN)/python -m pip install --quiet -r requirements.txt
+	$(BIN)/python -m pip install --quiet --no-deps -e .
+	touch $(STAMP)
+
+book: venv
+	@if [ "$$(cat _build/.fingerprint 2>/dev/null)" != "$(FINGERPRINT)" ]; then \
+	  echo "bouncing/ or requirements changed: clearing the execution cache"; \
+	  rm -rf _build/.jupyter_cache; fi
+	$(BIN)/jupyter-book build . -W -n --keep-going
+	@echo "$(FINGERPRINT)" > _build/.fingerprint
+	@echo "site: _build/html/index.html"
+
+test: venv lint
+	$(BIN)/python -m pytest tests
+	$(BIN)/python -m pytest --nbval --nbval-current-env -p no:cacheprovider $(NOTEBOOKS)
+
+lint: venv
+	$(BIN)/ruff check bouncing tests benchmarks
+	$(BIN)/ruff format --check bouncing tests benchmarks
+
+# Re-execute the notebooks in place (after a change to bouncing/ that is meant
+# to change results), so the committed outputs that nbval compares are current.
+notebooks: venv
+	$(BIN)/jupyter nbconvert --to notebook --execute --inplace \
+	  --ExecutePreprocessor.timeout=900 --ExecutePreprocessor.kernel_name=python3 $(NOTEBOOKS)
+
+lab: venv
+	$(BIN)/jupyter lab book/
+
+# Regenerate requirements.txt from requirements.in in a throwaway environment.
+lock:
+	rm -rf /tmp/bouncing-lock && $(PYTHON) -m venv /tmp/bouncing-lock
+	/tmp/bouncing-lock/bin/python -m pip install --quiet --upgrade "pip==26.3"
+	/tmp/bouncing-lock/bin/python -m pip install --quiet -r requirements.in
+	{ echo "# Pinned for Python 3.11 (generated from requirements.in by \`make lock\`; do not edit by hand)"; \
+	  /tmp/bouncing-lock/bin/python -m pip freeze --exclude-editable; } > requirements.txt
+
+clean:
+	rm -rf _build .pytest_cache .ruff_cache
+	find . -name __pycache__ -not -path "./$(VENV)/*" -prune -exec rm -rf {} +
+
+distclean: clean
+	rm -rf $(VENV)

@@ -1,0 +1,52 @@
+# Jupyter Book 1.x configuration: https://jupyterbook.org/en/stable/customize/config.html
+title: "Chaotic bouncing, reproduced"
+author: "The bouncing-book project, rebuilding a thesis on chaotic bouncing spring-mass systems"
+copyright: "2026"
+logo: ""
+
+# Only pages listed in _toc.yml are built (keeps README, tests and stray notebooks out).
+only_build_toc_files: true
+exclude_patterns: [".venv/*", "_build/*", "tests/*", "benchmarks/*", "README.md", "**.ipynb_checkpoints"]
+
+execute:
+  # Cached execution for quick local rebuilds; `make book` clears the cache
+  # whenever bouncing/ or requirements.txt change, since jupyter-cache only
+  # watches the notebooks themselves. CI builds from a clean cache.
+  execute_notebooks: cache
+  cache: "_build/.jupyter_cache"
+  timeout: 900
+  allow_errors: false
+  raise_on_error: true
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+
+bibtex_bibfiles:
+  - book/references.bib
+
+html:
+  use_issues_button: false
+  use_repository_button: false
+  home_page_in_navbar: true
+
+launch_buttons:
+  notebook_interface: jupyterlab
+
+sphinx:
+  config:
+    numfig: true
+    numfig_secnum_depth: 0
+    numfig_format:
+      figure: "Figure %s"
+      table: "Table %s"
+    # text/markdown outputs (the comparison tables) are parsed as MyST, so they
+    # can be numbered {list-table}s
+    nb_render_markdown_format: myst
+    bibtex_reference_style: author_year
+    bibtex_default_style: plain
+    html_show_copyright: false
+    suppress_warnings: []

@@ -1,0 +1,14 @@
+# Table of contents: https://jupyterbook.org/en/stable/structure/toc.html
+format: jb-book
+root: book/intro
+parts:
+  - caption: The thesis, rebuilt
+    chapters:
+      - file: book/chapter2
+  - caption: Appendices
+    chapters:
+      - file: book/appendix_b
+  - caption: About this book
+    chapters:
+      - file: book/rerun
+      - file: book/references

@@ -1,0 +1,156 @@
+"""Matplotlib helpers for the book's figures (phase planes in the thesis's
+layout: velocity on the horizontal axis, displacement on the vertical)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "phase_plane",
+    "one_dof_figure",
+    "two_dof_figure",
+    "equilibrium_circle_figure",
+    "loglog_convergence",
+    "FLIGHT_COLOR",
+    "GROUND_COLOR",
+    "style",
+]
+
+FLIGHT_COLOR = "#1f77b4"
+GROUND_COLOR = "#d62728"
+
+
+def style():
+    """Matplotlib settings shared by every figure of the book."""
+    import matplotlib as mpl
+
+    mpl.rcParams.update(
+        {
+            "figure.dpi": 100,
+            "savefig.dpi": 100,
+            "axes.grid": True,
+            "grid.alpha": 0.3,
+            "font.size": 10,
+            "lines.linewidth": 0.8,
+        }
+    )
+
+
+def _split(values, mask):
+    """Copy of ``values`` with NaN where ``mask`` is False, keeping each run's
+    neighbouring sample so the coloured segments join up."""
+    keep = mask.copy()
+    keep[1:] |= mask[:-1]
+    return np.where(keep, values, np.nan)
+
+
+def phase_plane(ax, traj, mass=0, velocity_scale=None, label_modes=True, title=None):
+    """Draw the phase plane of one mass of ``traj`` on ``ax``.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    traj : Trajectory
+    mass : int, optional
+        0 for the body (x1 or x), 1 for the foot (x2).
+    velocity_scale : float or None, optional
+        Divide the velocity by this (e.g. the ground-mode natural frequency in
+        rad/s, which turns the ground-mode ellipse into a circle).
+    label_modes : bool, optional
+        Colour flight and ground mode differently and add a legend.
+    title : str, optional
+    """
+    if mass not in range(traj.system.dof):
+        raise ValueError(f"mass must be in 0..{traj.system.dof - 1}, got {mass!r}")
+    x = traj.x[:, mass]
+    v = traj.v[:, mass]
+    sub = "" if traj.system.dof == 1 else str(mass + 1)
+    if velocity_scale is not None:
+        v = v / velocity_scale
+        vlabel = f"$v{'_' + sub if sub else ''}/\\omega_n$ [m]"
+    else:
+        vlabel = f"$v{'_' + sub if sub else ''}$ [m/s]"
+    if label_modes:
+        ground = traj.contact
+        ax.plot(_split(v, ~ground), _split(x, ~ground), color=FLIGHT_COLOR, label="flight mode")
+        ax.plot(_split(v, ground), _split(x, ground), color=GROUND_COLOR, label="ground mode")
+        ax.legend(loc="lower right", fontsize=8)
+    else:
+        ax.plot(v, x, color="k")
+    ax.set_xlabel(vlabel)
+    ax.set_ylabel(f"$x{'_' + sub if sub else ''}$ [m]")
+    if title:
+        ax.set_title(title)
+    return ax
+
+
+def one_dof_figure(runs):
+    """Thesis-style figure of two one-DOF runs: panels (a) and (b) in the
+    thesis's axes (top) and with v / omega_n, where ground mode is a circle
+    about the static equilibrium (bottom)."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, len(runs), figsize=(4.2 * len(runs), 7.0), squeeze=False)
+    for col, (_case, traj) in enumerate(runs):
+        letter = "abcdefgh"[col]
+        s = traj.system
+        phase_plane(axes[0, col], traj, title=f"({letter}) K = {s.K:g} N/m")
+        phase_plane(axes[1, col], traj, velocity_scale=s.omega_n, label_modes=True)
+        axes[1, col].set_aspect("equal", adjustable="datalim")
+    fig.tight_layout()
+    return fig
+
+
+def two_dof_figure(traj):
+    """Thesis-style figure of a two-DOF run: (a) body and (b) foot phase planes."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.8))
+    phase_plane(axes[0], traj, mass=0, title="(a) body phase plane ($M_1$)")
+    phase_plane(axes[1], traj, mass=1, title="(b) foot phase plane ($M_2$)")
+    fig.tight_layout()
+    return fig
+
+
+def equilibrium_circle_figure(traj):
+    """The one-DOF phase plane in Appendix B's axes (x against v / omega_n):
+    the ground mode is an arc of a circle about the static equilibrium
+    ``-M g / K``; the angle it sweeps below the contact line x = 0 is
+    ``pi + 2 arctan(sqrt(M g / (2 K h)))`` (thesis Eq. B.1)."""
+    import matplotlib.pyplot as plt
+
+    s = traj.system
+    fig, ax = plt.subplots(figsize=(5.0, 5.0))
+    phase_plane(ax, traj, velocity_scale=s.omega_n)
+    delta = s.M * s.g / s.K
+    ax.axhline(0.0, color="0.4", lw=0.8, ls="--")
+    ax.plot([0.0], [-delta], "k+", ms=10)
+    ax.annotate(
+        "static equilibrium $-Mg/K$",
+        (0.0, -delta),
+        xytext=(8, -14),
+        textcoords="offset points",
+        fontsize=8,
+    )
+    ax.annotate(
+        "ground contact $x = 0$", (0.0, 0.0), xytext=(8, 4), textcoords="offset points", fontsize=8
+    )
+    ax.set_aspect("equal", adjustable="datalim")
+    fig.tight_layout()
+    return fig
+
+
+def loglog_convergence(ax, dts, errors, label, order_ref=None):
+    """Plot error against time step on log-log axes, with the fitted slope
+    in the legend and an optional reference slope."""
+    dts = np.asarray(dts, dtype=float)
+    errors = np.asarray(errors, dtype=float)
+    slope = float(np.polyfit(np.log(dts), np.log(errors), 1)[0])
+    ax.loglog(dts, errors, "o-", ms=3, label=f"{label} (fitted slope {slope:.2f})")
+    if order_ref is not None:
+        ref = errors[-1] * (dts / dts[-1]) ** order_ref
+        ax.loglog(dts, ref, "k:", lw=0.8, label=f"slope {order_ref}")
+    ax.set_xlabel("time step dt [s]")
+    ax.set_ylabel("error [s]")
+    ax.legend(fontsize=8)
+    return slope

@@ -1,0 +1,89 @@
+"""Tests of bouncing.reproduce: comparison records, statuses and the CLI."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from bouncing import reproduce
+from bouncing.reproduce import Comparison
+
+FIELDS = {"key", "where", "quantity", "unit", "thesis", "book", "tolerance", "status", "note"}
+
+
+def _c(thesis, book, tol):
+    return Comparison("k", "Table 0", "q", "Hz", thesis, book, tol, "why")
+
+
+def test_status_rules():
+    """Within tolerance: reproduced; outside: differs; no value: not-attempted."""
+    assert _c(1.0, 1.00004, 5e-5).status == "reproduced"
+    assert _c(1.0, 1.0001, 5e-5).status == "differs"
+    assert _c(1.0, None, 5e-5).status == "not-attempted"
+    assert _c("chaotic", "chaotic", None).status == "reproduced"
+    assert _c("chaotic", "regular", None).status == "differs"
+    assert _c(1.0, float("nan"), 1.0).status == "differs"
+
+
+def test_registry_covers_the_foundation_comparisons():
+    """Natural frequencies (24), periods (24) and Chapter 2 verdicts (12) are registered."""
+    recs = reproduce.records()
+    keys = [r["key"] for r in recs]
+    assert len(keys) == len(set(keys)), "keys must be unique"
+    assert sum(k.endswith(("omega_a1", "omega_a2", "omega_b", "omega_c")) for k in keys) == 24
+    assert sum(".period" in k or ".frequency" in k for k in keys) == 24
+    assert sum(k.startswith("figure_2_") for k in keys) == 12
+    assert all(r["status"] in reproduce.STATUSES for r in recs)
+    assert all(FIELDS <= set(r) for r in recs)
+
+
+def test_natural_frequencies_all_reproduced():
+    """Every natural frequency of Tables 3.1, 3.10, 3.19 is reproduced."""
+    assert {c.status for c in reproduce.collect("chapter3")} == {"reproduced"}
+
+
+def test_unknown_section():
+    """collect() rejects an unknown section by name."""
+    with pytest.raises(ValueError, match="section must be one of"):
+        reproduce.collect("chapter9")
+
+
+def test_tables_render_as_text_html_and_myst():
+    """A comparison table prints as text, HTML and a numbered MyST list-table."""
+    t = reproduce.table("chapter3")
+    assert "table_3_1.K2_570.omega_a1" in str(t) and "24 comparisons" in str(t)
+    assert t._repr_html_().startswith('<table class="comparison">')
+    md = t.numbered("tab-x", "Caption")._repr_markdown_()
+    assert md.startswith("```{list-table} Caption\n:name: tab-x")
+
+
+def test_cli_writes_json(tmp_path):
+    """python -m bouncing reproduce --json FILE writes every record with its fields."""
+    out = tmp_path / "r.json"
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "bouncing",
+            "reproduce",
+            "--section",
+            "chapter3",
+            "--json",
+            str(out),
+        ],
+        check=True,
+        capture_output=True,
+    )
+    recs = json.loads(out.read_text())
+    assert len(recs) == 24 and all(FIELDS <= set(r) for r in recs)
+
+
+def test_cli_rejects_unknown_section():
+    """The CLI exits with status 2 and a clear message for an unknown section."""
+    proc = subprocess.run(
+        [sys.executable, "-m", "bouncing", "reproduce", "--section", "nope"],
+        capture_output=True,
+        text=True,
+    )
+    assert proc.returncode == 2 and "section must be one of" in proc.stderr
