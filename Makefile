@@ -11,7 +11,7 @@ NOTEBOOKS := $(wildcard book/*.ipynb)
 # notebooks themselves; jupyter-cache only watches the notebooks.
 FINGERPRINT = $(shell cat $(sort $(wildcard bouncing/*.py bouncing/*/*.py bouncing/data/*)) requirements.txt | sha256sum | cut -c1-16)
 
-.PHONY: venv book test lint notebooks lab clean lock
+.PHONY: venv book test lint notebooks lab clean distclean lock
 
 venv: $(STAMP)
 
@@ -32,9 +32,10 @@ book: venv
 	@echo "$(FINGERPRINT)" > _build/.fingerprint
 	@echo "site: _build/html/index.html"
 
+# Unit tests and nbval in one run: every notebook is re-executed and each
+# text output compared with the committed one.
 test: venv lint
-	$(BIN)/python -m pytest tests
-	$(BIN)/python -m pytest --nbval --nbval-current-env -p no:cacheprovider $(NOTEBOOKS)
+	$(BIN)/python -m pytest --nbval --nbval-current-env tests $(NOTEBOOKS)
 
 lint: venv
 	$(BIN)/ruff check bouncing tests benchmarks
@@ -44,7 +45,8 @@ lint: venv
 # to change results), so the committed outputs that nbval compares are current.
 notebooks: venv
 	$(BIN)/jupyter nbconvert --to notebook --execute --inplace \
-	  --ExecutePreprocessor.timeout=900 --ExecutePreprocessor.kernel_name=python3 $(NOTEBOOKS)
+	  --ExecutePreprocessor.timeout=900 --ExecutePreprocessor.kernel_name=python3 \
+	  --ExecutePreprocessor.record_timing=False $(NOTEBOOKS)
 
 lab: venv
 	$(BIN)/jupyter lab book/

@@ -6,7 +6,7 @@ logo: ""
 
 # Only pages listed in _toc.yml are built (keeps README, tests and stray notebooks out).
 only_build_toc_files: true
-exclude_patterns: [".venv/*", "_build/*", "tests/*", "benchmarks/*", "README.md", "**.ipynb_checkpoints"]
+exclude_patterns: [".venv/*", "_build/*", ".pytest_cache/*", ".ruff_cache/*", ".ci/*", "tests/*", "benchmarks/*", "README.md", "**.ipynb_checkpoints"]
 
 execute:
   # Cached execution for quick local rebuilds; `make book` clears the cache

@@ -233,20 +233,25 @@ class NumberedTable:
     __repr__ = __str__
 
     def _repr_markdown_(self):
-        cols = ("quantity", "where", "thesis", "this book", "unit", "tolerance", "status")
+        cols = ("quantity", "where", "thesis", "this book", "tolerance", "status")
         lines = [
             f"```{{list-table}} {self.caption}",
             f":name: {self.name}",
             ":header-rows: 1",
             ":class: comparison",
+            ":widths: 34 16 14 14 10 12",
             "",
             "* - " + "\n  - ".join(cols),
         ]
         for c, row in zip(self.table.comparisons, self.table.rows(), strict=True):
             _, where, quantity, thesis, book, unit, tol, status = row
+            unit = f" {unit}" if unit else ""
+            thesis = f"{thesis}{unit}"
             if c.thesis_printed:
                 thesis = f"{thesis} (printed {c.thesis_printed})"
-            cells = [quantity, where, thesis, book, unit or "-", tol, f"**{status}**"]
+            book = f"{book}{unit}" if c.book is not None else book
+            tol = f"± {tol}{unit}" if c.tolerance is not None else "same label"
+            cells = [quantity, where, thesis, book, tol, f"**{status}**"]
             lines.append("* - " + "\n  - ".join(_md_cell(x) for x in cells))
         lines.append("```")
         lines.append("")

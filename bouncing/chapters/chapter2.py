@@ -134,7 +134,12 @@ def comparisons() -> list[Comparison]:
                 tolerance=None,
                 tolerance_reason="label: repeated when the ground and flight intervals "
                 "of a 14 s run agree to 0.1 % of their length",
-                thesis_printed=case["printed_caption"] if case["ocr_notes"] else None,
+                note=(
+                    f"parameters as corrected in the transcription; the caption prints "
+                    f"'{case['printed_caption']}' ({'; '.join(case['ocr_notes'])})"
+                    if case["ocr_notes"]
+                    else ""
+                ),
             )
         )
     rows = two_dof_verdicts()
