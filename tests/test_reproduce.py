@@ -87,3 +87,19 @@ def test_cli_rejects_unknown_section():
         text=True,
     )
     assert proc.returncode == 2 and "section must be one of" in proc.stderr
+
+
+def test_readme_counts_are_current():
+    """The counts quoted in the README's status section match the registry."""
+    import re
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text("utf-8")
+    m = re.search(r"lists (\d+)\s+comparisons: (\d+) reproduced and (\d+) that differ", readme)
+    assert m, "README must quote the reproduction counts"
+    counts = reproduce.table().counts()
+    assert [int(g) for g in m.groups()] == [
+        sum(counts.values()),
+        counts["reproduced"],
+        counts["differs"],
+    ]
