@@ -1,0 +1,78 @@
+"""Speed of one thesis drop: the compiled RK4 against scipy's solve_ivp.
+
+Runs both in the same process on the same case (K2 = 1860 N/m, h = 0.5 m,
+14 s) and prints wall times and their ratio. solve_ivp uses RK45 with contact
+events (restarted at each mode switch) at rtol = 1e-6, atol = 1e-9.
+
+    .venv/bin/python benchmarks/bench_simulate.py
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from bouncing import TwoDOF, simulate
+from bouncing.models import mode_matrix
+
+DURATION = 14.0
+H = 0.5
+
+
+def _best_of(func, repeat):
+    best = np.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        func()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def solve_ivp_drop(system, h, duration):
+    """Event-driven solve_ivp of the drop: one linear mode at a time."""
+    a = {True: mode_matrix(system, True), False: mode_matrix(system, False)}
+    force = np.array([0.0, 0.0, -system.g, -system.g])
+
+    def lift_off(t, y):
+        return y[1]
+
+    def touchdown(t, y):
+        return y[1]
+
+    # a switch is a crossing in the right direction only: the drop starts at x2 = 0
+    lift_off.terminal, lift_off.direction = True, 1.0
+    touchdown.terminal, touchdown.direction = True, -1.0
+    y = np.array([0.0, 0.0, -np.sqrt(2 * system.g * h), -np.sqrt(2 * system.g * h)])
+    t, ground, n_switch = 0.0, True, 0
+    while t < duration:
+        m = a[ground]
+        sol = solve_ivp(
+            lambda _t, y, m=m: m @ y + force,
+            (t, duration),
+            y,
+            rtol=1e-6,
+            atol=1e-9,
+            events=lift_off if ground else touchdown,
+        )
+        t, y = sol.t[-1], sol.y[:, -1]
+        if sol.status == 1:
+            ground = not ground
+            n_switch += 1
+    return n_switch
+
+
+def main():
+    system = TwoDOF(K2=1860.0)
+    simulate(system, H, 0.01)  # compile outside the timing
+    t_rk4 = _best_of(lambda: simulate(system, H, DURATION), 5)
+    t_ivp = _best_of(lambda: solve_ivp_drop(system, H, DURATION), 1)
+    print(f"case: K2 = 1860 N/m, h = {H} m, {DURATION} s simulated")
+    print(f"bouncing.simulate (RK4, dt = 1 ms): {t_rk4 * 1e3:8.2f} ms")
+    print(f"solve_ivp (RK45 + contact events):  {t_ivp * 1e3:8.2f} ms")
+    print(f"speed-up of bouncing.simulate: {t_ivp / t_rk4:.0f}x")
+
+
+if __name__ == "__main__":
+    main()
