@@ -5,6 +5,7 @@ parts:
   - caption: The thesis, rebuilt
     chapters:
       - file: book/chapter2
+      - file: book/spring_selection
   - caption: Appendices
     chapters:
       - file: book/appendix_b

@@ -1,4 +1,4 @@
-"""Command line: ``python -m bouncing reproduce [--section S] [--json FILE]``."""
+"""Command line: ``python -m bouncing reproduce`` and ``python -m bouncing sweep``."""
 
 from .cli import main
 

@@ -24,6 +24,38 @@ def _reproduce(args) -> int:
     return 0
 
 
+def _sweep(args) -> int:
+    import csv
+
+    from .sweep import parse_range, sweep, text_progress
+
+    try:
+        k2 = parse_range(args.k2)
+        chunk = max(1, min(64, k2.size // 20 or 1))
+        show = sys.stderr.isatty() and not args.quiet
+        result = sweep(
+            k2,
+            args.h,
+            duration=args.duration,
+            dt=args.dt,
+            chunk=chunk,
+            progress=text_progress(sys.stderr) if show else None,
+        )
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    with open(args.out, "w", newline="", encoding="utf-8") as fh:
+        writer = csv.writer(fh)
+        writer.writerow(["K2_N_per_m", "sum_std_m", "area_m2_per_s"])
+        for row in zip(result.K2, result.sum_std, result.area, strict=True):
+            writer.writerow([f"{row[0]:.10g}", f"{row[1]:.10g}", f"{row[2]:.10g}"])
+    print(
+        f"wrote {result.K2.size} drops (h = {result.h} m, band {result.band} m/s, "
+        f"{result.duration} s each) to {args.out}"
+    )
+    return 0
+
+
 def main(argv=None) -> int:
     """Run the command line; return the exit status."""
     parser = argparse.ArgumentParser(prog="python -m bouncing", description=__doc__)
@@ -32,5 +64,17 @@ def main(argv=None) -> int:
     rep.add_argument("--section", help="only this section (e.g. chapter2, chapter3, appendix_b)")
     rep.add_argument("--json", metavar="FILE", help="write the records as JSON to FILE")
     rep.set_defaults(func=_reproduce)
+    swp = sub.add_parser(
+        "sweep", help="sum of standard deviations and area for a range of foot stiffnesses"
+    )
+    swp.add_argument("--h", type=float, required=True, help="dropping height in m")
+    swp.add_argument(
+        "--k2", required=True, help="foot stiffness range start:stop:step in N/m (stop included)"
+    )
+    swp.add_argument("--out", required=True, help="CSV file to write")
+    swp.add_argument("--duration", type=float, default=14.0, help="simulated time per drop in s")
+    swp.add_argument("--dt", type=float, default=1e-3, help="RK4 time step in s")
+    swp.add_argument("--quiet", action="store_true", help="no progress bar")
+    swp.set_defaults(func=_sweep)
     args = parser.parse_args(argv)
     return args.func(args)

@@ -154,3 +154,79 @@ def loglog_convergence(ax, dts, errors, label, order_ref=None):
     ax.set_ylabel("error [s]")
     ax.legend(fontsize=8)
     return slope
+
+
+def measure_figure(result, marks=()):
+    """Thesis Figures 3.2-3.4: (a) sum of standard deviations and (b) area
+    against foot stiffness, with the thesis's chosen K2 marked.
+
+    ``marks`` holds dicts with ``K2`` and ``expected`` ("high" for the chaotic
+    selections, "low" for the repeated-bouncing springs).
+    """
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 1, figsize=(9.0, 6.0), sharex=True)
+    for ax, values, label in (
+        (axes[0], result.sum_std, "(a) sum of standard deviations [m]"),
+        (axes[1], result.area, "(b) area [m$^2$/s]"),
+    ):
+        ax.plot(result.K2, values, color="k", lw=0.6)
+        for kind, marker, color, text in (
+            ("high", "v", "#d62728", "thesis: chaotic selection"),
+            ("low", "o", "#2ca02c", "thesis: repeated bouncing"),
+        ):
+            ks = [m["K2"] for m in marks if m["expected"] == kind and "K2" in m]
+            idx = [int(np.argmin(np.abs(result.K2 - k))) for k in ks]
+            if idx:
+                ax.plot(
+                    result.K2[idx], values[idx], marker, color=color, ms=6, ls="none", label=text
+                )
+        ax.set_ylabel(label)
+        ax.legend(fontsize=8, loc="upper left")
+    axes[1].set_xlabel("foot stiffness $K_2$ [N/m]")
+    axes[0].set_title(
+        f"h = {result.h} m, $v_1$ band {result.band[0]:g} to {result.band[1]:g} m/s, "
+        f"{result.duration:g} s per drop"
+    )
+    fig.tight_layout()
+    return fig
+
+
+def height_map_figure(heights, K2, grid, marks=(), thesis_heights=(0.2, 0.5, 1.0)):
+    """Map of the sum of standard deviations over dropping height and foot
+    stiffness (log colour scale), with the thesis's heights and choices."""
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import LogNorm
+
+    fig, ax = plt.subplots(figsize=(9.0, 5.0))
+    floor = max(float(np.min(grid[grid > 0])), 1e-4)
+    mesh = ax.pcolormesh(
+        K2,
+        heights,
+        np.maximum(grid, floor),
+        norm=LogNorm(vmin=floor, vmax=grid.max()),
+        cmap="magma",
+        shading="nearest",
+    )
+    fig.colorbar(mesh, ax=ax, label="sum of standard deviations per grid point [m]")
+    for h in thesis_heights:
+        ax.axhline(h, color="w", lw=0.6, ls="--")
+    for kind, marker, color in (("high", "v", "#00e5ff"), ("low", "o", "#7CFC00")):
+        pts = [(m["K2"], m["h"]) for m in marks if m["expected"] == kind and "K2" in m]
+        if pts:
+            k, h = zip(*pts, strict=True)
+            ax.plot(
+                k,
+                h,
+                marker,
+                color=color,
+                mec="k",
+                ms=6,
+                ls="none",
+                label="thesis: chaotic" if kind == "high" else "thesis: repeated",
+            )
+    ax.set_xlabel("foot stiffness $K_2$ [N/m]")
+    ax.set_ylabel("dropping height h [m]")
+    ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    return fig

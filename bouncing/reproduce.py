@@ -100,23 +100,28 @@ def register(section: str):
     return wrap
 
 
-def _load_chapters():
-    from . import chapters  # noqa: F401  (importing registers the providers)
+def _load_chapters() -> list[str]:
+    """Import the chapter modules (registering them); return section names in book order."""
+    from . import chapters
+
+    missing = set(_PROVIDERS) - set(chapters.BOOK_ORDER)
+    if missing:
+        raise RuntimeError(f"sections missing from chapters.BOOK_ORDER: {sorted(missing)}")
+    return [name for name in chapters.BOOK_ORDER if name in _PROVIDERS]
 
 
 def sections() -> list[str]:
     """Names of the registered sections, in book order."""
-    _load_chapters()
-    return list(_PROVIDERS)
+    return _load_chapters()
 
 
 def collect(section: str | None = None) -> list[Comparison]:
     """All comparisons, or those of one section."""
-    _load_chapters()
+    names = _load_chapters()
     if section is None:
-        return [c for name in _PROVIDERS for c in _PROVIDERS[name]()]
+        return [c for name in names for c in _PROVIDERS[name]()]
     if section not in _PROVIDERS:
-        raise ValueError(f"section must be one of {', '.join(_PROVIDERS)}, got {section!r}")
+        raise ValueError(f"section must be one of {', '.join(names)}, got {section!r}")
     return list(_PROVIDERS[section]())
 
 

@@ -103,3 +103,8 @@ def test_readme_counts_are_current():
         counts["reproduced"],
         counts["differs"],
     ]
+
+
+def test_sections_in_book_order():
+    """Sections come in the book's order, whatever the import order."""
+    assert reproduce.sections() == ["chapter2", "spring_selection", "chapter3", "appendix_b"]

@@ -1,9 +1,12 @@
 """Per-chapter analyses behind the notebooks, and their comparison providers.
 
 Importing this package registers every chapter's comparisons with
-:mod:`bouncing.reproduce`, in book order.
+:mod:`bouncing.reproduce`; ``BOOK_ORDER`` lists the sections in book order.
 """
 
-from . import appendix_b, chapter2, chapter3  # noqa: F401  (order = book order)
+from . import appendix_b, chapter2, chapter3, spring_selection  # noqa: F401
 
-__all__ = ["chapter2", "chapter3", "appendix_b"]
+#: Registered sections in the order the book presents them.
+BOOK_ORDER = ("chapter2", "spring_selection", "chapter3", "appendix_b")
+
+__all__ = ["chapter2", "spring_selection", "chapter3", "appendix_b", "BOOK_ORDER"]

@@ -1,0 +1,233 @@
+"""Sections 3.2 and 4.2: the sum of standard deviations and area against foot
+stiffness (Figures 3.2-3.4), and the choice of springs that bounce
+repeatedly (Figures 4.1-4.3)."""
+
+from __future__ import annotations
+
+from functools import cache
+
+import numpy as np
+from scipy.stats import spearmanr
+
+from .. import thesis
+from ..measures import scaled_band
+from ..reproduce import Comparison, register
+from ..sweep import sweep
+
+__all__ = [
+    "DURATION",
+    "HIGH_PERCENTILE",
+    "LOW_PERCENTILE",
+    "sweep_settings",
+    "thesis_sweep",
+    "rank_label",
+    "selections",
+    "robustness",
+    "height_map",
+    "comparisons",
+]
+
+#: Simulated time per drop in s: the span of the thesis's period diagrams.
+DURATION = 14.0
+#: A K2 counts as "high" when its measure is at or above this percentile of
+#: its height's sweep, and as "low" at or below LOW_PERCENTILE.
+HIGH_PERCENTILE = 90.0
+LOW_PERCENTILE = 25.0
+
+
+def sweep_settings() -> list[dict]:
+    """The three sweeps of Figures 3.2-3.4: figure, h, K2 range and v1 band."""
+    return [
+        {
+            "figure": s["figure"],
+            "h": s["h_m"],
+            "K2": np.arange(
+                s["K2_min_N_per_m"],
+                s["K2_max_N_per_m"] + 0.5 * s["K2_step_N_per_m"],
+                s["K2_step_N_per_m"],
+                dtype=float,
+            ),
+            "band": tuple(s["v1_range_m_per_s"]),
+        }
+        for s in thesis.values()["section_3_2_sweep"]["settings"]
+    ]
+
+
+@cache
+def _sweep(figure, duration=DURATION, spacing=0.01, split_branches=True):
+    setting = next(s for s in sweep_settings() if s["figure"] == figure)
+    return sweep(
+        setting["K2"],
+        setting["h"],
+        duration=duration,
+        band=setting["band"],
+        spacing=spacing,
+        split_branches=split_branches,
+    )
+
+
+def thesis_sweep(figure: str, **kwargs):
+    """The sweep behind thesis Figure ``figure`` ("3.2", "3.3" or "3.4")."""
+    return _sweep(figure, **kwargs)
+
+
+def rank_label(values: np.ndarray, value: float) -> tuple:
+    """Percentile of ``value`` among ``values`` and its label (high/low/middle)."""
+    pct = 100.0 * float(np.mean(values < value))
+    if pct >= HIGH_PERCENTILE:
+        return pct, "high"
+    if pct <= LOW_PERCENTILE:
+        return pct, "low"
+    return pct, "middle"
+
+
+def selections() -> list[dict]:
+    """The thesis's K2 choices by height: the chaotic selections (expected
+    high) and the repeated-bouncing ones (expected low)."""
+    out = []
+    figure_of = {s["h"]: s["figure"] for s in sweep_settings()}
+    for group in thesis.values()["chapter_3_selected_chaotic_K2"]["by_height"]:
+        for k2 in group["K2_N_per_m"]:
+            out.append(
+                {"h": group["h_m"], "K2": float(k2), "expected": "high", "source": "3.3-3.5"}
+            )
+    for group in thesis.values()["chapter_4_spring_selection"]["by_height"]:
+        for k2 in group.get("K2_values_N_per_m") or []:
+            out.append({"h": group["h_m"], "K2": float(k2), "expected": "low", "source": "4.2"})
+        if group.get("K2_range_N_per_m"):
+            out.append(
+                {
+                    "h": group["h_m"],
+                    "K2": float(group["example_K2_N_per_m"]),
+                    "expected": "low",
+                    "source": "4.2",
+                }
+            )
+            out.append(
+                {
+                    "h": group["h_m"],
+                    "K2_range": tuple(float(k) for k in group["K2_range_N_per_m"]),
+                    "expected": "low",
+                    "source": "4.2",
+                }
+            )
+    for row in out:
+        row["figure"] = figure_of[row["h"]]
+    return out
+
+
+def _evaluate(row, result, measure):
+    values = getattr(result, measure)
+    if "K2_range" in row:
+        lo, hi = row["K2_range"]
+        inside = (result.K2 >= lo) & (result.K2 <= hi)
+        low_cut = np.percentile(values, LOW_PERCENTILE)
+        frac = float(np.mean(values[inside] <= low_cut))
+        # a range is "low" when at least three quarters of it is low
+        return frac, ("low" if frac >= 0.75 else "mixed")
+    i = int(np.flatnonzero(np.isclose(result.K2, row["K2"]))[0])
+    return rank_label(values, values[i])
+
+
+def robustness() -> list[dict]:
+    """Labels of the thesis's choices, and rank agreement with the default
+    sweep, under other velocity spacings, the area instead of the sum, a
+    longer run, and pooled (unsplit) branches."""
+    variants = [
+        ("default: sum of std, spacing 0.01 m/s, 14 s", {}, "sum_std"),
+        ("area instead of sum of std", {}, "area"),
+        ("spacing 0.005 m/s", {"spacing": 0.005}, "sum_std"),
+        ("spacing 0.05 m/s", {"spacing": 0.05}, "sum_std"),
+        ("28 s instead of 14 s", {"duration": 28.0}, "sum_std"),
+        ("branches pooled (literal reading)", {"split_branches": False}, "sum_std"),
+    ]
+    rows = []
+    for name, kwargs, measure in variants:
+        agree, total, rho, flipped = 0, 0, [], []
+        for setting in sweep_settings():
+            base = _sweep(setting["figure"]).sum_std
+            values = getattr(_sweep(setting["figure"], **kwargs), measure)
+            rho.append(float(spearmanr(base, values).statistic))
+            for row in selections():
+                if row["figure"] != setting["figure"]:
+                    continue
+                result = _sweep(setting["figure"], **kwargs)
+                _, label = _evaluate(row, result, measure)
+                total += 1
+                agree += label == row["expected"]
+                if label != row["expected"]:
+                    flipped.append(f"{_quantity(row)}: {label}")
+        rows.append(
+            {
+                "variant": name,
+                "agree": agree,
+                "total": total,
+                "spearman_min": min(rho),
+                "flipped": flipped,
+            }
+        )
+    return rows
+
+
+def height_map(heights, K2, duration=DURATION):
+    """Sum of standard deviations per velocity grid point (m) over a grid of
+    dropping heights and foot stiffnesses.
+
+    One band rule for every row, the thesis's heights included
+    (:func:`bouncing.measures.scaled_band`); dividing by the number of grid
+    points keeps rows with wider bands comparable."""
+    heights = np.asarray(heights, dtype=float)
+    K2 = np.asarray(K2, dtype=float)
+    grid = np.empty((heights.size, K2.size))
+    for i, h in enumerate(heights):
+        result = sweep(K2, float(h), duration=duration, band=scaled_band(float(h)))
+        n_points = round((result.band[1] - result.band[0]) / result.spacing)
+        grid[i] = result.sum_std / n_points
+    return grid
+
+
+def _quantity(row):
+    if "K2_range" in row:
+        lo, hi = row["K2_range"]
+        return f"K2 = {lo:g}-{hi:g} N/m at h = {row['h']} m"
+    return f"K2 = {row['K2']:g} N/m at h = {row['h']} m"
+
+
+@register("spring_selection")
+def comparisons() -> list[Comparison]:
+    """Are the thesis's chaotic choices high and its repeated choices low?"""
+    items = []
+    for row in selections():
+        result = _sweep(row["figure"])
+        for measure, figure_part in (("sum_std", "a"), ("area", "b")):
+            value, label = _evaluate(row, result, measure)
+            what = "sum of standard deviations" if measure == "sum_std" else "area"
+            if "K2_range" in row:
+                key_k = f"K2_{row['K2_range'][0]:g}_{row['K2_range'][1]:g}"
+                criterion = (
+                    f"low when >= 75 % of the range lies at or below the "
+                    f"{LOW_PERCENTILE:g}th percentile of the sweep"
+                )
+                note = f"{100 * value:.0f} % of the range is low"
+            else:
+                key_k = f"K2_{row['K2']:g}"
+                criterion = (
+                    f"high: at or above the {HIGH_PERCENTILE:g}th percentile of the sweep; "
+                    f"low: at or below the {LOW_PERCENTILE:g}th"
+                )
+                note = f"percentile {value:.0f} of the sweep"
+            section = "Section 4.2" if row["source"] == "4.2" else "Sections 3.3-3.5"
+            items.append(
+                Comparison(
+                    key=f"figure_{row['figure'].replace('.', '_')}{figure_part}.{key_k}.{measure}",
+                    where=f"Figure {row['figure']}({figure_part}), {section}",
+                    quantity=f"{what} for {_quantity(row)}",
+                    unit="",
+                    thesis=row["expected"],
+                    book=label,
+                    tolerance=None,
+                    tolerance_reason=criterion,
+                    note=note,
+                )
+            )
+    return items

@@ -1,0 +1,48 @@
+"""Tests of the python -m bouncing command line."""
+
+import csv
+import subprocess
+import sys
+
+import pytest
+
+
+def _run(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "bouncing", *args], capture_output=True, text=True, check=False
+    )
+
+
+def test_sweep_writes_csv(tmp_path):
+    """sweep writes one CSV row per K2 with the sum of std and the area."""
+    out = tmp_path / "sweep.csv"
+    proc = _run("sweep", "--h", "0.5", "--k2", "100:200:50", "--out", str(out), "--duration", "2")
+    assert proc.returncode == 0, proc.stderr
+    rows = list(csv.reader(out.open()))
+    assert rows[0] == ["K2_N_per_m", "sum_std_m", "area_m2_per_s"]
+    assert [r[0] for r in rows[1:]] == ["100", "150", "200"]
+    assert all(float(r[1]) >= 0 and float(r[2]) >= 0 for r in rows[1:])
+    assert proc.stderr == ""  # no progress bar when stderr is not a terminal
+
+
+@pytest.mark.parametrize(
+    "k2, message",
+    [
+        ("100:4000", "range must be start:stop:step"),
+        ("100:4000:-5", "step must be > 0"),
+        ("x:4000:5", "three numbers"),
+        ("-100:4000:5", "K2 values must be finite and > 0"),
+    ],
+)
+def test_sweep_rejects_malformed_ranges(tmp_path, k2, message):
+    """A malformed K2 range exits with status 2 and a clear message, writing nothing."""
+    out = tmp_path / "sweep.csv"
+    proc = _run("sweep", "--h", "0.5", f"--k2={k2}", "--out", str(out))
+    assert proc.returncode == 2 and message in proc.stderr
+    assert not out.exists()
+
+
+def test_sweep_rejects_bad_height(tmp_path):
+    """A non-positive height is rejected by name."""
+    proc = _run("sweep", "--h", "0", "--k2", "100:200:50", "--out", str(tmp_path / "s.csv"))
+    assert proc.returncode == 2 and "h must be > 0" in proc.stderr
