@@ -95,7 +95,9 @@ def test_readme_counts_are_current():
     from pathlib import Path
 
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text("utf-8")
-    m = re.search(r"lists (\d+)\s+comparisons: (\d+) reproduced and (\d+) that differ", readme)
+    m = re.search(
+        r"lists\s+(\d+)\s+comparisons:\s+(\d+)\s+reproduced\s+and\s+(\d+)\s+that\s+differ", readme
+    )
     assert m, "README must quote the reproduction counts"
     counts = reproduce.table().counts()
     assert [int(g) for g in m.groups()] == [
