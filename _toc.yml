@@ -6,8 +6,10 @@ parts:
     chapters:
       - file: book/chapter2
       - file: book/spring_selection
+      - file: book/damping_study
   - caption: Appendices
     chapters:
+      - file: book/appendix_a
       - file: book/appendix_b
   - caption: About this book
     chapters:

@@ -12,6 +12,15 @@ Mode selection inside a step (``per_stage``):
   ``if x2 <= 0`` does;
 * ``False`` ("step"): the mode is chosen once per step from the state at the
   start of the step and kept for all four stages.
+
+Contact law (``no_tension``): in ground mode the ground pushes on the contact
+spring's end with ``N = -(K x + C v)``. With ``no_tension`` False ("linear")
+that force acts whatever its sign, so the damper may pull the foot down;
+with ``no_tension`` True it is clipped at zero, so the ground only pushes.
+
+``save_every``: samples are written every ``save_every`` steps (1: every
+step), so very fine steps can be compared on a coarse grid without storing
+every step.
 """
 
 from __future__ import annotations
@@ -23,17 +32,28 @@ __all__ = ["rk4_one_dof", "rk4_two_dof"]
 
 
 @njit(cache=True, inline="always")
-def _accel_one_dof(x, v, ground, M, K, C, g):
+def _ground_force(x, v, K, C, no_tension):
+    """Force of the ground on the contact spring's end (positive upwards)."""
+    f = -(K * x + C * v)
+    if no_tension and f < 0.0:
+        return 0.0
+    return f
+
+
+@njit(cache=True, inline="always")
+def _accel_one_dof(x, v, ground, M, K, C, g, no_tension):
     if ground:
-        return -g - (K * x + C * v) / M
+        return -g + _ground_force(x, v, K, C, no_tension) / M
     return -g
 
 
 @njit(cache=True)
-def rk4_one_dof(M, K, C, g, x0, v0, dt, n_steps, per_stage):
-    """Integrate the one-DOF system; return ``(x, v)`` at the n_steps + 1 samples."""
-    x = np.empty(n_steps + 1)
-    v = np.empty(n_steps + 1)
+def rk4_one_dof(M, K, C, g, x0, v0, dt, n_steps, per_stage, no_tension=False, save_every=1):
+    """Integrate the one-DOF system; return ``(x, v)`` at the n_steps // save_every + 1
+    samples."""
+    n_out = n_steps // save_every + 1
+    x = np.empty(n_out)
+    v = np.empty(n_out)
     x[0] = x0
     v[0] = v0
     xi = x0
@@ -43,46 +63,51 @@ def rk4_one_dof(M, K, C, g, x0, v0, dt, n_steps, per_stage):
     for i in range(n_steps):
         mode = xi <= 0.0
         k1x = vi
-        k1v = _accel_one_dof(xi, vi, mode, M, K, C, g)
+        k1v = _accel_one_dof(xi, vi, mode, M, K, C, g, no_tension)
         xs = xi + half * k1x
         vs = vi + half * k1v
         if per_stage:
             mode = xs <= 0.0
         k2x = vs
-        k2v = _accel_one_dof(xs, vs, mode, M, K, C, g)
+        k2v = _accel_one_dof(xs, vs, mode, M, K, C, g, no_tension)
         xs = xi + half * k2x
         vs = vi + half * k2v
         if per_stage:
             mode = xs <= 0.0
         k3x = vs
-        k3v = _accel_one_dof(xs, vs, mode, M, K, C, g)
+        k3v = _accel_one_dof(xs, vs, mode, M, K, C, g, no_tension)
         xs = xi + dt * k3x
         vs = vi + dt * k3v
         if per_stage:
             mode = xs <= 0.0
         k4x = vs
-        k4v = _accel_one_dof(xs, vs, mode, M, K, C, g)
+        k4v = _accel_one_dof(xs, vs, mode, M, K, C, g, no_tension)
         xi = xi + sixth * (k1x + 2.0 * k2x + 2.0 * k3x + k4x)
         vi = vi + sixth * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
-        x[i + 1] = xi
-        v[i + 1] = vi
+        if (i + 1) % save_every == 0:
+            j = (i + 1) // save_every
+            x[j] = xi
+            v[j] = vi
     return x, v
 
 
 @njit(cache=True, inline="always")
-def _accel_two_dof(x1, x2, v2, ground, M1, M2, K1, K2, C2, g):
+def _accel_two_dof(x1, x2, v2, ground, M1, M2, K1, K2, C2, g, no_tension):
     leg = K1 * (x1 - x2)  # leg spring force, positive when the leg is stretched
     a1 = -g - leg / M1
     if ground:
-        a2 = -g + (leg - K2 * x2 - C2 * v2) / M2
+        a2 = -g + (leg + _ground_force(x2, v2, K2, C2, no_tension)) / M2
     else:
         a2 = -g + leg / M2
     return a1, a2
 
 
 @njit(cache=True)
-def _rk4_two_dof_into(out, M1, M2, K1, K2, C2, g, x10, x20, v10, v20, dt, n_steps, per_stage):
-    """RK4 for one two-DOF trajectory, writing samples into ``out`` (n+1, 4)."""
+def _rk4_two_dof_into(
+    out, M1, M2, K1, K2, C2, g, x10, x20, v10, v20, dt, n_steps, per_stage, no_tension, save_every
+):
+    """RK4 for one two-DOF trajectory, writing every ``save_every``-th sample
+    into ``out`` (n_steps // save_every + 1, 4)."""
     x1 = x10
     x2 = x20
     v1 = v10
@@ -97,7 +122,7 @@ def _rk4_two_dof_into(out, M1, M2, K1, K2, C2, g, x10, x20, v10, v20, dt, n_step
         mode = x2 <= 0.0
         k1x1 = v1
         k1x2 = v2
-        k1v1, k1v2 = _accel_two_dof(x1, x2, v2, mode, M1, M2, K1, K2, C2, g)
+        k1v1, k1v2 = _accel_two_dof(x1, x2, v2, mode, M1, M2, K1, K2, C2, g, no_tension)
 
         s1 = x1 + half * k1x1
         s2 = x2 + half * k1x2
@@ -107,7 +132,7 @@ def _rk4_two_dof_into(out, M1, M2, K1, K2, C2, g, x10, x20, v10, v20, dt, n_step
             mode = s2 <= 0.0
         k2x1 = u1
         k2x2 = u2
-        k2v1, k2v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g)
+        k2v1, k2v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension)
 
         s1 = x1 + half * k2x1
         s2 = x2 + half * k2x2
@@ -117,7 +142,7 @@ def _rk4_two_dof_into(out, M1, M2, K1, K2, C2, g, x10, x20, v10, v20, dt, n_step
             mode = s2 <= 0.0
         k3x1 = u1
         k3x2 = u2
-        k3v1, k3v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g)
+        k3v1, k3v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension)
 
         s1 = x1 + dt * k3x1
         s2 = x2 + dt * k3x2
@@ -127,22 +152,57 @@ def _rk4_two_dof_into(out, M1, M2, K1, K2, C2, g, x10, x20, v10, v20, dt, n_step
             mode = s2 <= 0.0
         k4x1 = u1
         k4x2 = u2
-        k4v1, k4v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g)
+        k4v1, k4v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension)
 
         x1 = x1 + sixth * (k1x1 + 2.0 * k2x1 + 2.0 * k3x1 + k4x1)
         x2 = x2 + sixth * (k1x2 + 2.0 * k2x2 + 2.0 * k3x2 + k4x2)
         v1 = v1 + sixth * (k1v1 + 2.0 * k2v1 + 2.0 * k3v1 + k4v1)
         v2 = v2 + sixth * (k1v2 + 2.0 * k2v2 + 2.0 * k3v2 + k4v2)
-        out[i + 1, 0] = x1
-        out[i + 1, 1] = x2
-        out[i + 1, 2] = v1
-        out[i + 1, 3] = v2
+        if (i + 1) % save_every == 0:
+            j = (i + 1) // save_every
+            out[j, 0] = x1
+            out[j, 1] = x2
+            out[j, 2] = v1
+            out[j, 3] = v2
 
 
 @njit(cache=True)
-def rk4_two_dof(M1, M2, K1, K2, C2, g, x10, x20, v10, v20, dt, n_steps, per_stage):
-    """Integrate the two-DOF system; return samples as an (n_steps + 1, 4) array
-    with columns ``x1, x2, v1, v2``."""
-    out = np.empty((n_steps + 1, 4))
-    _rk4_two_dof_into(out, M1, M2, K1, K2, C2, g, x10, x20, v10, v20, dt, n_steps, per_stage)
+def rk4_two_dof(
+    M1,
+    M2,
+    K1,
+    K2,
+    C2,
+    g,
+    x10,
+    x20,
+    v10,
+    v20,
+    dt,
+    n_steps,
+    per_stage,
+    no_tension=False,
+    save_every=1,
+):
+    """Integrate the two-DOF system; return samples as an (n_steps // save_every + 1, 4)
+    array with columns ``x1, x2, v1, v2``."""
+    out = np.empty((n_steps // save_every + 1, 4))
+    _rk4_two_dof_into(
+        out,
+        M1,
+        M2,
+        K1,
+        K2,
+        C2,
+        g,
+        x10,
+        x20,
+        v10,
+        v20,
+        dt,
+        n_steps,
+        per_stage,
+        no_tension,
+        save_every,
+    )
     return out

@@ -31,6 +31,17 @@ def _hermite(s, q0, q1, d0, d1):
     )
 
 
+def _hermite_slope(s, q0, q1, d0, d1):
+    """Derivative in s of :func:`_hermite`."""
+    s2 = s * s
+    return (
+        (6.0 * s2 - 6.0 * s) * q0
+        + (3.0 * s2 - 4.0 * s + 1.0) * d0
+        + (-6.0 * s2 + 6.0 * s) * q1
+        + (3.0 * s2 - 2.0 * s) * d1
+    )
+
+
 def switch_times(traj: Trajectory):
     """Times of every mode switch after ``t = 0``.
 
@@ -48,14 +59,18 @@ def switch_times(traj: Trajectory):
     q = traj.contact_coordinate
     dq = traj.contact_velocity * traj.dt
     q0, q1, d0, d1 = q[idx], q[idx + 1], dq[idx], dq[idx + 1]
-    # bisection on the contact condition itself (q <= 0), which is exactly
-    # what changes between the two samples
+    # bisection on the contact condition itself (the system's in_contact on
+    # the interpolated position and velocity), exactly what changes between
+    # the two samples
     lo = np.zeros(idx.shape)
     hi = np.ones(idx.shape)
     start_ground = c[idx]
+    in_contact = traj.system.in_contact
     for _ in range(60):
         mid = 0.5 * (lo + hi)
-        in_ground = _hermite(mid, q0, q1, d0, d1) <= 0.0
+        qm = _hermite(mid, q0, q1, d0, d1)
+        vm = _hermite_slope(mid, q0, q1, d0, d1) / traj.dt
+        in_ground = in_contact(qm, vm)
         same = in_ground == start_ground
         lo = np.where(same, mid, lo)
         hi = np.where(same, hi, mid)

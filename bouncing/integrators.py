@@ -86,7 +86,9 @@ def check_step(system, duration, dt):
     return duration, dt, n_steps
 
 
-def integrate(system, x0, v0, duration, dt=1e-3, method="rk4", mode_selection="stage"):
+def integrate(
+    system, x0, v0, duration, dt=1e-3, method="rk4", mode_selection="stage", save_every=1
+):
     """Integrate ``system`` from the state ``(x0, v0)``.
 
     Parameters
@@ -109,11 +111,15 @@ def integrate(system, x0, v0, duration, dt=1e-3, method="rk4", mode_selection="s
         right-hand-side function with ``if x2 <= 0`` does, which keeps the
         undamped vector field continuous and is the more accurate of the two;
         ``"step"`` decides once per step from the state at its start.
+    save_every : int, optional
+        Keep every ``save_every``-th step (a divisor of the number of steps),
+        to compare fine steps on a coarse grid; ``Trajectory.dt`` is then the
+        sample interval ``save_every * dt``.
 
     Returns
     -------
     Trajectory
-        Samples at every step, with ``h = None``.
+        Samples at every ``save_every``-th step, with ``h = None``.
     """
     check_system(system)
     check_choice("method", method, METHODS)
@@ -121,9 +127,10 @@ def integrate(system, x0, v0, duration, dt=1e-3, method="rk4", mode_selection="s
     duration, dt, n_steps = check_step(system, duration, dt)
     x0 = _state_vector("x0", x0, system.dof)
     v0 = _state_vector("v0", v0, system.dof)
-    x, v = propagate(system, x0, v0, dt, n_steps, mode_selection == "stage")
-    t = np.arange(n_steps + 1) * dt
-    contact = x[:, system.dof - 1] <= 0.0
+    save_every = _check_save_every(save_every, n_steps)
+    x, v = propagate(system, x0, v0, dt, n_steps, mode_selection == "stage", save_every)
+    t = np.arange(x.shape[0]) * (dt * save_every)
+    contact = system.in_contact(x[:, system.dof - 1], v[:, system.dof - 1])
     return Trajectory(
         t=t,
         x=x,
@@ -131,22 +138,50 @@ def integrate(system, x0, v0, duration, dt=1e-3, method="rk4", mode_selection="s
         contact=contact,
         system=system,
         h=None,
-        dt=dt,
+        dt=dt * save_every,
         method=method,
-        options={"mode_selection": mode_selection},
+        options={"mode_selection": mode_selection, "step": dt, "save_every": save_every},
     )
 
 
-def propagate(system, x0, v0, dt, n_steps, per_stage=True):
+def _check_save_every(save_every, n_steps):
+    if isinstance(save_every, bool) or not isinstance(save_every, (int, np.integer)):
+        raise ValueError(f"save_every must be a positive integer, got {save_every!r}")
+    if save_every < 1 or n_steps % save_every:
+        raise ValueError(
+            f"save_every must be a positive divisor of the number of steps ({n_steps}), "
+            f"got {save_every!r}"
+        )
+    return int(save_every)
+
+
+def propagate(system, x0, v0, dt, n_steps, per_stage=True, save_every=1):
     """RK4 samples ``(x, v)``, each of shape (n_steps + 1, dof), without any
     argument checks: the inner building block of :func:`integrate`, for
     callers that have validated their inputs once and step many times."""
     s = system
+    no_tension = s.contact_law == "no-tension"
     if s.dof == 1:
-        x, v = _kernels.rk4_one_dof(s.M, s.K, s.C, s.g, x0[0], v0[0], dt, n_steps, per_stage)
+        x, v = _kernels.rk4_one_dof(
+            s.M, s.K, s.C, s.g, x0[0], v0[0], dt, n_steps, per_stage, no_tension, save_every
+        )
         return x[:, None], v[:, None]
     out = _kernels.rk4_two_dof(
-        s.M1, s.M2, s.K1, s.K2, s.C2, s.g, x0[0], x0[1], v0[0], v0[1], dt, n_steps, per_stage
+        s.M1,
+        s.M2,
+        s.K1,
+        s.K2,
+        s.C2,
+        s.g,
+        x0[0],
+        x0[1],
+        v0[0],
+        v0[1],
+        dt,
+        n_steps,
+        per_stage,
+        no_tension,
+        save_every,
     )
     return np.ascontiguousarray(out[:, :2]), np.ascontiguousarray(out[:, 2:])
 
@@ -156,7 +191,7 @@ def release_velocity(h: float, g: float) -> float:
     return math.sqrt(2.0 * g * h)
 
 
-def simulate(system, h, duration, dt=1e-3, method="rk4", mode_selection="stage"):
+def simulate(system, h, duration, dt=1e-3, method="rk4", mode_selection="stage", save_every=1):
     """Drop ``system`` from height ``h`` and integrate for ``duration`` seconds.
 
     The thesis's initial conditions (Sections 2.3 and 2.5): at ``t = 0`` the
@@ -169,7 +204,7 @@ def simulate(system, h, duration, dt=1e-3, method="rk4", mode_selection="stage")
         The bouncing system.
     h : float
         Dropping height in m (> 0).
-    duration, dt, method, mode_selection
+    duration, dt, method, mode_selection, save_every
         As for :func:`integrate`.
 
     Returns
@@ -187,6 +222,7 @@ def simulate(system, h, duration, dt=1e-3, method="rk4", mode_selection="stage")
         dt=dt,
         method=method,
         mode_selection=mode_selection,
+        save_every=save_every,
     )
     return Trajectory(
         t=traj.t,

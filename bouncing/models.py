@@ -17,12 +17,28 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_nonnegative, check_positive
+from ._validation import check_choice, check_nonnegative, check_positive
 
-__all__ = ["OneDOF", "TwoDOF", "natural_frequencies", "mode_matrix"]
+__all__ = ["OneDOF", "TwoDOF", "natural_frequencies", "mode_matrix", "CONTACT_LAWS"]
 
 #: Standard gravity used throughout; the thesis's printed numbers imply 9.81 m/s^2.
 G = 9.81
+
+#: How the ground acts on the contact spring's end while it touches (x <= 0):
+#: "linear": spring and damper force whatever its sign (the damper may pull the
+#: foot down just before lift-off); "no-tension": the force is clipped at zero,
+#: so the ground only pushes and the foot leaves when the force vanishes. The
+#: two agree when there is no damping. The thesis does not say which it used.
+CONTACT_LAWS = ("linear", "no-tension")
+
+
+def _in_contact(q, qd, k, c, law):
+    """Ground mode: contact coordinate q <= 0, and (no-tension) a ground force >= 0."""
+    q = np.asarray(q)
+    touching = q <= 0.0
+    if law == "no-tension" and c > 0.0:
+        touching &= -(k * q + c * np.asarray(qd)) >= 0.0
+    return touching
 
 
 @dataclass(frozen=True)
@@ -40,18 +56,26 @@ class OneDOF:
         in ground mode, like the spring.
     g : float, optional
         Gravitational acceleration in m/s^2 (> 0).
+    contact_law : {"linear", "no-tension"}, optional
+        Whether the ground may pull on the spring's end (see ``CONTACT_LAWS``).
     """
 
     M: float  # body mass [kg]
     K: float  # leg spring stiffness [N/m], acts only in ground mode
     C: float = 0.0  # damper parallel to the leg spring [N s/m], ground mode only
     g: float = G  # gravitational acceleration [m/s^2]
+    contact_law: str = "linear"  # "linear" or "no-tension" (see CONTACT_LAWS)
 
     def __post_init__(self):
         object.__setattr__(self, "M", check_positive("M", self.M))
         object.__setattr__(self, "K", check_positive("K", self.K))
         object.__setattr__(self, "C", check_nonnegative("C", self.C))
         object.__setattr__(self, "g", check_positive("g", self.g))
+        check_choice("contact_law", self.contact_law, CONTACT_LAWS)
+
+    def in_contact(self, x, v):
+        """Ground-mode mask for displacements and velocities of the mass."""
+        return _in_contact(x, v, self.K, self.C, self.contact_law)
 
     dof = 1
 
@@ -91,6 +115,8 @@ class TwoDOF:
         ground mode (thesis Section 4.3).
     g : float, optional
         Gravitational acceleration in m/s^2 (> 0).
+    contact_law : {"linear", "no-tension"}, optional
+        Whether the ground may pull on the foot (see ``CONTACT_LAWS``).
     """
 
     K2: float  # foot stiffness [N/m], acts only while x2 <= 0
@@ -99,11 +125,17 @@ class TwoDOF:
     K1: float = 1000.0  # leg stiffness [N/m]
     C2: float = 0.0  # foot damper [N s/m], ground mode only
     g: float = G  # gravitational acceleration [m/s^2]
+    contact_law: str = "linear"  # "linear" or "no-tension" (see CONTACT_LAWS)
 
     def __post_init__(self):
         for name in ("K2", "M1", "M2", "K1", "g"):
             object.__setattr__(self, name, check_positive(name, getattr(self, name)))
         object.__setattr__(self, "C2", check_nonnegative("C2", self.C2))
+        check_choice("contact_law", self.contact_law, CONTACT_LAWS)
+
+    def in_contact(self, x2, v2):
+        """Ground-mode mask for foot displacements and velocities."""
+        return _in_contact(x2, v2, self.K2, self.C2, self.contact_law)
 
     dof = 2
 
@@ -123,7 +155,9 @@ class TwoDOF:
 
     def one_dof_equivalent(self) -> OneDOF:
         """System c of the thesis: M = M1 + M2 on the foot spring K = K2 (Section 3.2)."""
-        return OneDOF(M=self.M1 + self.M2, K=self.K2, C=self.C2, g=self.g)
+        return OneDOF(
+            M=self.M1 + self.M2, K=self.K2, C=self.C2, g=self.g, contact_law=self.contact_law
+        )
 
 
 def mode_matrix(system, ground: bool) -> np.ndarray:

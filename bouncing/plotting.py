@@ -230,3 +230,34 @@ def height_map_figure(heights, K2, grid, marks=(), thesis_heights=(0.2, 0.5, 1.0
     ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
     return fig
+
+
+def body_phase_planes(runs, titles):
+    """Body phase planes of several runs side by side (Appendix A)."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(runs), figsize=(4.0 * len(runs), 3.8), squeeze=False)
+    for ax, traj, title in zip(axes[0], runs, titles, strict=True):
+        phase_plane(ax, traj, mass=0, title=title)
+    fig.tight_layout()
+    return fig
+
+
+def tradeoff_figure(results):
+    """Bounce count and settling time against foot damping, one line per
+    contact law (``results`` maps a law to :func:`damping_study.tradeoff`)."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 1, figsize=(8.0, 5.5), sharex=True)
+    for law, r in results.items():
+        axes[0].step(r["C2"], r["bounces"], where="mid", label=f"{law}: every lift-off")
+        axes[0].step(r["C2"], r["visible"], where="mid", ls=":", label=f"{law}: foot clears 1 mm")
+        axes[1].plot(r["C2"], r["settling"], label=law)
+    axes[0].set_ylabel("bounces")
+    axes[0].set_yscale("symlog", linthresh=10)
+    axes[0].legend(fontsize=8)
+    axes[1].set_ylabel("time to rest [s]")
+    axes[1].set_xlabel("foot damping $C_2$ [N s/m]")
+    axes[1].legend(fontsize=8)
+    fig.tight_layout()
+    return fig

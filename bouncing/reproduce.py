@@ -76,6 +76,8 @@ class Comparison:
             return "not-attempted"
         if self.tolerance is None:
             return "reproduced" if self.book == self.thesis else "differs"
+        if isinstance(self.book, str):  # a finding in words where a number was published
+            return "differs"
         if isinstance(self.book, float) and not math.isfinite(self.book):
             return "differs"
         return "reproduced" if abs(self.book - self.thesis) <= self.tolerance else "differs"

@@ -71,7 +71,9 @@ def _sweep_kernel(
 ):
     for j in prange(k2s.shape[0]):
         buf = np.empty((n_steps + 1, 4))
-        _rk4_two_dof_into(buf, M1, M2, K1, k2s[j], 0.0, g, 0.0, 0.0, v0, v0, dt, n_steps, per_stage)
+        _rk4_two_dof_into(
+            buf, M1, M2, K1, k2s[j], 0.0, g, 0.0, 0.0, v0, v0, dt, n_steps, per_stage, False, 1
+        )
         ground = buf[:, 1] <= 0.0
         s, a = _section_measures(
             np.ascontiguousarray(buf[:, 0]),

@@ -28,7 +28,8 @@ class Trajectory:
         Dropping height in m, or None for a trajectory started from an
         arbitrary state (:func:`bouncing.integrate`).
     dt : float
-        Time step in s.
+        Sample interval in s: the time step, or a multiple of it when only
+        every ``options["save_every"]``-th step was kept.
     method : str
         Integrator name.
     options : dict

@@ -109,4 +109,11 @@ def test_readme_counts_are_current():
 
 def test_sections_in_book_order():
     """Sections come in the book's order, whatever the import order."""
-    assert reproduce.sections() == ["chapter2", "spring_selection", "chapter3", "appendix_b"]
+    assert reproduce.sections() == [
+        "chapter2",
+        "spring_selection",
+        "chapter3",
+        "damping_study",
+        "appendix_a",
+        "appendix_b",
+    ]

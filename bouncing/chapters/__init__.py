@@ -4,9 +4,24 @@ Importing this package registers every chapter's comparisons with
 :mod:`bouncing.reproduce`; ``BOOK_ORDER`` lists the sections in book order.
 """
 
-from . import appendix_b, chapter2, chapter3, spring_selection  # noqa: F401
+from . import appendix_a, appendix_b, chapter2, chapter3, damping_study, spring_selection  # noqa: F401
 
 #: Registered sections in the order the book presents them.
-BOOK_ORDER = ("chapter2", "spring_selection", "chapter3", "appendix_b")
+BOOK_ORDER = (
+    "chapter2",
+    "spring_selection",
+    "chapter3",
+    "damping_study",
+    "appendix_a",
+    "appendix_b",
+)
 
-__all__ = ["chapter2", "spring_selection", "chapter3", "appendix_b", "BOOK_ORDER"]
+__all__ = [
+    "chapter2",
+    "spring_selection",
+    "chapter3",
+    "damping_study",
+    "appendix_a",
+    "appendix_b",
+    "BOOK_ORDER",
+]

@@ -1,0 +1,155 @@
+"""Appendix A: the effect of the time step, for K2 = 1860 N/m, h = 0.5 m.
+
+The thesis shows the body phase plane at a coarse step (0.02 s in the text,
+0.05 s in the caption of Figure A.1) and at 1 ms (Figure A.2), and states that
+responses at 1 ms and 10 us are identical. Here the runs are compared on a
+common 1 ms grid with a 1 us reference."""
+
+from __future__ import annotations
+
+from functools import cache
+
+import numpy as np
+
+from .. import thesis
+from ..damping import count_bounces
+from ..events import mode_intervals
+from ..integrators import simulate
+from ..measures import phase_plane_measures
+from ..models import TwoDOF
+from ..reproduce import Comparison, register
+from ..spectrum import amplitude_spectrum, peaks, separate
+from ..trajectory import Trajectory
+
+__all__ = [
+    "SYSTEM",
+    "H",
+    "DURATION",
+    "COARSE_STEPS",
+    "STUDY_STEPS",
+    "REFERENCE_STEP",
+    "runs",
+    "separation_times",
+    "statistics",
+    "comparisons",
+]
+
+_CASE = thesis.values()["appendix_a_time_step"]["case"]
+SYSTEM = TwoDOF(K2=float(_CASE["K2_N_per_m"]))
+H = float(_CASE["h_m"])
+#: Long enough for the runs to part at the 1 mm level (the thesis's figures
+#: span about 14 s; the statistics below use the first 14 s).
+DURATION = 40.0
+STATISTICS_DURATION = 14.0
+#: the two coarse steps the thesis quotes for Figure A.1 (text and caption)
+COARSE_STEPS = (0.02, 0.05)
+#: the thesis's step and the finer one it compared it with
+STUDY_STEPS = (1e-3, 1e-5)
+#: reference for both
+REFERENCE_STEP = 1e-6
+GRID = 1e-3  # s, the common sampling grid
+
+
+@cache
+def runs():
+    """Trajectories at every step of the study, keyed by dt; the fine runs
+    are sampled on the common 1 ms grid."""
+    out = {}
+    for dt in COARSE_STEPS:
+        out[dt] = simulate(SYSTEM, H, DURATION, dt=dt)
+    for dt in (*STUDY_STEPS, REFERENCE_STEP):
+        out[dt] = simulate(SYSTEM, H, DURATION, dt=dt, save_every=int(round(GRID / dt)))
+    return out
+
+
+def separation(a, b) -> np.ndarray:
+    """Largest displacement difference (m) of the two masses at each sample."""
+    return np.max(np.abs(a.x - b.x), axis=1)
+
+
+def separation_times(thresholds=(1e-6, 1e-3)) -> list[dict]:
+    """How long pairs of runs stay within each threshold of each other (s)."""
+    r = runs()
+    pairs = [
+        ("1 ms vs 10 us", r[1e-3], r[1e-5]),
+        ("1 ms vs 1 us", r[1e-3], r[REFERENCE_STEP]),
+        ("10 us vs 1 us", r[1e-5], r[REFERENCE_STEP]),
+    ]
+    rows = []
+    for name, a, b in pairs:
+        d = separation(a, b)
+        row = {"pair": name, "separation": d, "t": a.t}
+        for thr in thresholds:
+            above = np.flatnonzero(d > thr)
+            row[thr] = float(a.t[above[0]]) if above.size else float("inf")
+        rows.append(row)
+    return rows
+
+
+def _dominant(traj, mode):
+    record = separate(traj, mode, "x1", every=int(round(0.01 / traj.dt)))
+    freqs, amp = amplitude_spectrum(record, 0.01, 1024, remove_mean=True)
+    return float(freqs[peaks(amp, 1, include_dc=False)[0]])
+
+
+def statistics() -> list[dict]:
+    """The chapter's measures for each step: sum of std, area, mean flight and
+    ground interval, bounce count, and the dominant flight and ground
+    frequencies of x1 (0.01 s sampling, 1024-point FFT, mean removed)."""
+    rows = []
+    for dt, full in runs().items():
+        keep = full.t <= STATISTICS_DURATION + 1e-9
+        traj = Trajectory(
+            t=full.t[keep],
+            x=full.x[keep],
+            v=full.v[keep],
+            contact=full.contact[keep],
+            system=full.system,
+            h=full.h,
+            dt=full.dt,
+            method=full.method,
+            options=full.options,
+        )
+        m = phase_plane_measures(traj)
+        iv = mode_intervals(traj)
+        rows.append(
+            {
+                "dt": dt,
+                "sum_std": m.sum_std,
+                "area": m.area,
+                "flight": float(np.mean(iv.periods(False))),
+                "ground": float(np.mean(iv.periods(True))),
+                "bounces": count_bounces(traj),
+                "f_flight": _dominant(traj, "flight") if dt <= GRID else float("nan"),
+                "f_ground": _dominant(traj, "ground") if dt <= GRID else float("nan"),
+            }
+        )
+    return rows
+
+
+@register("appendix_a")
+def comparisons() -> list[Comparison]:
+    """The thesis's claim that 1 ms and 10 us give identical responses."""
+    row = separation_times()[0]
+    t6, t3 = row[1e-6], row[1e-3]
+    book = "identical" if np.isinf(t3) else f"part after {t3:.1f} s"
+    stats = {r["dt"]: r for r in statistics()}
+    rel = abs(stats[1e-3]["sum_std"] / stats[1e-5]["sum_std"] - 1.0)
+    return [
+        Comparison(
+            key="appendix_a.dt_1ms_vs_10us.response",
+            where="Appendix A",
+            quantity=f"RK4 responses at 1 ms and 10 us (K2 = {SYSTEM.K2:g} N/m, h = {H} m, "
+            f"{DURATION:g} s)",
+            unit="",
+            thesis="identical",
+            book=book,
+            tolerance=None,
+            tolerance_reason=f"identical: displacements within 1 mm over the whole {DURATION:g} s",
+            note=(
+                f"the runs stay within 1e-6 m for {t6:.2f} s and within 1e-3 m for {t3:.2f} s; "
+                f"over the first {STATISTICS_DURATION:g} s their sums of standard deviations "
+                f"differ by {100 * rel:.1f} %"
+            ),
+        )
+    ]

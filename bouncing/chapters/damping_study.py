@@ -1,0 +1,229 @@
+"""Section 4.3: a foot damper to remove chaos. Critical damping (Table 4.1),
+the C2 sweep at K2 = 1860 N/m, h = 0.5 m (Figures 4.4-4.8), and the
+trade-off between bounce count and time to rest."""
+
+from __future__ import annotations
+
+from functools import cache
+
+import numpy as np
+
+from .. import thesis
+from ..damping import count_bounces, critical_damping, settling_time
+from ..integrators import simulate
+from ..models import CONTACT_LAWS, TwoDOF
+from ..reproduce import Comparison, register
+
+__all__ = [
+    "DURATION",
+    "BRACKET",
+    "TOLERANCE",
+    "VISIBLE_HOP",
+    "table_4_1",
+    "sweep_cases",
+    "bounce_summary",
+    "tradeoff",
+    "step_error",
+    "comparisons",
+]
+
+#: Length of each damped run in s: long enough for the lightest damping of
+#: the sweep (10 N s/m) to come to rest; C_cr does not change at 28 s.
+DURATION = 30.0
+#: Search bracket for C_cr in N s/m (its top is well inside RK4's stability
+#: limit at 1 ms for these springs).
+BRACKET = (0.0, 1500.0)
+#: Bisection tolerance for C_cr in N s/m.
+TOLERANCE = 0.1
+#: Relative tolerance for comparing C_cr with Table 4.1: the thesis states no
+#: search resolution; its values carry two or three significant figures.
+RELATIVE_TOLERANCE = 0.05
+#: A bounce whose foot clearance stays below this (m) is counted separately
+#: as a "hop": the thesis's plots could not show it.
+VISIBLE_HOP = 1e-3
+
+
+@cache
+def _critical(K2, h, law):
+    return critical_damping(TwoDOF(K2=K2, contact_law=law), h, bracket=BRACKET, tol=TOLERANCE)
+
+
+def _critical_or_none(K2, h, law):
+    try:
+        return _critical(K2, h, law)
+    except ValueError:
+        return None  # no critical damping inside the bracket
+
+
+def table_4_1() -> list[dict]:
+    """Rows of Table 4.1 with this book's C_cr under both contact laws."""
+    rows = []
+    for row in thesis.table("4.1")["rows"]:
+        out = {"K2": row["K2_N_per_m"], "h": row["h_m"], "thesis": row["C_cr_N_s_per_m"]}
+        for law in CONTACT_LAWS:
+            res = _critical_or_none(float(row["K2_N_per_m"]), float(row["h_m"]), law)
+            out[law] = None if res is None else res.value
+            out[f"{law} monotone"] = None if res is None else res.monotone
+        rows.append(out)
+    return rows
+
+
+def sweep_cases() -> list[dict]:
+    """The C2 values of Figures 4.4-4.8 with the thesis's bounce counts."""
+    sweep = thesis.values()["chapter_4_damping_study"]["sweep"]
+    return [
+        {
+            "C2": float(c["C2_N_s_per_m"]),
+            "figure": c["figure"],
+            "cycles": c.get("bouncing_cycles"),
+            "K2": float(sweep["K2_N_per_m"]),
+            "h": float(sweep["h_m"]),
+        }
+        for c in sweep["cases"]
+    ]
+
+
+def bounce_summary(system, h, duration=DURATION) -> dict:
+    """Bounce count, bounces with foot clearance above VISIBLE_HOP, settling
+    time (energy within 1 % of equilibrium) of one damped drop."""
+    traj = simulate(system, h, duration)
+    x2 = traj.x[:, 1]
+    c = traj.contact
+    lift = np.flatnonzero(c[:-1] & ~c[1:]) + 1
+    land = np.flatnonzero(~c[:-1] & c[1:]) + 1
+    heights = []
+    for start in lift:
+        after = land[land > start]
+        stop = after[0] if after.size else traj.n
+        heights.append(float(x2[start:stop].max()))
+    heights = np.array(heights)
+    return {
+        "bounces": count_bounces(traj),
+        "visible": int(np.count_nonzero(heights >= VISIBLE_HOP)),
+        "clearances": heights,
+        "settling": settling_time(traj),
+        "trajectory": traj,
+    }
+
+
+def tradeoff(C2_values, K2=1860.0, h=0.5, law="linear", duration=DURATION) -> dict:
+    """Bounce count and settling time against foot damping."""
+    bounces, visible, settle = [], [], []
+    for c in C2_values:
+        s = bounce_summary(TwoDOF(K2=K2, C2=float(c), contact_law=law), h, duration)
+        bounces.append(s["bounces"])
+        visible.append(s["visible"])
+        settle.append(s["settling"])
+    return {
+        "C2": np.asarray(C2_values, dtype=float),
+        "bounces": np.array(bounces),
+        "visible": np.array(visible),
+        "settling": np.array(settle),
+    }
+
+
+@register("damping_study")
+def comparisons() -> list[Comparison]:
+    """Table 4.1 and the bounce counts of Section 4.3, under both contact laws."""
+    items = []
+    for row in table_4_1():
+        for law in CONTACT_LAWS:
+            book = row[law]
+            note = ""
+            if book is None:
+                note = (
+                    f"no critical damping up to {BRACKET[1]:g} N s/m: with the ground unable "
+                    "to pull, a stiff damper makes the foot leave as soon as it rebounds"
+                )
+            items.append(
+                Comparison(
+                    key=f"table_4_1.K2_{row['K2']}.C_cr.{law}",
+                    where="Table 4.1",
+                    quantity=(
+                        f"critical damping C_cr, {law} contact (K2 = {row['K2']} N/m, "
+                        f"h = {row['h']} m)"
+                    ),
+                    unit="N s/m",
+                    thesis=float(row["thesis"]),
+                    book=f"none up to {BRACKET[1]:g}" if book is None else round(book, 2),
+                    tolerance=round(RELATIVE_TOLERANCE * row["thesis"], 3),
+                    tolerance_reason="5 %: the thesis gives two or three significant figures "
+                    "and no search resolution",
+                    note=note
+                    or (
+                        "bracket checked monotone"
+                        if row[f"{law} monotone"]
+                        else "bounce count not monotone in C2 over the bracket"
+                    ),
+                )
+            )
+    for case in sweep_cases():
+        if case["cycles"] is None:
+            continue
+        for law in CONTACT_LAWS:
+            s = bounce_summary(TwoDOF(K2=case["K2"], C2=case["C2"], contact_law=law), case["h"])
+            items.append(
+                Comparison(
+                    key=f"section_4_3.C2_{case['C2']:g}.bounces.{law}",
+                    where=f"Section 4.3 (Figure {case['figure']})",
+                    quantity=(
+                        f"bouncing cycles, {law} contact (K2 = {case['K2']:g} N/m, "
+                        f"h = {case['h']} m, C2 = {case['C2']:g} N s/m)"
+                    ),
+                    unit="",
+                    thesis=float(case["cycles"]),
+                    book=float(s["bounces"]),
+                    tolerance=0.0,
+                    tolerance_reason="a count: every lift-off after the first touchdown",
+                    note=(
+                        f"{s['visible']} of them lift the foot by {VISIBLE_HOP * 1e3:g} mm or more"
+                    ),
+                )
+            )
+    ex = thesis.values()["chapter_4_damping_study"]["critical_example"]
+    res = _critical_or_none(float(ex["K2_N_per_m"]), float(ex["h_m"]), "linear")
+    items.append(
+        Comparison(
+            key="section_4_3.K2_570.C2_threshold",
+            where="Section 4.3",
+            quantity="damping above which K2 = 570 N/m, h = 0.2 m never leaves the ground "
+            "(linear contact)",
+            unit="N s/m",
+            thesis=float(ex["C2_threshold_N_s_per_m"]),
+            book=None if res is None else round(res.value, 2),
+            tolerance=round(RELATIVE_TOLERANCE * ex["C2_threshold_N_s_per_m"], 3),
+            tolerance_reason="as Table 4.1",
+            note="the same quantity as Table 4.1's first row",
+        )
+    )
+    return items
+
+
+def step_error(dts, K2=1860.0, C2=25.0, h=0.5, duration=3.0, reference=1e-6) -> dict:
+    """Largest displacement error (m) over ``duration`` of RK4 at each step in
+    ``dts`` against a ``reference``-step run, on the coarsest step's grid, for
+    both contact laws and both mode selections.
+
+    With damping the ground force jumps at touchdown (from 0 to C2 |v2|), so
+    a step that straddles it is only first-order accurate.
+    """
+    dts = np.asarray(dts, dtype=float)
+    grid = float(dts.max())
+    out = {"dt": dts}
+    for law in CONTACT_LAWS:
+        system = TwoDOF(K2=K2, C2=C2, contact_law=law)
+        ref = simulate(system, h, duration, dt=reference, save_every=int(round(grid / reference)))
+        for sel in ("stage", "step"):
+            errs = []
+            for dt in dts:
+                run = simulate(
+                    system,
+                    h,
+                    duration,
+                    dt=float(dt),
+                    mode_selection=sel,
+                    save_every=int(round(grid / dt)),
+                )
+                errs.append(float(np.max(np.abs(run.x - ref.x))))
+            out[(law, sel)] = np.array(errs)
+    return out

@@ -1,0 +1,169 @@
+"""Foot damping (thesis Section 4.3): bounce counts, settling, and the
+critical damping above which the system never leaves the ground."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validation import check_nonnegative, check_positive, check_real
+from .integrators import simulate
+from .models import OneDOF, TwoDOF
+from .trajectory import Trajectory
+
+__all__ = [
+    "count_bounces",
+    "settling_time",
+    "with_damping",
+    "CriticalDamping",
+    "critical_damping",
+]
+
+
+def count_bounces(traj: Trajectory) -> int:
+    """Number of flight phases after the first touchdown: the lift-offs.
+
+    A drop starts at its first touchdown, so every ground-to-flight switch of
+    the run is one bounce (the last flight may be cut short by the run's end).
+    """
+    if not isinstance(traj, Trajectory):
+        raise ValueError(f"traj must be a bouncing.Trajectory, got {type(traj).__name__}")
+    c = traj.contact
+    return int(np.count_nonzero(c[:-1] & ~c[1:]))
+
+
+def _equilibrium_energy(system) -> float:
+    """Mechanical energy (same reference as Trajectory.energy) at static equilibrium."""
+    g = system.g
+    if system.dof == 1:
+        x = -system.M * g / system.K
+        return system.M * g * x + 0.5 * system.K * x * x
+    x2 = -(system.M1 + system.M2) * g / system.K2
+    x1 = x2 - system.M1 * g / system.K1
+    return (
+        system.M1 * g * x1
+        + system.M2 * g * x2
+        + 0.5 * system.K1 * (x1 - x2) ** 2
+        + 0.5 * system.K2 * x2 * x2
+    )
+
+
+def settling_time(traj: Trajectory, fraction=0.01) -> float:
+    """Time (s) after which the energy above static equilibrium stays below
+    ``fraction`` of its initial value; NaN if the run ends before that."""
+    fraction = check_positive("fraction", fraction)
+    excess = traj.energy() - _equilibrium_energy(traj.system)
+    above = np.flatnonzero(excess > fraction * excess[0])
+    if above.size and above[-1] == traj.n - 1:
+        return float("nan")
+    return float(traj.t[above[-1] + 1]) if above.size else 0.0
+
+
+def with_damping(system, c):
+    """A copy of ``system`` with its contact damper set to ``c`` (N s/m)."""
+    c = check_nonnegative("C2" if isinstance(system, TwoDOF) else "C", c)
+    if isinstance(system, TwoDOF):
+        return dataclasses.replace(system, C2=c)
+    if isinstance(system, OneDOF):
+        return dataclasses.replace(system, C=c)
+    raise ValueError(f"system must be a bouncing.OneDOF or bouncing.TwoDOF, got {system!r}")
+
+
+@dataclass(frozen=True)
+class CriticalDamping:
+    """Result of :func:`critical_damping`.
+
+    Attributes
+    ----------
+    value : float
+        Smallest damping (N s/m) found for which the system never leaves the
+        ground, to within ``tolerance``.
+    tolerance : float
+        Width of the final bisection interval (N s/m).
+    checked : ndarray
+        Damping values of the monotonicity check (N s/m).
+    bounces : ndarray
+        Bounce count at each checked value.
+    monotone : bool
+        Whether "never leaves the ground" switched on exactly once over the
+        checked values (if not, ``value`` is only the switch bisection found).
+    contact_law : str
+        The contact law of the system.
+    """
+
+    value: float
+    tolerance: float
+    checked: np.ndarray
+    bounces: np.ndarray
+    monotone: bool
+    contact_law: str
+
+
+def critical_damping(
+    system, h, bracket=(0.0, 1500.0), tol=0.1, duration=14.0, dt=1e-3, n_check=21
+) -> CriticalDamping:
+    """Smallest contact damping for which the dropped system never leaves the
+    ground after its first touchdown (thesis Section 4.3, "critical system
+    damping for bouncing"), by bisection.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The system; its damping is replaced by the trial values.
+    h : float
+        Dropping height in m.
+    bracket : (float, float), optional
+        Damping values (N s/m) known to bounce (low) and not to (high).
+    tol : float, optional
+        Bisection stops when the interval is narrower than ``tol`` (N s/m).
+    duration, dt : float, optional
+        Length and time step of each trial run (s).
+    n_check : int, optional
+        Number of evenly spaced values over the bracket at which the property
+        is checked for monotonicity (the bisection assumes it).
+    """
+    h = check_positive("h", h)
+    tol = check_positive("tol", tol)
+    if not isinstance(bracket, (tuple, list)) or len(bracket) != 2:
+        raise ValueError(f"bracket must be a pair (low, high) in N s/m, got {bracket!r}")
+    lo = check_nonnegative("bracket[0]", bracket[0])
+    hi = check_real("bracket[1]", bracket[1])
+    if not hi > lo:
+        raise ValueError(f"bracket must have low < high, got {bracket!r}")
+    n_check = int(n_check)
+    if n_check < 2:
+        raise ValueError(f"n_check must be >= 2, got {n_check!r}")
+
+    def bounces(c):
+        return count_bounces(simulate(with_damping(system, c), h, duration, dt=dt))
+
+    if bounces(lo) == 0:
+        raise ValueError(
+            f"bracket = {bracket!r} does not bracket the critical damping: the system "
+            f"already stays on the ground at the low end ({lo!r} N s/m)"
+        )
+    if bounces(hi) > 0:
+        raise ValueError(
+            f"bracket = {bracket!r} does not bracket the critical damping: the system "
+            f"still bounces at the high end ({hi!r} N s/m)"
+        )
+    while hi - lo > tol:
+        mid = 0.5 * (lo + hi)
+        if bounces(mid) > 0:
+            lo = mid
+        else:
+            hi = mid
+    checked = np.linspace(float(bracket[0]), float(bracket[1]), n_check)
+    counts = np.array([bounces(float(c)) for c in checked])
+    stays = counts == 0
+    switches = np.count_nonzero(stays[1:] != stays[:-1])
+    return CriticalDamping(
+        value=float(hi),
+        tolerance=float(hi - lo),
+        checked=checked,
+        bounces=counts,
+        monotone=bool(switches == 1),
+        contact_law=system.contact_law,
+    )

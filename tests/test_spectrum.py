@@ -1,0 +1,83 @@
+"""Tests of bouncing.spectrum: separation, amplitude spectrum, peaks."""
+
+import numpy as np
+import pytest
+
+from bouncing import OneDOF, Trajectory, TwoDOF, simulate
+from bouncing.spectrum import amplitude_spectrum, peaks, separate
+
+
+def test_pure_sinusoid_lands_in_its_bin_with_its_amplitude():
+    """A sinusoid on a bin frequency gives one peak of its amplitude in that bin."""
+    dt, n = 0.01, 1024
+    k = 29
+    t = np.arange(n) * dt
+    x = 0.7 * np.sin(2 * np.pi * k / (n * dt) * t)
+    f, a = amplitude_spectrum(x, dt, n)
+    assert f[1] == pytest.approx(100.0 / 1024)
+    top = peaks(a, 1)[0]
+    assert top == k and a[top] == pytest.approx(0.7, rel=1e-12)
+
+
+def test_mean_is_the_dc_bin_unless_removed():
+    """The DC bin carries the mean; remove_mean clears it."""
+    x = 2.5 + np.sin(np.arange(1024) * 0.3)
+    _, a = amplitude_spectrum(x, 0.01, 1024)
+    _, b = amplitude_spectrum(x, 0.01, 1024, remove_mean=True)
+    assert a[0] == pytest.approx(2.5 + np.mean(np.sin(np.arange(1024) * 0.3)))
+    assert b[0] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_peaks_are_ranked_local_maxima():
+    """Peaks are strict local maxima ordered by amplitude."""
+    a = np.array([5.0, 1.0, 3.0, 1.0, 4.0, 4.0, 0.0, 2.0, 0.0])
+    assert list(peaks(a)) == [0, 2, 7]  # the flat top at 4-5 is no strict maximum
+    assert list(peaks(a, include_dc=False)) == [2, 7]
+    assert list(peaks(a, 1)) == [0]
+
+
+def test_separation_keeps_each_mode():
+    """Flight and ground samples together are the whole record."""
+    tr = simulate(TwoDOF(K2=1860.0), 0.5, 3.0)
+    f = separate(tr, "flight", "x1")
+    g = separate(tr, "ground", "x1")
+    assert f.size + g.size == tr.n
+    assert np.array_equal(np.sort(np.concatenate([f, g])), np.sort(tr.x[:, 0]))
+    assert np.all(separate(tr, "ground", "x2") <= 0.0)
+
+
+def test_separation_on_synthetic_intervals():
+    """Samples of a known flight interval come out in order."""
+    n = 10
+    contact = np.array([1, 1, 0, 0, 0, 1, 1, 0, 1, 1], dtype=bool)
+    x = np.arange(n, dtype=float)
+    tr = Trajectory(
+        t=x * 0.1,
+        x=x[:, None],
+        v=x[:, None],
+        contact=contact,
+        system=OneDOF(M=1.0, K=1.0),
+        h=None,
+        dt=0.1,
+    )
+    assert list(separate(tr, "flight", "x")) == [2.0, 3.0, 4.0, 7.0]
+    assert list(separate(tr, "ground", "v", every=2)) == [0.0, 6.0, 8.0]
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda tr: separate(tr, "air", "x1"), "mode must be one of"),
+        (lambda tr: separate(tr, "flight", "x"), "signal must be one of x1"),
+        (lambda tr: separate(tr, "flight", "x1", every=0), "every must be a positive integer"),
+        (lambda tr: amplitude_spectrum([], 0.01), "samples must not be empty"),
+        (lambda tr: amplitude_spectrum([1.0, np.nan], 0.01), "samples must be finite"),
+        (lambda tr: amplitude_spectrum([1.0, 2.0], 0.0), "dt must be > 0"),
+        (lambda tr: peaks([1.0, 2.0]), "at least 3 bins"),
+    ],
+)
+def test_rejects_bad_input(call, message):
+    """Bad arguments raise ValueError naming them."""
+    tr = simulate(TwoDOF(K2=1860.0), 0.5, 0.5)
+    with pytest.raises(ValueError, match=message):
+        call(tr)
