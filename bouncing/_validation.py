@@ -10,7 +10,13 @@ from __future__ import annotations
 import math
 import numbers
 
-__all__ = ["check_real", "check_positive", "check_nonnegative", "check_choice"]
+__all__ = [
+    "check_real",
+    "check_positive",
+    "check_nonnegative",
+    "check_choice",
+    "check_interval",
+]
 
 
 def check_real(name: str, value) -> float:
@@ -47,3 +53,14 @@ def check_choice(name: str, value, choices) -> str:
         allowed = ", ".join(repr(c) for c in choices)
         raise ValueError(f"{name} must be one of {allowed}, got {value!r}")
     return value
+
+
+def check_interval(name: str, value, unit: str, nonnegative=False) -> tuple:
+    """Return ``value`` as a pair of floats ``(low, high)`` with low < high."""
+    if not isinstance(value, (tuple, list)) or len(value) != 2:
+        raise ValueError(f"{name} must be a pair (low, high) in {unit}, got {value!r}")
+    low = (check_nonnegative if nonnegative else check_real)(f"{name}[0]", value[0])
+    high = check_real(f"{name}[1]", value[1])
+    if not high > low:
+        raise ValueError(f"{name} must have low < high, got {value!r}")
+    return low, high

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_nonnegative, check_positive, check_real
+from ._validation import check_interval, check_nonnegative, check_positive
 from .integrators import simulate
 from .models import OneDOF, TwoDOF
 from .trajectory import Trajectory
@@ -126,12 +126,7 @@ def critical_damping(
     """
     h = check_positive("h", h)
     tol = check_positive("tol", tol)
-    if not isinstance(bracket, (tuple, list)) or len(bracket) != 2:
-        raise ValueError(f"bracket must be a pair (low, high) in N s/m, got {bracket!r}")
-    lo = check_nonnegative("bracket[0]", bracket[0])
-    hi = check_real("bracket[1]", bracket[1])
-    if not hi > lo:
-        raise ValueError(f"bracket must have low < high, got {bracket!r}")
+    lo, hi = check_interval("bracket", bracket, "N s/m", nonnegative=True)
     n_check = int(n_check)
     if n_check < 2:
         raise ValueError(f"n_check must be >= 2, got {n_check!r}")

@@ -38,7 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from ._validation import check_positive, check_real
+from ._validation import check_interval, check_positive
 from .trajectory import Trajectory
 
 __all__ = ["PhasePlaneMeasures", "phase_plane_measures", "thesis_band", "scaled_band", "SPACING"]
@@ -131,12 +131,7 @@ def _section_measures(x, v, ground, lo, spacing, n_grid, split_branches=True):
 
 
 def _grid(band, spacing):
-    if not isinstance(band, (tuple, list)) or len(band) != 2:
-        raise ValueError(f"band must be a pair (low, high) in m/s, got {band!r}")
-    lo = check_real("band[0]", band[0])
-    hi = check_real("band[1]", band[1])
-    if not hi > lo:
-        raise ValueError(f"band must have low < high, got {band!r}")
+    lo, hi = check_interval("band", band, "m/s")
     spacing = check_positive("spacing", spacing)
     n_grid = int(round((hi - lo) / spacing))
     if n_grid < 1 or abs(n_grid * spacing - (hi - lo)) > 1e-9 * (hi - lo):
