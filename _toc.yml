@@ -6,6 +6,7 @@ parts:
     chapters:
       - file: book/chapter2
       - file: book/spring_selection
+      - file: book/chapter3
       - file: book/damping_study
   - caption: Appendices
     chapters:

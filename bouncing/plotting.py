@@ -261,3 +261,66 @@ def tradeoff_figure(results):
     axes[1].legend(fontsize=8)
     fig.tight_layout()
     return fig
+
+
+def waveform_figure(traj, setting, seconds=10.24):
+    """The separated flight-mode and ground-mode records, each joined end to
+    end (thesis Figures 3.5, 3.11, ...), against record time."""
+    import matplotlib.pyplot as plt
+
+    from .spectrum import separate
+
+    every = int(round(setting.sample_dt / traj.dt))
+    sig = setting.signal_for(traj.system.dof)
+    fig, axes = plt.subplots(2, 1, figsize=(9.0, 4.5), sharex=True)
+    for ax, mode, color in ((axes[0], "flight", FLIGHT_COLOR), (axes[1], "ground", GROUND_COLOR)):
+        rec = separate(traj, mode, sig, every=every)
+        n = min(rec.size, int(round(seconds / setting.sample_dt)))
+        ax.plot(np.arange(n) * setting.sample_dt, rec[:n], color=color)
+        ax.set_ylabel(f"{mode} {sig} [m]")
+    axes[1].set_xlabel("time in the joined record [s]")
+    fig.tight_layout()
+    return fig
+
+
+def spectra_figure(spectra, fmax=15.0, title=None):
+    """Amplitude spectra of the modes in ``spectra`` (from
+    :func:`bouncing.chapters.chapter3.table_spectra`), to ``fmax`` Hz, with the
+    most dominant frequency marked."""
+    import matplotlib.pyplot as plt
+
+    colors = {"flight": FLIGHT_COLOR, "ground": GROUND_COLOR, "total": "k"}
+    fig, axes = plt.subplots(len(spectra), 1, figsize=(9.0, 2.3 * len(spectra)), squeeze=False)
+    for ax, (mode, s) in zip(axes[:, 0], spectra.items(), strict=True):
+        keep = s["freqs"] <= fmax
+        ax.plot(s["freqs"][keep], s["amp"][keep], color=colors[mode], lw=0.8)
+        ax.axvline(s["most"], color="0.4", ls=":", lw=0.8)
+        ax.annotate(
+            f"{s['most']:.4f} Hz",
+            (s["most"], ax.get_ylim()[1]),
+            xytext=(4, -12),
+            textcoords="offset points",
+            fontsize=8,
+        )
+        ax.set_ylabel(f"{mode} amplitude [m]")
+    axes[-1, 0].set_xlabel("frequency [Hz]")
+    if title:
+        axes[0, 0].set_title(title)
+    fig.tight_layout()
+    return fig
+
+
+def period_diagram_figure(traj, seconds=14.0):
+    """The period diagram: flight (1) or ground (0) mode against time."""
+    import matplotlib.pyplot as plt
+
+    from .spectrum import period_diagram
+
+    t, mode = period_diagram(traj)
+    fig, ax = plt.subplots(figsize=(9.0, 1.8))
+    ax.step(t, mode, where="post", color="k", lw=0.8)
+    ax.set_xlim(0.0, seconds)
+    ax.set_yticks([0, 1], ["ground", "flight"])
+    ax.set_xlabel("t [s]")
+    fig.tight_layout()
+    return fig

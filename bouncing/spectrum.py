@@ -9,12 +9,28 @@ are that setting.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from ._validation import check_choice, check_positive
+from .events import mode_intervals
 from .trajectory import Trajectory
 
-__all__ = ["separate", "amplitude_spectrum", "peaks", "SIGNALS"]
+__all__ = [
+    "separate",
+    "amplitude_spectrum",
+    "peaks",
+    "SIGNALS",
+    "SpectrumSetting",
+    "mode_spectrum",
+    "dominant",
+    "period_diagram",
+    "BIN_HZ",
+]
+
+#: The thesis's frequency resolution: every printed frequency is a multiple.
+BIN_HZ = 100.0 / 1024.0
 
 #: Signal names: displacement or velocity of the body (1) or foot (2).
 SIGNALS = ("x1", "v1", "x2", "v2", "x", "v")
@@ -103,3 +119,92 @@ def peaks(amplitude, n=None, include_dc=True):
     order = np.lexsort((idx, -a[idx]))
     ranked = idx[order]
     return ranked if n is None else ranked[: int(n)]
+
+
+@dataclass(frozen=True)
+class SpectrumSetting:
+    """One way of turning a run into spectra (the thesis states none of these).
+
+    Attributes
+    ----------
+    sample_dt : float
+        Sampling interval of the record in s (a multiple of the run's step).
+    n_fft : int
+        FFT length; ``n_fft * sample_dt`` = 10.24 s gives the thesis's bins.
+    signal : str
+        ``x1``, ``v1``, ``x2`` or ``v2`` for the two-DOF system; for the
+        one-DOF system the index is dropped (``x`` or ``v``).
+    record : {"first", "padded"}
+        ``first``: the first ``n_fft`` samples of the separated set of a run
+        long enough to fill it; ``padded``: a 14 s run's separated set,
+        zero-padded to ``n_fft``.
+    remove_mean : bool
+        Subtract the record's mean before the transform.
+    mode_selection : {"stage", "step"}
+        How the RK4 step picks the mode (see :func:`bouncing.integrate`).
+    """
+
+    sample_dt: float = 0.01
+    n_fft: int = 1024
+    signal: str = "x1"
+    record: str = "first"
+    remove_mean: bool = False
+    mode_selection: str = "stage"
+
+    def __post_init__(self):
+        check_positive("sample_dt", self.sample_dt)
+        if isinstance(self.n_fft, bool) or not isinstance(self.n_fft, (int, np.integer)):
+            raise ValueError(f"n_fft must be an integer, got {self.n_fft!r}")
+        check_choice("signal", self.signal, ("x1", "v1", "x2", "v2"))
+        check_choice("record", self.record, ("first", "padded"))
+        check_choice("mode_selection", self.mode_selection, ("stage", "step"))
+
+    def signal_for(self, dof: int) -> str:
+        """The signal name for a system with ``dof`` degrees of freedom."""
+        return self.signal if dof == 2 else self.signal[0]
+
+    def label(self) -> str:
+        """Short description for tables."""
+        mean = "mean removed" if self.remove_mean else "mean kept"
+        return (
+            f"{self.sample_dt:g} s x {self.n_fft}, {self.signal}, {self.record}, {mean}, "
+            f"mode per {self.mode_selection}"
+        )
+
+
+def mode_spectrum(traj: Trajectory, mode: str, setting: SpectrumSetting):
+    """Amplitude spectrum of one mode's separated data under ``setting``.
+
+    Raises ValueError when a ``first`` record is asked of a run too short to
+    fill ``n_fft`` samples.
+    """
+    every = int(round(setting.sample_dt / traj.dt))
+    if every < 1 or abs(every * traj.dt - setting.sample_dt) > 1e-9:
+        raise ValueError(
+            f"sample_dt = {setting.sample_dt!r} s must be a multiple of the run's "
+            f"sample interval {traj.dt!r} s"
+        )
+    rec = separate(traj, mode, setting.signal_for(traj.system.dof), every=every)
+    if setting.record == "first" and rec.size < setting.n_fft:
+        raise ValueError(
+            f"the {mode} record has {rec.size} samples, fewer than n_fft = {setting.n_fft}: "
+            "simulate longer"
+        )
+    return amplitude_spectrum(rec, setting.sample_dt, setting.n_fft, setting.remove_mean)
+
+
+def dominant(freqs, amplitude, n):
+    """The ``n`` strongest peaks (Hz, strongest first, DC included) and the
+    most dominant frequency: the strongest peak above 0 Hz."""
+    idx = peaks(amplitude)
+    non_dc = idx[idx > 0]
+    return freqs[idx[:n]], float(freqs[non_dc[0]]) if non_dc.size else float("nan")
+
+
+def period_diagram(traj: Trajectory):
+    """Mode against time as a step function: ``(t, mode)`` with mode 1 in
+    flight and 0 in ground, switch times interpolated between samples."""
+    iv = mode_intervals(traj)
+    t = np.concatenate([iv.start, [iv.end[-1]]])
+    mode = np.concatenate([(~iv.ground).astype(float), [float(not iv.ground[-1])]])
+    return t, mode

@@ -31,7 +31,8 @@ def test_registry_covers_the_foundation_comparisons():
     recs = reproduce.records()
     keys = [r["key"] for r in recs]
     assert len(keys) == len(set(keys)), "keys must be unique"
-    assert sum(k.endswith(("omega_a1", "omega_a2", "omega_b", "omega_c")) for k in keys) == 24
+    natural = ("omega_a1", "omega_a2", "omega_b", "omega_c")
+    assert sum(k.startswith("table_3_") and k.endswith(natural) for k in keys) == 24
     assert sum(".period" in k or ".frequency" in k for k in keys) == 24
     assert sum(k.startswith("figure_2_") for k in keys) == 12
     assert all(r["status"] in reproduce.STATUSES for r in recs)
@@ -113,7 +114,29 @@ def test_sections_in_book_order():
         "chapter2",
         "spring_selection",
         "chapter3",
+        "chapter3_spectra",
+        "chapter3_relationships",
         "damping_study",
         "appendix_a",
         "appendix_b",
     ]
+
+
+def test_every_chapter_3_table_frequency_is_registered():
+    """Each listed frequency of the 18 dominant-frequency tables has a record."""
+    from bouncing import thesis
+    from bouncing.chapters.chapter3 import DOMINANT_TABLES
+
+    keys = {c.key for c in reproduce.collect("chapter3_spectra")}
+    expected = 0
+    for number in DOMINANT_TABLES:
+        tab = thesis.table(number)
+        for mode in ("flight", "ground", "total"):
+            for row in tab.get(mode, []):
+                expected += 1
+                assert any(
+                    k.startswith(f"table_{number.replace('.', '_')}.{mode}.")
+                    and k.endswith(f"{row['i']}")
+                    for k in keys
+                ), (number, mode, row["i"])
+    assert expected == 142

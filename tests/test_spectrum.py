@@ -81,3 +81,52 @@ def test_rejects_bad_input(call, message):
     tr = simulate(TwoDOF(K2=1860.0), 0.5, 0.5)
     with pytest.raises(ValueError, match=message):
         call(tr)
+
+
+def test_period_diagram_steps_at_the_switch_times():
+    """The period diagram steps between flight (1) and ground (0) at each switch."""
+    from bouncing import mode_intervals
+    from bouncing.spectrum import period_diagram
+
+    tr = simulate(OneDOF(M=11.0, K=570.0), 0.2, 3.0)
+    t, mode = period_diagram(tr)
+    iv = mode_intervals(tr)
+    assert np.array_equal(t[1:-1], iv.start[1:])
+    assert mode[0] == 0.0 and set(np.unique(mode)) == {0.0, 1.0}
+    assert np.all(np.diff(mode[:-1]) != 0)  # modes alternate
+    assert t[1] == pytest.approx(0.6038, abs=1e-4)  # the first ground mode (Eq. B.2)
+
+
+def test_spectrum_setting_validation():
+    """Bad analysis settings raise ValueError naming the field."""
+    from bouncing.spectrum import SpectrumSetting
+
+    with pytest.raises(ValueError, match="signal must be one of"):
+        SpectrumSetting(signal="y1")
+    with pytest.raises(ValueError, match="record must be one of"):
+        SpectrumSetting(record="middle")
+    with pytest.raises(ValueError, match="sample_dt must be > 0"):
+        SpectrumSetting(sample_dt=0.0)
+
+
+def test_first_record_needs_a_long_enough_run():
+    """A 'first' record longer than the separated data is refused, not padded."""
+    from bouncing.spectrum import SpectrumSetting, mode_spectrum
+
+    tr = simulate(TwoDOF(K2=1860.0), 0.5, 5.0)
+    with pytest.raises(ValueError, match="fewer than n_fft"):
+        mode_spectrum(tr, "flight", SpectrumSetting())
+    f, a = mode_spectrum(tr, "flight", SpectrumSetting(record="padded"))
+    assert f.size == 513 and np.all(np.isfinite(a))
+
+
+def test_one_dof_ground_frequency_is_the_inverse_ground_period():
+    """For the periodic one-DOF run the ground spectrum peaks in the bin of 1/t_g."""
+    from bouncing import analytic
+    from bouncing.spectrum import BIN_HZ, SpectrumSetting, dominant, mode_spectrum
+
+    s = OneDOF(M=11.0, K=570.0)
+    tr = simulate(s, 0.2, 60.0)
+    f, a = mode_spectrum(tr, "ground", SpectrumSetting(signal="x1"))
+    _, most = dominant(f, a, 3)
+    assert abs(most - 1.0 / analytic.ground_period(s, 0.2)) <= BIN_HZ / 2

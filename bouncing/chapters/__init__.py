@@ -11,6 +11,8 @@ BOOK_ORDER = (
     "chapter2",
     "spring_selection",
     "chapter3",
+    "chapter3_spectra",
+    "chapter3_relationships",
     "damping_study",
     "appendix_a",
     "appendix_b",

@@ -1,0 +1,45 @@
+"""Tests of bouncing.chapters: the pipelines behind the notebooks."""
+
+import pytest
+
+from bouncing.chapters import chapter3
+from bouncing.spectrum import BIN_HZ
+
+
+def test_scoreboard_covers_every_candidate_once():
+    """The scoreboard scores all 96 candidate settings, best first."""
+    board = chapter3.scoreboard()
+    assert len(board) == 96 == len({s for s, _ in board})
+    stars = [r["star_near"] for _, r in board]
+    assert stars == sorted(stars, reverse=True)
+    assert board[0][0] == chapter3.best_setting()
+
+
+def test_chosen_setting_reproduces_most_starred_frequencies():
+    """The chosen setting reproduces at least 28 of the 30 starred frequencies."""
+    s = chapter3.score(chapter3.best_setting())
+    assert s["n_star"] == 30 and s["star_near"] >= 28
+
+
+def test_relationship_parser():
+    """Stated relationships evaluate with the book's symbols, comments stripped."""
+    lhs, rhs, op = chapter3._sides("Omega_dg2 (second most dominant) ~= omega_c")
+    assert (lhs, rhs, op) == ("Omega_dg2", "omega_c", "~=")
+    lhs, rhs, op = chapter3._sides("(Omega_df3 + Omega_dg2)/2 = 1.5625 Hz")
+    assert chapter3._evaluate(lhs, {"Omega_df3": 2.0, "Omega_dg2": 1.0}) == 1.5
+    assert rhs == "1.5625" and op == "="
+    with pytest.raises(ValueError, match="unsupported expression"):
+        chapter3._evaluate("__import__('os')", {})
+
+
+def test_eq_3_6_reproduces_the_thesis_with_its_own_input():
+    """Eq. 3.6 from the thesis's 1.6602 Hz gives its 2.4317 Hz to 0.0015 Hz."""
+    assert chapter3.omega_g(1.6602, 570.0, 0.2) == pytest.approx(2.4317, abs=0.0015)
+
+
+def test_frequencies_lie_on_the_thesis_grid():
+    """Every frequency the pipeline reports is a multiple of 100/1024 Hz."""
+    table = chapter3.dominant_tables()[0]
+    for mode in chapter3.book_frequencies(table).values():
+        for f in mode["top"]:
+            assert abs(f / BIN_HZ - round(f / BIN_HZ)) < 1e-9
