@@ -24,7 +24,17 @@ $(STAMP): requirements.txt pyproject.toml
 	$(BIN)/python -m pip install --quiet --no-deps -e .
 	touch $(STAMP)
 
-book: venv
+# MathJax is served with the site (not from a CDN), so pages render offline
+# and the browser test sees no failed requests. It comes from the npm registry.
+# (_vendor/ is copied to the site's root as it is, see html_extra_path.)
+MATHJAX := _vendor/mathjax/tex-chtml.js
+$(MATHJAX):
+	@command -v npm >/dev/null 2>&1 || { echo "error: npm is needed to fetch MathJax"; exit 1; }
+	rm -rf _vendor/mathjax /tmp/bouncing-mathjax && mkdir -p /tmp/bouncing-mathjax _vendor
+	cd /tmp/bouncing-mathjax && npm pack --silent mathjax@3.2.2 >/dev/null && tar xzf mathjax-3.2.2.tgz
+	mv /tmp/bouncing-mathjax/package/es5 _vendor/mathjax
+
+book: venv $(MATHJAX)
 	@if [ "$$(cat _build/.fingerprint 2>/dev/null)" != "$(FINGERPRINT)" ]; then \
 	  echo "bouncing/ or requirements changed: clearing the execution cache"; \
 	  rm -rf _build/.jupyter_cache; fi
@@ -60,7 +70,7 @@ lock:
 	  /tmp/bouncing-lock/bin/python -m pip freeze --exclude-editable; } > requirements.txt
 
 clean:
-	rm -rf _build .pytest_cache .ruff_cache
+	rm -rf _build .pytest_cache .ruff_cache _vendor
 	find . -name __pycache__ -not -path "./$(VENV)/*" -prune -exec rm -rf {} +
 
 distclean: clean

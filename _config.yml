@@ -6,7 +6,7 @@ logo: ""
 
 # Only pages listed in _toc.yml are built (keeps README, tests and stray notebooks out).
 only_build_toc_files: true
-exclude_patterns: [".venv/*", "_build/*", ".pytest_cache/*", ".ruff_cache/*", ".ci/*", "tests/*", "benchmarks/*", "README.md", "**.ipynb_checkpoints"]
+exclude_patterns: [".venv/*", "_build/*", "_vendor/*", ".pytest_cache/*", ".ruff_cache/*", ".ci/*", "book/_ext/*", "tests/*", "benchmarks/*", "README.md", "**.ipynb_checkpoints"]
 
 execute:
   # Cached execution for quick local rebuilds; `make book` clears the cache
@@ -29,14 +29,18 @@ bibtex_bibfiles:
   - book/references.bib
 
 html:
+  favicon: book/favicon.png
   use_issues_button: false
   use_repository_button: false
   home_page_in_navbar: true
 
 launch_buttons:
   notebook_interface: jupyterlab
+  thebe: false
 
 sphinx:
+  local_extensions:
+    unique_scripts: book/_ext
   config:
     numfig: true
     numfig_secnum_depth: 0
@@ -49,4 +53,9 @@ sphinx:
     bibtex_reference_style: author_year
     bibtex_default_style: plain
     html_show_copyright: false
+    html_context:
+      default_mode: light
+    # MathJax served from the site itself (fetched by `make book`), not a CDN
+    html_extra_path: ["_vendor"]
+    mathjax_path: ../mathjax/tex-chtml.js
     suppress_warnings: []

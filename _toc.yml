@@ -14,5 +14,6 @@ parts:
       - file: book/appendix_b
   - caption: About this book
     chapters:
+      - file: book/summary
       - file: book/rerun
       - file: book/references

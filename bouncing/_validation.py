@@ -10,12 +10,15 @@ from __future__ import annotations
 import math
 import numbers
 
+import numpy as np
+
 __all__ = [
     "check_real",
     "check_positive",
     "check_nonnegative",
     "check_choice",
     "check_interval",
+    "check_array",
 ]
 
 
@@ -64,3 +67,18 @@ def check_interval(name: str, value, unit: str, nonnegative=False) -> tuple:
     if not high > low:
         raise ValueError(f"{name} must have low < high, got {value!r}")
     return low, high
+
+
+def check_array(name: str, value, ndim=1, allow_empty=False) -> np.ndarray:
+    """Return ``value`` as a finite float array of ``ndim`` dimensions."""
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be an array of numbers, got {value!r}") from None
+    if arr.ndim != ndim:
+        raise ValueError(f"{name} must be {ndim}-dimensional, got shape {arr.shape}")
+    if arr.size == 0 and not allow_empty:
+        raise ValueError(f"{name} must not be empty")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got non-finite values")
+    return arr

@@ -106,7 +106,10 @@ def one_dof_motion(system: OneDOF, h, t):
     """
     s = _one_dof(system)
     h = check_positive("h", h)
-    t = np.asarray(t, dtype=float)
+    try:
+        t = np.asarray(t, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"t must be times in s, got {t!r}") from None
     if not np.all(np.isfinite(t)) or np.any(t < 0.0):
         raise ValueError("t must contain finite times >= 0")
     tg = ground_period(s, h)

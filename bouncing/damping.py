@@ -53,6 +53,8 @@ def _equilibrium_energy(system) -> float:
 def settling_time(traj: Trajectory, fraction=0.01) -> float:
     """Time (s) after which the energy above static equilibrium stays below
     ``fraction`` of its initial value; NaN if the run ends before that."""
+    if not isinstance(traj, Trajectory):
+        raise ValueError(f"traj must be a bouncing.Trajectory, got {type(traj).__name__}")
     fraction = check_positive("fraction", fraction)
     excess = traj.energy() - _equilibrium_energy(traj.system)
     above = np.flatnonzero(excess > fraction * excess[0])

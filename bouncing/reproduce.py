@@ -22,6 +22,8 @@ __all__ = [
     "records",
     "ComparisonTable",
     "NumberedTable",
+    "SummaryPage",
+    "summary",
     "table",
     "STATUSES",
 ]
@@ -134,7 +136,7 @@ def records(section: str | None = None) -> list[dict]:
 
 def _fmt(value, digits):
     if value is None:
-        return "-"
+        return "\u2014"  # an em dash: a bare "-" would start a Markdown list
     if isinstance(value, float):
         return f"{value:.{digits}f}"
     return str(value)
@@ -269,6 +271,74 @@ class NumberedTable:
             for c in notes:
                 lines.append(f"- `{c.key}`: {_md_cell(c.note)}")
         return "\n".join(lines) + "\n"
+
+
+class SummaryPage:
+    """Every comparison grouped by section, with counts and a link from each
+    row to the table that computes it; renders as MyST for the book."""
+
+    def __init__(self, digits: int = 4):
+        from .chapters import PAGES, TITLES
+
+        self.groups = [(name, ComparisonTable(collect(name), digits)) for name in sections()]
+        self.pages = PAGES
+        self.titles = TITLES
+
+    def counts(self) -> dict:
+        """Number of comparisons per status, over all sections."""
+        out = {s: 0 for s in STATUSES}
+        for _, t in self.groups:
+            for k, v in t.counts().items():
+                out[k] += v
+        return out
+
+    def __str__(self):
+        lines = [f"{name}: {t.summary()}" for name, t in self.groups]
+        n = self.counts()
+        lines.append(
+            f"all: {sum(n.values())} comparisons: {n['reproduced']} reproduced, "
+            f"{n['differs']} differ, {n['not-attempted']} not attempted"
+        )
+        return "\n".join(lines)
+
+    __repr__ = __str__
+
+    def _repr_markdown_(self):
+        out = []
+        for name, t in self.groups:
+            doc, label = self.pages[name]
+            n = t.counts()
+            out += [
+                f"## {self.titles.get(name, name)}",
+                "",
+                f"{t.summary()}. Computed in {{doc}}`{doc}`, table {{numref}}`{label}`.",
+                "",
+                f"```{{list-table}} {self.titles.get(name, name)}: every comparison",
+                f":name: summary-{name.replace('_', '-')}",
+                ":header-rows: 1",
+                ":class: comparison",
+                ":widths: 28 22 12 12 10 16",
+                "",
+                "* - quantity\n  - where\n  - thesis\n  - this book\n  - status\n  - explanation",
+            ]
+            for c, row in zip(t.comparisons, t.rows(), strict=True):
+                _, where, quantity, thesis_v, book_v, unit, _, status = row
+                unit = f" {unit}" if unit else ""
+                link = f"{{ref}}`{_md_cell(where)} <{label}>`"
+                cells = [
+                    _md_cell(quantity), link, f"{thesis_v}{unit}",
+                    f"{book_v}{unit}" if c.book is not None else book_v,
+                    f"**{status}**", _md_cell(c.note) or "\u2014",
+                ]  # fmt: skip
+                out.append("* - " + "\n  - ".join(cells))
+            out += ["```", ""]
+            del n
+        return "\n".join(out) + "\n"
+
+
+def summary() -> SummaryPage:
+    """All comparisons grouped by section (the book's reproduction summary)."""
+    return SummaryPage()
 
 
 def table(section: str | None = None, digits: int = 4) -> ComparisonTable:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_choice, check_positive
+from ._validation import check_array, check_choice, check_positive
 from .events import mode_intervals
 from .trajectory import Trajectory
 
@@ -88,11 +88,7 @@ def amplitude_spectrum(samples, dt, n_fft=1024, remove_mean=False):
     dt = check_positive("dt", dt)
     if isinstance(n_fft, bool) or not isinstance(n_fft, (int, np.integer)) or n_fft < 2:
         raise ValueError(f"n_fft must be an integer >= 2, got {n_fft!r}")
-    x = np.asarray(samples, dtype=float)[:n_fft]
-    if x.size == 0:
-        raise ValueError("samples must not be empty")
-    if not np.all(np.isfinite(x)):
-        raise ValueError("samples must be finite")
+    x = check_array("samples", samples)[:n_fft]
     n = x.size
     if remove_mean:
         x = x - x.mean()
@@ -109,8 +105,8 @@ def peaks(amplitude, n=None, include_dc=True):
     A peak is a bin higher than both neighbours (the DC bin only needs to be
     higher than bin 1). Ties keep the lower frequency first.
     """
-    a = np.asarray(amplitude, dtype=float)
-    if a.ndim != 1 or a.size < 3:
+    a = check_array("amplitude", amplitude)
+    if a.size < 3:
         raise ValueError("amplitude must be a 1-D spectrum of at least 3 bins")
     inner = np.flatnonzero((a[1:-1] > a[:-2]) & (a[1:-1] > a[2:])) + 1
     idx = inner

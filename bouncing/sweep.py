@@ -131,7 +131,10 @@ def sweep(
     progress : callable, optional
         Called as ``progress(done, total)`` after each chunk.
     """
-    k2 = np.atleast_1d(np.asarray(K2, dtype=float))
+    try:
+        k2 = np.atleast_1d(np.asarray(K2, dtype=float))
+    except (TypeError, ValueError):
+        raise ValueError(f"K2 must be a sequence of stiffness values in N/m, got {K2!r}") from None
     if k2.ndim != 1 or k2.size == 0:
         raise ValueError(f"K2 must be a non-empty 1-D sequence of stiffness values, got {K2!r}")
     if not np.all(np.isfinite(k2)) or np.any(k2 <= 0.0):

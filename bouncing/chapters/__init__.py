@@ -18,6 +18,30 @@ BOOK_ORDER = (
     "appendix_b",
 )
 
+#: Headings of the sections on the summary page.
+TITLES = {
+    "chapter2": "Chapter 2: phase planes",
+    "spring_selection": "Sections 3.2 and 4.2: spring selection",
+    "chapter3": "Chapter 3: natural frequencies",
+    "chapter3_spectra": "Chapter 3: dominant frequencies",
+    "chapter3_relationships": "Section 3.6: corrections and relationships",
+    "damping_study": "Section 4.3: foot damping",
+    "appendix_a": "Appendix A: time step",
+    "appendix_b": "Appendix B: periods",
+}
+
+#: Where each section's comparisons are computed and shown: (page, table label).
+PAGES = {
+    "chapter2": ("chapter2", "tab-ch2-verdicts"),
+    "spring_selection": ("spring_selection", "tab-spring-selection"),
+    "chapter3": ("chapter3", "tab-natural"),
+    "chapter3_spectra": ("chapter3", "tab-ch3-spectra"),
+    "chapter3_relationships": ("chapter3", "tab-ch3-relationships"),
+    "damping_study": ("damping_study", "tab-damping"),
+    "appendix_a": ("appendix_a", "tab-a"),
+    "appendix_b": ("appendix_b", "tab-b-periods"),
+}
+
 __all__ = [
     "chapter2",
     "spring_selection",
@@ -26,4 +50,6 @@ __all__ = [
     "appendix_a",
     "appendix_b",
     "BOOK_ORDER",
+    "PAGES",
+    "TITLES",
 ]

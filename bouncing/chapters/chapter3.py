@@ -270,6 +270,21 @@ def _symbol(table, mode):
     return _SYMBOL[(table["system"], mode)]
 
 
+def _listed_note(row, mine, n) -> str:
+    notes = []
+    if row.get("corrected"):
+        notes.append(
+            f"thesis value corrected from the printed {row['printed']} ({row['correction_id']})"
+        )
+    if not _within(mine, row["f_hz"], BIN_TOLERANCE):
+        notes.append(
+            f"not among this book's {n} strongest peaks within one bin (nearest {mine:.4f} Hz): "
+            "the thesis does not say how it chose the peaks it lists, and the weak peaks of "
+            "a chaotic spectrum move with the arithmetic"
+        )
+    return "; ".join(notes)
+
+
 @register("chapter3_spectra")
 def spectra_comparisons() -> list[Comparison]:
     """Every frequency of the dominant-frequency tables, and each starred one."""
@@ -297,8 +312,7 @@ def spectra_comparisons() -> list[Comparison]:
                         tolerance=tol,
                         tolerance_reason=reason,
                         thesis_printed=row["printed"] if row.get("corrected") else None,
-                        note=(f"thesis value corrected ({row['correction_id']})"
-                              if row.get("corrected") else ""),
+                        note=_listed_note(row, mine, len(data["rows"])),
                     )
                 )  # fmt: skip
             items.append(

@@ -1,0 +1,127 @@
+"""Every public function rejects invalid input with a ValueError naming the
+parameter: negative, zero, NaN, inf, wrong types, empty ranges."""
+
+import math
+
+import numpy as np
+import pytest
+
+from bouncing import (
+    OneDOF,
+    TwoDOF,
+    analytic,
+    damping,
+    indicators,
+    integrate,
+    max_stable_dt,
+    measures,
+    mode_intervals,
+    natural_frequencies,
+    reproduce,
+    simulate,
+    spectrum,
+    sweep,
+    switch_times,
+    thesis,
+)
+
+S = TwoDOF(K2=1000.0)
+NAN, INF = math.nan, math.inf
+
+
+def _traj():
+    return simulate(S, 0.5, 1.0)
+
+
+CASES = [
+    # (name of the call, callable, parameter the message must name)
+    ("OneDOF M negative", lambda: OneDOF(M=-1.0, K=1.0), "M"),
+    ("OneDOF K zero", lambda: OneDOF(M=1.0, K=0.0), "K"),
+    ("OneDOF C nan", lambda: OneDOF(M=1.0, K=1.0, C=NAN), "C"),
+    ("OneDOF g inf", lambda: OneDOF(M=1.0, K=1.0, g=INF), "g"),
+    ("OneDOF M string", lambda: OneDOF(M="1", K=1.0), "M"),
+    ("OneDOF contact law", lambda: OneDOF(M=1.0, K=1.0, contact_law=3), "contact_law"),
+    ("TwoDOF K2 negative", lambda: TwoDOF(K2=-1.0), "K2"),
+    ("TwoDOF M2 zero", lambda: TwoDOF(K2=1.0, M2=0.0), "M2"),
+    ("TwoDOF K1 inf", lambda: TwoDOF(K2=1.0, K1=INF), "K1"),
+    ("TwoDOF C2 negative", lambda: TwoDOF(K2=1.0, C2=-1.0), "C2"),
+    ("TwoDOF K2 list", lambda: TwoDOF(K2=[1.0]), "K2"),
+    ("simulate h negative", lambda: simulate(S, -0.5, 1.0), "h"),
+    ("simulate h zero", lambda: simulate(S, 0.0, 1.0), "h"),
+    ("simulate duration nan", lambda: simulate(S, 0.5, NAN), "duration"),
+    ("simulate dt inf", lambda: simulate(S, 0.5, 1.0, dt=INF), "dt"),
+    ("simulate dt string", lambda: simulate(S, 0.5, 1.0, dt="1e-3"), "dt"),
+    ("simulate dt too coarse", lambda: simulate(S, 0.5, 1.0, dt=0.5), "dt"),
+    ("simulate system", lambda: simulate("system", 0.5, 1.0), "system"),
+    ("simulate save_every", lambda: simulate(S, 0.5, 1.0, save_every=0), "save_every"),
+    ("simulate save_every divisor", lambda: simulate(S, 0.5, 1.0, save_every=7), "save_every"),
+    ("simulate method", lambda: simulate(S, 0.5, 1.0, method=None), "method"),
+    ("integrate x0 short", lambda: integrate(S, [0.0], [0.0, 0.0], 1.0), "x0"),
+    ("integrate v0 nan", lambda: integrate(S, [0.0, 0.0], [NAN, 0.0], 1.0), "v0"),
+    ("max_stable_dt system", lambda: max_stable_dt(None), "system"),
+    ("natural_frequencies system", lambda: natural_frequencies(OneDOF(M=1.0, K=1.0)), "system"),
+    ("static_displacement M", lambda: analytic.static_displacement(-1.0, 1.0), "M"),
+    ("travel_time h", lambda: analytic.travel_time(0.1, NAN), "h"),
+    (
+        "corrected_ground_frequency",
+        lambda: analytic.corrected_ground_frequency(-1.0, 0.1, 0.2),
+        "f_ground",
+    ),
+    ("flight_period h", lambda: analytic.flight_period(-1.0), "h"),
+    ("ground_period system", lambda: analytic.ground_period(S, 0.2), "system"),
+    ("one_dof_motion t", lambda: analytic.one_dof_motion(OneDOF(M=1.0, K=1.0), 0.2, "soon"), "t"),
+    ("switch_times traj", lambda: switch_times([1, 2, 3]), "traj"),
+    ("mode_intervals traj", lambda: mode_intervals(None), "traj"),
+    ("measures traj", lambda: measures.phase_plane_measures("x"), "traj"),
+    (
+        "measures band empty",
+        lambda: measures.phase_plane_measures(_traj(), band=(1.0, 1.0)),
+        "band",
+    ),
+    ("measures spacing", lambda: measures.phase_plane_measures(_traj(), spacing=-0.01), "spacing"),
+    ("thesis_band h", lambda: measures.thesis_band(0.0), "h"),
+    ("sweep K2 empty", lambda: sweep.sweep([], 0.5), "K2"),
+    ("sweep K2 string", lambda: sweep.sweep("stiff", 0.5), "K2"),
+    ("sweep K2 inf", lambda: sweep.sweep([INF], 0.5), "K2"),
+    ("sweep h", lambda: sweep.sweep([100.0], -1.0), "h"),
+    ("parse_range empty", lambda: sweep.parse_range("200:100:5"), "range"),
+    ("parse_range text", lambda: sweep.parse_range(""), "range"),
+    ("count_bounces traj", lambda: damping.count_bounces(None), "traj"),
+    ("settling_time traj", lambda: damping.settling_time(None), "traj"),
+    ("settling_time fraction", lambda: damping.settling_time(_traj(), fraction=0.0), "fraction"),
+    ("with_damping negative", lambda: damping.with_damping(S, -1.0), "C2"),
+    (
+        "critical_damping bracket",
+        lambda: damping.critical_damping(S, 0.5, bracket=(5.0,)),
+        "bracket",
+    ),
+    ("critical_damping tol", lambda: damping.critical_damping(S, 0.5, tol=NAN), "tol"),
+    ("separate mode", lambda: spectrum.separate(_traj(), "air"), "mode"),
+    ("separate every", lambda: spectrum.separate(_traj(), "flight", every=-1), "every"),
+    ("amplitude_spectrum samples", lambda: spectrum.amplitude_spectrum("abc", 0.01), "samples"),
+    ("amplitude_spectrum empty", lambda: spectrum.amplitude_spectrum([], 0.01), "samples"),
+    ("amplitude_spectrum n_fft", lambda: spectrum.amplitude_spectrum([1.0, 2.0], 0.01, 1), "n_fft"),
+    ("peaks amplitude", lambda: spectrum.peaks([[1.0, 2.0, 3.0]]), "amplitude"),
+    ("SpectrumSetting n_fft", lambda: spectrum.SpectrumSetting(n_fft=1024.0), "n_fft"),
+    ("lyapunov d0", lambda: indicators.finite_time_lyapunov(S, 0.5, 10.0, d0=-1.0), "d0"),
+    ("lyapunov system", lambda: indicators.finite_time_lyapunov(3, 0.5, 10.0), "system"),
+    ("thesis table", lambda: thesis.table("0.0"), "number"),
+    ("thesis correction", lambda: thesis.correction(None), "correction_id"),
+    ("reproduce section", lambda: reproduce.collect("nowhere"), "section"),
+]
+
+
+@pytest.mark.parametrize("name, call, parameter", CASES, ids=[c[0] for c in CASES])
+def test_rejects_invalid_input(name, call, parameter):
+    """The call raises ValueError whose message starts with the parameter's name."""
+    with pytest.raises(ValueError) as info:
+        call()
+    message = str(info.value)
+    assert message.split()[0].split("[")[0].rstrip(":") in (parameter, f"{parameter}s"), message
+    assert "Traceback" not in message
+
+
+def test_no_silent_nan_from_a_valid_run():
+    """A valid run never contains a NaN."""
+    tr = _traj()
+    assert np.all(np.isfinite(tr.x)) and np.all(np.isfinite(tr.v))
