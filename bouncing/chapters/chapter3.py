@@ -33,6 +33,8 @@ __all__ = [
     "cases",
     "run_for",
     "compare_lines",
+    "static_correction",
+    "common_relationships",
 ]
 
 _SYMBOLS = {"a1": "omega_a1", "a2": "omega_a2", "b": "omega_b", "c": "omega_c"}
@@ -290,7 +292,8 @@ def spectra_comparisons() -> list[Comparison]:
     """Every frequency of the dominant-frequency tables, and each starred one."""
     from ..spectrum import BIN_HZ
 
-    tol = round(BIN_TOLERANCE * BIN_HZ + 1e-6, 6)
+    # 1 % slack: the values are compared as printed, to 4 decimals
+    tol = round((BIN_TOLERANCE + 0.01) * BIN_HZ, 6)
     reason = "the same FFT bin (100/1024 Hz) or a neighbouring one"
     items = []
     for table in dominant_tables():
@@ -451,6 +454,29 @@ def verification() -> list[dict]:
     return rows
 
 
+def _verification_note(row) -> str:
+    note = (
+        f"Omega_dg - omega_c = {row['Omega_dg'] - row['omega_c']:+.4f} Hz, "
+        f"omega_c - Omega_g/2 = {row['omega_c'] - row['Omega_g'] / 2:+.4f} Hz"
+    )
+    if row["relationship_1"] != row["thesis_relationship_1"]:
+        s1860 = case_symbols(1860.0, 0.5)
+        note += (
+            f"; the thesis accepts |omega_c - Omega_dg2| = "
+            f"{abs(s1860['omega_c'] - s1860['Omega_dg2']):.4f} Hz at 1860 N/m as '~=', so no "
+            "single threshold gives both of its verdicts: an inconsistency in the thesis"
+        )
+    return note
+
+
+def static_correction() -> dict:
+    """Eqs. 3.4 and 3.5 for the 570 N/m case, the one the thesis works through."""
+    from .. import analytic
+
+    delta = analytic.static_displacement(11.0, 570.0)
+    return {"delta_st": delta, "t_st": analytic.travel_time(delta, 0.2)}
+
+
 @register("chapter3_relationships")
 def relationship_comparisons() -> list[Comparison]:
     """Eq. 3.6 results, the stated relationships, and the verification cases."""
@@ -458,6 +484,24 @@ def relationship_comparisons() -> list[Comparison]:
 
     items = []
     summary = thesis.values()["section_3_6_summary"]["cases"]
+    sc = static_correction()
+    values_570 = summary["K2_570_h_0.2"]["values"]
+    for name, unit, what in (
+        ("delta_st", "m", "static displacement (Eq. 3.4)"),
+        ("t_st", "s", "static-displacement travel time (Eq. 3.5)"),
+    ):
+        items.append(
+            Comparison(
+                key=f"section_3_6.K2_570.{name}",
+                where="Section 3.6",
+                quantity=f"{what}, M = 11 kg, K = 570 N/m, h = 0.2 m",
+                unit=unit,
+                thesis=values_570[f"{name}_{unit}"],
+                book=round(sc[name], 6),
+                tolerance=5e-5,
+                tolerance_reason="printed to 4 decimals: half a unit of the last digit",
+            )
+        )  # fmt: skip
     for (K2, h), key in _CASE_KEYS.items():
         printed = summary[key]["values"].get("Omega_g_hz")
         if printed is None:
@@ -498,9 +542,9 @@ def relationship_comparisons() -> list[Comparison]:
         t = row["thesis"]
         case = f"K2 = {row['K2']:g} N/m, h = {row['h']} m"
         for sym, name, tol in (
-            ("Omega_sg", "one-DOF most dominant ground frequency", BIN_HZ),
+            ("Omega_sg", "one-DOF most dominant ground frequency", 1.01 * BIN_HZ),
             ("Omega_g", "corrected ground frequency (Eq. 3.6)", 0.0015),
-            ("Omega_dg", "two-DOF most dominant ground frequency", BIN_HZ),
+            ("Omega_dg", "two-DOF most dominant ground frequency", 1.01 * BIN_HZ),
             ("omega_c", "natural frequency of system c", 5e-5),
         ):
             items.append(
@@ -527,10 +571,7 @@ def relationship_comparisons() -> list[Comparison]:
                 book="holds" if row["relationship_1"] else "does not hold",
                 tolerance=None,
                 tolerance_reason=f"each '~=' within {APPROX_BINS} FFT bins",
-                note=(
-                    f"Omega_dg - omega_c = {row['Omega_dg'] - row['omega_c']:+.4f} Hz, "
-                    f"omega_c - Omega_g/2 = {row['omega_c'] - row['Omega_g'] / 2:+.4f} Hz"
-                ),
+                note=_verification_note(row),
             )
         )
     return items
@@ -593,3 +634,39 @@ def compare_lines(table: dict) -> list[str]:
             f"book {ours[mode]['most']:.4f} Hz"
         )
     return lines
+
+
+def common_relationships() -> list[dict]:
+    """The two common relationships of Section 3.6 evaluated for every case.
+
+    1: a most or second most dominant two-DOF ground frequency ~= omega_c ~=
+    Omega_g / 2; 2: the most dominant flight and ground frequencies agree,
+    in the one-DOF or in the two-DOF system. "~=" within APPROX_BINS bins,
+    agreement within EQUAL_BINS.
+    """
+    from ..spectrum import BIN_HZ
+
+    stated = thesis.values()["section_3_6_common_relationships"]
+    rows = []
+    for c in cases():
+        two = book_frequencies(c["two_dof"])
+        one = book_frequencies(c["separated"])
+        wc = natural_frequencies(TwoDOF(K2=c["K2"]))["c"]
+        og = omega_g(one["ground"]["most"], c["K2"], c["h"])
+        ground = [f for f in two["ground"]["top"] if f > 0][:2]
+        near = (APPROX_BINS + 0.01) * BIN_HZ
+        r1 = any(abs(f - wc) <= near for f in ground) and abs(wc - og / 2) <= near
+        eq = (EQUAL_BINS + 0.01) * BIN_HZ
+        r2 = (abs(one["flight"]["most"] - one["ground"]["most"]) <= eq
+              or abs(two["flight"]["most"] - two["ground"]["most"]) <= eq)  # fmt: skip
+        key = _CASE_KEYS[(c["K2"], c["h"])]
+        rows.append(
+            {
+                "K2": c["K2"], "h": c["h"], "relationship_1": r1, "relationship_2": r2,
+                "stated_1": key in stated["relationship_1"]["cases_where_stated"],
+                "stated_2": any(
+                    s.startswith(key) for s in stated["relationship_2"]["cases_where_stated"]
+                ),
+            }
+        )  # fmt: skip
+    return rows

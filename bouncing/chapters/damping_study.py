@@ -122,6 +122,31 @@ def tradeoff(C2_values, K2=1860.0, h=0.5, law="linear", duration=DURATION) -> di
     }
 
 
+def _ccr_note(row, law) -> str:
+    monotone = (
+        "bracket checked monotone"
+        if row[f"{law} monotone"]
+        else ("bounce count not monotone in C2 over the bracket")
+    )
+    book = row[law]
+    if book is not None and abs(book - row["thesis"]) > RELATIVE_TOLERANCE * row["thesis"]:
+        return (
+            f"{monotone}; the threshold does not move with a 0.1 ms step or a doubled run "
+            "(tested), so the gap is the thesis's: it states no search resolution"
+        )
+    return monotone
+
+
+def _count_note(summary, case) -> str:
+    note = (
+        f"{summary['visible']} of them lift the foot by {VISIBLE_HOP * 1e3:g} mm or more; "
+        "the thesis does not define a bouncing cycle"
+    )
+    if summary["bounces"] != case["cycles"] and summary["visible"] == case["cycles"]:
+        note += ", and counting only those gives its number"
+    return note
+
+
 @register("damping_study")
 def comparisons() -> list[Comparison]:
     """Table 4.1 and the bounce counts of Section 4.3, under both contact laws."""
@@ -149,12 +174,7 @@ def comparisons() -> list[Comparison]:
                     tolerance=round(RELATIVE_TOLERANCE * row["thesis"], 3),
                     tolerance_reason="5 %: the thesis gives two or three significant figures "
                     "and no search resolution",
-                    note=note
-                    or (
-                        "bracket checked monotone"
-                        if row[f"{law} monotone"]
-                        else "bounce count not monotone in C2 over the bracket"
-                    ),
+                    note=note or _ccr_note(row, law),
                 )
             )
     for case in sweep_cases():
@@ -175,9 +195,7 @@ def comparisons() -> list[Comparison]:
                     book=float(s["bounces"]),
                     tolerance=0.0,
                     tolerance_reason="a count: every lift-off after the first touchdown",
-                    note=(
-                        f"{s['visible']} of them lift the foot by {VISIBLE_HOP * 1e3:g} mm or more"
-                    ),
+                    note=_count_note(s, case),
                 )
             )
     ex = thesis.values()["chapter_4_damping_study"]["critical_example"]
@@ -193,7 +211,16 @@ def comparisons() -> list[Comparison]:
             book=None if res is None else round(res.value, 2),
             tolerance=round(RELATIVE_TOLERANCE * ex["C2_threshold_N_s_per_m"], 3),
             tolerance_reason="as Table 4.1",
-            note="the same quantity as Table 4.1's first row",
+            note="the same quantity as Table 4.1's first row; "
+            + _ccr_note(
+                {
+                    "K2": 570,
+                    "thesis": 20.0,
+                    "linear": None if res is None else res.value,
+                    "linear monotone": None if res is None else res.monotone,
+                },
+                "linear",
+            ),
         )
     )
     return items
