@@ -18,7 +18,10 @@ from .trajectory import Trajectory
 
 __all__ = ["simulate", "integrate", "max_stable_dt", "MODE_SELECTIONS", "METHODS"]
 
-METHODS = ("rk4",)
+#: "rk4": the thesis's fixed-step method; "exact": closed-form propagation of
+#: each linear mode with switch times found to machine precision
+#: (:mod:`bouncing.exact`), sampled on the same grid.
+METHODS = ("rk4", "exact")
 
 #: How an RK4 step picks the mode. "stage" (the default) evaluates the
 #: contact condition in the right-hand side at every stage; "step" decides
@@ -102,9 +105,12 @@ def integrate(
         ``floor(duration / dt) * dt``.
     dt : float, optional
         Time step in s; must not exceed :func:`max_stable_dt`.
-    method : {"rk4"}, optional
-        Integrator: the classical fourth-order Runge-Kutta method with a fixed
-        step, as in the thesis.
+    method : {"rk4", "exact"}, optional
+        ``"rk4"``: the classical fourth-order Runge-Kutta method with a fixed
+        step, as in the thesis. ``"exact"``: each mode propagated in closed
+        form and every switch located to machine precision
+        (:mod:`bouncing.exact`); ``dt`` is then only the sampling interval and
+        the switch times are in ``Trajectory.options["events"]``.
     mode_selection : {"stage", "step"}, optional
         How an RK4 step chooses between flight and ground mode: ``"stage"``
         (default) tests the contact condition at each of the four stages, as a
@@ -124,9 +130,11 @@ def integrate(
     check_system(system)
     check_choice("method", method, METHODS)
     check_choice("mode_selection", mode_selection, MODE_SELECTIONS)
-    duration, dt, n_steps = check_step(system, duration, dt)
     x0 = _state_vector("x0", x0, system.dof)
     v0 = _state_vector("v0", v0, system.dof)
+    if method == "exact":
+        return _integrate_exact(system, x0, v0, duration, dt, save_every)
+    duration, dt, n_steps = check_step(system, duration, dt)
     save_every = _check_save_every(save_every, n_steps)
     x, v = propagate(system, x0, v0, dt, n_steps, mode_selection == "stage", save_every)
     t = np.arange(x.shape[0]) * (dt * save_every)
@@ -141,6 +149,31 @@ def integrate(
         dt=dt * save_every,
         method=method,
         options={"mode_selection": mode_selection, "step": dt, "save_every": save_every},
+    )
+
+
+def _integrate_exact(system, x0, v0, duration, dt, save_every):
+    from .exact import simulate_exact
+
+    duration = check_positive("duration", duration)
+    dt = check_positive("dt", dt)
+    if dt > duration:
+        raise ValueError(f"dt must be <= duration ({duration!r} s), got {dt!r}")
+    n_steps = int(math.floor(duration / dt + 1e-9))
+    save_every = _check_save_every(save_every, n_steps)
+    step = dt * save_every
+    t, states, contact, events = simulate_exact(system, x0 + v0, n_steps * dt, step)
+    dof = system.dof
+    return Trajectory(
+        t=t,
+        x=np.ascontiguousarray(states[:, :dof]),
+        v=np.ascontiguousarray(states[:, dof:]),
+        contact=contact,
+        system=system,
+        h=None,
+        dt=step,
+        method="exact",
+        options={"events": events, "save_every": save_every, "step": dt},
     )
 
 

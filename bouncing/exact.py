@@ -1,0 +1,346 @@
+"""Exact event-driven simulation.
+
+Each mode is linear with constant forcing, so within a mode the motion has a
+closed form: in ground mode a sum of exponentials about the static
+equilibrium (eigen-decomposition of the mode matrix), in flight a free fall
+of the centre of mass plus the leg oscillation (two-DOF) or a parabola
+(one-DOF). A switch happens where the contact function
+
+    e = x_c                              (linear contact law, or no damping)
+    e = max(x_c, x_c + (C / K) v_c)      (no-tension law with a damper)
+
+changes sign (ground mode is e <= 0; x_c is the contact coordinate, x or
+x2). Switch times are found by scanning the closed form on a fine grid and
+bisecting to machine precision. No double crossing is missed: between two
+scan points where e keeps its sign, e cannot reach zero when the scan
+points lie farther from zero than ``a_max * delta**2 / 8``, with ``a_max`` a
+bound on |e''| over the interval taken from the closed form; otherwise the
+segment is refined.
+"""
+
+from __future__ import annotations
+
+import cmath
+import math
+from functools import lru_cache
+
+import numpy as np
+
+from .models import mode_matrix
+
+__all__ = ["simulate_exact", "ModeFlow"]
+
+_EPS = np.finfo(float).eps
+#: Two switches closer than this (s) are not told apart.
+MIN_GAP = 1e-9
+
+
+@lru_cache(maxsize=256)
+def _ground_modes(system):
+    """Static equilibrium and eigen-decomposition of the ground-mode matrix."""
+    a = mode_matrix(system, True)
+    b = np.zeros(2 * system.dof)
+    b[system.dof :] = -system.g
+    lam, vec = np.linalg.eig(a)
+    return -np.linalg.solve(a, b), lam, vec, np.linalg.inv(vec)
+
+
+class ModeFlow:
+    """Closed-form flow of one mode of a system, started from a state ``y0``.
+
+    ``state(tau)`` returns the states (rows: x..., v...) at the times ``tau``
+    (an array, s, from the start); ``curvature_bound(T)`` bounds the second
+    derivative of the contact function's parts over ``[0, T]``.
+    """
+
+    def __init__(self, system, ground: bool, y0):
+        self.system = system
+        self.ground = ground
+        self.dof = system.dof
+        self.y0 = np.asarray(y0, dtype=float)
+        s = system
+        if ground:
+            self.y_eq, self.lam, self.vec, inv = _ground_modes(s)
+            d = self.y0 - self.y_eq
+            n = 2 * self.dof
+            # modal coordinates, summed in a fixed order (no BLAS)
+            self.coef = np.array(
+                [sum(inv[i, j] * d[j] for j in range(n)) for i in range(n)], dtype=complex
+            )
+        elif self.dof == 2:
+            m = s.M1 + s.M2
+            x1, x2, v1, v2 = self.y0
+            self.m = m
+            self.xc, self.vc = (s.M1 * x1 + s.M2 * x2) / m, (s.M1 * v1 + s.M2 * v2) / m
+            self.w = math.sqrt(s.K1 * m / (s.M1 * s.M2))
+            self.r0, self.u0 = x1 - x2, v1 - v2
+
+    def contact_at(self, tau: float):
+        """Contact coordinate and velocity at one time, in plain Python floats
+        (the root finder's hot path: no array overhead)."""
+        c = self.dof - 1
+        if self.ground:
+            if not hasattr(self, "_wl"):
+                self._wl = [
+                    (complex(self.vec[c, k] * self.coef[k]),
+                     complex(self.vec[c + self.dof, k] * self.coef[k]), complex(self.lam[k]))
+                    for k in range(2 * self.dof)
+                ]  # fmt: skip
+            xs = vs = 0.0
+            for wx, wv, lam in self._wl:  # fixed order
+                ex = cmath.exp(lam * tau)
+                xs += (wx * ex).real
+                vs += (wv * ex).real
+            return float(self.y_eq[c]) + xs, float(self.y_eq[c + self.dof]) + vs
+        g = self.system.g
+        if self.dof == 1:
+            x0, v0 = float(self.y0[0]), float(self.y0[1])
+            return x0 + v0 * tau - 0.5 * g * tau * tau, v0 - g * tau
+        f = self.system.M1 / self.m
+        sn, cs = math.sin(self.w * tau), math.cos(self.w * tau)
+        r = self.r0 * cs + self.u0 / self.w * sn
+        u = -self.r0 * self.w * sn + self.u0 * cs
+        return (
+            self.xc + self.vc * tau - 0.5 * g * tau * tau - f * r,
+            self.vc - g * tau - f * u,
+        )
+
+    def contact_rows(self, tau):
+        """Contact coordinate and its velocity at times ``tau``: only the two
+        rows the switch test needs (the scan's hot path)."""
+        tau = np.atleast_1d(np.asarray(tau, dtype=float))
+        c = self.dof - 1
+        if self.ground:
+            if not hasattr(self, "_w"):
+                self._w = (self.vec[c, :] * self.coef, self.vec[c + self.dof, :] * self.coef)
+            ex = np.exp(self.lam[:, None] * tau[None, :])
+            out = []
+            for w in self._w:
+                acc = np.zeros(tau.size, dtype=complex)
+                for k in range(2 * self.dof):  # fixed order, elementwise: no BLAS
+                    acc = acc + w[k] * ex[k]
+                out.append(acc.real)
+            return self.y_eq[c] + out[0], self.y_eq[c + self.dof] + out[1]
+        g = self.system.g
+        if self.dof == 1:
+            x0, v0 = self.y0
+            return x0 + v0 * tau - 0.5 * g * tau * tau, v0 - g * tau
+        f = self.system.M1 / self.m  # the foot's share of the leg oscillation
+        sn, cs = np.sin(self.w * tau), np.cos(self.w * tau)
+        r = self.r0 * cs + self.u0 / self.w * sn
+        u = -self.r0 * self.w * sn + self.u0 * cs
+        return (
+            self.xc + self.vc * tau - 0.5 * g * tau * tau - f * r,
+            self.vc - g * tau - f * u,
+        )
+
+    def state(self, tau) -> np.ndarray:
+        """States at times ``tau`` (s), shape (len(tau), 2 dof)."""
+        tau = np.atleast_1d(np.asarray(tau, dtype=float))
+        if self.ground:
+            out = np.empty((tau.size, 2 * self.dof))
+            modes = self.coef[:, None] * np.exp(self.lam[:, None] * tau[None, :])
+            for row in range(2 * self.dof):
+                acc = np.zeros(tau.size, dtype=complex)
+                for k in range(2 * self.dof):  # fixed order, elementwise: no BLAS
+                    acc = acc + self.vec[row, k] * modes[k]
+                out[:, row] = self.y_eq[row] + acc.real
+            return out
+        g = self.system.g
+        if self.dof == 1:
+            x0, v0 = self.y0
+            return np.column_stack([x0 + v0 * tau - 0.5 * g * tau * tau, v0 - g * tau])
+        s = self.system
+        xc = self.xc + self.vc * tau - 0.5 * g * tau * tau
+        vc = self.vc - g * tau
+        c, sn = np.cos(self.w * tau), np.sin(self.w * tau)
+        r = self.r0 * c + self.u0 / self.w * sn
+        u = -self.r0 * self.w * sn + self.u0 * c
+        return np.column_stack(
+            [xc + s.M2 / self.m * r, xc - s.M1 / self.m * r, vc + s.M2 / self.m * u,
+             vc - s.M1 / self.m * u]
+        )  # fmt: skip
+
+    def curvature_bound(self, T: float, order: int = 2) -> float:
+        """Bound on |d^order x_c / dt^order| over [0, T]."""
+        c = self.dof - 1
+        if self.ground:
+            amp = np.abs(self.vec[c, :] * self.coef) * np.abs(self.lam) ** order
+            grow = np.exp(np.maximum(self.lam.real, 0.0) * T)
+            return float(np.sum(amp * grow))
+        g = self.system.g
+        if self.dof == 1:
+            return g if order == 2 else 0.0
+        s = self.system
+        amp = math.hypot(self.r0, self.u0 / self.w) * s.M1 / self.m
+        return (g if order == 2 else 0.0) + amp * self.w**order
+
+
+def _contact_parts(system):
+    """(stiffness, damping) of the contact spring, and whether the law clips."""
+    if system.dof == 1:
+        k, c = system.K, system.C
+    else:
+        k, c = system.K2, system.C2
+    return k, c, system.contact_law == "no-tension" and c > 0.0
+
+
+def _e(states, dof, k, c, clip):
+    """Contact function of states (rows x..., v...)."""
+    xc = states[:, dof - 1]
+    if not clip:
+        return xc
+    return np.maximum(xc, xc + (c / k) * states[:, 2 * dof - 1])
+
+
+def _ef(flow, taus, k, c, clip):
+    """Contact function along a flow at times ``taus``."""
+    xc, vc = flow.contact_rows(taus)
+    if not clip:
+        return xc
+    return np.maximum(xc, xc + (c / k) * vc)
+
+
+def _next_switch(flow, horizon, k, c, clip, scan):
+    """First time in (0, horizon] where the contact function leaves the
+    current mode's side, or None."""
+    ground = flow.ground
+    a2 = flow.curvature_bound(horizon, 2)
+    a3 = flow.curvature_bound(horizon, 3) if clip else 0.0
+    bound = a2 + (c / k) * a3 if clip else a2  # bounds |f''| of both parts
+
+    def wrong(vals):  # on the other mode's side
+        return vals > 0.0 if ground else vals <= 0.0
+
+    def safe(lo_v, hi_v, width):
+        """Segments proven free of a crossing (arrays or scalars)."""
+        margin = bound * width * width / 8.0
+        if ground:
+            return np.maximum(lo_v, hi_v) + margin < 0.0
+        return np.minimum(lo_v, hi_v) - margin > 0.0
+
+    # a short first step, proven on the right side from the initial slope of
+    # x_c; two switches closer than MIN_GAP are not resolved
+    e0 = _ef(flow, [0.0], k, c, clip)[0]
+    slope = abs(float(flow.contact_rows([0.0])[1][0]))
+    start = 0.0
+    if abs(e0) < 1e-9:
+        start = min(scan, slope / bound) if (bound > 0.0 and slope > 0.0) else 0.0
+        start = max(start, MIN_GAP)
+    t0 = start
+    while t0 < horizon:
+        n = 256
+        taus = t0 + scan * np.arange(n + 1)
+        if taus[-1] >= horizon:  # the last chunk ends exactly at the horizon
+            taus = np.append(taus[taus < horizon], horizon)
+        vals = _ef(flow, taus, k, c, clip)
+        bad = np.flatnonzero(wrong(vals))
+        first_bad = bad[0] if bad.size else None
+        stop = first_bad if first_bad is not None else vals.size - 1
+        # segments before the first sign change must be proven free of crossings
+        ok = safe(vals[:stop], vals[1 : stop + 1], np.diff(taus[: stop + 1]))
+        for j in np.flatnonzero(~ok):
+            found = _refine(flow, taus[j], taus[j + 1], k, c, clip, wrong, safe, 0)
+            if found is not None:
+                return _bisect(flow, found[0], found[1], k, c, clip, wrong)
+        if first_bad is not None:
+            if first_bad == 0:
+                return _bisect(flow, 0.0, taus[0], k, c, clip, wrong) if taus[0] > 0 else 0.0
+            return _bisect(flow, taus[first_bad - 1], taus[first_bad], k, c, clip, wrong)
+        t0 = taus[-1]
+        if taus[-1] >= horizon:
+            break
+    return None
+
+
+def _refine(flow, a, b, k, c, clip, wrong, safe, depth):
+    """Search [a, b] for a point on the wrong side; return a bracket or None."""
+    taus = np.linspace(a, b, 9)
+    vals = _ef(flow, taus, k, c, clip)
+    bad = np.flatnonzero(wrong(vals))
+    if bad.size:
+        i = bad[0]
+        return (taus[i - 1], taus[i]) if i > 0 else (a, taus[0])
+    if depth >= 30:
+        return None  # a grazing contact closer than the refinement resolves
+    ok = safe(vals[:-1], vals[1:], np.diff(taus))
+    for j in np.flatnonzero(~ok):
+        found = _refine(flow, taus[j], taus[j + 1], k, c, clip, wrong, safe, depth + 1)
+        if found is not None:
+            return found
+    return None
+
+
+def _bisect(flow, a, b, k, c, clip, wrong):
+    """Locate the switch in [a, b] (a on the right side, b on the wrong one)
+    to machine precision: one 64-section, then Brent's method on the closed
+    form; return the first time found on the wrong side."""
+    from scipy.optimize import brentq
+
+    taus = np.linspace(a, b, 65)
+    bad = np.flatnonzero(wrong(_ef(flow, taus, k, c, clip)))
+    i = bad[0] if bad.size else 64
+    if i == 0:
+        return a
+    a, b = taus[i - 1], taus[i]
+
+    ratio = c / k
+
+    def f(tau):
+        xc, vc = flow.contact_at(float(tau))
+        return max(xc, xc + ratio * vc) if clip else xc
+
+    fa, fb = f(a), f(b)
+    if fa == 0.0 or fb == 0.0 or np.sign(fa) == np.sign(fb):
+        root = b  # touching zero: the wrong-side end is the switch
+    else:
+        root = brentq(f, a, b, xtol=1e-16, rtol=4.0 * _EPS, maxiter=200)
+    # step to the first float on the wrong side (at most a few ulps away)
+    for _ in range(64):
+        if wrong(f(root)) or root >= b:
+            return min(root, b)
+        root = np.nextafter(root, np.inf)
+    return b
+
+
+def simulate_exact(system, y0, duration, dt):
+    """Exact event-driven run sampled every ``dt`` from state ``y0``.
+
+    Returns ``(t, states, contact, events)``: sample times, states (rows
+    x..., v...), ground-mode flags and the switch times.
+    """
+    dof = system.dof
+    k, c, clip = _contact_parts(system)
+    n = int(math.floor(duration / dt + 1e-9))
+    t_grid = np.arange(n + 1) * dt
+    states = np.empty((n + 1, 2 * dof))
+    y = np.asarray(y0, dtype=float).copy()
+    e0 = _e(y[None, :], dof, k, c, clip)[0]
+    ground = bool(e0 <= 0.0)
+    # the fastest angular frequency of either mode sets the scan spacing
+    w_max = max(
+        float(np.max(np.abs(np.linalg.eigvals(mode_matrix(system, g))))) for g in (True, False)
+    )
+    scan = 0.25 / w_max  # a fraction of the fastest period; refinement handles near-zeros
+    t = 0.0
+    events = []
+    filled = 0
+    while True:
+        flow = ModeFlow(system, ground, y)
+        tau = _next_switch(flow, t_grid[-1] - t, k, c, clip, scan)
+        end = t_grid[-1] if tau is None else t + tau
+        # samples in [t, end): by the closed form of this mode
+        upto = int(np.searchsorted(t_grid, end, side="left"))
+        if tau is None:
+            upto = n + 1
+        if upto > filled:
+            states[filled:upto] = flow.state(t_grid[filled:upto] - t)
+            filled = upto
+        if tau is None:
+            break
+        y = flow.state([tau])[0]
+        t = end
+        events.append(t)
+        ground = not ground
+    contact = _e(states, dof, k, c, clip) <= 0.0
+    return t_grid, states, contact, np.array(events)

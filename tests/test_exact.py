@@ -1,0 +1,82 @@
+"""Tests of bouncing.exact: the event-driven closed-form solver."""
+
+import math
+
+import numpy as np
+import pytest
+
+from bouncing import OneDOF, TwoDOF, analytic, simulate, thesis
+from bouncing.reference import solve_ivp_drop
+
+
+def test_one_dof_matches_the_closed_form():
+    """The exact one-DOF drop equals Appendix B's motion to 1e-12 m over 14 s."""
+    s = OneDOF(M=11.0, K=570.0)
+    tr = simulate(s, 0.2, 14.0, method="exact")
+    xa, va = analytic.one_dof_motion(s, 0.2, tr.t)
+    assert np.max(np.abs(tr.x[:, 0] - xa)) < 1e-12
+    ev = tr.options["events"]
+    assert ev[0] == pytest.approx(analytic.ground_period(s, 0.2), abs=1e-13)
+
+
+def test_energy_is_conserved_over_100_s():
+    """The undamped two-DOF energy is conserved to 1e-11 relative over 100 s."""
+    tr = simulate(TwoDOF(K2=1860.0), 0.5, 100.0, method="exact")
+    e = tr.energy()
+    assert np.max(np.abs(e - e[0])) / e[0] < 1e-11
+
+
+CASES = sorted({(t["K2_N_per_m"], t["h_m"]) for t in (thesis.table(n)["case"] for n in (
+    "3.2", "3.6", "3.11", "3.15", "3.20", "3.24"))})  # fmt: skip
+
+
+@pytest.mark.parametrize("k2, h", CASES)
+def test_agrees_with_solve_ivp_dop853(k2, h):
+    """Exact and DOP853 (rtol = atol = 1e-12, contact events) agree to 1e-8 m over 5 s."""
+    s = TwoDOF(K2=float(k2))
+    ex = simulate(s, h, 5.0, method="exact")
+    _, ref, events = solve_ivp_drop(s, h, 5.0)
+    assert np.max(np.abs(ex.x - ref[:, :2])) < 1e-8
+    assert np.allclose(ex.options["events"], events, atol=1e-9)
+
+
+def test_rk4_converges_to_the_exact_solution():
+    """RK4's error against the exact run falls about like dt^2 across contacts."""
+    s = TwoDOF(K2=1900.0)
+    ex = simulate(s, 0.2, 2.0, method="exact", dt=4e-3)
+    errs = []
+    dts = [4e-3, 2e-3, 1e-3, 5e-4]
+    for dt in dts:
+        run = simulate(s, 0.2, 2.0, dt=dt, save_every=int(round(4e-3 / dt)))
+        errs.append(np.max(np.abs(run.x - ex.x)))
+    slope = np.polyfit(np.log(dts), np.log(errs), 1)[0]
+    assert 1.6 < slope < 2.6, slope
+
+
+@pytest.mark.parametrize("law", ["linear", "no-tension"])
+def test_damped_runs_are_the_limit_of_fine_rk4(law):
+    """With damping (both laws) RK4 converges to the exact run: within 1e-6 m at 1 us,
+    at least 3x closer than at 10 us (the force jump leaves RK4 first order)."""
+    s = TwoDOF(K2=1860.0, C2=25.0, contact_law=law)
+    ex = simulate(s, 0.5, 3.0, method="exact")
+    e10 = np.max(np.abs(simulate(s, 0.5, 3.0, dt=1e-5, save_every=100).x - ex.x))
+    e1 = np.max(np.abs(simulate(s, 0.5, 3.0, dt=1e-6, save_every=1000).x - ex.x))
+    assert e1 < 1e-6 and e1 < e10 / 3
+
+
+def test_no_double_crossing_is_missed():
+    """A foot that grazes the ground between samples is still caught."""
+    s = OneDOF(M=1.0, K=1.0e4)  # a 16 Hz bounce: contacts shorter than the 50 ms grid
+    tr = simulate(s, 0.01, 1.0, dt=0.05, method="exact")
+    tg, tf = analytic.ground_period(s, 0.01), analytic.flight_period(0.01)
+    expected = int(1.0 // (tg + tf)) * 2 + (1.0 % (tg + tf) > tg)
+    assert len(tr.options["events"]) == expected
+
+
+def test_exact_rejects_bad_input():
+    """The exact method checks its arguments like RK4."""
+    with pytest.raises(ValueError, match="dt must be > 0"):
+        simulate(TwoDOF(K2=1000.0), 0.5, 1.0, dt=0.0, method="exact")
+    with pytest.raises(ValueError, match="h must be > 0"):
+        simulate(TwoDOF(K2=1000.0), -0.5, 1.0, method="exact")
+    assert math.isfinite(simulate(TwoDOF(K2=1000.0), 0.5, 0.01, method="exact").x[-1, 0])
