@@ -4,7 +4,7 @@ A reproducible edition of a thesis on chaotic bouncing spring-mass systems.
 The public API is re-exported here; see the book for the science.
 """
 
-from . import analytic, events, indicators, plotting, reproduce, thesis
+from . import analytic, events, exact, indicators, lyapunov, plotting, reproduce, thesis
 from .events import ModeIntervals, mode_intervals, switch_times
 from .integrators import MODE_SELECTIONS, integrate, max_stable_dt, simulate
 from .models import OneDOF, TwoDOF, natural_frequencies
@@ -28,6 +28,8 @@ __all__ = [
     "reproduce",
     "indicators",
     "plotting",
+    "exact",
+    "lyapunov",
 ]
 
 __version__ = "0.1.0"
