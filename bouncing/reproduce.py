@@ -164,7 +164,7 @@ class ComparisonTable:
                 _fmt(c.thesis, d),
                 _fmt(c.book, d),
                 c.unit,
-                _fmt(c.tolerance, d) if c.tolerance is not None else "equal",
+                f"{c.tolerance:.3g}" if c.tolerance is not None else "equal",
                 c.status,
             )
             for c in self.comparisons
