@@ -8,6 +8,7 @@ parts:
       - file: book/spring_selection
       - file: book/chapter3
       - file: book/damping_study
+      - file: book/beyond
   - caption: Appendices
     chapters:
       - file: book/appendix_a

@@ -28,7 +28,7 @@ import numpy as np
 
 from .models import mode_matrix
 
-__all__ = ["simulate_exact", "ModeFlow"]
+__all__ = ["simulate_exact", "ModeFlow", "touchdown_section", "MIN_GAP"]
 
 _EPS = np.finfo(float).eps
 #: Two switches closer than this (s) are not told apart.
@@ -306,8 +306,10 @@ def _bisect(flow, a, b, k, c, clip, wrong):
 def simulate_exact(system, y0, duration, dt):
     """Exact event-driven run sampled every ``dt`` from state ``y0``.
 
-    Returns ``(t, states, contact, events)``: sample times, states (rows
-    x..., v...), ground-mode flags and the switch times.
+    Returns ``(t, states, contact, events, event_states)``: sample times,
+    states (rows x..., v...), ground-mode flags, the switch times and the
+    states at the switches (the first switch of a drop is a lift-off, and
+    touchdowns and lift-offs alternate).
     """
     dof = system.dof
     k, c, clip = _contact_parts(system)
@@ -324,6 +326,7 @@ def simulate_exact(system, y0, duration, dt):
     scan = 0.25 / w_max  # a fraction of the fastest period; refinement handles near-zeros
     t = 0.0
     events = []
+    event_states = []
     filled = 0
     while True:
         flow = ModeFlow(system, ground, y)
@@ -341,6 +344,26 @@ def simulate_exact(system, y0, duration, dt):
         y = flow.state([tau])[0]
         t = end
         events.append(t)
+        event_states.append(y.copy())
         ground = not ground
     contact = _e(states, dof, k, c, clip) <= 0.0
-    return t_grid, states, contact, np.array(events)
+    return t_grid, states, contact, np.array(events), np.array(event_states).reshape(-1, 2 * dof)
+
+
+def touchdown_section(traj):
+    """Poincare section at foot touchdown (x_c = 0, moving down): the state
+    at every touchdown of an exact run, rows x..., v....
+
+    Parameters
+    ----------
+    traj : Trajectory
+        A run of ``simulate(..., method="exact")``.
+    """
+    from .trajectory import Trajectory
+
+    if not isinstance(traj, Trajectory) or traj.method != "exact":
+        raise ValueError("traj must be a Trajectory from simulate(..., method='exact')")
+    states = traj.options["event_states"]
+    dof = traj.system.dof
+    falling = states[:, 2 * dof - 1] < 0.0  # touchdowns: contact point moving down
+    return states[falling]

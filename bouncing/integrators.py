@@ -162,7 +162,7 @@ def _integrate_exact(system, x0, v0, duration, dt, save_every):
     n_steps = int(math.floor(duration / dt + 1e-9))
     save_every = _check_save_every(save_every, n_steps)
     step = dt * save_every
-    t, states, contact, events = simulate_exact(system, x0 + v0, n_steps * dt, step)
+    t, states, contact, events, event_states = simulate_exact(system, x0 + v0, n_steps * dt, step)
     dof = system.dof
     return Trajectory(
         t=t,
@@ -173,7 +173,12 @@ def _integrate_exact(system, x0, v0, duration, dt, save_every):
         h=None,
         dt=step,
         method="exact",
-        options={"events": events, "save_every": save_every, "step": dt},
+        options={
+            "events": events,
+            "event_states": event_states,
+            "save_every": save_every,
+            "step": dt,
+        },
     )
 
 

@@ -324,3 +324,24 @@ def period_diagram_figure(traj, seconds=14.0):
     ax.set_xlabel("t [s]")
     fig.tight_layout()
     return fig
+
+
+def sections_figure(sections, titles):
+    """Touchdown Poincare sections (body x1 against v1), one panel per case."""
+    import matplotlib.pyplot as plt
+
+    n = len(sections)
+    cols = 3
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(4.0 * cols, 3.4 * rows), squeeze=False)
+    for ax, pts, title in zip(axes.flat, sections.values(), titles, strict=False):
+        ax.plot(pts[:, 2], pts[:, 0], ".", ms=2.5, color="k")
+        ax.set_title(title, fontsize=9)
+        ax.locator_params(axis="x", nbins=4)
+        ax.ticklabel_format(axis="both", style="sci", scilimits=(-3, 4), useOffset=True)
+        ax.set_xlabel("$v_1$ at touchdown [m/s]")
+        ax.set_ylabel("$x_1$ at touchdown [m]")
+    for ax in list(axes.flat)[n:]:
+        ax.set_visible(False)
+    fig.tight_layout()
+    return fig

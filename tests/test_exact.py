@@ -80,3 +80,15 @@ def test_exact_rejects_bad_input():
     with pytest.raises(ValueError, match="h must be > 0"):
         simulate(TwoDOF(K2=1000.0), -0.5, 1.0, method="exact")
     assert math.isfinite(simulate(TwoDOF(K2=1000.0), 0.5, 0.01, method="exact").x[-1, 0])
+
+
+def test_touchdown_section():
+    """The touchdown section holds the foot at x2 = 0 moving down; a regular case stays compact."""
+    from bouncing.exact import touchdown_section
+
+    regular = touchdown_section(simulate(TwoDOF(K2=3080.0), 0.5, 100.0, method="exact", dt=0.01))
+    chaotic = touchdown_section(simulate(TwoDOF(K2=1860.0), 0.5, 100.0, method="exact", dt=0.01))
+    assert np.all(np.abs(regular[:, 1]) < 1e-12) and np.all(regular[:, 3] < 0.0)
+    assert np.std(regular[:, 0]) < 1e-3 < np.std(chaotic[:, 0])
+    with pytest.raises(ValueError, match="traj must be a Trajectory from simulate"):
+        touchdown_section(simulate(TwoDOF(K2=3080.0), 0.5, 1.0))

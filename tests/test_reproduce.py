@@ -117,6 +117,7 @@ def test_sections_in_book_order():
         "chapter3_spectra",
         "chapter3_relationships",
         "damping_study",
+        "beyond",
         "appendix_a",
         "appendix_b",
     ]

@@ -4,7 +4,15 @@ Importing this package registers every chapter's comparisons with
 :mod:`bouncing.reproduce`; ``BOOK_ORDER`` lists the sections in book order.
 """
 
-from . import appendix_a, appendix_b, chapter2, chapter3, damping_study, spring_selection  # noqa: F401
+from . import (  # noqa: F401
+    appendix_a,
+    appendix_b,
+    beyond,
+    chapter2,
+    chapter3,
+    damping_study,
+    spring_selection,
+)
 
 #: Registered sections in the order the book presents them.
 BOOK_ORDER = (
@@ -14,6 +22,7 @@ BOOK_ORDER = (
     "chapter3_spectra",
     "chapter3_relationships",
     "damping_study",
+    "beyond",
     "appendix_a",
     "appendix_b",
 )
@@ -26,6 +35,7 @@ TITLES = {
     "chapter3_spectra": "Chapter 3: dominant frequencies",
     "chapter3_relationships": "Section 3.6: corrections and relationships",
     "damping_study": "Section 4.3: foot damping",
+    "beyond": "Beyond the thesis: exact-flow verdicts",
     "appendix_a": "Appendix A: time step",
     "appendix_b": "Appendix B: periods",
 }
@@ -38,6 +48,7 @@ PAGES = {
     "chapter3_spectra": ("chapter3", "tab-ch3-spectra"),
     "chapter3_relationships": ("chapter3", "tab-ch3-relationships"),
     "damping_study": ("damping_study", "tab-damping"),
+    "beyond": ("beyond", "tab-beyond"),
     "appendix_a": ("appendix_a", "tab-a"),
     "appendix_b": ("appendix_b", "tab-b-periods"),
 }
@@ -47,6 +58,7 @@ __all__ = [
     "spring_selection",
     "chapter3",
     "damping_study",
+    "beyond",
     "appendix_a",
     "appendix_b",
     "BOOK_ORDER",
