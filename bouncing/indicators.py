@@ -20,7 +20,15 @@ import numpy as np
 from ._validation import check_choice, check_positive
 from .integrators import MODE_SELECTIONS, check_step, check_system, propagate, release_velocity
 
-__all__ = ["LyapunovEstimate", "finite_time_lyapunov", "verdict", "CHAOTIC_ABOVE", "REGULAR_BELOW"]
+__all__ = [
+    "LyapunovEstimate",
+    "finite_time_lyapunov",
+    "classify",
+    "verdict",
+    "THESIS_WORDS",
+    "CHAOTIC_ABOVE",
+    "REGULAR_BELOW",
+]
 
 
 @dataclass(frozen=True)
@@ -117,17 +125,23 @@ CHAOTIC_ABOVE = 0.05
 REGULAR_BELOW = 0.025
 
 
-def verdict(estimate: LyapunovEstimate, chaotic_above=CHAOTIC_ABOVE, regular_below=REGULAR_BELOW):
-    """Label an estimate ``"chaotic"``, ``"regular"`` or ``"undecided"``.
+#: The thesis's words for the labels (it calls a regular orbit "repeated bouncing").
+THESIS_WORDS = {"chaotic": "chaotic", "regular": "repeated bouncing", "undecided": "undecided"}
 
-    Chaotic when the exponent exceeds ``chaotic_above`` (1/s) over the whole
-    run and over its first half (a converged positive exponent); regular
-    when it is below ``regular_below`` over the whole run; undecided otherwise.
-    The same thresholds apply to every case.
-    """
-    lam, lam_half = estimate.exponent, estimate.exponent_half
-    if lam > chaotic_above and lam_half > chaotic_above:
+
+def classify(exponent, exponent_half, chaotic_above=CHAOTIC_ABOVE, regular_below=REGULAR_BELOW):
+    """Label a largest exponent (1/s) over T and T/2 ``"chaotic"``,
+    ``"regular"`` or ``"undecided"``: chaotic when both exceed
+    ``chaotic_above`` (a converged positive exponent), regular when the
+    exponent over T is below ``regular_below``, undecided otherwise. The same
+    thresholds apply to every case and every estimator."""
+    if exponent > chaotic_above and exponent_half > chaotic_above:
         return "chaotic"
-    if lam < regular_below:
+    if exponent < regular_below:
         return "regular"
     return "undecided"
+
+
+def verdict(estimate: LyapunovEstimate, chaotic_above=CHAOTIC_ABOVE, regular_below=REGULAR_BELOW):
+    """Label a :class:`LyapunovEstimate` with :func:`classify`."""
+    return classify(estimate.exponent, estimate.exponent_half, chaotic_above, regular_below)

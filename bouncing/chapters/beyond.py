@@ -10,12 +10,13 @@ import numpy as np
 
 from .. import thesis
 from ..exact import touchdown_section
-from ..indicators import CHAOTIC_ABOVE, REGULAR_BELOW, finite_time_lyapunov
+from ..indicators import CHAOTIC_ABOVE, REGULAR_BELOW, THESIS_WORDS, classify, verdict
 from ..integrators import simulate
 from ..lyapunov import lyapunov_spectrum
 from ..models import TwoDOF
 from ..reference import solve_ivp_drop
 from ..reproduce import Comparison, register
+from .chapter2 import LYAPUNOV_DURATION, two_trajectory_exponent
 
 __all__ = [
     "LYAPUNOV_DURATION",
@@ -27,12 +28,8 @@ __all__ = [
     "comparisons",
 ]
 
-#: Run length of the tangent-vector exponents in s (as Chapter 2's estimate).
-LYAPUNOV_DURATION = 1000.0
 #: Run length of the Poincare sections in s.
 SECTION_DURATION = 300.0
-
-_WORD = {"chaotic": "chaotic", "regular": "repeated bouncing", "undecided": "undecided"}
 
 
 def thesis_cases() -> list[dict]:
@@ -73,14 +70,6 @@ def exact_checks() -> dict:
     return {"energy_relative": float(np.max(np.abs(e - e[0])) / e[0]), "gaps": gaps}
 
 
-def _label(lam, lam_half):
-    if lam > CHAOTIC_ABOVE and lam_half > CHAOTIC_ABOVE:
-        return "chaotic"
-    if lam < REGULAR_BELOW:
-        return "regular"
-    return "undecided"
-
-
 @cache
 def exponents() -> list[dict]:
     """Largest Lyapunov exponent of each thesis case: tangent vectors on the
@@ -90,7 +79,7 @@ def exponents() -> list[dict]:
     for case in thesis_cases():
         s = TwoDOF(K2=case["K2"])
         tan = lyapunov_spectrum(s, case["h"], LYAPUNOV_DURATION)
-        rk4 = finite_time_lyapunov(s, case["h"], LYAPUNOV_DURATION)
+        rk4 = two_trajectory_exponent(case["K2"], case["h"])
         rows.append(
             {
                 **case,
@@ -99,8 +88,8 @@ def exponents() -> list[dict]:
                 "exact_sum": float(tan.exponents.sum()),
                 "rk4": rk4.exponent,
                 "rk4_half": rk4.exponent_half,
-                "exact_verdict": _label(tan.largest, tan.exponents_half[0]),
-                "rk4_verdict": _label(rk4.exponent, rk4.exponent_half),
+                "exact_verdict": classify(tan.largest, tan.exponents_half[0]),
+                "rk4_verdict": verdict(rk4),
             }
         )
     return rows
@@ -127,7 +116,7 @@ def comparisons() -> list[Comparison]:
                 quantity=f"behaviour, exact flow (K2 = {row['K2']:g} N/m, h = {row['h']} m)",
                 unit="",
                 thesis=row["thesis"],
-                book=_WORD[row["exact_verdict"]],
+                book=THESIS_WORDS[row["exact_verdict"]],
                 tolerance=None,
                 tolerance_reason=(
                     f"tangent-vector exponent over {LYAPUNOV_DURATION:g} s: chaotic above "

@@ -7,7 +7,7 @@ from functools import cache
 
 from .. import thesis
 from ..events import mode_intervals
-from ..indicators import finite_time_lyapunov, verdict
+from ..indicators import THESIS_WORDS, finite_time_lyapunov, verdict
 from ..integrators import simulate
 from ..models import OneDOF, TwoDOF
 from ..reproduce import Comparison, register
@@ -20,6 +20,7 @@ __all__ = [
     "two_dof_runs",
     "one_dof_regularity",
     "two_dof_verdicts",
+    "two_trajectory_exponent",
     "comparisons",
 ]
 
@@ -28,9 +29,6 @@ PHASE_PLANE_DURATION = 14.0
 #: Length of the Lyapunov runs in s: long enough that ln(T)/T = 0.007 1/s is
 #: well below the chaos threshold.
 LYAPUNOV_DURATION = 1000.0
-
-#: the thesis's word for a regular two-DOF orbit
-_THESIS_WORD = {"chaotic": "chaotic", "regular": "repeated bouncing", "undecided": "undecided"}
 
 
 def one_dof_runs(duration=PHASE_PLANE_DURATION):
@@ -69,8 +67,10 @@ def one_dof_regularity(traj) -> float:
 
 
 @cache
-def _lyapunov(K2, h):
-    return finite_time_lyapunov(TwoDOF(K2=K2), h, LYAPUNOV_DURATION)
+def two_trajectory_exponent(K2, h):
+    """Two-trajectory (RK4) Lyapunov estimate of one two-DOF drop over
+    LYAPUNOV_DURATION, computed once per process."""
+    return finite_time_lyapunov(TwoDOF(K2=float(K2)), h, LYAPUNOV_DURATION)
 
 
 def two_dof_verdicts(extra=((570, 0.2),)) -> list[dict]:
@@ -84,7 +84,7 @@ def two_dof_verdicts(extra=((570, 0.2),)) -> list[dict]:
         {"figure": None, "h": h, "K2": k2, "behaviour": None} for k2, h in extra
     ]
     for case in cases:
-        est = _lyapunov(case["K2"], case["h"])
+        est = two_trajectory_exponent(case["K2"], case["h"])
         label = verdict(est)
         rows.append(
             {
@@ -92,7 +92,7 @@ def two_dof_verdicts(extra=((570, 0.2),)) -> list[dict]:
                 "exponent": est.exponent,
                 "exponent_half": est.exponent_half,
                 "verdict": label,
-                "book_behaviour": _THESIS_WORD[label],
+                "book_behaviour": THESIS_WORDS[label],
             }
         )
     return rows
