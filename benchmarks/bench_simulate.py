@@ -12,10 +12,9 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from bouncing import TwoDOF, simulate
-from bouncing.models import mode_matrix
+from bouncing.reference import solve_ivp_drop as solve_ivp_reference
 
 DURATION = 14.0
 H = 0.5
@@ -31,36 +30,8 @@ def _best_of(func, repeat):
 
 
 def solve_ivp_drop(system, h, duration):
-    """Event-driven solve_ivp of the drop: one linear mode at a time."""
-    a = {True: mode_matrix(system, True), False: mode_matrix(system, False)}
-    force = np.array([0.0, 0.0, -system.g, -system.g])
-
-    def lift_off(t, y):
-        return y[1]
-
-    def touchdown(t, y):
-        return y[1]
-
-    # a switch is a crossing in the right direction only: the drop starts at x2 = 0
-    lift_off.terminal, lift_off.direction = True, 1.0
-    touchdown.terminal, touchdown.direction = True, -1.0
-    y = np.array([0.0, 0.0, -np.sqrt(2 * system.g * h), -np.sqrt(2 * system.g * h)])
-    t, ground, n_switch = 0.0, True, 0
-    while t < duration:
-        m = a[ground]
-        sol = solve_ivp(
-            lambda _t, y, m=m: m @ y + force,
-            (t, duration),
-            y,
-            rtol=1e-6,
-            atol=1e-9,
-            events=lift_off if ground else touchdown,
-        )
-        t, y = sol.t[-1], sol.y[:, -1]
-        if sol.status == 1:
-            ground = not ground
-            n_switch += 1
-    return n_switch
+    """The baseline: RK45 with contact events at rtol = 1e-6, atol = 1e-9."""
+    return solve_ivp_reference(system, h, duration, method="RK45", rtol=1e-6, atol=1e-9)
 
 
 def main():
