@@ -67,13 +67,44 @@ class ModeFlow:
             self.coef = np.array(
                 [sum(inv[i, j] * d[j] for j in range(n)) for i in range(n)], dtype=complex
             )
-        elif self.dof == 2:
-            m = s.M1 + s.M2
-            x1, x2, v1, v2 = self.y0
-            self.m = m
-            self.xc, self.vc = (s.M1 * x1 + s.M2 * x2) / m, (s.M1 * v1 + s.M2 * v2) / m
-            self.w = math.sqrt(s.K1 * m / (s.M1 * s.M2))
-            self.r0, self.u0 = x1 - x2, v1 - v2
+        else:
+            # flight: free fall of the centre of mass, plus (two-DOF) the leg
+            # oscillation r = x1 - x2 at omega_b; one-DOF has no oscillation
+            if self.dof == 2:
+                x1, x2, v1, v2 = self.y0
+                self.m = s.M1 + s.M2
+                self.xc = (s.M1 * x1 + s.M2 * x2) / self.m
+                self.vc = (s.M1 * v1 + s.M2 * v2) / self.m
+                self.w = math.sqrt(s.K1 * self.m / (s.M1 * s.M2))
+                self.r0, self.u0 = x1 - x2, v1 - v2
+                self.share = (s.M2 / self.m, s.M1 / self.m)  # x1 = xc + a r, x2 = xc - b r
+            else:
+                self.xc, self.vc = float(self.y0[0]), float(self.y0[1])
+                self.w, self.r0, self.u0, self.share = 1.0, 0.0, 0.0, (0.0, 0.0)
+
+    def _flight(self, tau, sin, cos):
+        """Centre-of-mass position and velocity and the leg oscillation
+        (r, dr/dt) in flight; ``sin``/``cos`` from math (scalars) or numpy."""
+        g = self.system.g
+        sn, cs = sin(self.w * tau), cos(self.w * tau)
+        return (
+            self.xc + self.vc * tau - 0.5 * g * tau * tau,
+            self.vc - g * tau,
+            self.r0 * cs + self.u0 / self.w * sn,
+            -self.r0 * self.w * sn + self.u0 * cs,
+        )
+
+    def _ground_rows(self, tau, rows):
+        """Rows of the ground-mode state at the times ``tau`` (an array)."""
+        ex = np.exp(self.lam[:, None] * tau[None, :])
+        out = []
+        for row in rows:
+            w = self.vec[row, :] * self.coef
+            acc = np.zeros(tau.size, dtype=complex)
+            for k in range(2 * self.dof):  # fixed order, elementwise: no BLAS
+                acc = acc + w[k] * ex[k]
+            out.append(self.y_eq[row] + acc.real)
+        return out
 
     def contact_at(self, tau: float):
         """Contact coordinate and velocity at one time, in plain Python floats
@@ -92,18 +123,8 @@ class ModeFlow:
                 xs += (wx * ex).real
                 vs += (wv * ex).real
             return float(self.y_eq[c]) + xs, float(self.y_eq[c + self.dof]) + vs
-        g = self.system.g
-        if self.dof == 1:
-            x0, v0 = float(self.y0[0]), float(self.y0[1])
-            return x0 + v0 * tau - 0.5 * g * tau * tau, v0 - g * tau
-        f = self.system.M1 / self.m
-        sn, cs = math.sin(self.w * tau), math.cos(self.w * tau)
-        r = self.r0 * cs + self.u0 / self.w * sn
-        u = -self.r0 * self.w * sn + self.u0 * cs
-        return (
-            self.xc + self.vc * tau - 0.5 * g * tau * tau - f * r,
-            self.vc - g * tau - f * u,
-        )
+        xc, vc, r, u = self._flight(tau, math.sin, math.cos)
+        return xc - self.share[1] * r, vc - self.share[1] * u
 
     def contact_rows(self, tau):
         """Contact coordinate and its velocity at times ``tau``: only the two
@@ -111,55 +132,20 @@ class ModeFlow:
         tau = np.atleast_1d(np.asarray(tau, dtype=float))
         c = self.dof - 1
         if self.ground:
-            if not hasattr(self, "_w"):
-                self._w = (self.vec[c, :] * self.coef, self.vec[c + self.dof, :] * self.coef)
-            ex = np.exp(self.lam[:, None] * tau[None, :])
-            out = []
-            for w in self._w:
-                acc = np.zeros(tau.size, dtype=complex)
-                for k in range(2 * self.dof):  # fixed order, elementwise: no BLAS
-                    acc = acc + w[k] * ex[k]
-                out.append(acc.real)
-            return self.y_eq[c] + out[0], self.y_eq[c + self.dof] + out[1]
-        g = self.system.g
-        if self.dof == 1:
-            x0, v0 = self.y0
-            return x0 + v0 * tau - 0.5 * g * tau * tau, v0 - g * tau
-        f = self.system.M1 / self.m  # the foot's share of the leg oscillation
-        sn, cs = np.sin(self.w * tau), np.cos(self.w * tau)
-        r = self.r0 * cs + self.u0 / self.w * sn
-        u = -self.r0 * self.w * sn + self.u0 * cs
-        return (
-            self.xc + self.vc * tau - 0.5 * g * tau * tau - f * r,
-            self.vc - g * tau - f * u,
-        )
+            return tuple(self._ground_rows(tau, (c, c + self.dof)))
+        xc, vc, r, u = self._flight(tau, np.sin, np.cos)
+        return xc - self.share[1] * r, vc - self.share[1] * u
 
     def state(self, tau) -> np.ndarray:
         """States at times ``tau`` (s), shape (len(tau), 2 dof)."""
         tau = np.atleast_1d(np.asarray(tau, dtype=float))
         if self.ground:
-            out = np.empty((tau.size, 2 * self.dof))
-            modes = self.coef[:, None] * np.exp(self.lam[:, None] * tau[None, :])
-            for row in range(2 * self.dof):
-                acc = np.zeros(tau.size, dtype=complex)
-                for k in range(2 * self.dof):  # fixed order, elementwise: no BLAS
-                    acc = acc + self.vec[row, k] * modes[k]
-                out[:, row] = self.y_eq[row] + acc.real
-            return out
-        g = self.system.g
+            return np.column_stack(self._ground_rows(tau, range(2 * self.dof)))
+        xc, vc, r, u = self._flight(tau, np.sin, np.cos)
         if self.dof == 1:
-            x0, v0 = self.y0
-            return np.column_stack([x0 + v0 * tau - 0.5 * g * tau * tau, v0 - g * tau])
-        s = self.system
-        xc = self.xc + self.vc * tau - 0.5 * g * tau * tau
-        vc = self.vc - g * tau
-        c, sn = np.cos(self.w * tau), np.sin(self.w * tau)
-        r = self.r0 * c + self.u0 / self.w * sn
-        u = -self.r0 * self.w * sn + self.u0 * c
-        return np.column_stack(
-            [xc + s.M2 / self.m * r, xc - s.M1 / self.m * r, vc + s.M2 / self.m * u,
-             vc - s.M1 / self.m * u]
-        )  # fmt: skip
+            return np.column_stack([xc, vc])
+        a, b = self.share
+        return np.column_stack([xc + a * r, xc - b * r, vc + a * u, vc - b * u])
 
     def curvature_bound(self, T: float, order: int = 2) -> float:
         """Bound on |d^order x_c / dt^order| over [0, T]."""
@@ -168,12 +154,8 @@ class ModeFlow:
             amp = np.abs(self.vec[c, :] * self.coef) * np.abs(self.lam) ** order
             grow = np.exp(np.maximum(self.lam.real, 0.0) * T)
             return float(np.sum(amp * grow))
-        g = self.system.g
-        if self.dof == 1:
-            return g if order == 2 else 0.0
-        s = self.system
-        amp = math.hypot(self.r0, self.u0 / self.w) * s.M1 / self.m
-        return (g if order == 2 else 0.0) + amp * self.w**order
+        amp = math.hypot(self.r0, self.u0 / self.w) * self.share[1]  # zero for one DOF
+        return (self.system.g if order == 2 else 0.0) + amp * self.w**order
 
 
 def _contact_parts(system):
@@ -185,16 +167,18 @@ def _contact_parts(system):
     return k, c, system.contact_law == "no-tension" and c > 0.0
 
 
-def _e(states, dof, k, c, clip):
-    """Contact function of states (rows x..., v...)."""
-    xc = states[:, dof - 1]
-    if not clip:
-        return xc
-    return np.maximum(xc, xc + (c / k) * states[:, 2 * dof - 1])
+def scan_spacing(system) -> float:
+    """Spacing (s) of the switch scan: a quarter of 1/omega of the fastest
+    mode; refinement near zeros of the contact function does the rest."""
+    w_max = max(
+        float(np.max(np.abs(np.linalg.eigvals(mode_matrix(system, g))))) for g in (True, False)
+    )
+    return 0.25 / w_max
 
 
 def _ef(flow, taus, k, c, clip):
-    """Contact function along a flow at times ``taus``."""
+    """Contact function along a flow at times ``taus``: ground mode is <= 0
+    (the same condition as ``system.in_contact``)."""
     xc, vc = flow.contact_rows(taus)
     if not clip:
         return xc
@@ -317,13 +301,8 @@ def simulate_exact(system, y0, duration, dt):
     t_grid = np.arange(n + 1) * dt
     states = np.empty((n + 1, 2 * dof))
     y = np.asarray(y0, dtype=float).copy()
-    e0 = _e(y[None, :], dof, k, c, clip)[0]
-    ground = bool(e0 <= 0.0)
-    # the fastest angular frequency of either mode sets the scan spacing
-    w_max = max(
-        float(np.max(np.abs(np.linalg.eigvals(mode_matrix(system, g))))) for g in (True, False)
-    )
-    scan = 0.25 / w_max  # a fraction of the fastest period; refinement handles near-zeros
+    ground = bool(system.in_contact(y[dof - 1], y[2 * dof - 1]))
+    scan = scan_spacing(system)
     t = 0.0
     events = []
     event_states = []
@@ -346,7 +325,7 @@ def simulate_exact(system, y0, duration, dt):
         events.append(t)
         event_states.append(y.copy())
         ground = not ground
-    contact = _e(states, dof, k, c, clip) <= 0.0
+    contact = system.in_contact(states[:, dof - 1], states[:, 2 * dof - 1])
     return t_grid, states, contact, np.array(events), np.array(event_states).reshape(-1, 2 * dof)
 
 

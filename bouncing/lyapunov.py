@@ -21,7 +21,7 @@ import numpy as np
 from scipy.linalg import expm
 
 from ._validation import check_positive
-from .exact import ModeFlow, _contact_parts, _ground_modes, _next_switch
+from .exact import ModeFlow, _contact_parts, _ground_modes, _next_switch, scan_spacing
 from .integrators import check_system, release_velocity
 from .models import mode_matrix
 
@@ -102,10 +102,7 @@ def lyapunov_spectrum(system, h, duration=200.0, renormalize_every=0.5) -> Lyapu
     q = np.eye(n)  # tangent vectors (columns), orthonormal after each QR
     logs = np.zeros(n)
     logs_half = None
-    w_max = max(
-        float(np.max(np.abs(np.linalg.eigvals(mode_matrix(system, g))))) for g in (True, False)
-    )
-    scan = 0.25 / w_max
+    scan = scan_spacing(system)
     t, t_contact, switches = 0.0, 0.0, 0
     half = 0.5 * duration
     while t < duration - 1e-12:
