@@ -7,6 +7,7 @@ Runge-Kutta method (classical fourth order, RK4).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -262,17 +263,7 @@ def simulate(system, h, duration, dt=1e-3, method="rk4", mode_selection="stage",
         mode_selection=mode_selection,
         save_every=save_every,
     )
-    return Trajectory(
-        t=traj.t,
-        x=traj.x,
-        v=traj.v,
-        contact=traj.contact,
-        system=system,
-        h=h,
-        dt=traj.dt,
-        method=traj.method,
-        options=traj.options,
-    )
+    return dataclasses.replace(traj, h=h)
 
 
 def _state_vector(name, values, dof):

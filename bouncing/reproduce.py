@@ -307,7 +307,6 @@ class SummaryPage:
         out = []
         for name, t in self.groups:
             doc, label = self.pages[name]
-            n = t.counts()
             out += [
                 f"## {self.titles.get(name, name)}",
                 "",
@@ -332,7 +331,6 @@ class SummaryPage:
                 ]  # fmt: skip
                 out.append("* - " + "\n  - ".join(cells))
             out += ["```", ""]
-            del n
         return "\n".join(out) + "\n"
 
 

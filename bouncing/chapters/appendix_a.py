@@ -7,6 +7,7 @@ common 1 ms grid with a 1 us reference."""
 
 from __future__ import annotations
 
+import dataclasses
 from functools import cache
 
 import numpy as np
@@ -19,7 +20,6 @@ from ..measures import phase_plane_measures
 from ..models import TwoDOF
 from ..reproduce import Comparison, register
 from ..spectrum import amplitude_spectrum, peaks, separate
-from ..trajectory import Trajectory
 
 __all__ = [
     "SYSTEM",
@@ -99,16 +99,8 @@ def statistics() -> list[dict]:
     rows = []
     for dt, full in runs().items():
         keep = full.t <= STATISTICS_DURATION + 1e-9
-        traj = Trajectory(
-            t=full.t[keep],
-            x=full.x[keep],
-            v=full.v[keep],
-            contact=full.contact[keep],
-            system=full.system,
-            h=full.h,
-            dt=full.dt,
-            method=full.method,
-            options=full.options,
+        traj = dataclasses.replace(
+            full, t=full.t[keep], x=full.x[keep], v=full.v[keep], contact=full.contact[keep]
         )
         m = phase_plane_measures(traj)
         iv = mode_intervals(traj)

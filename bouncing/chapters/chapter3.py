@@ -163,14 +163,19 @@ def _run(system, K2, h, duration, mode_selection, dt=RUN_DT, dh=0.0):
     )  # fmt: skip
 
 
+def _run_for_setting(system, K2, h, setting, dt=RUN_DT, dh=0.0):
+    """The run a setting needs: long enough to fill 'first' records, else 14 s."""
+    duration = FIRST_DURATION if setting.record == "first" else PADDED_DURATION
+    return _run(system, K2, h, duration, setting.mode_selection, dt, dh)
+
+
 def table_spectra(table: dict, setting, dt=RUN_DT, dh=0.0) -> dict:
     """Spectra of one table's case under ``setting``: per mode the
     frequencies, amplitudes, the n strongest peaks (n = rows listed) and the
     most dominant frequency."""
     from ..spectrum import dominant, mode_spectrum
 
-    duration = FIRST_DURATION if setting.record == "first" else PADDED_DURATION
-    traj = _run(table["system"], table["K2"], table["h"], duration, setting.mode_selection, dt, dh)
+    traj = _run_for_setting(table["system"], table["K2"], table["h"], setting, dt, dh)
     out = {}
     for mode, data in table["modes"].items():
         f, a = mode_spectrum(traj, mode, setting)
@@ -398,7 +403,6 @@ def _evaluate(text: str, values: dict) -> float:
 def relationships() -> list[dict]:
     """Each case's stated frequency relationships, evaluated with the
     thesis's numbers and with this book's."""
-    from ..spectrum import BIN_HZ
 
     summary = thesis.values()["section_3_6_summary"]["cases"]
     rows = []
@@ -414,8 +418,8 @@ def relationships() -> list[dict]:
                 {
                     "K2": K2, "h": h, "k": k, "expr": rel["expr"], "op": op,
                     "thesis_lhs": t_l, "thesis_rhs": t_r, "book_lhs": b_l, "book_rhs": b_r,
-                    "holds": abs(b_l - b_r) <= (bins + 0.01) * BIN_HZ,
-                    "thesis_holds": abs(t_l - t_r) <= (bins + 0.01) * BIN_HZ,
+                    "holds": _within(b_l, b_r, bins),
+                    "thesis_holds": _within(t_l, t_r, bins),
                 }
             )  # fmt: skip
     return rows
@@ -425,8 +429,7 @@ def _most(system, K2, h, mode):
     from ..spectrum import dominant, mode_spectrum
 
     setting = best_setting()
-    traj = _run(system, K2, h, FIRST_DURATION, setting.mode_selection)
-    f, a = mode_spectrum(traj, mode, setting)
+    f, a = mode_spectrum(_run_for_setting(system, K2, h, setting), mode, setting)
     return dominant(f, a, 3)
 
 
@@ -444,8 +447,7 @@ def verification() -> list[dict]:
                 "K2": K2, "h": h, "thesis": case["values"], "Omega_sg": sg, "Omega_g": og,
                 "Omega_dg": dg, "omega_c": wc,
                 "relationship_1": bool(
-                    abs(dg - wc) <= (APPROX_BINS + 0.01) * 100.0 / 1024.0
-                    and abs(wc - og / 2.0) <= (APPROX_BINS + 0.01) * 100.0 / 1024.0
+                    _within(dg, wc, APPROX_BINS) and _within(wc, og / 2.0, APPROX_BINS)
                 ),
                 "thesis_relationship_1": case["relationship_1_holds"],
                 "thesis_conclusion": case["thesis_conclusion"],
@@ -612,8 +614,7 @@ def cases() -> list[dict]:
 def run_for(table: dict, setting=None):
     """The run behind a table under ``setting`` (default: the chosen one)."""
     setting = setting or best_setting()
-    duration = FIRST_DURATION if setting.record == "first" else PADDED_DURATION
-    return _run(table["system"], table["K2"], table["h"], duration, setting.mode_selection)
+    return _run_for_setting(table["system"], table["K2"], table["h"], setting)
 
 
 def compare_lines(table: dict) -> list[str]:
@@ -644,7 +645,6 @@ def common_relationships() -> list[dict]:
     in the one-DOF or in the two-DOF system. "~=" within APPROX_BINS bins,
     agreement within EQUAL_BINS.
     """
-    from ..spectrum import BIN_HZ
 
     stated = thesis.values()["section_3_6_common_relationships"]
     rows = []
@@ -654,11 +654,9 @@ def common_relationships() -> list[dict]:
         wc = natural_frequencies(TwoDOF(K2=c["K2"]))["c"]
         og = omega_g(one["ground"]["most"], c["K2"], c["h"])
         ground = [f for f in two["ground"]["top"] if f > 0][:2]
-        near = (APPROX_BINS + 0.01) * BIN_HZ
-        r1 = any(abs(f - wc) <= near for f in ground) and abs(wc - og / 2) <= near
-        eq = (EQUAL_BINS + 0.01) * BIN_HZ
-        r2 = (abs(one["flight"]["most"] - one["ground"]["most"]) <= eq
-              or abs(two["flight"]["most"] - two["ground"]["most"]) <= eq)  # fmt: skip
+        r1 = any(_within(f, wc, APPROX_BINS) for f in ground) and _within(wc, og / 2, APPROX_BINS)
+        r2 = (_within(one["flight"]["most"], one["ground"]["most"], EQUAL_BINS)
+              or _within(two["flight"]["most"], two["ground"]["most"], EQUAL_BINS))  # fmt: skip
         key = _CASE_KEYS[(c["K2"], c["h"])]
         rows.append(
             {

@@ -146,12 +146,11 @@ def robustness() -> list[dict]:
         agree, total, rho, flipped = 0, 0, [], []
         for setting in sweep_settings():
             base = _sweep(setting["figure"]).sum_std
-            values = getattr(_sweep(setting["figure"], **kwargs), measure)
-            rho.append(float(spearmanr(base, values).statistic))
+            result = _sweep(setting["figure"], **kwargs)
+            rho.append(float(spearmanr(base, getattr(result, measure)).statistic))
             for row in selections():
                 if row["figure"] != setting["figure"]:
                     continue
-                result = _sweep(setting["figure"], **kwargs)
                 _, label = _evaluate(row, result, measure)
                 total += 1
                 agree += label == row["expected"]
