@@ -26,13 +26,12 @@ from functools import lru_cache
 
 import numpy as np
 
+from ._flow_kernels import MIN_GAP
 from .models import mode_matrix
 
-__all__ = ["simulate_exact", "ModeFlow", "touchdown_section", "MIN_GAP"]
+__all__ = ["simulate_exact", "ModeFlow", "touchdown_section", "fastest_rate", "MIN_GAP"]
 
 _EPS = np.finfo(float).eps
-#: Two switches closer than this (s) are not told apart.
-MIN_GAP = 1e-9
 
 
 @lru_cache(maxsize=256)
@@ -167,13 +166,18 @@ def _contact_parts(system):
     return k, c, system.contact_law == "no-tension" and c > 0.0
 
 
+def fastest_rate(system) -> float:
+    """Largest |eigenvalue| (1/s) of the two mode matrices: the angular
+    frequency of the fastest mode."""
+    return max(
+        float(np.max(np.abs(np.linalg.eigvals(mode_matrix(system, g))))) for g in (True, False)
+    )
+
+
 def scan_spacing(system) -> float:
     """Spacing (s) of the switch scan: a quarter of 1/omega of the fastest
     mode; refinement near zeros of the contact function does the rest."""
-    w_max = max(
-        float(np.max(np.abs(np.linalg.eigvals(mode_matrix(system, g))))) for g in (True, False)
-    )
-    return 0.25 / w_max
+    return 0.25 / fastest_rate(system)
 
 
 def _ef(flow, taus, k, c, clip):
@@ -287,14 +291,20 @@ def _bisect(flow, a, b, k, c, clip, wrong):
     return b
 
 
-def simulate_exact(system, y0, duration, dt):
+def simulate_exact(system, y0, duration, dt, compiled=True):
     """Exact event-driven run sampled every ``dt`` from state ``y0``.
 
     Returns ``(t, states, contact, events, event_states)``: sample times,
     states (rows x..., v...), ground-mode flags, the switch times and the
     states at the switches (the first switch of a drop is a lift-off, and
     touchdowns and lift-offs alternate).
+
+    The undamped two-DOF system runs on the compiled closed form of
+    :mod:`bouncing._flow_kernels` (``compiled=False`` forces the general
+    path below, which the tests compare it with).
     """
+    if compiled and system.dof == 2 and system.C2 == 0.0:
+        return _simulate_compiled(system, y0, duration, dt)
     dof = system.dof
     k, c, clip = _contact_parts(system)
     n = int(math.floor(duration / dt + 1e-9))
@@ -327,6 +337,25 @@ def simulate_exact(system, y0, duration, dt):
         ground = not ground
     contact = system.in_contact(states[:, dof - 1], states[:, 2 * dof - 1])
     return t_grid, states, contact, np.array(events), np.array(event_states).reshape(-1, 2 * dof)
+
+
+def _simulate_compiled(system, y0, duration, dt):
+    """:func:`simulate_exact` for the undamped two-DOF system, compiled."""
+    from ._flow_kernels import sample_run
+
+    n = int(math.floor(duration / dt + 1e-9))
+    states = np.empty((n + 1, 4))
+    y0 = np.asarray(y0, dtype=float)
+    room = 64 + int(8 * duration)  # about four bounces a second; grown when short
+    while True:
+        event_t, event_y = np.empty(room), np.empty((room, 4))
+        s = system
+        count = sample_run(s.M1, s.M2, s.K1, s.K2, s.g, y0, dt, states, event_t, event_y)
+        if count >= 0:
+            break
+        room *= 4
+    contact = system.in_contact(states[:, 1], states[:, 3])
+    return np.arange(n + 1) * dt, states, contact, event_t[:count].copy(), event_y[:count].copy()
 
 
 def touchdown_section(traj):

@@ -17,8 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import _kernels
 from ._validation import check_choice, check_positive
-from .integrators import MODE_SELECTIONS, check_step, check_system, propagate, release_velocity
+from .integrators import MODE_SELECTIONS, check_step, check_system, release_velocity
 
 __all__ = [
     "LyapunovEstimate",
@@ -83,38 +84,72 @@ def finite_time_lyapunov(
     check_choice("mode_selection", mode_selection, MODE_SELECTIONS)
     d0 = check_positive("d0", d0)
     tau = check_positive("renormalize_every", renormalize_every)
+    n_chunks = _chunks(duration, tau)
+    _, dt, steps = check_step(system, tau, dt)
+    dof = system.dof
+    y0 = np.array([0.0] * dof + [-release_velocity(h, system.g)] * dof)
+    logs = np.empty(n_chunks)
+    _kernels.two_trajectory_logs(
+        dof, _params(system), y0, d0, dt, steps, mode_selection == "stage",
+        system.contact_law == "no-tension", logs,
+    )  # fmt: skip
+    if np.isnan(logs).any():
+        raise ValueError("the two runs coincided; increase d0")
+    exponent, exponent_half = _exponents(logs, tau)
+    return LyapunovEstimate(
+        exponent=float(exponent),
+        exponent_half=float(exponent_half),
+        duration=duration,
+        regular_bound=math.log(duration) / duration,
+    )
+
+
+def _chunks(duration, tau) -> int:
+    """Number of renormalisation chunks; duration must be a multiple of tau."""
     n_chunks = int(round(duration / tau))
     if n_chunks < 2 or abs(n_chunks * tau - duration) > 1e-9 * duration:
         raise ValueError(
             f"duration = {duration!r} s must be a multiple (>= 2) of renormalize_every = {tau!r} s"
         )
-    _, dt, steps = check_step(system, tau, dt)
-    per_stage = mode_selection == "stage"
-    dof = system.dof
-    v0 = -release_velocity(h, system.g)
-    ref = np.array([0.0] * dof + [v0] * dof)
-    # the perturbation starts along the release: a higher drop, same contact point
-    direction = np.zeros(2 * dof)
-    direction[dof:] = -1.0 / math.sqrt(dof)
-    other = ref + d0 * direction
-    logs = np.empty(n_chunks)
-    for k in range(n_chunks):
-        xa, va = propagate(system, ref[:dof], ref[dof:], dt, steps, per_stage)
-        xb, vb = propagate(system, other[:dof], other[dof:], dt, steps, per_stage)
-        ref = np.concatenate([xa[-1], va[-1]])
-        sep = np.concatenate([xb[-1], vb[-1]]) - ref
-        d = math.sqrt(float(np.sum(sep * sep)))
-        if d == 0.0:
-            raise ValueError("the two runs coincided; increase d0")
-        logs[k] = math.log(d / d0)
-        other = ref + sep * (d0 / d)
-    half = n_chunks // 2
-    return LyapunovEstimate(
-        exponent=float(np.sum(logs) / (n_chunks * tau)),
-        exponent_half=float(np.sum(logs[:half]) / (half * tau)),
-        duration=duration,
-        regular_bound=math.log(duration) / duration,
-    )
+    return n_chunks
+
+
+def _params(system) -> np.ndarray:
+    """The kernel's parameter vector of a system."""
+    if system.dof == 2:
+        return np.array([system.M1, system.M2, system.K1, system.K2, system.C2, system.g])
+    return np.array([system.M, system.K, system.C, system.g])
+
+
+def _exponents(logs, tau):
+    """Exponents over all chunks and over the first half (last axis)."""
+    n = logs.shape[-1]
+    half = n // 2
+    return np.sum(logs, axis=-1) / (n * tau), np.sum(logs[..., :half], axis=-1) / (half * tau)
+
+
+def two_trajectory_batch(
+    K2, h, duration, dt=1e-3, d0=1e-8, renormalize_every=0.5, M1=10.0, M2=1.0, K1=1000.0,
+    g=9.81,
+):  # fmt: skip
+    """:func:`finite_time_lyapunov` (mode tested at every stage, linear
+    contact law, no damping) for many two-DOF drops at once: K2 and h are
+    equal-length arrays. Returns rows (exponent, exponent over the first
+    half, contact fraction = NaN, switches = NaN), bit-identical to single
+    calls."""
+    from .models import TwoDOF
+
+    tau = check_positive("renormalize_every", renormalize_every)
+    n_chunks = _chunks(duration, tau)
+    stiffest = TwoDOF(K2=float(np.max(K2)), M1=M1, M2=M2, K1=K1, g=g)
+    _, dt, steps = check_step(stiffest, tau, dt)
+    params = np.array([_params(TwoDOF(K2=float(k), M1=M1, M2=M2, K1=K1, g=g)) for k in K2])
+    v0s = np.array([-release_velocity(float(x), g) for x in h])
+    logs = np.empty((len(K2), n_chunks))
+    _kernels.two_trajectory_batch(params, v0s, d0, dt, steps, True, False, logs)
+    out = np.full((len(K2), 4), np.nan)
+    out[:, 0], out[:, 1] = _exponents(logs, tau)
+    return out
 
 
 #: Exponent (1/s) above which a run counts as chaotic (over T and T/2 alike).

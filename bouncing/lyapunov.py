@@ -11,6 +11,19 @@ switching function. Without damping the force is continuous at contact, so
 ``S = I``. The vectors are re-orthonormalised (QR) at every switch and at
 least every ``renormalize_every`` seconds (Benettin et al.), and the logs
 of the diagonal of R accumulate into the spectrum.
+
+The tangent norm weights positions by the angular frequency of the fastest
+mode (:func:`bouncing.exact.fastest_rate`), so a position error counts as
+the velocity error it turns into within a bounce; in plain SI units the norm
+of a tangent vector swings by a factor omega^2 within every ground phase.
+The limit T -> inf does not depend on the norm; finite-time values of a
+regular orbit do, as ln(c T) / T with c of order one.
+
+:func:`largest_exponents` is the fast path for many undamped two-DOF drops
+(maps and sweeps): one tangent vector carried by the compiled closed-form
+flow of :mod:`bouncing._flow_kernels`, started along the release, with the
+same norm. It agrees with :func:`lyapunov_spectrum` event for event on
+regular orbits (tested).
 """
 
 from __future__ import annotations
@@ -20,12 +33,20 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import expm
 
+from . import _flow_kernels
 from ._validation import check_positive
-from .exact import ModeFlow, _contact_parts, _ground_modes, _next_switch, scan_spacing
+from .exact import (
+    ModeFlow,
+    _contact_parts,
+    _ground_modes,
+    _next_switch,
+    fastest_rate,
+    scan_spacing,
+)
 from .integrators import check_system, release_velocity
-from .models import mode_matrix
+from .models import TwoDOF, mode_matrix
 
-__all__ = ["LyapunovSpectrum", "lyapunov_spectrum"]
+__all__ = ["LyapunovSpectrum", "lyapunov_spectrum", "ExponentBatch", "largest_exponents"]
 
 
 @dataclass(frozen=True)
@@ -66,6 +87,11 @@ def _transition(system, ground, flow, tau):
     return expm(mode_matrix(system, False) * tau)
 
 
+def _scaled(matrix, scale):
+    """A map on states written for scaled tangent vectors (D M D^-1)."""
+    return matrix * scale[:, None] / scale[None, :]
+
+
 def _field(system, ground, y):
     """The vector field (velocities, accelerations) of one mode at state y."""
     a = mode_matrix(system, ground)
@@ -99,7 +125,9 @@ def lyapunov_spectrum(system, h, duration=200.0, renormalize_every=0.5) -> Lyapu
     v0 = -release_velocity(h, system.g)
     y = np.array([0.0] * dof + [v0] * dof)
     ground = True
-    q = np.eye(n)  # tangent vectors (columns), orthonormal after each QR
+    w = fastest_rate(system)
+    scale = np.array([w] * dof + [1.0] * dof)  # tangent norm: see the module docstring
+    q = np.eye(n)  # scaled tangent vectors (columns), orthonormal after each QR
     logs = np.zeros(n)
     logs_half = None
     scan = scan_spacing(system)
@@ -110,7 +138,7 @@ def lyapunov_spectrum(system, h, duration=200.0, renormalize_every=0.5) -> Lyapu
         horizon = min(duration - t, tau_r, half - t if t < half else duration - t)
         tau = _next_switch(flow, horizon, k, c, clip, scan)
         step = horizon if tau is None else tau
-        q = _transition(system, ground, flow, step) @ q
+        q = _scaled(_transition(system, ground, flow, step), scale) @ q
         y_end = flow.state([step])[0]
         if ground:
             t_contact += step
@@ -126,7 +154,8 @@ def lyapunov_spectrum(system, h, duration=200.0, renormalize_every=0.5) -> Lyapu
             f_after = _field(system, not ground, y_end)
             denom = float(grad @ f_before)
             if denom != 0.0:
-                q = (np.eye(n) + np.outer(f_after - f_before, grad) / denom) @ q
+                salt = np.eye(n) + np.outer(f_after - f_before, grad) / denom
+                q = _scaled(salt, scale) @ q
             ground = not ground
             switches += 1
         q, r = np.linalg.qr(q)
@@ -135,15 +164,117 @@ def lyapunov_spectrum(system, h, duration=200.0, renormalize_every=0.5) -> Lyapu
         t += step
         if logs_half is None and t >= half - 1e-12:
             logs_half = logs.copy()
-    order = np.argsort(-logs)
-    return (
-        LyapunovSpectrum(
-            exponents=np.sort(logs / duration)[::-1],
-            exponents_half=np.sort((logs_half if logs_half is not None else logs) / half)[::-1],
-            duration=duration,
-            contact_fraction=t_contact / duration,
-            switches=switches,
+    return LyapunovSpectrum(
+        exponents=np.sort(logs / duration)[::-1],
+        exponents_half=np.sort((logs_half if logs_half is not None else logs) / half)[::-1],
+        duration=duration,
+        contact_fraction=t_contact / duration,
+        switches=switches,
+    )
+
+
+@dataclass(frozen=True, eq=False)
+class ExponentBatch:
+    """Result of :func:`largest_exponents`, one entry per (K2, h) pair.
+
+    Attributes
+    ----------
+    K2, h : ndarray
+        Foot stiffness (N/m) and dropping height (m).
+    exponent, exponent_half : ndarray
+        Largest Lyapunov exponent (1/s) over the run and over its first half.
+    contact_fraction : ndarray
+        Fraction of the run in ground mode.
+    switches : ndarray
+        Number of mode switches (float; NaN for ``"rk4"``, as is the contact
+        fraction).
+    duration : float
+        Simulated time in s.
+    method : str
+        ``"exact"`` (tangent vector on the exact flow) or ``"rk4"``
+        (two-trajectory estimate, :func:`bouncing.indicators.finite_time_lyapunov`).
+    """
+
+    K2: np.ndarray
+    h: np.ndarray
+    exponent: np.ndarray
+    exponent_half: np.ndarray
+    contact_fraction: np.ndarray
+    switches: np.ndarray
+    duration: float
+    method: str
+
+    def __repr__(self) -> str:
+        n, T = self.K2.size, self.duration
+        return f"ExponentBatch(n={n}, duration={T} s, method={self.method!r})"
+
+
+def _pairs(K2, h):
+    """K2 and h as equal-length 1-D float arrays (scalars broadcast)."""
+    try:
+        k2, hh = np.broadcast_arrays(
+            np.atleast_1d(np.asarray(K2, dtype=float)), np.atleast_1d(np.asarray(h, dtype=float))
         )
-        if order is not None
-        else None
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"K2 and h must be numbers or equal-length sequences, got K2={K2!r}, h={h!r}"
+        ) from None
+    k2, hh = np.ascontiguousarray(k2.ravel()), np.ascontiguousarray(hh.ravel())
+    if k2.size == 0:
+        raise ValueError("K2 and h must not be empty")
+    for name, arr in (("K2", k2), ("h", hh)):
+        bad = ~(np.isfinite(arr) & (arr > 0.0))
+        if bad.any():
+            raise ValueError(f"{name} values must be finite and > 0 (allowed range (0, inf)), "
+                             f"got {arr[bad][0]!r}")  # fmt: skip
+    return k2, hh
+
+
+def largest_exponents(
+    K2, h, duration=1000.0, method="exact", dt=1e-3, M1=10.0, M2=1.0, K1=1000.0, g=9.81
+) -> ExponentBatch:
+    """Largest Lyapunov exponent of many undamped two-DOF drops at once.
+
+    Parameters
+    ----------
+    K2, h : float or array_like
+        Foot stiffness values (N/m) and dropping heights (m), broadcast
+        against each other.
+    duration : float, optional
+        Simulated time in s.
+    method : {"exact", "rk4"}, optional
+        ``"exact"``: one tangent vector on the exact flow (module docstring).
+        ``"rk4"``: the two-trajectory estimate with RK4 at ``dt``, the
+        thesis's own integrator (as :func:`bouncing.indicators.finite_time_lyapunov`,
+        renormalised every 0.5 s, mode tested at every stage).
+    dt : float, optional
+        RK4 step in s (``method="rk4"`` only).
+    M1, M2, K1, g : float, optional
+        The fixed parameters of the thesis's two-DOF system.
+    """
+    from .indicators import two_trajectory_batch
+
+    k2, hh = _pairs(K2, h)
+    duration = check_positive("duration", duration)
+    if method not in ("exact", "rk4"):
+        raise ValueError(f"method must be one of 'exact', 'rk4', got {method!r}")
+    for name, value in (("M1", M1), ("M2", M2), ("K1", K1), ("g", g)):
+        check_positive(name, value)
+    out = np.empty((k2.size, 4))
+    if method == "exact":
+        scales = np.array([fastest_rate(TwoDOF(K2=k, M1=M1, M2=M2, K1=K1, g=g)) for k in k2])
+        _flow_kernels.largest_exponents(
+            float(M1), float(M2), float(K1), k2, float(g), hh, duration, scales, out
+        )
+    else:
+        out = two_trajectory_batch(k2, hh, duration, dt, M1=M1, M2=M2, K1=K1, g=g)
+    return ExponentBatch(
+        K2=k2,
+        h=hh,
+        exponent=out[:, 0].copy(),
+        exponent_half=out[:, 1].copy(),
+        contact_fraction=out[:, 2].copy(),
+        switches=out[:, 3].copy(),
+        duration=duration,
+        method=method,
     )

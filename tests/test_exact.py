@@ -92,3 +92,29 @@ def test_touchdown_section():
     assert np.std(regular[:, 0]) < 1e-3 < np.std(chaotic[:, 0])
     with pytest.raises(ValueError, match="traj must be a Trajectory from simulate"):
         touchdown_section(simulate(TwoDOF(K2=3080.0), 0.5, 1.0))
+
+
+@pytest.mark.parametrize("k2, h", [(570.0, 0.2), (1860.0, 0.5), (4500.0, 1.0)])
+def test_compiled_path_agrees_with_the_general_path(k2, h):
+    """Compiled undamped two-DOF path = general path: states to 1e-11 m, events to 1e-12 s."""
+    from bouncing.exact import simulate_exact
+
+    v0 = -math.sqrt(2.0 * 9.81 * h)
+    y0 = [0.0, 0.0, v0, v0]
+    fast = simulate_exact(TwoDOF(K2=k2), y0, 5.0, 1e-3)
+    slow = simulate_exact(TwoDOF(K2=k2), y0, 5.0, 1e-3, compiled=False)
+    assert np.max(np.abs(fast[1] - slow[1])) < 1e-11
+    assert fast[3].size == slow[3].size > 5
+    assert np.max(np.abs(fast[3] - slow[3])) < 1e-12
+
+
+def test_compiled_path_catches_contacts_between_coarse_samples():
+    """With samples 50 ms apart, the compiled path finds every switch the general path finds."""
+    from bouncing.exact import simulate_exact
+
+    y0 = [0.0, 0.0, -0.5, -0.5]
+    s = TwoDOF(K2=40000.0, M2=0.1)  # foot contacts far shorter than the grid
+    fast = simulate_exact(s, y0, 3.0, 0.05)
+    slow = simulate_exact(s, y0, 3.0, 0.05, compiled=False)
+    assert fast[3].size == slow[3].size > 20
+    assert np.max(np.abs(fast[3] - slow[3])) < 1e-9

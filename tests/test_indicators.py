@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 
 from bouncing import OneDOF, TwoDOF
@@ -54,3 +55,14 @@ def test_rejects_bad_arguments(kwargs, name):
     args = {"h": 0.5, "duration": 10.0} | kwargs
     with pytest.raises(ValueError, match=rf"^{name}"):
         finite_time_lyapunov(TwoDOF(K2=1860.0), **args)
+
+
+def test_batch_two_trajectory_equals_single_estimates():
+    """two_trajectory_batch gives finite_time_lyapunov's exponents bit for bit."""
+    from bouncing.indicators import two_trajectory_batch
+
+    k2, h = np.array([1860.0, 575.0]), np.array([0.5, 0.2])
+    out = two_trajectory_batch(k2, h, 50.0)
+    for row, k, x in zip(out, k2, h, strict=True):
+        single = finite_time_lyapunov(TwoDOF(K2=float(k)), float(x), 50.0)
+        assert row[0] == single.exponent and row[1] == single.exponent_half

@@ -1,6 +1,7 @@
-"""Beyond the thesis: exact simulation and chaos indicators for the
-thesis's cases (part of the planned chapter; the Lyapunov map and the test of
-the thesis's criteria over the whole sweep are still to come)."""
+"""Beyond the thesis: exact simulation, chaos indicators for the thesis's
+cases, a map of the largest Lyapunov exponent over foot stiffness and
+dropping height, and a test of the thesis's chaos criteria against
+Lyapunov labels over the sweeps of Figures 3.2-3.4."""
 
 from __future__ import annotations
 
@@ -9,14 +10,17 @@ from functools import cache
 import numpy as np
 
 from .. import thesis
+from ..criteria import LABELS, balanced_accuracy, score_criterion
 from ..exact import touchdown_section
-from ..indicators import CHAOTIC_ABOVE, REGULAR_BELOW, THESIS_WORDS, classify, verdict
+from ..indicators import CHAOTIC_ABOVE, REGULAR_BELOW, THESIS_WORDS, classify
 from ..integrators import simulate
-from ..lyapunov import lyapunov_spectrum
-from ..models import TwoDOF
+from ..lyapunov import largest_exponents, lyapunov_spectrum
+from ..models import OneDOF, TwoDOF
 from ..reference import solve_ivp_drop
 from ..reproduce import Comparison, register
-from .chapter2 import LYAPUNOV_DURATION, two_trajectory_exponent
+from .chapter2 import LYAPUNOV_DURATION
+from .chapter3 import best_setting, frequency_criteria
+from .spring_selection import sweep_settings, thesis_sweep
 
 __all__ = [
     "LYAPUNOV_DURATION",
@@ -24,9 +28,23 @@ __all__ = [
     "thesis_cases",
     "exact_checks",
     "exponents",
+    "SPECTRUM_DURATION",
+    "spectrum_checks",
     "sections",
+    "MAP_K2",
+    "MAP_HEIGHTS",
+    "exponent_map",
+    "labels",
+    "sweep_labels",
+    "CRITERIA",
+    "criterion_scores",
+    "flips",
     "comparisons",
 ]
+
+#: The Lyapunov map's grid: the design map of Section 4.2 (N/m and m).
+MAP_K2 = np.arange(100.0, 4500.1, 20.0)
+MAP_HEIGHTS = np.arange(0.05, 1.0001, 0.025)
 
 #: Run length of the Poincare sections in s.
 SECTION_DURATION = 300.0
@@ -72,27 +90,62 @@ def exact_checks() -> dict:
 
 @cache
 def exponents() -> list[dict]:
-    """Largest Lyapunov exponent of each thesis case: tangent vectors on the
-    exact flow, beside the two-trajectory RK4 estimate of Chapter 2, with the
-    same thresholds for both."""
+    """Largest Lyapunov exponent of each thesis case over LYAPUNOV_DURATION:
+    tangent vector on the exact flow beside the two-trajectory RK4 (1 ms)
+    estimate of Chapter 2, through the same batch code and thresholds as the
+    sweeps and the map."""
+    cases = thesis_cases()
+    k2 = [c["K2"] for c in cases]
+    h = [c["h"] for c in cases]
+    exact = largest_exponents(k2, h, LYAPUNOV_DURATION)
+    rk4 = largest_exponents(k2, h, LYAPUNOV_DURATION, method="rk4")
+    return [
+        {
+            **case,
+            "exact": float(exact.exponent[i]),
+            "exact_half": float(exact.exponent_half[i]),
+            "rk4": float(rk4.exponent[i]),
+            "rk4_half": float(rk4.exponent_half[i]),
+            "exact_verdict": classify(exact.exponent[i], exact.exponent_half[i]),
+            "rk4_verdict": classify(rk4.exponent[i], rk4.exponent_half[i]),
+        }
+        for i, case in enumerate(cases)
+    ]
+
+
+#: Run length of the full-spectrum checks in s.
+SPECTRUM_DURATION = 400.0
+
+
+@cache
+def spectrum_checks() -> dict:
+    """Checks of the tangent-vector method: the full spectrum (QR) pairs and
+    sums to ~0 without damping and to -(C2/M2) x contact fraction with it;
+    the fast single-vector kernel agrees with it; regular orbits stay near
+    ln(T)/T."""
+    chaotic = [(1860.0, 0.5), (3670.0, 0.2), (2010.0, 1.0)]
     rows = []
-    for case in thesis_cases():
-        s = TwoDOF(K2=case["K2"])
-        tan = lyapunov_spectrum(s, case["h"], LYAPUNOV_DURATION)
-        rk4 = two_trajectory_exponent(case["K2"], case["h"])
+    fast = largest_exponents([k for k, _ in chaotic], [h for _, h in chaotic], SPECTRUM_DURATION)
+    two = largest_exponents([k for k, _ in chaotic], [h for _, h in chaotic], SPECTRUM_DURATION,
+                            method="rk4")  # fmt: skip
+    for i, (k2, h) in enumerate(chaotic):
+        spec = lyapunov_spectrum(TwoDOF(K2=k2), h, SPECTRUM_DURATION)
         rows.append(
             {
-                **case,
-                "exact": tan.largest,
-                "exact_half": float(tan.exponents_half[0]),
-                "exact_sum": float(tan.exponents.sum()),
-                "rk4": rk4.exponent,
-                "rk4_half": rk4.exponent_half,
-                "exact_verdict": classify(tan.largest, tan.exponents_half[0]),
-                "rk4_verdict": verdict(rk4),
+                "K2": k2, "h": h, "spectrum": spec.exponents, "sum": float(spec.exponents.sum()),
+                "fast": float(fast.exponent[i]), "two_trajectory": float(two.exponent[i]),
             }
-        )
-    return rows
+        )  # fmt: skip
+    damped = {}
+    for c2 in (10.0, 25.0):
+        spec = lyapunov_spectrum(TwoDOF(K2=1860.0, C2=c2), 0.5, 20.0)
+        damped[c2] = {"sum": float(spec.exponents.sum()),
+                      "trace": -c2 / 1.0 * spec.contact_fraction}  # fmt: skip
+    one = {}
+    for k, h in ((570.0, 0.2), (1860.0, 0.5), (2010.0, 1.0)):
+        spec = lyapunov_spectrum(OneDOF(M=11.0, K=k), h, LYAPUNOV_DURATION)
+        one[(k, h)] = {"exponent": spec.largest, "half": float(spec.exponents_half[0])}
+    return {"chaotic": rows, "damped": damped, "one_dof": one}
 
 
 def sections(cases) -> dict:
@@ -102,6 +155,93 @@ def sections(cases) -> dict:
         tr = simulate(TwoDOF(K2=float(K2)), h, SECTION_DURATION, method="exact", dt=0.01)
         out[(K2, h)] = touchdown_section(tr)
     return out
+
+
+@cache
+def exponent_map():
+    """Exact-flow largest exponent over MAP_HEIGHTS x MAP_K2 (rows: heights)
+    at LYAPUNOV_DURATION and its first half."""
+    k2, h = np.meshgrid(MAP_K2, MAP_HEIGHTS)
+    batch = largest_exponents(k2, h, LYAPUNOV_DURATION)
+    shape = k2.shape
+    return {
+        "exponent": batch.exponent.reshape(shape),
+        "exponent_half": batch.exponent_half.reshape(shape),
+    }
+
+
+def labels(exponent, exponent_half) -> np.ndarray:
+    """:func:`bouncing.indicators.classify` applied elementwise."""
+    return np.array([classify(a, b) for a, b in zip(exponent, exponent_half, strict=True)])
+
+
+#: The thesis's criteria tested over the sweeps: the two measures of
+#: Figures 3.2-3.4 (high = chaotic) and the relationships of Section 3.6
+#: (holding = chaotic), alone and either of the two.
+CRITERIA = ("sum of standard deviations", "area", "relationship 1", "relationship 2",
+            "relationship 1 or 2")  # fmt: skip
+
+
+@cache
+def sweep_labels() -> list[dict]:
+    """Per sweep of Figures 3.2-3.4: the K2 values, the exact-flow and the
+    RK4 (1 ms) two-trajectory exponents and labels at LYAPUNOV_DURATION, and
+    every criterion's value (measures from the thesis's 14 s RK4 runs)."""
+    setting = best_setting()
+    out = []
+    for st in sweep_settings():
+        k2 = st["K2"]
+        exact = largest_exponents(k2, st["h"], LYAPUNOV_DURATION)
+        rk4 = largest_exponents(k2, st["h"], LYAPUNOV_DURATION, method="rk4")
+        measures = thesis_sweep(st["figure"])
+        freq = [frequency_criteria(float(k), st["h"], setting) for k in k2]
+        r1 = np.array([f["relationship_1"] for f in freq])
+        r2 = np.array([f["relationship_2"] for f in freq])
+        out.append(
+            {
+                "figure": st["figure"], "h": st["h"], "K2": k2,
+                "exact": exact.exponent, "exact_half": exact.exponent_half,
+                "rk4": rk4.exponent, "rk4_half": rk4.exponent_half,
+                "exact_label": labels(exact.exponent, exact.exponent_half),
+                "rk4_label": labels(rk4.exponent, rk4.exponent_half),
+                "criteria": dict(zip(CRITERIA, (measures.sum_std, measures.area, r1, r2, r1 | r2),
+                                     strict=True)),
+            }
+        )  # fmt: skip
+    return out
+
+
+def criterion_scores(reference="exact") -> list[dict]:
+    """Each criterion scored against the ``reference`` labels ("exact" or
+    "rk4"): thresholds fitted per sweep on one half of its K2 values and
+    scored on the other; confusion matrices summed over the three sweeps."""
+    rows = []
+    for name in CRITERIA:
+        per_sweep = [
+            score_criterion(name, sw["criteria"][name], sw[f"{reference}_label"])
+            for sw in sweep_labels()
+        ]
+        total = sum(s.matrix for s in per_sweep)
+        rows.append(
+            {
+                "criterion": name,
+                "matrix": total,
+                "balanced_accuracy": balanced_accuracy(total),
+                "per_sweep": {sw["figure"]: s for sw, s in zip(sweep_labels(), per_sweep,
+                                                                strict=True)},
+            }
+        )  # fmt: skip
+    return rows
+
+
+def flips() -> np.ndarray:
+    """Label counts over all sweeps: rows exact-flow label, columns RK4
+    label (both in LABELS order)."""
+    m = np.zeros((3, 3), dtype=int)
+    for sw in sweep_labels():
+        for a, b in zip(sw["exact_label"], sw["rk4_label"], strict=True):
+            m[LABELS.index(a), LABELS.index(b)] += 1
+    return m
 
 
 @register("beyond")

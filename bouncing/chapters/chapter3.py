@@ -637,30 +637,67 @@ def compare_lines(table: dict) -> list[str]:
     return lines
 
 
-def common_relationships() -> list[dict]:
-    """The two common relationships of Section 3.6 evaluated for every case.
+def _ground_flight_peaks(traj, setting):
+    """(two strongest non-DC ground peaks, most dominant flight, most dominant ground)."""
+    from ..spectrum import dominant, mode_spectrum
+
+    f, a = mode_spectrum(traj, "ground", setting)
+    top, ground_most = dominant(f, a, 3)
+    f, a = mode_spectrum(traj, "flight", setting)
+    _, flight_most = dominant(f, a, 1)
+    return [float(x) for x in top if x > 0][:2], flight_most, ground_most
+
+
+def _filled_run(system, h, setting):
+    """A run long enough for a 'first' record of both modes: FIRST_DURATION,
+    doubled until both modes fill n_fft samples (at most 16 times longer)."""
+    from ..integrators import simulate
+
+    duration = FIRST_DURATION
+    while True:
+        traj = simulate(system, h, duration, dt=RUN_DT, mode_selection=setting.mode_selection)
+        every = int(round(setting.sample_dt / RUN_DT))
+        n_ground = int(np.count_nonzero(traj.contact[::every]))
+        if min(n_ground, traj.t[::every].size - n_ground) >= setting.n_fft:
+            return traj
+        if duration >= 16 * FIRST_DURATION:
+            raise ValueError(f"{system!r} at h = {h} m spends too little time in one mode "
+                             f"to fill {setting.n_fft} samples in {duration:g} s")  # fmt: skip
+        duration *= 2
+
+
+def frequency_criteria(K2: float, h: float, setting=None) -> dict:
+    """The two common relationships of Section 3.6 for any foot stiffness and
+    height, from fresh runs through the chosen spectrum setting.
 
     1: a most or second most dominant two-DOF ground frequency ~= omega_c ~=
     Omega_g / 2; 2: the most dominant flight and ground frequencies agree,
-    in the one-DOF or in the two-DOF system. "~=" within APPROX_BINS bins,
-    agreement within EQUAL_BINS.
+    in the one-DOF (M = 11 kg on K2) or in the two-DOF system. "~=" within
+    APPROX_BINS bins, agreement within EQUAL_BINS.
     """
+    from ..models import OneDOF
+
+    setting = setting or best_setting()
+    ground2, flight2, most2 = _ground_flight_peaks(_filled_run(TwoDOF(K2=K2), h, setting), setting)
+    _, flight1, most1 = _ground_flight_peaks(_filled_run(OneDOF(M=11.0, K=K2), h, setting), setting)
+    wc = natural_frequencies(TwoDOF(K2=K2))["c"]
+    og = omega_g(most1, K2, h)
+    r1 = any(_within(f, wc, APPROX_BINS) for f in ground2) and _within(wc, og / 2, APPROX_BINS)
+    r2 = _within(flight1, most1, EQUAL_BINS) or _within(flight2, most2, EQUAL_BINS)
+    return {"relationship_1": bool(r1), "relationship_2": bool(r2)}
+
+
+def common_relationships() -> list[dict]:
+    """The two common relationships of Section 3.6 (:func:`frequency_criteria`)
+    evaluated for every case, beside the cases where the thesis states them."""
 
     stated = thesis.values()["section_3_6_common_relationships"]
     rows = []
     for c in cases():
-        two = book_frequencies(c["two_dof"])
-        one = book_frequencies(c["separated"])
-        wc = natural_frequencies(TwoDOF(K2=c["K2"]))["c"]
-        og = omega_g(one["ground"]["most"], c["K2"], c["h"])
-        ground = [f for f in two["ground"]["top"] if f > 0][:2]
-        r1 = any(_within(f, wc, APPROX_BINS) for f in ground) and _within(wc, og / 2, APPROX_BINS)
-        r2 = (_within(one["flight"]["most"], one["ground"]["most"], EQUAL_BINS)
-              or _within(two["flight"]["most"], two["ground"]["most"], EQUAL_BINS))  # fmt: skip
         key = _CASE_KEYS[(c["K2"], c["h"])]
         rows.append(
             {
-                "K2": c["K2"], "h": c["h"], "relationship_1": r1, "relationship_2": r2,
+                "K2": c["K2"], "h": c["h"], **frequency_criteria(c["K2"], c["h"]),
                 "stated_1": key in stated["relationship_1"]["cases_where_stated"],
                 "stated_2": any(
                     s.startswith(key) for s in stated["relationship_2"]["cases_where_stated"]

@@ -1,0 +1,143 @@
+"""Scoring a chaos criterion against reference labels.
+
+A criterion either gives a number (the thesis's sum of standard deviations
+or phase-plane area: high means chaotic) or a yes/no (its frequency
+relationships: holding means chaotic). The reference labels are
+``"chaotic"``, ``"regular"`` or ``"undecided"`` (from the Lyapunov
+exponent, :func:`bouncing.indicators.classify`); undecided orbits are shown
+in the confusion matrix but left out of the scores.
+
+Thresholds are chosen on one half of the values (:func:`halves`: every
+other K2, starting with the first) and scored on the other, so a criterion
+is not credited with a threshold fitted to the very points it is scored on.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = [
+    "LABELS",
+    "PREDICTIONS",
+    "halves",
+    "confusion",
+    "balanced_accuracy",
+    "fit_threshold",
+    "CriterionScore",
+    "score_criterion",
+]
+
+#: Reference labels, in the row order of a confusion matrix.
+LABELS = ("chaotic", "regular", "undecided")
+#: Predictions, in the column order of a confusion matrix.
+PREDICTIONS = ("chaotic", "regular")
+
+
+def halves(n: int):
+    """Index arrays (fit, score): even and odd positions of ``n`` values."""
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 2:
+        raise ValueError(f"n must be an integer >= 2, got {n!r}")
+    idx = np.arange(n)
+    return idx[0::2], idx[1::2]
+
+
+def _labels(labels) -> np.ndarray:
+    labels = np.asarray(labels, dtype=object)
+    bad = [x for x in labels if x not in LABELS]
+    if bad:
+        raise ValueError(f"labels must be among {LABELS}, got {bad[0]!r}")
+    return labels
+
+
+def confusion(predicted_chaotic, labels) -> np.ndarray:
+    """Counts, rows :data:`LABELS`, columns :data:`PREDICTIONS`."""
+    pred = np.asarray(predicted_chaotic, dtype=bool)
+    labels = _labels(labels)
+    if pred.shape != labels.shape:
+        raise ValueError(
+            f"predictions and labels must have the same length, got {pred.size} and {labels.size}"
+        )
+    out = np.zeros((len(LABELS), len(PREDICTIONS)), dtype=int)
+    for i, lab in enumerate(LABELS):
+        rows = labels == lab
+        out[i, 0] = int(np.count_nonzero(pred & rows))
+        out[i, 1] = int(np.count_nonzero(~pred & rows))
+    return out
+
+
+def balanced_accuracy(matrix) -> float:
+    """Mean of the hit rates on chaotic and on regular orbits (undecided row
+    ignored); 0.5 is chance, 1 is perfect. NaN when a class is absent."""
+    m = np.asarray(matrix)
+    chaotic, regular = m[0].sum(), m[1].sum()
+    if chaotic == 0 or regular == 0:
+        return float("nan")
+    return 0.5 * (m[0, 0] / chaotic + m[1, 1] / regular)
+
+
+def fit_threshold(values, labels) -> float:
+    """The threshold t (predict chaotic when value >= t) with the highest
+    balanced accuracy on the decided labels; ties go to the lowest t.
+    Candidates are midpoints between consecutive distinct values."""
+    v = np.asarray(values, dtype=float)
+    labels = _labels(labels)
+    keep = labels != "undecided"
+    v, labels = v[keep], labels[keep]
+    if not np.all(np.isfinite(v)):
+        raise ValueError("values must be finite")
+    u = np.unique(v)
+    if u.size < 2:
+        return float(u[0]) if u.size else float("nan")
+    candidates = np.concatenate([[u[0]], 0.5 * (u[1:] + u[:-1]), [np.nextafter(u[-1], np.inf)]])
+    best, best_t = -1.0, float(candidates[0])
+    for t in candidates:
+        score = balanced_accuracy(confusion(v >= t, labels))
+        if score > best:
+            best, best_t = score, float(t)
+    return best_t
+
+
+@dataclass(frozen=True)
+class CriterionScore:
+    """One criterion scored against reference labels on the held-out half.
+
+    Attributes
+    ----------
+    name : str
+        The criterion.
+    threshold : float or None
+        Fitted threshold (None for a yes/no criterion).
+    matrix : ndarray
+        Confusion matrix on the scoring half (rows LABELS, columns PREDICTIONS).
+    balanced_accuracy : float
+        Of ``matrix`` (0.5 = chance).
+    """
+
+    name: str
+    threshold: float | None
+    matrix: np.ndarray
+    balanced_accuracy: float
+
+
+def score_criterion(name, values, labels) -> CriterionScore:
+    """Fit on the even positions, score on the odd ones (:func:`halves`).
+
+    ``values`` of dtype bool are a yes/no criterion (nothing is fitted);
+    otherwise a threshold is fitted with :func:`fit_threshold`.
+    """
+    values = np.asarray(values)
+    labels = _labels(labels)
+    if values.shape != labels.shape:
+        raise ValueError(
+            f"values and labels must have the same length, got {values.size} and {labels.size}"
+        )
+    fit, test = halves(values.size)
+    if values.dtype == bool:
+        threshold, pred = None, values[test]
+    else:
+        threshold = fit_threshold(values[fit], labels[fit])
+        pred = values[test] >= threshold
+    matrix = confusion(pred, labels[test])
+    return CriterionScore(name, threshold, matrix, balanced_accuracy(matrix))
