@@ -19,6 +19,7 @@ import pytest
 from bouncing import OneDOF, TwoDOF, simulate, thesis
 from bouncing.chapters import chapter3, spring_selection
 from bouncing.damping import critical_damping
+from bouncing.lyapunov import largest_exponents
 
 RECORD = Path(__file__).with_name("checksums.json")
 
@@ -57,6 +58,12 @@ def _key_arrays() -> dict:
         out[f"damping_study.C2_{c2:g}"] = _digest(tr.x, tr.v)
     res = critical_damping(TwoDOF(K2=1860.0), 0.5, n_check=2)
     out["damping_study.C_cr.K2_1860"] = _digest([res.value])
+    for k2, h in _thesis_cases():
+        tr = simulate(TwoDOF(K2=float(k2)), h, 14.0, method="exact")
+        out[f"beyond.exact_drop.K2_{k2:g}.h_{h}"] = _digest(tr.x, tr.v, tr.options["events"])
+    cases = _thesis_cases()
+    b = largest_exponents([float(k) for k, _ in cases], [h for _, h in cases], 200.0)
+    out["beyond.exponents_200s"] = _digest(b.exponent, b.exponent_half)
     return out
 
 

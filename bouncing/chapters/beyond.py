@@ -39,6 +39,9 @@ __all__ = [
     "CRITERIA",
     "criterion_scores",
     "flips",
+    "map_summary",
+    "FINE_DT",
+    "flip_check",
     "comparisons",
 ]
 
@@ -242,6 +245,48 @@ def flips() -> np.ndarray:
         for a, b in zip(sw["exact_label"], sw["rk4_label"], strict=True):
             m[LABELS.index(a), LABELS.index(b)] += 1
     return m
+
+
+def map_summary() -> dict:
+    """Label counts of the map and how well its chaotic exponents converge
+    (|exponent(T) - exponent(T/2)| as a fraction of exponent(T))."""
+    m = exponent_map()
+    lab = labels(m["exponent"].ravel(), m["exponent_half"].ravel())
+    chaotic = lab == "chaotic"
+    rel = np.abs(m["exponent"].ravel() - m["exponent_half"].ravel()) / m["exponent"].ravel()
+    return {
+        "n": int(lab.size),
+        "counts": {name: int(np.count_nonzero(lab == name)) for name in LABELS},
+        "chaotic_within_20pct": int(np.count_nonzero(chaotic & (rel < 0.2))),
+        "chaotic_median_change": float(np.median(rel[chaotic])) if chaotic.any() else np.nan,
+        "labels": lab.reshape(m["exponent"].shape),
+    }
+
+
+#: Finer RK4 step of the flip check in s.
+FINE_DT = 1e-4
+
+
+def flip_check(n=5) -> list[dict]:
+    """Up to ``n`` sweep points that are regular on the exact flow but chaotic
+    with RK4 at 1 ms (evenly spread over them), re-estimated with RK4 at
+    FINE_DT: does the exponent fall back as the step shrinks?"""
+    from ..indicators import finite_time_lyapunov
+
+    pts = [
+        (float(k), sw["h"], float(a), float(b))
+        for sw in sweep_labels()
+        for k, a, b, le, lr in zip(sw["K2"], sw["exact"], sw["rk4"], sw["exact_label"],
+                                   sw["rk4_label"], strict=True)
+        if le == "regular" and lr == "chaotic"
+    ]  # fmt: skip
+    picks = [pts[i] for i in np.linspace(0, len(pts) - 1, min(n, len(pts))).round().astype(int)]
+    rows = []
+    for k2, h, exact, rk4 in picks:
+        fine = finite_time_lyapunov(TwoDOF(K2=k2), h, LYAPUNOV_DURATION, dt=FINE_DT)
+        rows.append({"K2": k2, "h": h, "exact": exact, "rk4": rk4, "rk4_fine": fine.exponent,
+                     "fine_verdict": classify(fine.exponent, fine.exponent_half)})  # fmt: skip
+    return rows
 
 
 @register("beyond")
