@@ -56,6 +56,39 @@ def _sweep(args) -> int:
     return 0
 
 
+def _lyapunov(args) -> int:
+    import csv
+
+    from .indicators import classify
+    from .lyapunov import largest_exponents
+    from .sweep import parse_range, text_progress
+
+    try:
+        k2 = parse_range(args.k2)
+        show = sys.stderr.isatty() and not args.quiet
+        result = largest_exponents(
+            k2,
+            args.h,
+            duration=args.duration,
+            method=args.method,
+            chunk=max(1, min(64, k2.size // 20 or 1)),
+            progress=text_progress(sys.stderr) if show else None,
+        )
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    with open(args.out, "w", newline="", encoding="utf-8") as fh:
+        writer = csv.writer(fh)
+        writer.writerow(["K2_N_per_m", "exponent_per_s", "exponent_half_per_s", "label"])
+        for k, lam, half in zip(result.K2, result.exponent, result.exponent_half, strict=True):
+            writer.writerow([f"{k:.10g}", f"{lam:.10g}", f"{half:.10g}", classify(lam, half)])
+    print(
+        f"wrote {result.K2.size} exponents (h = {args.h} m, {result.duration} s each, "
+        f"method {result.method}) to {args.out}"
+    )
+    return 0
+
+
 def main(argv=None) -> int:
     """Run the command line; return the exit status."""
     parser = argparse.ArgumentParser(prog="python -m bouncing", description=__doc__)
@@ -76,5 +109,19 @@ def main(argv=None) -> int:
     swp.add_argument("--dt", type=float, default=1e-3, help="RK4 time step in s")
     swp.add_argument("--quiet", action="store_true", help="no progress bar")
     swp.set_defaults(func=_sweep)
+    lya = sub.add_parser(
+        "lyapunov", help="largest Lyapunov exponent and its label for a range of foot stiffnesses"
+    )
+    lya.add_argument("--h", type=float, required=True, help="dropping height in m")
+    lya.add_argument(
+        "--k2", required=True, help="foot stiffness range start:stop:step in N/m (stop included)"
+    )
+    lya.add_argument("--out", required=True, help="CSV file to write")
+    lya.add_argument("--duration", type=float, default=1000.0, help="simulated time per drop in s")
+    lya.add_argument(
+        "--method", default="exact", help="exact (tangent vector) or rk4 (two-trajectory, 1 ms)"
+    )
+    lya.add_argument("--quiet", action="store_true", help="no progress bar")
+    lya.set_defaults(func=_lyapunov)
     args = parser.parse_args(argv)
     return args.func(args)

@@ -74,7 +74,7 @@ def balanced_accuracy(matrix) -> float:
     chaotic, regular = m[0].sum(), m[1].sum()
     if chaotic == 0 or regular == 0:
         return float("nan")
-    return 0.5 * (m[0, 0] / chaotic + m[1, 1] / regular)
+    return float(0.5 * (m[0, 0] / chaotic + m[1, 1] / regular))
 
 
 def fit_threshold(values, labels) -> float:

@@ -231,7 +231,17 @@ def _pairs(K2, h):
 
 
 def largest_exponents(
-    K2, h, duration=1000.0, method="exact", dt=1e-3, M1=10.0, M2=1.0, K1=1000.0, g=9.81
+    K2,
+    h,
+    duration=1000.0,
+    method="exact",
+    dt=1e-3,
+    M1=10.0,
+    M2=1.0,
+    K1=1000.0,
+    g=9.81,
+    chunk=None,
+    progress=None,
 ) -> ExponentBatch:
     """Largest Lyapunov exponent of many undamped two-DOF drops at once.
 
@@ -251,6 +261,11 @@ def largest_exponents(
         RK4 step in s (``method="rk4"`` only).
     M1, M2, K1, g : float, optional
         The fixed parameters of the thesis's two-DOF system.
+    chunk : int, optional
+        Pairs per call of the compiled kernel (default: all at once); results
+        do not depend on it.
+    progress : callable, optional
+        Called as ``progress(done, total)`` after each chunk.
     """
     from .indicators import two_trajectory_batch
 
@@ -260,14 +275,24 @@ def largest_exponents(
         raise ValueError(f"method must be one of 'exact', 'rk4', got {method!r}")
     for name, value in (("M1", M1), ("M2", M2), ("K1", K1), ("g", g)):
         check_positive(name, value)
+    chunk = k2.size if chunk is None else int(check_positive("chunk", chunk))
     out = np.empty((k2.size, 4))
-    if method == "exact":
-        scales = np.array([fastest_rate(TwoDOF(K2=k, M1=M1, M2=M2, K1=K1, g=g)) for k in k2])
-        _flow_kernels.largest_exponents(
-            float(M1), float(M2), float(K1), k2, float(g), hh, duration, scales, out
-        )
-    else:
-        out = two_trajectory_batch(k2, hh, duration, dt, M1=M1, M2=M2, K1=K1, g=g)
+    for start in range(0, k2.size, chunk):
+        part = slice(start, min(start + chunk, k2.size))
+        if method == "exact":
+            scales = np.array(
+                [fastest_rate(TwoDOF(K2=k, M1=M1, M2=M2, K1=K1, g=g)) for k in k2[part]]
+            )
+            _flow_kernels.largest_exponents(
+                float(M1), float(M2), float(K1), k2[part], float(g), hh[part], duration, scales,
+                out[part],
+            )  # fmt: skip
+        else:
+            out[part] = two_trajectory_batch(
+                k2[part], hh[part], duration, dt, M1=M1, M2=M2, K1=K1, g=g
+            )
+        if progress is not None:
+            progress(part.stop, k2.size)
     return ExponentBatch(
         K2=k2,
         h=hh,

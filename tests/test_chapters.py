@@ -43,3 +43,22 @@ def test_frequencies_lie_on_the_thesis_grid():
     for mode in chapter3.book_frequencies(table).values():
         for f in mode["top"]:
             assert abs(f / BIN_HZ - round(f / BIN_HZ)) < 1e-9
+
+
+def test_frequency_criteria_match_the_thesis_statements_on_its_cases():
+    """Relationship 1 holds where the thesis states it, relationship 2 where it states that."""
+    for row in chapter3.common_relationships():
+        assert row["relationship_1"] == row["stated_1"]
+        assert row["relationship_2"] == row["stated_2"]
+
+
+def test_beyond_labels_use_the_one_verdict_rule():
+    """Beyond's elementwise labels equal indicators.classify on each pair."""
+    from bouncing.chapters import beyond
+    from bouncing.indicators import classify
+
+    lam = [0.3, 0.01, 0.04, 0.06]
+    half = [0.3, 0.02, 0.05, 0.04]
+    expected = [classify(a, b) for a, b in zip(lam, half, strict=True)]
+    assert beyond.labels(lam, half).tolist() == expected
+    assert beyond.labels(lam, half).tolist() == ["chaotic", "regular", "undecided", "undecided"]

@@ -46,3 +46,25 @@ def test_sweep_rejects_bad_height(tmp_path):
     """A non-positive height is rejected by name."""
     proc = _run("sweep", "--h", "0", "--k2", "100:200:50", "--out", str(tmp_path / "s.csv"))
     assert proc.returncode == 2 and "h must be > 0" in proc.stderr
+
+
+def test_lyapunov_writes_exponents_and_labels(tmp_path):
+    """lyapunov writes one CSV row per K2 with both exponents and the verdict."""
+    out = tmp_path / "lyap.csv"
+    proc = _run("lyapunov", "--h", "0.5", "--k2", "1850:1860:10", "--out", str(out),
+                "--duration", "100")  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    rows = list(csv.reader(out.open()))
+    assert rows[0] == ["K2_N_per_m", "exponent_per_s", "exponent_half_per_s", "label"]
+    assert [r[0] for r in rows[1:]] == ["1850", "1860"]
+    assert rows[2][3] == "chaotic" and float(rows[2][1]) > 0.1
+    assert proc.stderr == ""
+
+
+def test_lyapunov_rejects_bad_method(tmp_path):
+    """An unknown method exits with status 2 and names the parameter."""
+    out = tmp_path / "lyap.csv"
+    proc = _run("lyapunov", "--h", "0.5", "--k2", "100:200:50", "--out", str(out),
+                "--method", "euler")  # fmt: skip
+    assert proc.returncode == 2 and "method must be one of" in proc.stderr
+    assert not out.exists()

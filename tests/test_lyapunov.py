@@ -111,3 +111,13 @@ def test_rejects_bad_arguments():
     with pytest.raises(ValueError, match="duration must be > 0"):
         lyapunov_spectrum(TwoDOF(K2=1860.0), 0.5, duration=-1.0)
     assert np.isfinite(lyapunov_spectrum(TwoDOF(K2=1000.0), 0.5, 2.0).largest)
+
+
+def test_chunks_do_not_change_results_and_report_progress():
+    """Chunked batches give the same bits as one batch and report each chunk."""
+    k2 = [445.0, 1860.0, 575.0, 2010.0, 3080.0]
+    seen = []
+    whole = largest_exponents(k2, 0.5, 50.0)
+    parts = largest_exponents(k2, 0.5, 50.0, chunk=2, progress=lambda d, t: seen.append((d, t)))
+    assert np.array_equal(whole.exponent, parts.exponent)
+    assert seen == [(2, 5), (4, 5), (5, 5)]

@@ -143,7 +143,7 @@ def spectrum_checks() -> dict:
     for c2 in (10.0, 25.0):
         spec = lyapunov_spectrum(TwoDOF(K2=1860.0, C2=c2), 0.5, 20.0)
         damped[c2] = {"sum": float(spec.exponents.sum()),
-                      "trace": -c2 / 1.0 * spec.contact_fraction}  # fmt: skip
+                      "trace": float(-c2 / 1.0 * spec.contact_fraction)}  # fmt: skip
     one = {}
     for k, h in ((570.0, 0.2), (1860.0, 0.5), (2010.0, 1.0)):
         spec = lyapunov_spectrum(OneDOF(M=11.0, K=k), h, LYAPUNOV_DURATION)
