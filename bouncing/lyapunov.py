@@ -78,6 +78,14 @@ class LyapunovSpectrum:
         """The largest exponent (1/s)."""
         return float(self.exponents[0])
 
+    @property
+    def largest_late(self) -> float:
+        """The largest exponent over the second half of the run, [T/2, T]:
+        ``2 lambda(T) - lambda(T/2)`` (1/s). It drops the transient, so a
+        tangent vector that grows only linearly (a regular orbit) gives
+        about 2 ln(2) / T instead of ln(c T) / T."""
+        return float(2.0 * self.exponents[0] - self.exponents_half[0])
+
 
 def _transition(system, ground, flow, tau):
     """State-transition matrix of one mode over ``tau``."""
@@ -203,6 +211,12 @@ class ExponentBatch:
     switches: np.ndarray
     duration: float
     method: str
+
+    @property
+    def exponent_late(self) -> np.ndarray:
+        """Exponent over the second half of the run, ``2 exponent - exponent_half``
+        (see :attr:`LyapunovSpectrum.largest_late`)."""
+        return 2.0 * self.exponent - self.exponent_half
 
     def __repr__(self) -> str:
         n, T = self.K2.size, self.duration

@@ -40,20 +40,25 @@ def _regular_bound(T):
 
 
 @pytest.mark.parametrize("k, h", [(570.0, 0.2), (1860.0, 0.5), (2010.0, 1.0)])
-def test_integrable_one_dof_exponent_is_of_order_ln_T_over_T(k, h):
-    """One-DOF bouncing (integrable): exponent below 2 ln(T)/T, and the tangent grows linearly."""
+def test_integrable_one_dof_exponent_is_within_ln_T_over_T(k, h):
+    """One-DOF bouncing (integrable): over [T/2, T] within ln(T)/T of 0; over T below 2 ln(T)/T."""
     s = lyapunov_spectrum(OneDOF(M=11.0, K=k), h, T)
+    assert abs(s.largest_late) < math.log(T) / T
     assert 0.0 <= s.largest < _regular_bound(T)
-    # ln|d(T)| - ln|d(T/2)| is ln 2 for linear growth and lambda T / 2 for chaos
-    assert abs(s.largest * T - s.exponents_half[0] * T / 2 - math.log(2.0)) < 2.0
 
 
 @pytest.mark.parametrize("k2, h", [(575.0, 0.2), (3080.0, 0.5), (430.0, 1.0)])
-def test_regular_two_dof_orbit_exponent_is_of_order_ln_T_over_T(k2, h):
-    """Regular two-DOF bouncing (thesis's repeated cases): below 2 ln(T)/T, linear growth."""
+def test_regular_two_dof_orbit_exponent_is_within_ln_T_over_T(k2, h):
+    """Regular two-DOF bouncing (thesis's repeated cases): same bounds as the one-DOF system."""
     b = largest_exponents(k2, h, T)
+    assert abs(b.exponent_late[0]) < math.log(T) / T
     assert 0.0 <= b.exponent[0] < _regular_bound(T)
-    assert abs(b.exponent[0] * T - b.exponent_half[0] * T / 2 - math.log(2.0)) < 4.0
+
+
+def test_late_exponent_keeps_chaos():
+    """Over [T/2, T] a chaotic case keeps its positive exponent (within 30 % of the whole run)."""
+    b = largest_exponents(1860.0, 0.5, T)
+    assert b.exponent_late[0] == pytest.approx(b.exponent[0], rel=0.3) and b.exponent_late[0] > 0.2
 
 
 def test_fast_kernel_follows_the_spectrum_code_event_for_event():

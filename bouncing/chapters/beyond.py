@@ -147,7 +147,8 @@ def spectrum_checks() -> dict:
     one = {}
     for k, h in ((570.0, 0.2), (1860.0, 0.5), (2010.0, 1.0)):
         spec = lyapunov_spectrum(OneDOF(M=11.0, K=k), h, LYAPUNOV_DURATION)
-        one[(k, h)] = {"exponent": spec.largest, "half": float(spec.exponents_half[0])}
+        one[(k, h)] = {"exponent": spec.largest, "half": float(spec.exponents_half[0]),
+                       "late": spec.largest_late}  # fmt: skip
     return {"chaotic": rows, "damped": damped, "one_dof": one}
 
 
