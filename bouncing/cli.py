@@ -27,20 +27,11 @@ def _reproduce(args) -> int:
 def _sweep(args) -> int:
     import csv
 
-    from .sweep import parse_range, sweep, text_progress
+    from .sweep import parse_range, sweep
 
     try:
         k2 = parse_range(args.k2)
-        chunk = max(1, min(64, k2.size // 20 or 1))
-        show = sys.stderr.isatty() and not args.quiet
-        result = sweep(
-            k2,
-            args.h,
-            duration=args.duration,
-            dt=args.dt,
-            chunk=chunk,
-            progress=text_progress(sys.stderr) if show else None,
-        )
+        result = sweep(k2, args.h, duration=args.duration, dt=args.dt, **_batching(k2, args))
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -61,18 +52,12 @@ def _lyapunov(args) -> int:
 
     from .indicators import classify
     from .lyapunov import largest_exponents
-    from .sweep import parse_range, text_progress
+    from .sweep import parse_range
 
     try:
         k2 = parse_range(args.k2)
-        show = sys.stderr.isatty() and not args.quiet
         result = largest_exponents(
-            k2,
-            args.h,
-            duration=args.duration,
-            method=args.method,
-            chunk=max(1, min(64, k2.size // 20 or 1)),
-            progress=text_progress(sys.stderr) if show else None,
+            k2, args.h, duration=args.duration, method=args.method, **_batching(k2, args)
         )
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -89,6 +74,30 @@ def _lyapunov(args) -> int:
     return 0
 
 
+def _range_arguments(parser, duration):
+    """The options shared by the commands that run one drop per K2."""
+    parser.add_argument("--h", type=float, required=True, help="dropping height in m")
+    parser.add_argument(
+        "--k2", required=True, help="foot stiffness range start:stop:step in N/m (stop included)"
+    )
+    parser.add_argument("--out", required=True, help="CSV file to write")
+    parser.add_argument(
+        "--duration", type=float, default=duration, help="simulated time per drop in s"
+    )
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def _batching(k2, args) -> dict:
+    """Chunks of about 5 % and a progress bar on a terminal (unless --quiet)."""
+    from .sweep import text_progress
+
+    show = sys.stderr.isatty() and not args.quiet
+    return {
+        "chunk": max(1, min(64, k2.size // 20 or 1)),
+        "progress": text_progress(sys.stderr) if show else None,
+    }
+
+
 def main(argv=None) -> int:
     """Run the command line; return the exit status."""
     parser = argparse.ArgumentParser(prog="python -m bouncing", description=__doc__)
@@ -100,28 +109,16 @@ def main(argv=None) -> int:
     swp = sub.add_parser(
         "sweep", help="sum of standard deviations and area for a range of foot stiffnesses"
     )
-    swp.add_argument("--h", type=float, required=True, help="dropping height in m")
-    swp.add_argument(
-        "--k2", required=True, help="foot stiffness range start:stop:step in N/m (stop included)"
-    )
-    swp.add_argument("--out", required=True, help="CSV file to write")
-    swp.add_argument("--duration", type=float, default=14.0, help="simulated time per drop in s")
+    _range_arguments(swp, duration=14.0)
     swp.add_argument("--dt", type=float, default=1e-3, help="RK4 time step in s")
-    swp.add_argument("--quiet", action="store_true", help="no progress bar")
     swp.set_defaults(func=_sweep)
     lya = sub.add_parser(
         "lyapunov", help="largest Lyapunov exponent and its label for a range of foot stiffnesses"
     )
-    lya.add_argument("--h", type=float, required=True, help="dropping height in m")
-    lya.add_argument(
-        "--k2", required=True, help="foot stiffness range start:stop:step in N/m (stop included)"
-    )
-    lya.add_argument("--out", required=True, help="CSV file to write")
-    lya.add_argument("--duration", type=float, default=1000.0, help="simulated time per drop in s")
+    _range_arguments(lya, duration=1000.0)
     lya.add_argument(
         "--method", default="exact", help="exact (tangent vector) or rk4 (two-trajectory, 1 ms)"
     )
-    lya.add_argument("--quiet", action="store_true", help="no progress bar")
     lya.set_defaults(func=_lyapunov)
     args = parser.parse_args(argv)
     return args.func(args)
