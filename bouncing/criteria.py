@@ -121,8 +121,9 @@ class CriterionScore:
     balanced_accuracy: float
 
 
-def score_criterion(name, values, labels) -> CriterionScore:
-    """Fit on the even positions, score on the odd ones (:func:`halves`).
+def score_criterion(name, values, labels, swap=False) -> CriterionScore:
+    """Fit on the even positions, score on the odd ones (:func:`halves`;
+    ``swap=True``: the other way round).
 
     ``values`` of dtype bool are a yes/no criterion (nothing is fitted);
     otherwise a threshold is fitted with :func:`fit_threshold`.
@@ -134,6 +135,8 @@ def score_criterion(name, values, labels) -> CriterionScore:
             f"values and labels must have the same length, got {values.size} and {labels.size}"
         )
     fit, test = halves(values.size)
+    if swap:
+        fit, test = test, fit
     if values.dtype == bool:
         threshold, pred = None, values[test]
     else:

@@ -62,3 +62,13 @@ def test_criteria_reject_bad_input():
         score_criterion("x", [1.0, 2.0, 3.0], ["regular", "chaotic"])
     with pytest.raises(ValueError, match="n must be an integer >= 2"):
         halves(1)
+
+
+def test_swapped_halves_score_the_other_half():
+    """swap=True fits on the odd positions and scores the even ones."""
+    labels = np.array(["chaotic", "regular", "regular", "chaotic"] * 5, dtype=object)
+    flags = labels == "chaotic"
+    flags[1] = True  # a false alarm at an odd position: seen only when odd positions are scored
+    plain = score_criterion("flag", flags, labels)
+    swapped = score_criterion("flag", flags, labels, swap=True)
+    assert plain.matrix[1, 0] == 1 and swapped.matrix[1, 0] == 0

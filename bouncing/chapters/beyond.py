@@ -215,14 +215,15 @@ def sweep_labels() -> list[dict]:
     return out
 
 
-def criterion_scores(reference="exact") -> list[dict]:
+def criterion_scores(reference="exact", swap=False) -> list[dict]:
     """Each criterion scored against the ``reference`` labels ("exact" or
     "rk4"): thresholds fitted per sweep on one half of its K2 values and
-    scored on the other; confusion matrices summed over the three sweeps."""
+    scored on the other (``swap``: the halves exchanged); confusion matrices
+    summed over the three sweeps."""
     rows = []
     for name in CRITERIA:
         per_sweep = [
-            score_criterion(name, sw["criteria"][name], sw[f"{reference}_label"])
+            score_criterion(name, sw["criteria"][name], sw[f"{reference}_label"], swap=swap)
             for sw in sweep_labels()
         ]
         total = sum(s.matrix for s in per_sweep)
