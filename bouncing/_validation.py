@@ -19,6 +19,7 @@ __all__ = [
     "check_choice",
     "check_interval",
     "check_array",
+    "check_positive_values",
 ]
 
 
@@ -67,6 +68,16 @@ def check_interval(name: str, value, unit: str, nonnegative=False) -> tuple:
     if not high > low:
         raise ValueError(f"{name} must have low < high, got {value!r}")
     return low, high
+
+
+def check_positive_values(name: str, values: np.ndarray) -> np.ndarray:
+    """Return the float array ``values`` if every entry is finite and > 0."""
+    bad = ~(np.isfinite(values) & (values > 0.0))
+    if bad.any():
+        raise ValueError(
+            f"{name} values must be finite and > 0 (allowed range (0, inf)), got {values[bad][0]!r}"
+        )
+    return values
 
 
 def check_array(name: str, value, ndim=1, allow_empty=False) -> np.ndarray:

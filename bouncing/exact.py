@@ -343,13 +343,13 @@ def _simulate_compiled(system, y0, duration, dt):
     """:func:`simulate_exact` for the undamped two-DOF system, compiled."""
     from ._flow_kernels import sample_run
 
+    s = system
     n = int(math.floor(duration / dt + 1e-9))
     states = np.empty((n + 1, 4))
     y0 = np.asarray(y0, dtype=float)
     room = 64 + int(8 * duration)  # about four bounces a second; grown when short
     while True:
         event_t, event_y = np.empty(room), np.empty((room, 4))
-        s = system
         count = sample_run(s.M1, s.M2, s.K1, s.K2, s.g, y0, dt, states, event_t, event_y)
         if count >= 0:
             break

@@ -134,9 +134,8 @@ def two_trajectory_batch(
 ):  # fmt: skip
     """:func:`finite_time_lyapunov` (mode tested at every stage, linear
     contact law, no damping) for many two-DOF drops at once: K2 and h are
-    equal-length arrays. Returns rows (exponent, exponent over the first
-    half, contact fraction = NaN, switches = NaN), bit-identical to single
-    calls."""
+    equal-length arrays. Returns the arrays (exponent, exponent over the
+    first half), bit-identical to single calls."""
     from .models import TwoDOF
 
     tau = check_positive("renormalize_every", renormalize_every)
@@ -147,9 +146,7 @@ def two_trajectory_batch(
     v0s = np.array([-release_velocity(float(x), g) for x in h])
     logs = np.empty((len(K2), n_chunks))
     _kernels.two_trajectory_batch(params, v0s, d0, dt, steps, True, False, logs)
-    out = np.full((len(K2), 4), np.nan)
-    out[:, 0], out[:, 1] = _exponents(logs, tau)
-    return out
+    return _exponents(logs, tau)
 
 
 #: Exponent (1/s) above which a run counts as chaotic (over T and T/2 alike).

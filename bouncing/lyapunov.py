@@ -34,7 +34,7 @@ import numpy as np
 from scipy.linalg import expm
 
 from . import _flow_kernels
-from ._validation import check_positive
+from ._validation import check_positive, check_positive_values
 from .exact import (
     ModeFlow,
     _contact_parts,
@@ -236,12 +236,7 @@ def _pairs(K2, h):
     k2, hh = np.ascontiguousarray(k2.ravel()), np.ascontiguousarray(hh.ravel())
     if k2.size == 0:
         raise ValueError("K2 and h must not be empty")
-    for name, arr in (("K2", k2), ("h", hh)):
-        bad = ~(np.isfinite(arr) & (arr > 0.0))
-        if bad.any():
-            raise ValueError(f"{name} values must be finite and > 0 (allowed range (0, inf)), "
-                             f"got {arr[bad][0]!r}")  # fmt: skip
-    return k2, hh
+    return check_positive_values("K2", k2), check_positive_values("h", hh)
 
 
 def largest_exponents(
@@ -302,9 +297,10 @@ def largest_exponents(
                 out[part],
             )  # fmt: skip
         else:
-            out[part] = two_trajectory_batch(
+            out[part, 0], out[part, 1] = two_trajectory_batch(
                 k2[part], hh[part], duration, dt, M1=M1, M2=M2, K1=K1, g=g
             )
+            out[part, 2:] = np.nan  # not tracked by the two-trajectory estimate
         if progress is not None:
             progress(part.stop, k2.size)
     return ExponentBatch(

@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit, prange
 
 from ._kernels import _rk4_two_dof_into
-from ._validation import check_choice, check_positive
+from ._validation import check_choice, check_positive, check_positive_values
 from .integrators import MODE_SELECTIONS, check_step, release_velocity
 from .measures import SPACING, _grid, _section_measures, thesis_band
 from .models import TwoDOF
@@ -137,9 +137,7 @@ def sweep(
         raise ValueError(f"K2 must be a sequence of stiffness values in N/m, got {K2!r}") from None
     if k2.ndim != 1 or k2.size == 0:
         raise ValueError(f"K2 must be a non-empty 1-D sequence of stiffness values, got {K2!r}")
-    if not np.all(np.isfinite(k2)) or np.any(k2 <= 0.0):
-        bad = k2[~(np.isfinite(k2) & (k2 > 0.0))][0]
-        raise ValueError(f"K2 values must be finite and > 0 (allowed range (0, inf)), got {bad!r}")
+    check_positive_values("K2", k2)
     h = check_positive("h", h)
     check_choice("mode_selection", mode_selection, MODE_SELECTIONS)
     # the stiffest spring has the fastest mode: check the step against it

@@ -62,7 +62,7 @@ def test_batch_two_trajectory_equals_single_estimates():
     from bouncing.indicators import two_trajectory_batch
 
     k2, h = np.array([1860.0, 575.0]), np.array([0.5, 0.2])
-    out = two_trajectory_batch(k2, h, 50.0)
-    for row, k, x in zip(out, k2, h, strict=True):
+    lam, half = two_trajectory_batch(k2, h, 50.0)
+    for a, b, k, x in zip(lam, half, k2, h, strict=True):
         single = finite_time_lyapunov(TwoDOF(K2=float(k)), float(x), 50.0)
-        assert row[0] == single.exponent and row[1] == single.exponent_half
+        assert a == single.exponent and b == single.exponent_half
