@@ -13,9 +13,9 @@ the first 5 s. Target: the exact solver at least 20x faster than solve_ivp
 at equal or better accuracy.
 
 Then the largest Lyapunov exponent over 1000 s for the same cases, three
-ways: the compiled single tangent vector (``largest_exponents``, the path of
-the map and the sweeps), the general QR spectrum (``lyapunov_spectrum``) and
-the RK4 two-trajectory estimate (``finite_time_lyapunov``).
+ways: the compiled single tangent vector (``lyapunov_exponents``, the path of
+the map and the sweeps), the general QR spectrum (``spectrum=True``) and
+the RK4 two-trajectory estimate (``method="rk4"``).
 
     .venv/bin/python benchmarks/bench_exact.py
 """
@@ -27,13 +27,12 @@ import time
 import numpy as np
 
 from bouncing import TwoDOF, simulate
-from bouncing.indicators import finite_time_lyapunov
-from bouncing.lyapunov import largest_exponents, lyapunov_spectrum
-from bouncing.reference import solve_ivp_drop
+from bouncing.lyapunov import DURATION as LYAPUNOV_DURATION
+from bouncing.lyapunov import lyapunov_exponents
+from bouncing.solvers.reference import solve_ivp_drop
 
 CASES = [(570.0, 0.2), (3670.0, 0.2), (445.0, 0.5), (1860.0, 0.5), (2010.0, 1.0), (2745.0, 1.0)]
 DURATION = 14.0
-LYAPUNOV_DURATION = 1000.0
 
 
 def _time(func, repeat=3):
@@ -47,7 +46,7 @@ def _time(func, repeat=3):
 
 def _exact_general(system, h):
     """The general (uncompiled) exact path, as damped systems use it."""
-    from bouncing.exact import simulate_exact
+    from bouncing.solvers.exact import simulate_exact
 
     v0 = -np.sqrt(2.0 * system.g * h)
     return simulate_exact(system, [0.0, 0.0, v0, v0], DURATION, 1e-3, compiled=False)
@@ -81,16 +80,21 @@ def main():
 
 def lyapunov():
     """Largest exponent over LYAPUNOV_DURATION for each case, three ways."""
-    largest_exponents(570.0, 0.2, 10.0)  # compile outside the timing
-    finite_time_lyapunov(TwoDOF(K2=570.0), 0.2, 10.0)
+    lyapunov_exponents(TwoDOF(K2=570.0), 0.2, 10.0)  # compile outside the timing
+    lyapunov_exponents(TwoDOF(K2=570.0), 0.2, 10.0, "rk4")
     t = {"fast": 0.0, "qr": 0.0, "rk4": 0.0}
     print(f"\nlargest Lyapunov exponent over {LYAPUNOV_DURATION:g} s [ms per case]")
     print(f"{'case':>18s} {'compiled tangent':>16s} {'QR spectrum':>12s} {'RK4 two-traj.':>14s}")
     for k2, h in CASES:
         s = TwoDOF(K2=k2)
-        t_fast, _ = _time(lambda k2=k2, h=h: largest_exponents(k2, h, LYAPUNOV_DURATION))
-        t_qr, _ = _time(lambda s=s, h=h: lyapunov_spectrum(s, h, LYAPUNOV_DURATION), repeat=1)
-        t_rk, _ = _time(lambda s=s, h=h: finite_time_lyapunov(s, h, LYAPUNOV_DURATION), repeat=1)
+        t_fast, _ = _time(lambda s=s, h=h, T=LYAPUNOV_DURATION: lyapunov_exponents(s, h, T))
+        t_qr, _ = _time(
+            lambda s=s, h=h, T=LYAPUNOV_DURATION: lyapunov_exponents(s, h, T, spectrum=True),
+            repeat=1,
+        )
+        t_rk, _ = _time(
+            lambda s=s, h=h, T=LYAPUNOV_DURATION: lyapunov_exponents(s, h, T, "rk4"), repeat=1
+        )
         t["fast"] += t_fast
         t["qr"] += t_qr
         t["rk4"] += t_rk

@@ -14,7 +14,7 @@ import time
 import numpy as np
 
 from bouncing import TwoDOF, simulate
-from bouncing.reference import solve_ivp_drop as solve_ivp_reference
+from bouncing.solvers.reference import solve_ivp_drop as solve_ivp_reference
 
 DURATION = 14.0
 H = 0.5

@@ -28,8 +28,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_simulate import solve_ivp_drop  # noqa: E402
 
 from bouncing import TwoDOF  # noqa: E402
-from bouncing.chapters.spring_selection import sweep_settings  # noqa: E402
 from bouncing.sweep import sweep  # noqa: E402
+from bouncing.sweep import thesis_sweep_settings as sweep_settings  # noqa: E402
 
 DURATION = 14.0
 SAMPLE = [570.0, 1860.0, 3670.0]  # K2 values for the baselines, at h = 0.5 m

@@ -1,35 +1,83 @@
-"""bouncing: the models, integrators and analyses behind the bouncing-book.
+"""bouncing: the models, solvers and analyses behind the bouncing-book.
 
 A reproducible edition of a thesis on chaotic bouncing spring-mass systems.
-The public API is re-exported here; see the book for the science.
+The layers, from the bottom: the systems (:mod:`.models`, :class:`Trajectory`);
+the solvers behind one registry (:mod:`.solvers`); the analyses (switch
+events, spectra, phase-plane measures, sweeps, damping, Lyapunov exponents,
+criteria); the comparisons with the thesis (:mod:`.comparisons`), filled by
+the book's pages (:mod:`.chapters`); and the figures (:mod:`.plotting`).
 """
 
-from . import analytic, events, exact, indicators, lyapunov, plotting, reproduce, thesis
+from . import (
+    analytic,
+    chapters,  # noqa: F401  (last: importing the pages fills the registry)
+    comparisons,
+    criteria,
+    damping,
+    dominant,
+    events,
+    lyapunov,
+    measures,
+    relationships,
+    solvers,
+    spectrum,
+    thesis,
+)
+from .comparisons import Comparison, collect, summary, table
+from .damping import critical_damping
 from .events import ModeIntervals, mode_intervals, switch_times
-from .integrators import MODE_SELECTIONS, integrate, max_stable_dt, simulate
-from .models import OneDOF, TwoDOF, natural_frequencies
+from .lyapunov import LyapunovResult, classify, lyapunov_exponents
+from .measures import PhasePlaneMeasures, phase_plane_measures
+from .models import THESIS_TWO_DOF, OneDOF, TwoDOF, drop_state, natural_frequencies
+from .solvers import METHODS, MODE_SELECTIONS, SOLVERS, integrate, max_stable_dt, simulate
+from .sweep import SweepResult, sweep  # the function: bouncing.sweep(K2, h)
 from .trajectory import Trajectory
 
 __all__ = [
+    # systems
     "OneDOF",
     "TwoDOF",
+    "THESIS_TWO_DOF",
     "natural_frequencies",
+    "drop_state",
+    "Trajectory",
+    # solvers
     "simulate",
     "integrate",
     "max_stable_dt",
+    "METHODS",
     "MODE_SELECTIONS",
-    "Trajectory",
+    "SOLVERS",
+    # analyses
     "ModeIntervals",
     "mode_intervals",
     "switch_times",
+    "PhasePlaneMeasures",
+    "phase_plane_measures",
+    "SweepResult",
+    "sweep",
+    "critical_damping",
+    "lyapunov_exponents",
+    "LyapunovResult",
+    "classify",
+    # the registry of comparisons with the thesis
+    "Comparison",
+    "collect",
+    "table",
+    "summary",
+    # submodules
     "analytic",
+    "comparisons",
+    "criteria",
+    "damping",
+    "dominant",
     "events",
-    "thesis",
-    "reproduce",
-    "indicators",
-    "plotting",
-    "exact",
+    "measures",
+    "relationships",
+    "solvers",
     "lyapunov",
+    "spectrum",
+    "thesis",
 ]
 
 __version__ = "0.1.0"

@@ -3,21 +3,93 @@
 from __future__ import annotations
 
 import argparse
+import csv
+import math
 import sys
 
-from . import reproduce
+import numpy as np
 
-__all__ = ["main"]
+from . import (
+    chapters,  # noqa: F401  (importing the chapters fills the comparison registry)
+    comparisons,
+)
+from .lyapunov import classify, lyapunov_exponents
+from .models import THESIS_TWO_DOF
+from .sweep import sweep
+
+__all__ = ["main", "parse_range", "text_progress"]
+
+
+def parse_range(text: str) -> np.ndarray:
+    """Parse ``start:stop:step`` (stop included) into an array of values.
+
+    Parameters
+    ----------
+    text : str
+        The range, e.g. ``"100:4000:5"``.
+
+    Returns
+    -------
+    ndarray
+        ``start, start + step, ...`` up to and including ``stop``.
+
+    Raises
+    ------
+    ValueError
+        For malformed, non-finite or empty ranges and steps <= 0.
+    """
+    parts = str(text).split(":")
+    if len(parts) != 3:
+        raise ValueError(f"range must be start:stop:step (e.g. 100:4000:5), got {text!r}")
+    try:
+        start, stop, step = (float(p) for p in parts)
+    except ValueError:
+        raise ValueError(
+            f"range must contain three numbers start:stop:step, got {text!r}"
+        ) from None
+    if not all(math.isfinite(x) for x in (start, stop, step)):
+        raise ValueError(f"range values must be finite, got {text!r}")
+    if step <= 0:
+        raise ValueError(f"range step must be > 0, got {step!r} in {text!r}")
+    if stop < start:
+        raise ValueError(f"range stop must be >= start, got {text!r} (an empty range)")
+    n = int(math.floor((stop - start) / step + 1e-9)) + 1
+    return start + step * np.arange(n)
+
+
+def text_progress(stream=sys.stderr):
+    """A progress callback drawing a one-line bar on ``stream``.
+
+    Parameters
+    ----------
+    stream : file, optional
+        Where to draw (standard error by default).
+
+    Returns
+    -------
+    callable
+        ``report(done, total)``.
+    """
+
+    def report(done, total):
+        width = 40
+        filled = int(width * done / total)
+        stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} drops")
+        if done == total:
+            stream.write("\n")
+        stream.flush()
+
+    return report
 
 
 def _reproduce(args) -> int:
     try:
-        table = reproduce.table(args.section)
+        table = comparisons.table(args.section)
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     if args.json:
-        n = reproduce.write_json(args.json, args.section)
+        n = comparisons.write_json(args.json, args.section)
         print(f"wrote {n} records to {args.json}")
     else:
         print(table)
@@ -25,10 +97,6 @@ def _reproduce(args) -> int:
 
 
 def _sweep(args) -> int:
-    import csv
-
-    from .sweep import parse_range, sweep
-
     try:
         k2 = parse_range(args.k2)
         result = sweep(k2, args.h, duration=args.duration, dt=args.dt, **_batching(k2, args))
@@ -48,16 +116,10 @@ def _sweep(args) -> int:
 
 
 def _lyapunov(args) -> int:
-    import csv
-
-    from .indicators import classify
-    from .lyapunov import largest_exponents
-    from .sweep import parse_range
-
     try:
         k2 = parse_range(args.k2)
-        result = largest_exponents(
-            k2, args.h, duration=args.duration, method=args.method, **_batching(k2, args)
+        result = lyapunov_exponents(
+            THESIS_TWO_DOF, args.h, args.duration, args.method, K2=k2, **_batching(k2, args)
         )
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -89,8 +151,6 @@ def _range_arguments(parser, duration):
 
 def _batching(k2, args) -> dict:
     """Chunks of about 5 % and a progress bar on a terminal (unless --quiet)."""
-    from .sweep import text_progress
-
     show = sys.stderr.isatty() and not args.quiet
     return {
         "chunk": max(1, min(64, k2.size // 20 or 1)),
@@ -99,7 +159,18 @@ def _batching(k2, args) -> dict:
 
 
 def main(argv=None) -> int:
-    """Run the command line; return the exit status."""
+    """Run the command line.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit status.
+    """
     parser = argparse.ArgumentParser(prog="python -m bouncing", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     rep = sub.add_parser("reproduce", help="list every thesis value beside this book's")
@@ -113,7 +184,8 @@ def main(argv=None) -> int:
     swp.add_argument("--dt", type=float, default=1e-3, help="RK4 time step in s")
     swp.set_defaults(func=_sweep)
     lya = sub.add_parser(
-        "lyapunov", help="largest Lyapunov exponent and its label for a range of foot stiffnesses"
+        "lyapunov",
+        help="largest Lyapunov exponent and its label for a range of foot stiffnesses",
     )
     _range_arguments(lya, duration=1000.0)
     lya.add_argument(

@@ -4,7 +4,7 @@ A criterion either gives a number (the thesis's sum of standard deviations
 or phase-plane area: high means chaotic) or a yes/no (its frequency
 relationships: holding means chaotic). The reference labels are
 ``"chaotic"``, ``"regular"`` or ``"undecided"`` (from the Lyapunov
-exponent, :func:`bouncing.indicators.classify`); undecided orbits are shown
+exponent, :func:`bouncing.lyapunov.classify`); undecided orbits are shown
 in the confusion matrix but left out of the scores.
 
 Thresholds are chosen on one half of the values (:func:`halves`: every
@@ -18,6 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .lyapunov.verdict import LABELS
+
 __all__ = [
     "LABELS",
     "PREDICTIONS",
@@ -29,8 +31,6 @@ __all__ = [
     "score_criterion",
 ]
 
-#: Reference labels, in the row order of a confusion matrix.
-LABELS = ("chaotic", "regular", "undecided")
 #: Predictions, in the column order of a confusion matrix.
 PREDICTIONS = ("chaotic", "regular")
 

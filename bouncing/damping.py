@@ -9,8 +9,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_interval, check_nonnegative, check_positive
-from .integrators import simulate
 from .models import OneDOF, TwoDOF
+from .solvers import simulate
 from .trajectory import Trajectory
 
 __all__ = [

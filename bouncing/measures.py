@@ -39,6 +39,7 @@ import numpy as np
 from numba import njit
 
 from ._validation import check_interval, check_positive
+from .models import G, release_velocity
 from .trajectory import Trajectory
 
 __all__ = ["PhasePlaneMeasures", "phase_plane_measures", "thesis_band", "scaled_band", "SPACING"]
@@ -76,7 +77,7 @@ def scaled_band(h: float) -> tuple:
     """A v1 band that scales with the touchdown speed: ``+-0.5 sqrt(2 g h)``
     rounded to a multiple of 0.05 m/s (used for maps over many heights)."""
     h = check_positive("h", h)
-    half = max(1, round(0.5 * math.sqrt(2.0 * 9.81 * h) / 0.05)) * 0.05
+    half = max(1, round(0.5 * release_velocity(h, G) / 0.05)) * 0.05
     return (-half, half)
 
 

@@ -13,13 +13,28 @@ unstretched at ``x = 0``.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from ._validation import check_choice, check_nonnegative, check_positive
 
-__all__ = ["OneDOF", "TwoDOF", "natural_frequencies", "mode_matrix", "CONTACT_LAWS"]
+__all__ = [
+    "G",
+    "CONTACT_LAWS",
+    "OneDOF",
+    "TwoDOF",
+    "THESIS_TWO_DOF",
+    "check_system",
+    "mode_matrix",
+    "natural_frequencies",
+    "ground_mode_shapes",
+    "fastest_rate",
+    "release_velocity",
+    "drop_state",
+    "sample_count",
+]
 
 #: Standard gravity used throughout; the thesis's printed numbers imply 9.81 m/s^2.
 G = 9.81
@@ -160,11 +175,29 @@ class TwoDOF:
         )
 
 
+#: The thesis's two-DOF system with its fixed parameters (M1 = 10 kg,
+#: M2 = 1 kg, K1 = 1000 N/m, no damping); batch functions take a template like
+#: this and vary K2 (``dataclasses.replace``).
+THESIS_TWO_DOF = TwoDOF(K2=1000.0)
+
+
 def mode_matrix(system, ground: bool) -> np.ndarray:
     """First-order system matrix ``A`` of one mode, with state ``(x, v)``.
 
     ``d(x, v)/dt = A (x, v) + (0, -g)``. Used for stability checks and modal
     analysis, never inside the time-stepping loop.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The bouncing system.
+    ground : bool
+        True for ground mode, False for flight mode.
+
+    Returns
+    -------
+    ndarray
+        The (2 dof, 2 dof) matrix ``A``.
     """
     mass, stiffness, damping = system.matrices(ground)
     n = mass.shape[0]
@@ -174,6 +207,34 @@ def mode_matrix(system, ground: bool) -> np.ndarray:
     a[n:, :n] = -minv @ stiffness
     a[n:, n:] = -minv @ damping
     return a
+
+
+def ground_mode_shapes(M1: float, M2: float, K1: float, K2: float) -> tuple:
+    """Normal modes of the two-DOF system in ground mode, in closed form.
+
+    Parameters
+    ----------
+    M1, M2 : float
+        Body and foot mass in kg.
+    K1, K2 : float
+        Leg and foot stiffness in N/m.
+
+    Returns
+    -------
+    tuple of float
+        ``(w_a, w_b, p_a, p_b)``: the two angular frequencies (rad/s, w_a < w_b)
+        and the foot/body amplitude ratios x2/x1 of the two mode shapes.
+
+    Notes
+    -----
+    The one place this closed form is written in Python; the compiled exact
+    flow carries a copy that ``tests/test_models.py`` shows equal bit for bit.
+    """
+    s = M1 * (K1 + K2) + M2 * K1
+    root = math.sqrt(s * s - 4.0 * M1 * M2 * K1 * K2)
+    wa = math.sqrt((s - root) / (2.0 * M1 * M2))
+    wb = math.sqrt((s + root) / (2.0 * M1 * M2))
+    return wa, wb, (K1 - wa * wa * M1) / K1, (K1 - wb * wb * M1) / K1
 
 
 def natural_frequencies(system: TwoDOF) -> dict:
@@ -194,12 +255,109 @@ def natural_frequencies(system: TwoDOF) -> dict:
     if not isinstance(system, TwoDOF):
         raise ValueError(f"system must be a TwoDOF, got {type(system).__name__}")
     m1, m2, k1, k2 = system.M1, system.M2, system.K1, system.K2
-    s = k1 * m1 + k2 * m1 + k1 * m2
-    root = np.sqrt(s * s - 4.0 * m1 * m2 * k1 * k2)
+    wa, wb, _, _ = ground_mode_shapes(m1, m2, k1, k2)
     two_pi = 2.0 * np.pi
     return {
-        "a1": float(np.sqrt((s - root) / (2.0 * m1 * m2)) / two_pi),
-        "a2": float(np.sqrt((s + root) / (2.0 * m1 * m2)) / two_pi),
+        "a1": wa / two_pi,
+        "a2": wb / two_pi,
         "b": float(np.sqrt((m1 + m2) * k1 / (m1 * m2)) / two_pi),
         "c": float(np.sqrt(k2 / (m1 + m2)) / two_pi),
     }
+
+
+def fastest_rate(system) -> float:
+    """Angular frequency of the fastest mode of ``system``.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The bouncing system.
+
+    Returns
+    -------
+    float
+        Largest ``|eigenvalue|`` (1/s) of the flight and ground mode matrices.
+    """
+    check_system(system)
+    return max(
+        float(np.max(np.abs(np.linalg.eigvals(mode_matrix(system, g))))) for g in (True, False)
+    )
+
+
+def release_velocity(h: float, g: float = G) -> float:
+    """Speed at first ground contact after a fall from rest.
+
+    Parameters
+    ----------
+    h : float
+        Dropping height in m.
+    g : float, optional
+        Gravitational acceleration in m/s^2.
+
+    Returns
+    -------
+    float
+        ``sqrt(2 g h)`` in m/s.
+    """
+    return math.sqrt(2.0 * g * h)
+
+
+def drop_state(system, h: float) -> np.ndarray:
+    """The thesis's initial state of a drop (Sections 2.3 and 2.5).
+
+    At ``t = 0`` the contact spring just touches the ground, every
+    displacement is zero and every mass moves down at ``sqrt(2 g h)``.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The bouncing system.
+    h : float
+        Dropping height in m (> 0).
+
+    Returns
+    -------
+    ndarray
+        The state ``(x..., v...)`` of length ``2 * system.dof``.
+    """
+    check_system(system)
+    h = check_positive("h", h)
+    v0 = -release_velocity(h, system.g)
+    return np.array([0.0] * system.dof + [v0] * system.dof)
+
+
+def sample_count(duration: float, dt: float) -> int:
+    """Number of whole steps of ``dt`` in ``duration``.
+
+    Parameters
+    ----------
+    duration, dt : float
+        Simulated time and step in s (both > 0, checked by the caller).
+
+    Returns
+    -------
+    int
+        ``floor(duration / dt)``, with a tolerance of 1e-9 steps so that, for
+        example, 14 s at 1 ms gives exactly 14000 steps.
+    """
+    return int(math.floor(duration / dt + 1e-9))
+
+
+def check_system(system):
+    """Raise ``ValueError`` unless ``system`` is a bouncing system.
+
+    Parameters
+    ----------
+    system : object
+        The value to check.
+
+    Returns
+    -------
+    OneDOF or TwoDOF
+        ``system`` itself.
+    """
+    if not isinstance(system, (OneDOF, TwoDOF)):
+        raise ValueError(
+            f"system must be a bouncing.OneDOF or bouncing.TwoDOF, got {type(system).__name__}"
+        )
+    return system

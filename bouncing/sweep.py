@@ -11,20 +11,24 @@ batch of thousands, on one thread or many.
 
 from __future__ import annotations
 
-import math
-import sys
+import dataclasses
 from dataclasses import dataclass
+from functools import cache
 
 import numpy as np
 from numba import njit, prange
 
-from ._kernels import _rk4_two_dof_into
+from . import thesis
 from ._validation import check_choice, check_positive, check_positive_values
-from .integrators import MODE_SELECTIONS, check_step, release_velocity
 from .measures import SPACING, _grid, _section_measures, thesis_band
-from .models import TwoDOF
+from .models import THESIS_TWO_DOF, TwoDOF, release_velocity
+from .solvers import MODE_SELECTIONS, get_solver
+from .solvers._rk4_kernels import _rk4_two_dof_into
 
-__all__ = ["SweepResult", "sweep", "parse_range"]
+__all__ = ["SweepResult", "sweep", "thesis_sweep_settings", "thesis_sweep", "DURATION"]
+
+#: Simulated time per drop in s: the span of the thesis's period diagrams.
+DURATION = 14.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -91,16 +95,13 @@ def _sweep_kernel(
 def sweep(
     K2,
     h,
-    duration=14.0,
+    duration=DURATION,
     dt=1e-3,
     band=None,
     spacing=SPACING,
     mode_selection="stage",
     split_branches=True,
-    M1=10.0,
-    M2=1.0,
-    K1=1000.0,
-    g=9.81,
+    system=THESIS_TWO_DOF,
     chunk=None,
     progress=None,
 ) -> SweepResult:
@@ -123,13 +124,19 @@ def sweep(
         As for :func:`bouncing.simulate`.
     split_branches : bool, optional
         As for :func:`bouncing.measures.phase_plane_measures`.
-    M1, M2, K1, g : float, optional
-        The fixed parameters of the thesis's two-DOF system.
+    system : TwoDOF, optional
+        Template of the fixed parameters (M1, M2, K1, g; undamped); its K2
+        is replaced by each value of ``K2``.
     chunk : int, optional
         Values per batch handed to the compiled kernel (default: all at once);
         results do not depend on it.
     progress : callable, optional
         Called as ``progress(done, total)`` after each chunk.
+
+    Returns
+    -------
+    SweepResult
+        The measures of every drop; the thesis's RK4 is the solver.
     """
     try:
         k2 = np.atleast_1d(np.asarray(K2, dtype=float))
@@ -141,8 +148,10 @@ def sweep(
     h = check_positive("h", h)
     check_choice("mode_selection", mode_selection, MODE_SELECTIONS)
     # the stiffest spring has the fastest mode: check the step against it
-    stiffest = TwoDOF(K2=float(k2.max()), M1=M1, M2=M2, K1=K1, g=g)
-    duration, dt, n_steps = check_step(stiffest, duration, dt)
+    if not isinstance(system, TwoDOF) or system.C2 != 0.0:
+        raise ValueError(f"system must be an undamped TwoDOF template, got {system!r}")
+    stiffest = dataclasses.replace(system, K2=float(k2.max()))
+    duration, dt, n_steps = get_solver("rk4").steps(stiffest, duration, dt)
     if band is None:
         band = thesis_band(h)
     lo, hi, spacing, n_grid = _grid(band, spacing)
@@ -184,39 +193,55 @@ def sweep(
     )
 
 
-def parse_range(text: str) -> np.ndarray:
-    """Parse ``start:stop:step`` (stop included) into an array of values.
+def thesis_sweep_settings() -> list[dict]:
+    """The three sweeps of thesis Figures 3.2-3.4.
 
-    Raises ``ValueError`` with a clear message for malformed or empty ranges.
+    Returns
+    -------
+    list of dict
+        Per sweep: ``figure``, ``h`` (m), ``K2`` (the array of N/m, stop
+        included) and ``band`` (the v1 band in m/s), from the thesis's values.
     """
-    parts = str(text).split(":")
-    if len(parts) != 3:
-        raise ValueError(f"range must be start:stop:step (e.g. 100:4000:5), got {text!r}")
-    try:
-        start, stop, step = (float(p) for p in parts)
-    except ValueError:
-        raise ValueError(
-            f"range must contain three numbers start:stop:step, got {text!r}"
-        ) from None
-    if not all(math.isfinite(x) for x in (start, stop, step)):
-        raise ValueError(f"range values must be finite, got {text!r}")
-    if step <= 0:
-        raise ValueError(f"range step must be > 0, got {step!r} in {text!r}")
-    if stop < start:
-        raise ValueError(f"range stop must be >= start, got {text!r} (an empty range)")
-    n = int(math.floor((stop - start) / step + 1e-9)) + 1
-    return start + step * np.arange(n)
+    return [
+        {
+            "figure": s["figure"],
+            "h": s["h_m"],
+            "K2": np.arange(
+                s["K2_min_N_per_m"],
+                s["K2_max_N_per_m"] + 0.5 * s["K2_step_N_per_m"],
+                s["K2_step_N_per_m"],
+                dtype=float,
+            ),
+            "band": tuple(s["v1_range_m_per_s"]),
+        }
+        for s in thesis.values()["section_3_2_sweep"]["settings"]
+    ]
 
 
-def text_progress(stream=sys.stderr):
-    """A progress callback drawing a one-line bar on ``stream``."""
+@cache
+def thesis_sweep(figure: str, duration=DURATION, spacing=SPACING, split_branches=True):
+    """The sweep behind thesis Figure ``figure``, computed once per process.
 
-    def report(done, total):
-        width = 40
-        filled = int(width * done / total)
-        stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} drops")
-        if done == total:
-            stream.write("\n")
-        stream.flush()
+    Parameters
+    ----------
+    figure : {"3.2", "3.3", "3.4"}
+        The thesis figure.
+    duration, spacing, split_branches : optional
+        As for :func:`sweep`.
 
-    return report
+    Returns
+    -------
+    SweepResult
+    """
+    settings = {s["figure"]: s for s in thesis_sweep_settings()}
+    if figure not in settings:
+        raise ValueError(f"figure must be one of {', '.join(settings)}, got {figure!r}")
+    setting = settings[figure]
+    return sweep(
+        setting["K2"],
+        setting["h"],
+        duration=duration,
+        band=setting["band"],
+        spacing=spacing,
+        split_branches=split_branches,
+    )

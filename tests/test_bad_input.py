@@ -10,20 +10,21 @@ from bouncing import (
     OneDOF,
     TwoDOF,
     analytic,
+    comparisons,
     damping,
-    indicators,
     integrate,
+    lyapunov_exponents,
     max_stable_dt,
     measures,
     mode_intervals,
     natural_frequencies,
-    reproduce,
     simulate,
     spectrum,
     sweep,
     switch_times,
     thesis,
 )
+from bouncing.cli import parse_range
 
 S = TwoDOF(K2=1000.0)
 NAN, INF = math.nan, math.inf
@@ -80,12 +81,12 @@ CASES = [
     ),
     ("measures spacing", lambda: measures.phase_plane_measures(_traj(), spacing=-0.01), "spacing"),
     ("thesis_band h", lambda: measures.thesis_band(0.0), "h"),
-    ("sweep K2 empty", lambda: sweep.sweep([], 0.5), "K2"),
-    ("sweep K2 string", lambda: sweep.sweep("stiff", 0.5), "K2"),
-    ("sweep K2 inf", lambda: sweep.sweep([INF], 0.5), "K2"),
-    ("sweep h", lambda: sweep.sweep([100.0], -1.0), "h"),
-    ("parse_range empty", lambda: sweep.parse_range("200:100:5"), "range"),
-    ("parse_range text", lambda: sweep.parse_range(""), "range"),
+    ("sweep K2 empty", lambda: sweep([], 0.5), "K2"),
+    ("sweep K2 string", lambda: sweep("stiff", 0.5), "K2"),
+    ("sweep K2 inf", lambda: sweep([INF], 0.5), "K2"),
+    ("sweep h", lambda: sweep([100.0], -1.0), "h"),
+    ("parse_range empty", lambda: parse_range("200:100:5"), "range"),
+    ("parse_range text", lambda: parse_range(""), "range"),
     ("count_bounces traj", lambda: damping.count_bounces(None), "traj"),
     ("settling_time traj", lambda: damping.settling_time(None), "traj"),
     ("settling_time fraction", lambda: damping.settling_time(_traj(), fraction=0.0), "fraction"),
@@ -103,11 +104,11 @@ CASES = [
     ("amplitude_spectrum n_fft", lambda: spectrum.amplitude_spectrum([1.0, 2.0], 0.01, 1), "n_fft"),
     ("peaks amplitude", lambda: spectrum.peaks([[1.0, 2.0, 3.0]]), "amplitude"),
     ("SpectrumSetting n_fft", lambda: spectrum.SpectrumSetting(n_fft=1024.0), "n_fft"),
-    ("lyapunov d0", lambda: indicators.finite_time_lyapunov(S, 0.5, 10.0, d0=-1.0), "d0"),
-    ("lyapunov system", lambda: indicators.finite_time_lyapunov(3, 0.5, 10.0), "system"),
+    ("lyapunov d0", lambda: lyapunov_exponents(S, 0.5, 10.0, "rk4", d0=-1.0), "d0"),
+    ("lyapunov system", lambda: lyapunov_exponents(3, 0.5, 10.0), "system"),
     ("thesis table", lambda: thesis.table("0.0"), "number"),
     ("thesis correction", lambda: thesis.correction(None), "correction_id"),
-    ("reproduce section", lambda: reproduce.collect("nowhere"), "section"),
+    ("reproduce section", lambda: comparisons.collect("nowhere"), "section"),
 ]
 
 

@@ -2,63 +2,62 @@
 
 import pytest
 
-from bouncing.chapters import chapter3
+from bouncing import dominant, relationships
 from bouncing.spectrum import BIN_HZ
 
 
 def test_scoreboard_covers_every_candidate_once():
     """The scoreboard scores all 96 candidate settings, best first."""
-    board = chapter3.scoreboard()
+    board = dominant.scoreboard()
     assert len(board) == 96 == len({s for s, _ in board})
     stars = [r["star_near"] for _, r in board]
     assert stars == sorted(stars, reverse=True)
-    assert board[0][0] == chapter3.best_setting()
+    assert board[0][0] == dominant.best_setting()
 
 
 def test_chosen_setting_reproduces_most_starred_frequencies():
     """The chosen setting reproduces at least 28 of the 30 starred frequencies."""
-    s = chapter3.score(chapter3.best_setting())
+    s = dominant.score(dominant.best_setting())
     assert s["n_star"] == 30 and s["star_near"] >= 28
 
 
 def test_relationship_parser():
     """Stated relationships evaluate with the book's symbols, comments stripped."""
-    lhs, rhs, op = chapter3._sides("Omega_dg2 (second most dominant) ~= omega_c")
+    lhs, rhs, op = relationships._sides("Omega_dg2 (second most dominant) ~= omega_c")
     assert (lhs, rhs, op) == ("Omega_dg2", "omega_c", "~=")
-    lhs, rhs, op = chapter3._sides("(Omega_df3 + Omega_dg2)/2 = 1.5625 Hz")
-    assert chapter3._evaluate(lhs, {"Omega_df3": 2.0, "Omega_dg2": 1.0}) == 1.5
+    lhs, rhs, op = relationships._sides("(Omega_df3 + Omega_dg2)/2 = 1.5625 Hz")
+    assert relationships._evaluate(lhs, {"Omega_df3": 2.0, "Omega_dg2": 1.0}) == 1.5
     assert rhs == "1.5625" and op == "="
     with pytest.raises(ValueError, match="unsupported expression"):
-        chapter3._evaluate("__import__('os')", {})
+        relationships._evaluate("__import__('os')", {})
 
 
 def test_eq_3_6_reproduces_the_thesis_with_its_own_input():
     """Eq. 3.6 from the thesis's 1.6602 Hz gives its 2.4317 Hz to 0.0015 Hz."""
-    assert chapter3.omega_g(1.6602, 570.0, 0.2) == pytest.approx(2.4317, abs=0.0015)
+    assert relationships.omega_g(1.6602, 570.0, 0.2) == pytest.approx(2.4317, abs=0.0015)
 
 
 def test_frequencies_lie_on_the_thesis_grid():
     """Every frequency the pipeline reports is a multiple of 100/1024 Hz."""
-    table = chapter3.dominant_tables()[0]
-    for mode in chapter3.book_frequencies(table).values():
+    table = dominant.dominant_tables()[0]
+    for mode in dominant.book_frequencies(table).values():
         for f in mode["top"]:
             assert abs(f / BIN_HZ - round(f / BIN_HZ)) < 1e-9
 
 
 def test_frequency_criteria_match_the_thesis_statements_on_its_cases():
     """Relationship 1 holds where the thesis states it, relationship 2 where it states that."""
-    for row in chapter3.common_relationships():
+    for row in relationships.common_relationships():
         assert row["relationship_1"] == row["stated_1"]
         assert row["relationship_2"] == row["stated_2"]
 
 
-def test_beyond_labels_use_the_one_verdict_rule():
-    """Beyond's elementwise labels equal indicators.classify on each pair."""
-    from bouncing.chapters import beyond
-    from bouncing.indicators import classify
+def test_elementwise_labels_use_the_one_verdict_rule():
+    """lyapunov.labels equals lyapunov.classify on each pair."""
+    from bouncing.lyapunov import classify, labels
 
     lam = [0.3, 0.01, 0.04, 0.06]
     half = [0.3, 0.02, 0.05, 0.04]
     expected = [classify(a, b) for a, b in zip(lam, half, strict=True)]
-    assert beyond.labels(lam, half).tolist() == expected
-    assert beyond.labels(lam, half).tolist() == ["chaotic", "regular", "undecided", "undecided"]
+    assert labels(lam, half).tolist() == expected
+    assert labels(lam, half).tolist() == ["chaotic", "regular", "undecided", "undecided"]

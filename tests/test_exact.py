@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from bouncing import OneDOF, TwoDOF, analytic, simulate, thesis
-from bouncing.reference import solve_ivp_drop
+from bouncing.solvers.reference import solve_ivp_drop
 
 
 def test_one_dof_matches_the_closed_form():
@@ -84,7 +84,7 @@ def test_exact_rejects_bad_input():
 
 def test_touchdown_section():
     """The touchdown section holds the foot at x2 = 0 moving down; a regular case stays compact."""
-    from bouncing.exact import touchdown_section
+    from bouncing.solvers.exact import touchdown_section
 
     regular = touchdown_section(simulate(TwoDOF(K2=3080.0), 0.5, 100.0, method="exact", dt=0.01))
     chaotic = touchdown_section(simulate(TwoDOF(K2=1860.0), 0.5, 100.0, method="exact", dt=0.01))
@@ -97,7 +97,7 @@ def test_touchdown_section():
 @pytest.mark.parametrize("k2, h", [(570.0, 0.2), (1860.0, 0.5), (4500.0, 1.0)])
 def test_compiled_path_agrees_with_the_general_path(k2, h):
     """Compiled undamped two-DOF path = general path: states to 1e-11 m, events to 1e-12 s."""
-    from bouncing.exact import simulate_exact
+    from bouncing.solvers.exact import simulate_exact
 
     v0 = -math.sqrt(2.0 * 9.81 * h)
     y0 = [0.0, 0.0, v0, v0]
@@ -110,7 +110,7 @@ def test_compiled_path_agrees_with_the_general_path(k2, h):
 
 def test_compiled_path_catches_contacts_between_coarse_samples():
     """With samples 50 ms apart, the compiled path finds every switch the general path finds."""
-    from bouncing.exact import simulate_exact
+    from bouncing.solvers.exact import simulate_exact
 
     y0 = [0.0, 0.0, -0.5, -0.5]
     s = TwoDOF(K2=40000.0, M2=0.1)  # foot contacts far shorter than the grid

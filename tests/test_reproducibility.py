@@ -16,10 +16,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bouncing import OneDOF, TwoDOF, simulate, thesis
-from bouncing.chapters import chapter3, spring_selection
+from bouncing import THESIS_TWO_DOF, OneDOF, TwoDOF, dominant, lyapunov_exponents, simulate, thesis
 from bouncing.damping import critical_damping
-from bouncing.lyapunov import largest_exponents
+from bouncing.sweep import thesis_sweep, thesis_sweep_settings
 
 RECORD = Path(__file__).with_name("checksums.json")
 
@@ -34,7 +33,7 @@ def _digest(*arrays) -> str:
 def _thesis_cases():
     """Every drop the thesis shows: Chapter 2's cases and Chapter 3's six."""
     two = [(c["K2"], c["h"]) for c in thesis.two_dof_cases()]
-    three = [(t["K2"], t["h"]) for t in chapter3.dominant_tables() if t["system"] == "2dof"]
+    three = [(t["K2"], t["h"]) for t in dominant.dominant_tables() if t["system"] == "2dof"]
     return sorted(set(two) | set(three))
 
 
@@ -46,11 +45,11 @@ def _key_arrays() -> dict:
     for c in thesis.one_dof_cases():
         tr = simulate(OneDOF(M=float(c["M"]), K=float(c["K"])), c["h"], 14.0)
         out[f"chapter2.one_dof.K_{c['K']:g}.h_{c['h']}"] = _digest(tr.x, tr.v)
-    for s in spring_selection.sweep_settings():
-        r = spring_selection.thesis_sweep(s["figure"])
+    for s in thesis_sweep_settings():
+        r = thesis_sweep(s["figure"])
         out[f"spring_selection.figure_{s['figure']}"] = _digest(r.sum_std, r.area)
-    for table in chapter3.dominant_tables():
-        f = chapter3.book_frequencies(table)
+    for table in dominant.dominant_tables():
+        f = dominant.book_frequencies(table)
         arrays = [np.asarray(f[m]["top"]) for m in sorted(f)]
         out[f"chapter3.table_{table['table']}.peaks"] = _digest(*arrays)
     for c2 in (10.0, 260.0):
@@ -62,7 +61,8 @@ def _key_arrays() -> dict:
         tr = simulate(TwoDOF(K2=float(k2)), h, 14.0, method="exact")
         out[f"beyond.exact_drop.K2_{k2:g}.h_{h}"] = _digest(tr.x, tr.v, tr.options["events"])
     cases = _thesis_cases()
-    b = largest_exponents([float(k) for k, _ in cases], [h for _, h in cases], 200.0)
+    k2, hs = [float(k) for k, _ in cases], [h for _, h in cases]
+    b = lyapunov_exponents(THESIS_TWO_DOF, hs, 200.0, K2=k2)
     out["beyond.exponents_200s"] = _digest(b.exponent, b.exponent_half)
     return out
 

@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from bouncing import TwoDOF, simulate
+from bouncing.cli import parse_range
 from bouncing.measures import phase_plane_measures
-from bouncing.sweep import parse_range, sweep
+from bouncing.sweep import sweep
 
 
 def test_batch_is_bit_identical_to_single_runs():

@@ -13,12 +13,12 @@ from functools import cache
 import numpy as np
 
 from .. import thesis
+from ..comparisons import Comparison, register
 from ..damping import count_bounces
 from ..events import mode_intervals
-from ..integrators import simulate
 from ..measures import phase_plane_measures
 from ..models import TwoDOF
-from ..reproduce import Comparison, register
+from ..solvers import simulate
 from ..spectrum import amplitude_spectrum, peaks, separate
 
 __all__ = [
@@ -119,7 +119,12 @@ def statistics() -> list[dict]:
     return rows
 
 
-@register("appendix_a")
+@register(
+    "appendix_a",
+    title="Appendix A: time step",
+    page="appendix_a",
+    label="tab-a",
+)
 def comparisons() -> list[Comparison]:
     """The thesis's claim that 1 ms and 10 us give identical responses."""
     row = separation_times()[0]

@@ -10,10 +10,10 @@ from functools import cache
 import numpy as np
 
 from .. import analytic, thesis
+from ..comparisons import Comparison, register
 from ..events import mode_intervals
-from ..integrators import simulate
 from ..models import OneDOF
-from ..reproduce import Comparison, register
+from ..solvers import simulate
 
 __all__ = [
     "measured_periods",
@@ -91,7 +91,12 @@ def _note(row, mode, what) -> str:
     return ""
 
 
-@register("appendix_b")
+@register(
+    "appendix_b",
+    title="Appendix B: periods",
+    page="appendix_b",
+    label="tab-b-periods",
+)
 def comparisons() -> list[Comparison]:
     """Period-diagram periods and frequencies against the simulated periods."""
     dt = DT

@@ -10,17 +10,24 @@ from functools import cache
 import numpy as np
 
 from .. import thesis
-from ..criteria import LABELS, balanced_accuracy, score_criterion
-from ..exact import touchdown_section
-from ..indicators import CHAOTIC_ABOVE, REGULAR_BELOW, THESIS_WORDS, classify
-from ..integrators import simulate
-from ..lyapunov import largest_exponents, lyapunov_spectrum
-from ..models import OneDOF, TwoDOF
-from ..reference import solve_ivp_drop
-from ..reproduce import Comparison, register
-from .chapter2 import LYAPUNOV_DURATION
-from .chapter3 import best_setting, frequency_criteria
-from .spring_selection import sweep_settings, thesis_sweep
+from ..comparisons import Comparison, register
+from ..criteria import balanced_accuracy, score_criterion
+from ..dominant import best_setting
+from ..lyapunov import (
+    CHAOTIC_ABOVE,
+    LABELS,
+    REGULAR_BELOW,
+    THESIS_WORDS,
+    classify,
+    labels,
+    lyapunov_exponents,
+)
+from ..lyapunov import DURATION as LYAPUNOV_DURATION
+from ..models import THESIS_TWO_DOF, TwoDOF
+from ..relationships import frequency_criteria
+from ..solvers import simulate, touchdown_section
+from ..solvers.reference import solve_ivp_drop
+from ..sweep import thesis_sweep, thesis_sweep_settings
 
 __all__ = [
     "LYAPUNOV_DURATION",
@@ -34,7 +41,6 @@ __all__ = [
     "MAP_K2",
     "MAP_HEIGHTS",
     "exponent_map",
-    "labels",
     "sweep_labels",
     "CRITERIA",
     "criterion_scores",
@@ -100,8 +106,8 @@ def exponents() -> list[dict]:
     cases = thesis_cases()
     k2 = [c["K2"] for c in cases]
     h = [c["h"] for c in cases]
-    exact = largest_exponents(k2, h, LYAPUNOV_DURATION)
-    rk4 = largest_exponents(k2, h, LYAPUNOV_DURATION, method="rk4")
+    exact = lyapunov_exponents(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, K2=k2)
+    rk4 = lyapunov_exponents(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, "rk4", K2=k2)
     return [
         {
             **case,
@@ -128,27 +134,30 @@ def spectrum_checks() -> dict:
     ln(T)/T."""
     chaotic = [(1860.0, 0.5), (3670.0, 0.2), (2010.0, 1.0)]
     rows = []
-    fast = largest_exponents([k for k, _ in chaotic], [h for _, h in chaotic], SPECTRUM_DURATION)
-    two = largest_exponents([k for k, _ in chaotic], [h for _, h in chaotic], SPECTRUM_DURATION,
-                            method="rk4")  # fmt: skip
+    k2s, hs = [k for k, _ in chaotic], [h for _, h in chaotic]
+    fast = lyapunov_exponents(THESIS_TWO_DOF, hs, SPECTRUM_DURATION, K2=k2s)
+    two = lyapunov_exponents(THESIS_TWO_DOF, hs, SPECTRUM_DURATION, "rk4", K2=k2s)
     for i, (k2, h) in enumerate(chaotic):
-        spec = lyapunov_spectrum(TwoDOF(K2=k2), h, SPECTRUM_DURATION)
+        spec = lyapunov_exponents(TwoDOF(K2=k2), h, SPECTRUM_DURATION, spectrum=True).spectrum
         rows.append(
             {
-                "K2": k2, "h": h, "spectrum": spec.exponents, "sum": float(spec.exponents.sum()),
+                "K2": k2, "h": h, "spectrum": spec, "sum": float(spec.sum()),
                 "fast": float(fast.exponent[i]), "two_trajectory": float(two.exponent[i]),
             }
         )  # fmt: skip
     damped = {}
     for c2 in (10.0, 25.0):
-        spec = lyapunov_spectrum(TwoDOF(K2=1860.0, C2=c2), 0.5, 20.0)
-        damped[c2] = {"sum": float(spec.exponents.sum()),
-                      "trace": float(-c2 / 1.0 * spec.contact_fraction)}  # fmt: skip
+        system = TwoDOF(K2=1860.0, C2=c2)
+        res = lyapunov_exponents(system, 0.5, 20.0, spectrum=True)
+        damped[c2] = {"sum": float(res.spectrum.sum()),
+                      "trace": float(-c2 / system.M2 * res.contact_fraction)}  # fmt: skip
     one = {}
     for k, h in ((570.0, 0.2), (1860.0, 0.5), (2010.0, 1.0)):
-        spec = lyapunov_spectrum(OneDOF(M=11.0, K=k), h, LYAPUNOV_DURATION)
-        one[(k, h)] = {"exponent": spec.largest, "half": float(spec.exponents_half[0]),
-                       "late": spec.largest_late}  # fmt: skip
+        res = lyapunov_exponents(
+            TwoDOF(K2=k).one_dof_equivalent(), h, LYAPUNOV_DURATION, spectrum=True
+        )
+        one[(k, h)] = {"exponent": res.exponent, "half": res.exponent_half,
+                       "late": res.exponent_late}  # fmt: skip
     return {"chaotic": rows, "damped": damped, "one_dof": one}
 
 
@@ -166,17 +175,8 @@ def exponent_map():
     """Exact-flow largest exponent over MAP_HEIGHTS x MAP_K2 (rows: heights)
     at LYAPUNOV_DURATION and its first half."""
     k2, h = np.meshgrid(MAP_K2, MAP_HEIGHTS)
-    batch = largest_exponents(k2, h, LYAPUNOV_DURATION)
-    shape = k2.shape
-    return {
-        "exponent": batch.exponent.reshape(shape),
-        "exponent_half": batch.exponent_half.reshape(shape),
-    }
-
-
-def labels(exponent, exponent_half) -> np.ndarray:
-    """:func:`bouncing.indicators.classify` applied elementwise."""
-    return np.array([classify(a, b) for a, b in zip(exponent, exponent_half, strict=True)])
+    batch = lyapunov_exponents(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, K2=k2)
+    return {"exponent": batch.exponent, "exponent_half": batch.exponent_half}
 
 
 #: The thesis's criteria tested over the sweeps: the two measures of
@@ -193,10 +193,10 @@ def sweep_labels() -> list[dict]:
     every criterion's value (measures from the thesis's 14 s RK4 runs)."""
     setting = best_setting()
     out = []
-    for st in sweep_settings():
+    for st in thesis_sweep_settings():
         k2 = st["K2"]
-        exact = largest_exponents(k2, st["h"], LYAPUNOV_DURATION)
-        rk4 = largest_exponents(k2, st["h"], LYAPUNOV_DURATION, method="rk4")
+        exact = lyapunov_exponents(THESIS_TWO_DOF, st["h"], LYAPUNOV_DURATION, K2=k2)
+        rk4 = lyapunov_exponents(THESIS_TWO_DOF, st["h"], LYAPUNOV_DURATION, "rk4", K2=k2)
         measures = thesis_sweep(st["figure"])
         freq = [frequency_criteria(float(k), st["h"], setting) for k in k2]
         r1 = np.array([f["relationship_1"] for f in freq])
@@ -273,8 +273,6 @@ def flip_check(n=5) -> list[dict]:
     """Up to ``n`` sweep points that are regular on the exact flow but chaotic
     with RK4 at 1 ms (evenly spread over them), re-estimated with RK4 at
     FINE_DT: does the exponent fall back as the step shrinks?"""
-    from ..indicators import finite_time_lyapunov
-
     pts = [
         (float(k), sw["h"], float(a), float(b))
         for sw in sweep_labels()
@@ -285,13 +283,18 @@ def flip_check(n=5) -> list[dict]:
     picks = [pts[i] for i in np.linspace(0, len(pts) - 1, min(n, len(pts))).round().astype(int)]
     rows = []
     for k2, h, exact, rk4 in picks:
-        fine = finite_time_lyapunov(TwoDOF(K2=k2), h, LYAPUNOV_DURATION, dt=FINE_DT)
+        fine = lyapunov_exponents(TwoDOF(K2=k2), h, LYAPUNOV_DURATION, "rk4", dt=FINE_DT)
         rows.append({"K2": k2, "h": h, "exact": exact, "rk4": rk4, "rk4_fine": fine.exponent,
                      "fine_verdict": classify(fine.exponent, fine.exponent_half)})  # fmt: skip
     return rows
 
 
-@register("beyond")
+@register(
+    "beyond",
+    title="Beyond the thesis: exact-flow verdicts",
+    page="beyond",
+    label="tab-beyond",
+)
 def comparisons() -> list[Comparison]:
     """Each thesis verdict against the exact-flow Lyapunov verdict."""
     items = []

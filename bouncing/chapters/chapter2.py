@@ -6,11 +6,12 @@ from __future__ import annotations
 from functools import cache
 
 from .. import thesis
+from ..comparisons import Comparison, register
 from ..events import mode_intervals
-from ..indicators import THESIS_WORDS, finite_time_lyapunov, verdict
-from ..integrators import simulate
+from ..lyapunov import DURATION as LYAPUNOV_DURATION
+from ..lyapunov import THESIS_WORDS, lyapunov_exponents
 from ..models import OneDOF, TwoDOF
-from ..reproduce import Comparison, register
+from ..solvers import simulate
 
 __all__ = [
     "PHASE_PLANE_DURATION",
@@ -26,9 +27,6 @@ __all__ = [
 
 #: Length of the phase-plane runs in s (the thesis's time axes span ~14 s).
 PHASE_PLANE_DURATION = 14.0
-#: Length of the Lyapunov runs in s: long enough that ln(T)/T = 0.007 1/s is
-#: well below the chaos threshold.
-LYAPUNOV_DURATION = 1000.0
 
 
 def one_dof_runs(duration=PHASE_PLANE_DURATION):
@@ -70,7 +68,7 @@ def one_dof_regularity(traj) -> float:
 def two_trajectory_exponent(K2, h):
     """Two-trajectory (RK4) Lyapunov estimate of one two-DOF drop over
     LYAPUNOV_DURATION, computed once per process."""
-    return finite_time_lyapunov(TwoDOF(K2=float(K2)), h, LYAPUNOV_DURATION)
+    return lyapunov_exponents(TwoDOF(K2=float(K2)), h, LYAPUNOV_DURATION, "rk4")
 
 
 def two_dof_verdicts(extra=((570, 0.2),)) -> list[dict]:
@@ -85,7 +83,7 @@ def two_dof_verdicts(extra=((570, 0.2),)) -> list[dict]:
     ]
     for case in cases:
         est = two_trajectory_exponent(case["K2"], case["h"])
-        label = verdict(est)
+        label = est.label
         rows.append(
             {
                 **case,
@@ -112,7 +110,12 @@ def _note(row, rows) -> str:
     return f"finite-time Lyapunov exponent {row['exponent']:.3f} 1/s ({row['verdict']})"
 
 
-@register("chapter2")
+@register(
+    "chapter2",
+    title="Chapter 2: phase planes",
+    page="chapter2",
+    label="tab-ch2-verdicts",
+)
 def comparisons() -> list[Comparison]:
     """The thesis's verdicts on the Chapter 2 cases against measured ones."""
     items = []

@@ -9,10 +9,10 @@ from functools import cache
 import numpy as np
 
 from .. import thesis
+from ..comparisons import Comparison, register
 from ..damping import count_bounces, critical_damping, settling_time
-from ..integrators import simulate
 from ..models import CONTACT_LAWS, TwoDOF
-from ..reproduce import Comparison, register
+from ..solvers import simulate
 
 __all__ = [
     "DURATION",
@@ -147,7 +147,12 @@ def _count_note(summary, case) -> str:
     return note
 
 
-@register("damping_study")
+@register(
+    "damping_study",
+    title="Section 4.3: foot damping",
+    page="damping_study",
+    label="tab-damping",
+)
 def comparisons() -> list[Comparison]:
     """Table 4.1 and the bounce counts of Section 4.3, under both contact laws."""
     items = []

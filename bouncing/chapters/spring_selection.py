@@ -4,22 +4,18 @@ repeatedly (Figures 4.1-4.3)."""
 
 from __future__ import annotations
 
-from functools import cache
-
 import numpy as np
 from scipy.stats import spearmanr
 
 from .. import thesis
+from ..comparisons import Comparison, register
 from ..measures import scaled_band
-from ..reproduce import Comparison, register
-from ..sweep import sweep
+from ..sweep import DURATION, sweep, thesis_sweep, thesis_sweep_settings
 
 __all__ = [
     "DURATION",
     "HIGH_PERCENTILE",
     "LOW_PERCENTILE",
-    "sweep_settings",
-    "thesis_sweep",
     "rank_label",
     "selections",
     "robustness",
@@ -27,48 +23,10 @@ __all__ = [
     "comparisons",
 ]
 
-#: Simulated time per drop in s: the span of the thesis's period diagrams.
-DURATION = 14.0
 #: A K2 counts as "high" when its measure is at or above this percentile of
 #: its height's sweep, and as "low" at or below LOW_PERCENTILE.
 HIGH_PERCENTILE = 90.0
 LOW_PERCENTILE = 25.0
-
-
-def sweep_settings() -> list[dict]:
-    """The three sweeps of Figures 3.2-3.4: figure, h, K2 range and v1 band."""
-    return [
-        {
-            "figure": s["figure"],
-            "h": s["h_m"],
-            "K2": np.arange(
-                s["K2_min_N_per_m"],
-                s["K2_max_N_per_m"] + 0.5 * s["K2_step_N_per_m"],
-                s["K2_step_N_per_m"],
-                dtype=float,
-            ),
-            "band": tuple(s["v1_range_m_per_s"]),
-        }
-        for s in thesis.values()["section_3_2_sweep"]["settings"]
-    ]
-
-
-@cache
-def _sweep(figure, duration=DURATION, spacing=0.01, split_branches=True):
-    setting = next(s for s in sweep_settings() if s["figure"] == figure)
-    return sweep(
-        setting["K2"],
-        setting["h"],
-        duration=duration,
-        band=setting["band"],
-        spacing=spacing,
-        split_branches=split_branches,
-    )
-
-
-def thesis_sweep(figure: str, **kwargs):
-    """The sweep behind thesis Figure ``figure`` ("3.2", "3.3" or "3.4")."""
-    return _sweep(figure, **kwargs)
 
 
 def rank_label(values: np.ndarray, value: float) -> tuple:
@@ -85,7 +43,7 @@ def selections() -> list[dict]:
     """The thesis's K2 choices by height: the chaotic selections (expected
     high) and the repeated-bouncing ones (expected low)."""
     out = []
-    figure_of = {s["h"]: s["figure"] for s in sweep_settings()}
+    figure_of = {s["h"]: s["figure"] for s in thesis_sweep_settings()}
     for group in thesis.values()["chapter_3_selected_chaotic_K2"]["by_height"]:
         for k2 in group["K2_N_per_m"]:
             out.append(
@@ -144,9 +102,9 @@ def robustness() -> list[dict]:
     rows = []
     for name, kwargs, measure in variants:
         agree, total, rho, flipped = 0, 0, [], []
-        for setting in sweep_settings():
-            base = _sweep(setting["figure"]).sum_std
-            result = _sweep(setting["figure"], **kwargs)
+        for setting in thesis_sweep_settings():
+            base = thesis_sweep(setting["figure"]).sum_std
+            result = thesis_sweep(setting["figure"], **kwargs)
             rho.append(float(spearmanr(base, getattr(result, measure)).statistic))
             for row in selections():
                 if row["figure"] != setting["figure"]:
@@ -192,12 +150,17 @@ def _quantity(row):
     return f"K2 = {row['K2']:g} N/m at h = {row['h']} m"
 
 
-@register("spring_selection")
+@register(
+    "spring_selection",
+    title="Sections 3.2 and 4.2: spring selection",
+    page="spring_selection",
+    label="tab-spring-selection",
+)
 def comparisons() -> list[Comparison]:
     """Are the thesis's chaotic choices high and its repeated choices low?"""
     items = []
     for row in selections():
-        result = _sweep(row["figure"])
+        result = thesis_sweep(row["figure"])
         for measure, figure_part in (("sum_std", "a"), ("area", "b")):
             value, label = _evaluate(row, result, measure)
             what = "sum of standard deviations" if measure == "sum_std" else "area"

@@ -1,4 +1,4 @@
-"""Tests of bouncing._kernels: compiled arithmetic equals plain Python."""
+"""Tests of bouncing.solvers._rk4_kernels: compiled arithmetic equals plain Python."""
 
 import os
 import subprocess

@@ -26,9 +26,9 @@ every step.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
-__all__ = ["rk4_one_dof", "rk4_two_dof"]
+__all__ = ["rk4_one_dof", "rk4_two_dof", "rk4_state"]
 
 
 @njit(cache=True, inline="always")
@@ -209,7 +209,7 @@ def rk4_two_dof(
 
 
 @njit(cache=True)
-def _rk4_state(dof, p, y, dt, n_steps, per_stage, no_tension, buf):
+def rk4_state(dof, p, y, dt, n_steps, per_stage, no_tension, buf):
     """Advance the state ``y`` (x..., v...) in place by ``n_steps`` RK4 steps;
     ``p`` holds (M1, M2, K1, K2, C2, g) or (M, K, C, g)."""
     if dof == 2:
@@ -224,41 +224,3 @@ def _rk4_state(dof, p, y, dt, n_steps, per_stage, no_tension, buf):
                            no_tension, n_steps)  # fmt: skip
         y[0] = x[1]
         y[1] = v[1]
-
-
-@njit(cache=True)
-def two_trajectory_logs(dof, p, y0, d0, dt, steps, per_stage, no_tension, logs):
-    """Two-trajectory (Benettin) separation logs: ``logs[k]`` = ln(d / d0)
-    after chunk k of ``steps`` RK4 steps, the second run pulled back to ``d0``
-    along the separation after each chunk. It starts displaced by ``d0``
-    along the release (a higher drop, same contact point)."""
-    n = 2 * dof
-    ref = y0.copy()
-    other = y0.copy()
-    for i in range(dof, n):
-        other[i] = y0[i] + d0 * (-1.0 / np.sqrt(dof))
-    sep = np.empty(n)
-    buf = np.empty((2, 4))
-    for k in range(logs.shape[0]):
-        _rk4_state(dof, p, ref, dt, steps, per_stage, no_tension, buf)
-        _rk4_state(dof, p, other, dt, steps, per_stage, no_tension, buf)
-        d2 = 0.0
-        for i in range(n):
-            sep[i] = other[i] - ref[i]
-            d2 += sep[i] * sep[i]
-        d = np.sqrt(d2)
-        if d == 0.0:
-            logs[k:] = np.nan  # the runs coincided: reported by the caller
-            return
-        logs[k] = np.log(d / d0)
-        for i in range(n):
-            other[i] = ref[i] + sep[i] * (d0 / d)
-
-
-@njit(cache=True, parallel=True)
-def two_trajectory_batch(params, v0s, d0, dt, steps, per_stage, no_tension, logs):
-    """:func:`two_trajectory_logs` for many two-DOF systems (rows of
-    ``params``) released at speeds ``v0s``; ``logs`` has one row per system."""
-    for j in prange(params.shape[0]):
-        y0 = np.array([0.0, 0.0, v0s[j], v0s[j]])
-        two_trajectory_logs(2, params[j], y0, d0, dt, steps, per_stage, no_tension, logs[j])

@@ -23,20 +23,53 @@ from __future__ import annotations
 import cmath
 import math
 from functools import lru_cache
+from typing import NamedTuple
 
 import numpy as np
+from scipy.optimize import brentq
 
-from ._flow_kernels import MIN_GAP
-from .models import mode_matrix
+from .._validation import check_positive
+from ..models import fastest_rate, mode_matrix, sample_count
+from ..trajectory import Trajectory
+from . import _exact_kernels
+from ._exact_kernels import MIN_GAP
+from .registry import Solver, register_solver
 
-__all__ = ["simulate_exact", "ModeFlow", "touchdown_section", "fastest_rate", "MIN_GAP"]
+__all__ = [
+    "ExactRun",
+    "simulate_exact",
+    "ModeFlow",
+    "ground_modes",
+    "contact_parts",
+    "next_switch",
+    "scan_spacing",
+    "touchdown_section",
+    "MIN_GAP",
+    "EXACT",
+]
 
 _EPS = np.finfo(float).eps
 
 
 @lru_cache(maxsize=256)
-def _ground_modes(system):
-    """Static equilibrium and eigen-decomposition of the ground-mode matrix."""
+def ground_modes(system):
+    """Static equilibrium and eigen-decomposition of the ground-mode matrix.
+
+    The general (damped or undamped) form; the undamped two-DOF system's
+    compiled path uses the real closed form of
+    :func:`bouncing.models.ground_mode_shapes` instead.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The bouncing system (hashable: the result is cached).
+
+    Returns
+    -------
+    tuple
+        ``(y_eq, lam, vec, inv)``: equilibrium state, eigenvalues,
+        eigenvectors (columns) and their inverse.
+    """
     a = mode_matrix(system, True)
     b = np.zeros(2 * system.dof)
     b[system.dof :] = -system.g
@@ -50,6 +83,15 @@ class ModeFlow:
     ``state(tau)`` returns the states (rows: x..., v...) at the times ``tau``
     (an array, s, from the start); ``curvature_bound(T)`` bounds the second
     derivative of the contact function's parts over ``[0, T]``.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The bouncing system.
+    ground : bool
+        True for ground mode, False for flight mode.
+    y0 : array_like
+        The state ``(x..., v...)`` at the start of the mode.
     """
 
     def __init__(self, system, ground: bool, y0):
@@ -59,7 +101,7 @@ class ModeFlow:
         self.y0 = np.asarray(y0, dtype=float)
         s = system
         if ground:
-            self.y_eq, self.lam, self.vec, inv = _ground_modes(s)
+            self.y_eq, self.lam, self.vec, inv = ground_modes(s)
             d = self.y0 - self.y_eq
             n = 2 * self.dof
             # modal coordinates, summed in a fixed order (no BLAS)
@@ -157,8 +199,20 @@ class ModeFlow:
         return (self.system.g if order == 2 else 0.0) + amp * self.w**order
 
 
-def _contact_parts(system):
-    """(stiffness, damping) of the contact spring, and whether the law clips."""
+def contact_parts(system):
+    """The contact spring of a system and whether its law clips.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The bouncing system.
+
+    Returns
+    -------
+    tuple
+        ``(stiffness, damping, clip)``: N/m, N s/m, and True for the
+        no-tension law with a damper.
+    """
     if system.dof == 1:
         k, c = system.K, system.C
     else:
@@ -166,17 +220,20 @@ def _contact_parts(system):
     return k, c, system.contact_law == "no-tension" and c > 0.0
 
 
-def fastest_rate(system) -> float:
-    """Largest |eigenvalue| (1/s) of the two mode matrices: the angular
-    frequency of the fastest mode."""
-    return max(
-        float(np.max(np.abs(np.linalg.eigvals(mode_matrix(system, g))))) for g in (True, False)
-    )
-
-
 def scan_spacing(system) -> float:
-    """Spacing (s) of the switch scan: a quarter of 1/omega of the fastest
-    mode; refinement near zeros of the contact function does the rest."""
+    """Spacing of the switch scan.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The bouncing system.
+
+    Returns
+    -------
+    float
+        A quarter of 1/omega of the fastest mode, in s; refinement near zeros
+        of the contact function does the rest.
+    """
     return 0.25 / fastest_rate(system)
 
 
@@ -189,9 +246,25 @@ def _ef(flow, taus, k, c, clip):
     return np.maximum(xc, xc + (c / k) * vc)
 
 
-def _next_switch(flow, horizon, k, c, clip, scan):
-    """First time in (0, horizon] where the contact function leaves the
-    current mode's side, or None."""
+def next_switch(flow, horizon, k, c, clip, scan):
+    """First time at which the contact function leaves the current mode.
+
+    Parameters
+    ----------
+    flow : ModeFlow
+        The current mode's flow.
+    horizon : float
+        Latest time searched, in s from the start of ``flow``.
+    k, c, clip
+        The contact spring, as :func:`contact_parts` returns it.
+    scan : float
+        Scan spacing in s (:func:`scan_spacing`).
+
+    Returns
+    -------
+    float or None
+        The switch time in (0, horizon], or None when there is none.
+    """
     ground = flow.ground
     a2 = flow.curvature_bound(horizon, 2)
     a3 = flow.curvature_bound(horizon, 3) if clip else 0.0
@@ -263,8 +336,6 @@ def _bisect(flow, a, b, k, c, clip, wrong):
     """Locate the switch in [a, b] (a on the right side, b on the wrong one)
     to machine precision: one 64-section, then Brent's method on the closed
     form; return the first time found on the wrong side."""
-    from scipy.optimize import brentq
-
     taus = np.linspace(a, b, 65)
     bad = np.flatnonzero(wrong(_ef(flow, taus, k, c, clip)))
     i = bad[0] if bad.size else 64
@@ -291,23 +362,60 @@ def _bisect(flow, a, b, k, c, clip, wrong):
     return b
 
 
-def simulate_exact(system, y0, duration, dt, compiled=True):
+class ExactRun(NamedTuple):
+    """Result of :func:`simulate_exact`.
+
+    Attributes
+    ----------
+    t : ndarray
+        Sample times in s.
+    states : ndarray
+        States at the samples, rows ``(x..., v...)``.
+    contact : ndarray
+        Ground-mode flags at the samples.
+    events : ndarray
+        Switch times in s (the first switch of a drop is a lift-off;
+        touchdowns and lift-offs alternate).
+    event_states : ndarray
+        States at the switches, rows ``(x..., v...)``.
+    """
+
+    t: np.ndarray
+    states: np.ndarray
+    contact: np.ndarray
+    events: np.ndarray
+    event_states: np.ndarray
+
+
+def simulate_exact(system, y0, duration, dt, compiled=True) -> ExactRun:
     """Exact event-driven run sampled every ``dt`` from state ``y0``.
 
-    Returns ``(t, states, contact, events, event_states)``: sample times,
-    states (rows x..., v...), ground-mode flags, the switch times and the
-    states at the switches (the first switch of a drop is a lift-off, and
-    touchdowns and lift-offs alternate).
-
     The undamped two-DOF system runs on the compiled closed form of
-    :mod:`bouncing._flow_kernels` (``compiled=False`` forces the general
-    path below, which the tests compare it with).
+    :mod:`bouncing.solvers._exact_kernels` (``compiled=False`` forces the
+    general path below, which the tests compare it with).
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The bouncing system.
+    y0 : array_like
+        Initial state ``(x..., v...)``.
+    duration : float
+        Simulated time in s; the last sample is at ``floor(duration / dt) * dt``.
+    dt : float
+        Sampling interval in s (switch times do not depend on it).
+    compiled : bool, optional
+        Use the compiled path where it applies.
+
+    Returns
+    -------
+    ExactRun
     """
     if compiled and system.dof == 2 and system.C2 == 0.0:
         return _simulate_compiled(system, y0, duration, dt)
     dof = system.dof
-    k, c, clip = _contact_parts(system)
-    n = int(math.floor(duration / dt + 1e-9))
+    k, c, clip = contact_parts(system)
+    n = sample_count(duration, dt)
     t_grid = np.arange(n + 1) * dt
     states = np.empty((n + 1, 2 * dof))
     y = np.asarray(y0, dtype=float).copy()
@@ -319,7 +427,7 @@ def simulate_exact(system, y0, duration, dt, compiled=True):
     filled = 0
     while True:
         flow = ModeFlow(system, ground, y)
-        tau = _next_switch(flow, t_grid[-1] - t, k, c, clip, scan)
+        tau = next_switch(flow, t_grid[-1] - t, k, c, clip, scan)
         end = t_grid[-1] if tau is None else t + tau
         # samples in [t, end): by the closed form of this mode
         upto = int(np.searchsorted(t_grid, end, side="left"))
@@ -336,42 +444,90 @@ def simulate_exact(system, y0, duration, dt, compiled=True):
         event_states.append(y.copy())
         ground = not ground
     contact = system.in_contact(states[:, dof - 1], states[:, 2 * dof - 1])
-    return t_grid, states, contact, np.array(events), np.array(event_states).reshape(-1, 2 * dof)
+    return ExactRun(
+        t_grid, states, contact, np.array(events), np.array(event_states).reshape(-1, 2 * dof)
+    )
 
 
 def _simulate_compiled(system, y0, duration, dt):
     """:func:`simulate_exact` for the undamped two-DOF system, compiled."""
-    from ._flow_kernels import sample_run
-
     s = system
-    n = int(math.floor(duration / dt + 1e-9))
+    n = sample_count(duration, dt)
     states = np.empty((n + 1, 4))
     y0 = np.asarray(y0, dtype=float)
     room = 64 + int(8 * duration)  # about four bounces a second; grown when short
     while True:
         event_t, event_y = np.empty(room), np.empty((room, 4))
-        count = sample_run(s.M1, s.M2, s.K1, s.K2, s.g, y0, dt, states, event_t, event_y)
+        count = _exact_kernels.sample_run(
+            s.M1, s.M2, s.K1, s.K2, s.g, y0, dt, states, event_t, event_y
+        )
         if count >= 0:
             break
         room *= 4
     contact = system.in_contact(states[:, 1], states[:, 3])
-    return np.arange(n + 1) * dt, states, contact, event_t[:count].copy(), event_y[:count].copy()
+    return ExactRun(
+        np.arange(n + 1) * dt, states, contact, event_t[:count].copy(), event_y[:count].copy()
+    )
 
 
 def touchdown_section(traj):
-    """Poincare section at foot touchdown (x_c = 0, moving down): the state
-    at every touchdown of an exact run, rows x..., v....
+    """Poincare section at foot touchdown (x_c = 0, moving down).
 
     Parameters
     ----------
     traj : Trajectory
         A run of ``simulate(..., method="exact")``.
-    """
-    from .trajectory import Trajectory
 
+    Returns
+    -------
+    ndarray
+        The state at every touchdown of the run, rows ``(x..., v...)``.
+    """
     if not isinstance(traj, Trajectory) or traj.method != "exact":
         raise ValueError("traj must be a Trajectory from simulate(..., method='exact')")
     states = traj.options["event_states"]
     dof = traj.system.dof
     falling = states[:, 2 * dof - 1] < 0.0  # touchdowns: contact point moving down
     return states[falling]
+
+
+def _steps(system, duration, dt):
+    """Sampling settings of an exact run: ``(duration, dt, n_samples)``."""
+    duration = check_positive("duration", duration)
+    dt = check_positive("dt", dt)
+    if dt > duration:
+        raise ValueError(f"dt must be <= duration ({duration!r} s), got {dt!r}")
+    return duration, dt, sample_count(duration, dt)
+
+
+def _run(system, y0, n_steps, dt, mode_selection, save_every):
+    step = dt * save_every
+    run = simulate_exact(system, y0, n_steps * dt, step)
+    dof = system.dof
+    return Trajectory(
+        t=run.t,
+        x=np.ascontiguousarray(run.states[:, :dof]),
+        v=np.ascontiguousarray(run.states[:, dof:]),
+        contact=run.contact,
+        system=system,
+        h=None,
+        dt=step,
+        method="exact",
+        options={
+            "events": run.events,
+            "event_states": run.event_states,
+            "save_every": save_every,
+            "step": dt,
+        },
+    )
+
+
+#: Closed-form propagation of each mode, switches to machine precision.
+EXACT = register_solver(
+    Solver(
+        name="exact",
+        summary="closed-form modes, switch times to machine precision, sampled every dt",
+        steps=_steps,
+        run=_run,
+    )
+)

@@ -8,20 +8,53 @@ slow, and used only to check and benchmark the book's own solvers.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .integrators import release_velocity
-from .models import mode_matrix
+from ..models import mode_matrix, release_velocity, sample_count
 
-__all__ = ["solve_ivp_drop"]
+__all__ = ["ReferenceRun", "solve_ivp_drop"]
+
+
+class ReferenceRun(NamedTuple):
+    """Result of :func:`solve_ivp_drop`.
+
+    Attributes
+    ----------
+    t : ndarray
+        Sample times in s.
+    states : ndarray
+        States at the samples, rows ``(x..., v...)``.
+    events : ndarray
+        Switch times in s.
+    """
+
+    t: np.ndarray
+    states: np.ndarray
+    events: np.ndarray
 
 
 def solve_ivp_drop(system, h, duration, dt=1e-3, method="DOP853", rtol=1e-12, atol=1e-12):
     """Drop ``system`` from ``h`` (linear contact law) and sample every ``dt``.
 
-    Returns ``(t, states, events)``: sample times, states (x..., v...) and
-    the switch times.
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The bouncing system (linear contact law).
+    h : float
+        Dropping height in m.
+    duration, dt : float
+        Simulated time and sampling interval in s.
+    method : str, optional
+        A ``solve_ivp`` method.
+    rtol, atol : float, optional
+        Its tolerances.
+
+    Returns
+    -------
+    ReferenceRun
     """
     if system.contact_law != "linear" and (getattr(system, "C2", 0.0) or getattr(system, "C", 0.0)):
         raise ValueError("contact_law must be 'linear' for the reference solver")
@@ -39,7 +72,7 @@ def solve_ivp_drop(system, h, duration, dt=1e-3, method="DOP853", rtol=1e-12, at
 
     lift_off.terminal, lift_off.direction = True, 1.0
     touchdown.terminal, touchdown.direction = True, -1.0
-    n = int(np.floor(duration / dt + 1e-9))
+    n = sample_count(duration, dt)
     t_grid = np.arange(n + 1) * dt
     out = np.empty((n + 1, 2 * dof))
     v0 = -release_velocity(h, system.g)
@@ -59,4 +92,4 @@ def solve_ivp_drop(system, h, duration, dt=1e-3, method="DOP853", rtol=1e-12, at
         t, y = end, sol.y[:, -1]
         events.append(t)
         ground = not ground
-    return t_grid, out, np.array(events)
+    return ReferenceRun(t_grid, out, np.array(events))

@@ -1,17 +1,17 @@
-"""Compiled exact flow of the undamped two-DOF system, with a tangent vector.
+"""Compiled exact flow of the undamped two-DOF system.
 
-The fast path behind :func:`bouncing.lyapunov.largest_exponents` (Lyapunov
-maps and whole sweeps). Without a foot damper both modes are undamped linear
-oscillators with constant forcing, so every coordinate of a mode has the
-real closed form
+The fast path of the exact solver (:mod:`bouncing.solvers.exact`) and of the
+tangent-vector Lyapunov kernel. Without a foot damper both modes are
+undamped linear oscillators with constant forcing, so every coordinate of a
+mode has the real closed form
 
     x_i(t) = P0 + P1 t + P2 t^2 + sum_k (A_ik cos w_k t + B_ik sin w_k t)
 
 (flight: free fall of the centre of mass plus the leg oscillation; ground:
-two normal modes about the static equilibrium). The tangent dynamics of a
-mode are the same linear flow without gravity, so a tangent vector is
-carried by the same formula. The force is continuous at contact (K2 x2 = 0
-at x2 = 0), so the saltation matrix is the identity.
+two normal modes about the static equilibrium). ``g = 0`` in
+:func:`coefficients` gives the tangent flow. The ground-mode shapes are a
+compiled copy of :func:`bouncing.models.ground_mode_shapes`, shown equal bit
+for bit by ``tests/test_models.py``.
 
 Switches (x2 = 0) are found by safe steps: with |x2''| <= a2 (from the
 closed form), x2 cannot reach zero within the time where
@@ -26,14 +26,17 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
-#: Two switches closer than this (s) are not told apart (here and in bouncing.exact).
+__all__ = ["MIN_GAP", "ground_shapes", "coefficients", "next_switch", "advance", "sample_run"]
+
+#: Two switches closer than this (s) are not told apart (here and in the general
+#: exact solver).
 MIN_GAP = 1e-9
 
 
 @njit(cache=True)
-def _ground_shapes(M1, M2, K1, K2):
+def ground_shapes(M1, M2, K1, K2):
     """Normal modes of ground mode: frequencies (rad/s), x2/x1 shape ratios
     and the static equilibrium."""
     s = M1 * (K1 + K2) + M2 * K1
@@ -46,12 +49,12 @@ def _ground_shapes(M1, M2, K1, K2):
 
 
 @njit(cache=True)
-def _coefficients(c, ground, x1, x2, v1, v2, M1, M2, K1, K2, g):
+def coefficients(c, ground, x1, x2, v1, v2, M1, M2, K1, K2, g):
     """Fill ``c`` (2 coordinates x 7: P0, P1, P2, A0, B0, A1, B1) and return
     the two frequencies for the mode started at (x1, x2, v1, v2). ``g = 0``
     gives the tangent flow."""
     if ground:
-        wa, wb, pa, pb = _ground_shapes(M1, M2, K1, K2)
+        wa, wb, pa, pb = ground_shapes(M1, M2, K1, K2)
         x2e = -g * (M1 + M2) / K2
         x1e = x2e - g * M1 / K1
         d1 = x1 - x1e
@@ -125,7 +128,7 @@ def _wrong(x2, ground):
 
 
 @njit(cache=True)
-def _next_switch(c, wa, wb, ground, horizon):
+def next_switch(c, wa, wb, ground, horizon):
     """First time in (0, horizon] on the other mode's side, or -1.0."""
     a2 = _curvature(c, wa, wb)
     sign = -1.0 if ground else 1.0
@@ -163,64 +166,10 @@ def _next_switch(c, wa, wb, ground, horizon):
 
 
 @njit(cache=True)
-def _advance(c, wa, wb, t):
+def advance(c, wa, wb, t):
     x1, v1 = _at(c, 0, wa, wb, t)
     x2, v2 = _at(c, 1, wa, wb, t)
     return x1, x2, v1, v2
-
-
-@njit(cache=True)
-def largest_exponent(M1, M2, K1, K2, g, h, duration, scale):
-    """Largest Lyapunov exponent over ``duration`` and over its first half,
-    the fraction of time in contact and the number of switches, for a drop
-    from ``h``. The tangent norm weights positions by ``scale`` (1/s)."""
-    v0 = -math.sqrt(2.0 * g * h)
-    y1, y2, y3, y4 = 0.0, 0.0, v0, v0
-    # tangent vector: along the release (a higher drop), unit length
-    d1, d2, d3, d4 = 0.0, 0.0, -1.0 / math.sqrt(2.0), -1.0 / math.sqrt(2.0)
-    ground = True
-    cs = np.empty((2, 7))
-    ct = np.empty((2, 7))
-    t = 0.0
-    half = 0.5 * duration
-    logsum = 0.0
-    log_half = math.nan
-    t_contact = 0.0
-    switches = 0
-    while t < duration:
-        wa, wb = _coefficients(cs, ground, y1, y2, y3, y4, M1, M2, K1, K2, g)
-        _coefficients(ct, ground, d1, d2, d3, d4, M1, M2, K1, K2, 0.0)
-        tau = _next_switch(cs, wa, wb, ground, duration - t)
-        step = duration - t if tau < 0.0 else tau
-        if t < half and t + step >= half:
-            e1, e2, e3, e4 = _advance(ct, wa, wb, half - t)
-            n = math.sqrt((scale * e1) ** 2 + (scale * e2) ** 2 + e3 * e3 + e4 * e4)
-            log_half = logsum + math.log(n)
-        y1, y2, y3, y4 = _advance(cs, wa, wb, step)
-        d1, d2, d3, d4 = _advance(ct, wa, wb, step)
-        n = math.sqrt((scale * d1) ** 2 + (scale * d2) ** 2 + d3 * d3 + d4 * d4)
-        logsum += math.log(n)
-        d1, d2, d3, d4 = d1 / n, d2 / n, d3 / n, d4 / n
-        if ground:
-            t_contact += step
-        if tau < 0.0:
-            break
-        ground = not ground
-        switches += 1
-        t += step
-    return logsum / duration, log_half / half, t_contact / duration, switches
-
-
-@njit(cache=True, parallel=True)
-def largest_exponents(M1, M2, K1, K2s, g, hs, duration, scales, out):
-    """:func:`largest_exponent` for every (K2s[j], hs[j]); ``out`` rows:
-    exponent over T, over T/2, contact fraction, switches."""
-    for j in prange(K2s.shape[0]):
-        lam, lam_half, frac, n = largest_exponent(M1, M2, K1, K2s[j], g, hs[j], duration, scales[j])
-        out[j, 0] = lam
-        out[j, 1] = lam_half
-        out[j, 2] = frac
-        out[j, 3] = n
 
 
 @njit(cache=True)
@@ -238,12 +187,12 @@ def sample_run(M1, M2, K1, K2, g, y0, dt, states, event_t, event_y):
     filled = 0
     n_events = 0
     while True:
-        wa, wb = _coefficients(cs, ground, y1, y2, y3, y4, M1, M2, K1, K2, g)
-        tau = _next_switch(cs, wa, wb, ground, t_end - t)
+        wa, wb = coefficients(cs, ground, y1, y2, y3, y4, M1, M2, K1, K2, g)
+        tau = next_switch(cs, wa, wb, ground, t_end - t)
         end = t_end if tau < 0.0 else t + tau
         # samples before the switch belong to this mode (the last one: to the end)
         while filled <= n and (tau < 0.0 or filled * dt < end):
-            x1, x2, v1, v2 = _advance(cs, wa, wb, filled * dt - t)
+            x1, x2, v1, v2 = advance(cs, wa, wb, filled * dt - t)
             states[filled, 0] = x1
             states[filled, 1] = x2
             states[filled, 2] = v1
@@ -253,7 +202,7 @@ def sample_run(M1, M2, K1, K2, g, y0, dt, states, event_t, event_y):
             return n_events
         if n_events >= event_t.shape[0]:
             return -1
-        y1, y2, y3, y4 = _advance(cs, wa, wb, tau)
+        y1, y2, y3, y4 = advance(cs, wa, wb, tau)
         t = end
         event_t[n_events] = t
         event_y[n_events, 0] = y1

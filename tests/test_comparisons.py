@@ -1,4 +1,4 @@
-"""Tests of bouncing.reproduce: comparison records, statuses and the CLI."""
+"""Tests of bouncing.comparisons: records, statuses, the registry and the CLI."""
 
 import json
 import subprocess
@@ -6,8 +6,8 @@ import sys
 
 import pytest
 
-from bouncing import reproduce
-from bouncing.reproduce import Comparison
+from bouncing import comparisons
+from bouncing.comparisons import Comparison
 
 FIELDS = {"key", "where", "quantity", "unit", "thesis", "book", "tolerance", "status", "note"}
 
@@ -28,31 +28,31 @@ def test_status_rules():
 
 def test_registry_covers_the_foundation_comparisons():
     """Natural frequencies (24), periods (24) and Chapter 2 verdicts (12) are registered."""
-    recs = reproduce.records()
+    recs = comparisons.records()
     keys = [r["key"] for r in recs]
     assert len(keys) == len(set(keys)), "keys must be unique"
     natural = ("omega_a1", "omega_a2", "omega_b", "omega_c")
     assert sum(k.startswith("table_3_") and k.endswith(natural) for k in keys) == 24
     assert sum(".period" in k or ".frequency" in k for k in keys) == 24
     assert sum(k.startswith("figure_2_") for k in keys) == 12
-    assert all(r["status"] in reproduce.STATUSES for r in recs)
+    assert all(r["status"] in comparisons.STATUSES for r in recs)
     assert all(FIELDS <= set(r) for r in recs)
 
 
 def test_natural_frequencies_all_reproduced():
     """Every natural frequency of Tables 3.1, 3.10, 3.19 is reproduced."""
-    assert {c.status for c in reproduce.collect("chapter3")} == {"reproduced"}
+    assert {c.status for c in comparisons.collect("chapter3")} == {"reproduced"}
 
 
 def test_unknown_section():
     """collect() rejects an unknown section by name."""
     with pytest.raises(ValueError, match="section must be one of"):
-        reproduce.collect("chapter9")
+        comparisons.collect("chapter9")
 
 
 def test_tables_render_as_text_html_and_myst():
     """A comparison table prints as text, HTML and a numbered MyST list-table."""
-    t = reproduce.table("chapter3")
+    t = comparisons.table("chapter3")
     assert "table_3_1.K2_570.omega_a1" in str(t) and "24 comparisons" in str(t)
     assert t._repr_html_().startswith('<table class="comparison">')
     md = t.numbered("tab-x", "Caption")._repr_markdown_()
@@ -100,7 +100,7 @@ def test_readme_counts_are_current():
         r"lists\s+(\d+)\s+comparisons:\s+(\d+)\s+reproduced\s+and\s+(\d+)\s+that\s+differ", readme
     )
     assert m, "README must quote the reproduction counts"
-    counts = reproduce.table().counts()
+    counts = comparisons.table().counts()
     assert [int(g) for g in m.groups()] == [
         sum(counts.values()),
         counts["reproduced"],
@@ -109,8 +109,8 @@ def test_readme_counts_are_current():
 
 
 def test_sections_in_book_order():
-    """Sections come in the book's order, whatever the import order."""
-    assert reproduce.sections() == [
+    """Sections come in the book's order: the order chapters/__init__ imports them."""
+    assert comparisons.sections() == [
         "chapter2",
         "spring_selection",
         "chapter3",
@@ -126,9 +126,9 @@ def test_sections_in_book_order():
 def test_every_chapter_3_table_frequency_is_registered():
     """Each listed frequency of the 18 dominant-frequency tables has a record."""
     from bouncing import thesis
-    from bouncing.chapters.chapter3 import DOMINANT_TABLES
+    from bouncing.dominant import DOMINANT_TABLES
 
-    keys = {c.key for c in reproduce.collect("chapter3_spectra")}
+    keys = {c.key for c in comparisons.collect("chapter3_spectra")}
     expected = 0
     for number in DOMINANT_TABLES:
         tab = thesis.table(number)

@@ -1,0 +1,109 @@
+"""Chapter 3: the dominant frequencies of the separated modes (Tables 3.2-3.26),
+through the one analysis setting of :mod:`bouncing.dominant`."""
+
+from __future__ import annotations
+
+from ..comparisons import Comparison, register
+from ..dominant import BIN_TOLERANCE, SYMBOL, book_frequencies, dominant_tables, within
+from ..spectrum import BIN_HZ
+
+__all__ = ["spectra_comparisons", "compare_lines"]
+
+
+def _listed_note(row, mine, n) -> str:
+    notes = []
+    if row.get("corrected"):
+        notes.append(
+            f"thesis value corrected from the printed {row['printed']} ({row['correction_id']})"
+        )
+    if not within(mine, row["f_hz"], BIN_TOLERANCE):
+        notes.append(
+            f"not among this book's {n} strongest peaks within one bin (nearest {mine:.4f} Hz): "
+            "the thesis does not say how it chose the peaks it lists, and the weak peaks of "
+            "a chaotic spectrum move with the arithmetic"
+        )
+    return "; ".join(notes)
+
+
+@register(
+    "chapter3_spectra",
+    title="Chapter 3: dominant frequencies",
+    page="chapter3",
+    label="tab-ch3-spectra",
+)
+def spectra_comparisons() -> list[Comparison]:
+    """Every frequency of the dominant-frequency tables, and each starred one.
+
+    Returns
+    -------
+    list of Comparison
+    """
+    # 1 % slack: the values are compared as printed, to 4 decimals
+    tol = round((BIN_TOLERANCE + 0.01) * BIN_HZ, 6)
+    reason = "the same FFT bin (100/1024 Hz) or a neighbouring one"
+    items = []
+    for table in dominant_tables():
+        ours = book_frequencies(table)
+        tab = table["table"].replace(".", "_")
+        system = "two-DOF" if table["system"] == "2dof" else "one-DOF (M = 11 kg, K = K2)"
+        case = f"K2 = {table['K2']:g} N/m, h = {table['h']} m"
+        for mode, data in table["modes"].items():
+            sym = SYMBOL[(table["system"], mode)]
+            for row, mine in zip(data["rows"], ours[mode]["nearest"], strict=True):
+                items.append(
+                    Comparison(
+                        key=f"table_{tab}.{mode}.{sym}{row['i']}",
+                        where=f"Table {table['table']}",
+                        quantity=f"{system} {mode} dominant frequency {sym}{row['i']} ({case})",
+                        unit="Hz",
+                        thesis=row["f_hz"],
+                        book=round(mine, 4),
+                        tolerance=tol,
+                        tolerance_reason=reason,
+                        thesis_printed=row["printed"] if row.get("corrected") else None,
+                        note=_listed_note(row, mine, len(data["rows"])),
+                    )
+                )  # fmt: skip
+            items.append(
+                Comparison(
+                    key=f"table_{tab}.{mode}.most_dominant",
+                    where=f"Table {table['table']}",
+                    quantity=f"{system} {mode} most dominant frequency ({case})",
+                    unit="Hz",
+                    thesis=data["star"],
+                    book=round(ours[mode]["most"], 4),
+                    tolerance=tol,
+                    tolerance_reason=reason,
+                )
+            )
+    return items
+
+
+def compare_lines(table: dict) -> list[str]:
+    """Text lines: each listed thesis frequency beside this book's.
+
+    Parameters
+    ----------
+    table : dict
+        One of :func:`bouncing.dominant.dominant_tables`.
+
+    Returns
+    -------
+    list of str
+    """
+    ours = book_frequencies(table)
+    lines = []
+    for mode, data in table["modes"].items():
+        sym = SYMBOL[(table["system"], mode)]
+        for row, mine in zip(data["rows"], ours[mode]["nearest"], strict=True):
+            star = "*" if row.get("most_dominant") else " "
+            ok = "ok" if within(mine, row["f_hz"], BIN_TOLERANCE) else "differs"
+            lines.append(
+                f"Table {table['table']:5s} {mode:6s} {sym}{row['i']:<3d}{star} thesis "
+                f"{row['f_hz']:8.4f}  book {mine:8.4f} Hz  {ok}"
+            )
+        lines.append(
+            f"Table {table['table']:5s} {mode:6s} most dominant: thesis {data['star']:.4f}, "
+            f"book {ours[mode]['most']:.4f} Hz"
+        )
+    return lines

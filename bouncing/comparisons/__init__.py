@@ -1,0 +1,29 @@
+"""Every published number of the thesis beside this book's.
+
+:class:`Comparison` is one record; chapters register their sections with
+:func:`register`; :func:`collect`, :func:`records` and :func:`write_json`
+read the registry; :func:`table` and :func:`summary` render it for the book
+and the command line. ``python -m bouncing reproduce`` prints or writes it.
+"""
+
+from .record import STATUSES, Comparison
+from .registry import Section, collect, records, register, section, sections, write_json
+from .summary import SummaryPage, summary, table
+from .tables import ComparisonTable, NumberedTable
+
+__all__ = [
+    "Comparison",
+    "STATUSES",
+    "Section",
+    "register",
+    "sections",
+    "section",
+    "collect",
+    "records",
+    "write_json",
+    "ComparisonTable",
+    "NumberedTable",
+    "SummaryPage",
+    "summary",
+    "table",
+]

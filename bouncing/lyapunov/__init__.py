@@ -1,0 +1,26 @@
+"""Lyapunov exponents of the bouncing systems: one entry, one result type,
+one verdict rule.
+
+:func:`lyapunov_exponents` estimates the largest exponent (or the spectrum) of one
+drop or of a batch over K2 and h, on the exact flow (tangent vectors,
+``method="exact"``) or with the thesis's RK4 (two trajectories,
+``method="rk4"``), and returns a :class:`LyapunovResult`. :func:`classify`
+turns an exponent into the book's label, :data:`THESIS_WORDS` into the
+thesis's words.
+"""
+
+from .estimate import DURATION, lyapunov_exponents
+from .result import LyapunovResult
+from .verdict import CHAOTIC_ABOVE, LABELS, REGULAR_BELOW, THESIS_WORDS, classify, labels
+
+__all__ = [
+    "lyapunov_exponents",
+    "LyapunovResult",
+    "DURATION",
+    "classify",
+    "labels",
+    "LABELS",
+    "THESIS_WORDS",
+    "CHAOTIC_ABOVE",
+    "REGULAR_BELOW",
+]

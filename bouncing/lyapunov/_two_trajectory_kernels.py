@@ -1,0 +1,56 @@
+"""Compiled two-trajectory (Benettin) kernels: a reference run and a run
+displaced by ``d0`` advanced side by side with the RK4 kernels of
+:mod:`bouncing.solvers._rk4_kernels`, the second pulled back to ``d0`` after
+every chunk. Elementwise arithmetic only, so a batch gives the same bits as
+single runs."""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+
+from ..solvers._rk4_kernels import rk4_state
+
+__all__ = ["two_trajectory_logs", "two_trajectory_batch"]
+
+
+@njit(cache=True)
+def two_trajectory_logs(dof, p, y0, d0, dt, steps, per_stage, no_tension, logs):
+    """Two-trajectory (Benettin) separation logs: ``logs[k]`` = ln(d / d0)
+    after chunk k of ``steps`` RK4 steps, the second run pulled back to ``d0``
+    along the separation after each chunk. It starts displaced by ``d0``
+    along the release (a higher drop, same contact point)."""
+    n = 2 * dof
+    ref = y0.copy()
+    other = y0.copy()
+    for i in range(dof, n):
+        other[i] = y0[i] + d0 * (-1.0 / np.sqrt(dof))
+    sep = np.empty(n)
+    buf = np.empty((2, 4))
+    for k in range(logs.shape[0]):
+        rk4_state(dof, p, ref, dt, steps, per_stage, no_tension, buf)
+        rk4_state(dof, p, other, dt, steps, per_stage, no_tension, buf)
+        d2 = 0.0
+        for i in range(n):
+            sep[i] = other[i] - ref[i]
+            d2 += sep[i] * sep[i]
+        d = np.sqrt(d2)
+        if d == 0.0:
+            logs[k:] = np.nan  # the runs coincided: reported by the caller
+            return
+        logs[k] = np.log(d / d0)
+        for i in range(n):
+            other[i] = ref[i] + sep[i] * (d0 / d)
+
+
+@njit(cache=True, parallel=True)
+def two_trajectory_batch(dof, params, v0s, d0, dt, steps, per_stage, no_tension, logs):
+    """:func:`two_trajectory_logs` for many systems of ``dof`` degrees of
+    freedom (rows of ``params``) released at speeds ``v0s``; ``logs`` has one
+    row per system."""
+    for j in prange(params.shape[0]):
+        y0 = np.empty(2 * dof)
+        for i in range(dof):
+            y0[i] = 0.0
+            y0[dof + i] = v0s[j]
+        two_trajectory_logs(dof, params[j], y0, d0, dt, steps, per_stage, no_tension, logs[j])

@@ -1,0 +1,172 @@
+"""The one entry to the Lyapunov estimates: :func:`lyapunov_exponents`.
+
+``method`` names a solver of the registry (:mod:`bouncing.solvers`):
+
+* ``"exact"``: tangent vectors on the exact flow (:mod:`.tangent`). The
+  largest exponent of undamped two-DOF drops runs on the compiled flow;
+  damped and one-DOF systems, and ``spectrum=True``, take the QR path, which
+  also gives the full spectrum.
+* ``"rk4"``: the two-trajectory estimate with the thesis's RK4 at ``dt``
+  (:mod:`.two_trajectory`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from .._validation import check_choice, check_positive, check_positive_values
+from ..models import TwoDOF, check_system
+from ..solvers import MODE_SELECTIONS, get_solver
+from .result import LyapunovResult
+from .tangent import compiled_largest, qr_spectrum
+from .two_trajectory import two_trajectory_exponents
+
+__all__ = ["DURATION", "lyapunov_exponents"]
+
+#: Default run length in s: long enough that ln(T)/T = 0.007 1/s lies well
+#: below the chaos threshold.
+DURATION = 1000.0
+#: RK4 step of the two-trajectory estimate when none is given (the thesis's).
+RK4_DT = 1e-3
+
+
+def _grid(system, K2, h):
+    """The drops of a call: systems and heights as flat lists, and the shape."""
+    try:
+        hh = np.asarray(h, dtype=float)
+        k2 = None if K2 is None else np.asarray(K2, dtype=float)
+        shape = hh.shape if k2 is None else np.broadcast_shapes(hh.shape, k2.shape)
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"K2 and h must be numbers or equal-length sequences, got K2={K2!r}, h={h!r}"
+        ) from None
+    hh = np.ascontiguousarray(np.broadcast_to(hh, shape).ravel())
+    if hh.size == 0:
+        raise ValueError("K2 and h must not be empty")
+    check_positive_values("h", hh)
+    if k2 is None:
+        return [system] * hh.size, hh, shape
+    if not isinstance(system, TwoDOF):
+        raise ValueError(f"K2 applies to a TwoDOF system, got {type(system).__name__}")
+    k2 = check_positive_values("K2", np.ascontiguousarray(np.broadcast_to(k2, shape).ravel()))
+    return [dataclasses.replace(system, K2=float(k)) for k in k2], hh, shape
+
+
+def lyapunov_exponents(
+    system,
+    h,
+    duration=DURATION,
+    method="exact",
+    *,
+    K2=None,
+    dt=None,
+    spectrum=False,
+    d0=1e-8,
+    renormalize_every=0.5,
+    mode_selection="stage",
+    chunk=None,
+    progress=None,
+) -> LyapunovResult:
+    """Largest Lyapunov exponent (or the spectrum) of one drop or many.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The system dropped, or the template whose ``K2`` the ``K2`` argument
+        replaces.
+    h : float or array_like
+        Dropping height(s) in m (> 0), broadcast against ``K2``.
+    duration : float, optional
+        Simulated time in s.
+    method : {"exact", "rk4"}, optional
+        The solver (module docstring).
+    K2 : array_like, optional
+        Foot stiffness values in N/m for a batch of two-DOF drops.
+    dt : float, optional
+        RK4 step in s (``method="rk4"`` only; default 1 ms). Giving it with
+        ``method="exact"`` is an error, not a silent no-op.
+    spectrum : bool, optional
+        Compute the full spectrum by QR on the exact flow (``"exact"`` only).
+    d0 : float, optional
+        Separation of the two runs (``"rk4"``).
+    renormalize_every : float, optional
+        Time between renormalisations in s: the two runs' (``"rk4"``, where
+        ``duration`` must be a multiple of it) or the longest between QR
+        steps (the QR path).
+    mode_selection : {"stage", "step"}, optional
+        RK4 mode selection (``"rk4"``).
+    chunk : int, optional
+        Drops per call of a compiled kernel; results do not depend on it.
+    progress : callable, optional
+        Called as ``progress(done, total)`` after each chunk.
+
+    Returns
+    -------
+    LyapunovResult
+        Floats for a single drop, arrays in the broadcast shape of ``h`` and
+        ``K2`` otherwise.
+    """
+    check_system(system)
+    get_solver(method)
+    duration = check_positive("duration", duration)
+    tau = check_positive("renormalize_every", renormalize_every)
+    check_choice("mode_selection", mode_selection, MODE_SELECTIONS)
+    if method == "exact" and dt is not None:
+        raise ValueError("dt applies to method='rk4' only (the exact flow has no time step)")
+    if method == "rk4" and spectrum:
+        raise ValueError("spectrum=True needs method='exact' (tangent vectors with QR)")
+    systems, heights, shape = _grid(system, K2, h)
+    n = heights.size
+    chunk = n if chunk is None else int(check_positive("chunk", chunk))
+    out = np.full((n, 4), np.nan)
+    full = None
+    compiled = all(isinstance(s, TwoDOF) and s.C2 == 0.0 for s in systems)
+    for start in range(0, n, chunk):
+        part = slice(start, min(start + chunk, n))
+        if method == "rk4":
+            out[part, 0], out[part, 1] = two_trajectory_exponents(
+                systems[part], heights[part], duration, RK4_DT if dt is None else dt,
+                check_positive("d0", d0), tau, mode_selection == "stage",
+            )  # fmt: skip
+        elif compiled and not spectrum:
+            compiled_largest(systems[part], heights[part], duration, out[part])
+        else:
+            for i in range(part.start, part.stop):
+                q = qr_spectrum(systems[i], float(heights[i]), duration, tau)
+                if full is None:
+                    full = np.empty((n, q["spectrum"].size)), np.empty((n, q["spectrum"].size))
+                full[0][i], full[1][i] = q["spectrum"], q["spectrum_half"]
+                out[i] = (
+                    q["spectrum"][0],
+                    q["spectrum_half"][0],
+                    q["contact_fraction"],
+                    q["switches"],
+                )
+        if progress is not None:
+            progress(part.stop, n)
+    k2 = np.array([getattr(s, "K2", np.nan) for s in systems])
+    return _result(shape, k2, heights, out, full if spectrum else None, duration, method)
+
+
+def _result(shape, k2, heights, out, full, duration, method) -> LyapunovResult:
+    def shaped(a):
+        a = a.reshape(shape)
+        return float(a) if a.ndim == 0 else a.copy()
+
+    spec = None if full is None else tuple(f.reshape(shape + f.shape[-1:]) for f in full)
+    if spec is not None and not shape:
+        spec = tuple(s.copy() for s in spec)
+    return LyapunovResult(
+        K2=shaped(k2),
+        h=shaped(heights),
+        exponent=shaped(out[:, 0]),
+        exponent_half=shaped(out[:, 1]),
+        contact_fraction=shaped(out[:, 2]),
+        switches=shaped(out[:, 3]),
+        duration=duration,
+        method=method,
+        spectrum=None if spec is None else spec[0],
+        spectrum_half=None if spec is None else spec[1],
+    )

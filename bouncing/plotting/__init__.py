@@ -1,0 +1,39 @@
+"""Matplotlib figures of the book. Every function takes arrays or package
+result objects (a :class:`~bouncing.Trajectory`, a
+:class:`~bouncing.SweepResult`, ...) and returns the figure."""
+
+from .chaos import convergence_figure, exponent_map_figure, sweep_exponent_figure
+from .measures import height_map_figure, measure_figure, tradeoff_figure
+from .phase import (
+    body_phase_planes,
+    equilibrium_circle_figure,
+    one_dof_figure,
+    phase_plane,
+    sections_figure,
+    two_dof_figure,
+)
+from .spectra import loglog_convergence, period_diagram_figure, spectra_figure, waveform_figure
+from .style import FLIGHT_COLOR, GROUND_COLOR, LABEL_COLORS, style
+
+__all__ = [
+    "style",
+    "FLIGHT_COLOR",
+    "GROUND_COLOR",
+    "LABEL_COLORS",
+    "phase_plane",
+    "one_dof_figure",
+    "two_dof_figure",
+    "equilibrium_circle_figure",
+    "body_phase_planes",
+    "sections_figure",
+    "waveform_figure",
+    "spectra_figure",
+    "period_diagram_figure",
+    "loglog_convergence",
+    "measure_figure",
+    "height_map_figure",
+    "tradeoff_figure",
+    "exponent_map_figure",
+    "convergence_figure",
+    "sweep_exponent_figure",
+]

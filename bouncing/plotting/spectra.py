@@ -1,0 +1,81 @@
+"""Figures of the separated modes: records, spectra, period diagrams, and
+convergence plots."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from ..spectrum import period_diagram, separate
+from .style import FLIGHT_COLOR, GROUND_COLOR
+
+__all__ = ["waveform_figure", "spectra_figure", "period_diagram_figure", "loglog_convergence"]
+
+
+def waveform_figure(traj, setting, seconds=10.24):
+    """The separated flight-mode and ground-mode records, each joined end to
+    end (thesis Figures 3.5, 3.11, ...), against record time."""
+    every = int(round(setting.sample_dt / traj.dt))
+    sig = setting.signal_for(traj.system.dof)
+    fig, axes = plt.subplots(2, 1, figsize=(9.0, 4.5), sharex=True)
+    for ax, mode, color in ((axes[0], "flight", FLIGHT_COLOR), (axes[1], "ground", GROUND_COLOR)):
+        rec = separate(traj, mode, sig, every=every)
+        n = min(rec.size, int(round(seconds / setting.sample_dt)))
+        ax.plot(np.arange(n) * setting.sample_dt, rec[:n], color=color)
+        ax.set_ylabel(f"{mode} {sig} [m]")
+    axes[1].set_xlabel("time in the joined record [s]")
+    fig.tight_layout()
+    return fig
+
+
+def spectra_figure(spectra, fmax=15.0, title=None):
+    """Amplitude spectra of the modes in ``spectra`` (from
+    :func:`bouncing.chapters.chapter3.table_spectra`), to ``fmax`` Hz, with the
+    most dominant frequency marked."""
+    colors = {"flight": FLIGHT_COLOR, "ground": GROUND_COLOR, "total": "k"}
+    fig, axes = plt.subplots(len(spectra), 1, figsize=(9.0, 2.3 * len(spectra)), squeeze=False)
+    for ax, (mode, s) in zip(axes[:, 0], spectra.items(), strict=True):
+        keep = s["freqs"] <= fmax
+        ax.plot(s["freqs"][keep], s["amp"][keep], color=colors[mode], lw=0.8)
+        ax.axvline(s["most"], color="0.4", ls=":", lw=0.8)
+        ax.annotate(
+            f"{s['most']:.4f} Hz",
+            (s["most"], ax.get_ylim()[1]),
+            xytext=(4, -12),
+            textcoords="offset points",
+            fontsize=8,
+        )
+        ax.set_ylabel(f"{mode} amplitude [m]")
+    axes[-1, 0].set_xlabel("frequency [Hz]")
+    if title:
+        axes[0, 0].set_title(title)
+    fig.tight_layout()
+    return fig
+
+
+def period_diagram_figure(traj, seconds=14.0):
+    """The period diagram: flight (1) or ground (0) mode against time."""
+    t, mode = period_diagram(traj)
+    fig, ax = plt.subplots(figsize=(9.0, 1.8))
+    ax.step(t, mode, where="post", color="k", lw=0.8)
+    ax.set_xlim(0.0, seconds)
+    ax.set_yticks([0, 1], ["ground", "flight"])
+    ax.set_xlabel("t [s]")
+    fig.tight_layout()
+    return fig
+
+
+def loglog_convergence(ax, dts, errors, label, order_ref=None):
+    """Plot error against time step on log-log axes, with the fitted slope
+    in the legend and an optional reference slope."""
+    dts = np.asarray(dts, dtype=float)
+    errors = np.asarray(errors, dtype=float)
+    slope = float(np.polyfit(np.log(dts), np.log(errors), 1)[0])
+    ax.loglog(dts, errors, "o-", ms=3, label=f"{label} (fitted slope {slope:.2f})")
+    if order_ref is not None:
+        ref = errors[-1] * (dts / dts[-1]) ** order_ref
+        ax.loglog(dts, ref, "k:", lw=0.8, label=f"slope {order_ref}")
+    ax.set_xlabel("time step dt [s]")
+    ax.set_ylabel("error [s]")
+    ax.legend(fontsize=8)
+    return slope

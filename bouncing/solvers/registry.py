@@ -1,0 +1,79 @@
+"""One registry from a method name to its solver.
+
+:func:`bouncing.simulate`, :func:`bouncing.integrate`, the sweeps and the
+Lyapunov estimates all look a method up here, so a method name means the
+same integrator everywhere and an unknown name gives the same error.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from .._validation import check_choice
+
+__all__ = ["Solver", "register_solver", "get_solver", "SOLVERS"]
+
+
+@dataclass(frozen=True)
+class Solver:
+    """A time integrator of the bouncing systems.
+
+    Attributes
+    ----------
+    name : str
+        The method name (``method=`` everywhere in the package).
+    summary : str
+        One line on what it does.
+    steps : callable
+        ``steps(system, duration, dt) -> (duration, dt, n_steps)``: checks the
+        time settings for ``system`` and returns the number of steps (RK4:
+        integration steps, with its stability limit; exact: sample intervals).
+    run : callable
+        ``run(system, y0, n_steps, dt, mode_selection, save_every) -> Trajectory``
+        with validated arguments.
+    """
+
+    name: str
+    summary: str
+    steps: Callable
+    run: Callable
+
+
+#: Every registered solver by name, in registration order.
+SOLVERS: dict = {}
+
+
+def register_solver(solver: Solver) -> Solver:
+    """Add ``solver`` to :data:`SOLVERS`.
+
+    Parameters
+    ----------
+    solver : Solver
+        The solver; its name must be new.
+
+    Returns
+    -------
+    Solver
+        ``solver`` itself.
+    """
+    if solver.name in SOLVERS:
+        raise ValueError(f"a solver named {solver.name!r} is already registered")
+    SOLVERS[solver.name] = solver
+    return solver
+
+
+def get_solver(method: str) -> Solver:
+    """The solver registered as ``method``.
+
+    Parameters
+    ----------
+    method : str
+        A name in :data:`SOLVERS` (``"rk4"`` or ``"exact"``).
+
+    Returns
+    -------
+    Solver
+    """
+    check_choice("method", method, tuple(SOLVERS))
+    return SOLVERS[method]

@@ -1,0 +1,67 @@
+"""Tests of bouncing.lyapunov.two_trajectory: the RK4 two-trajectory estimate."""
+
+import math
+
+import numpy as np
+import pytest
+
+from bouncing import THESIS_TWO_DOF, OneDOF, TwoDOF, lyapunov_exponents
+
+
+def _rk4(system, h, duration, **kwargs):
+    return lyapunov_exponents(system, h, duration, "rk4", **kwargs)
+
+
+def test_one_dof_bouncing_is_not_chaotic():
+    """The integrable one-DOF bouncer gives an exponent within 2 ln(T)/T of zero."""
+    est = _rk4(OneDOF(M=11.0, K=570.0), 0.2, 1000.0)
+    assert abs(est.exponent) < 2 * math.log(1000.0) / 1000.0
+    assert est.label == "regular"
+
+
+def test_chaotic_two_dof_case_has_converged_positive_exponent():
+    """K2 = 1860 N/m at h = 0.5 m: exponent > 0.2 1/s over T and T/2."""
+    est = _rk4(TwoDOF(K2=1860.0), 0.5, 400.0)
+    assert est.exponent > 0.2 and est.exponent_half > 0.2
+    assert est.label == "chaotic"
+
+
+def test_estimate_does_not_depend_on_renormalisation_interval():
+    """Renormalising every 0.5 s or 1 s gives the same chaotic exponent to 25 %."""
+    a = _rk4(TwoDOF(K2=2010.0), 1.0, 400.0, renormalize_every=0.5)
+    b = _rk4(TwoDOF(K2=2010.0), 1.0, 400.0, renormalize_every=1.0)
+    assert a.exponent == pytest.approx(b.exponent, rel=0.25)
+
+
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [
+        ({"h": -1.0}, "h"),
+        ({"duration": 0.0}, "duration"),
+        ({"d0": 0.0}, "d0"),
+        ({"duration": 10.0, "renormalize_every": 3.0}, "duration"),
+        ({"mode_selection": "x"}, "mode_selection"),
+        ({"dt": 1.0}, "dt"),
+    ],
+)
+def test_rejects_bad_arguments(kwargs, name):
+    """The RK4 estimate raises ValueError naming the bad argument."""
+    args = {"h": 0.5, "duration": 10.0} | kwargs
+    with pytest.raises(ValueError, match=rf"^{name}"):
+        lyapunov_exponents(TwoDOF(K2=1860.0), method="rk4", **args)
+
+
+def test_batch_two_trajectory_equals_single_estimates():
+    """A batch over K2 and h gives each drop's single-run exponents bit for bit."""
+    k2, h = np.array([1860.0, 575.0]), np.array([0.5, 0.2])
+    batch = _rk4(THESIS_TWO_DOF, h, 50.0, K2=k2)
+    for a, b, k, x in zip(batch.exponent, batch.exponent_half, k2, h, strict=True):
+        single = _rk4(TwoDOF(K2=float(k)), float(x), 50.0)
+        assert a == single.exponent and b == single.exponent_half
+
+
+def test_one_dof_batch_equals_single_estimates():
+    """A batch of one-DOF heights equals single runs bit for bit."""
+    s = OneDOF(M=11.0, K=570.0)
+    batch = _rk4(s, [0.2, 0.5], 20.0)
+    assert batch.exponent[1] == _rk4(s, 0.5, 20.0).exponent
