@@ -28,7 +28,8 @@ from .damping import critical_damping
 from .events import ModeIntervals, mode_intervals, switch_times
 from .lyapunov import LyapunovResult, classify, lyapunov_exponents
 from .measures import PhasePlaneMeasures, phase_plane_measures
-from .models import THESIS_TWO_DOF, OneDOF, TwoDOF, drop_state, natural_frequencies
+from .modal import natural_frequencies
+from .models import THESIS_TWO_DOF, OneDOF, TwoDOF, drop_state
 from .solvers import METHODS, MODE_SELECTIONS, SOLVERS, integrate, max_stable_dt, simulate
 from .sweep import SweepResult, sweep  # the function: bouncing.sweep(K2, h)
 from .trajectory import Trajectory

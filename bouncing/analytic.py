@@ -22,14 +22,43 @@ __all__ = [
 
 
 def static_displacement(M, K, g=G) -> float:
-    """Static displacement ``delta_st = M g / K`` in m (thesis Eq. 3.4)."""
+    """Static displacement of a mass resting on its spring (thesis Eq. 3.4).
+
+    Parameters
+    ----------
+    M : float
+        Mass in kg.
+    K : float
+        Spring stiffness in N/m.
+    g : float, optional
+        Gravitational acceleration in m/s^2.
+
+    Returns
+    -------
+    float
+        ``delta_st = M g / K`` in m.
+    """
     return check_positive("M", M) * check_positive("g", g) / check_positive("K", K)
 
 
 def travel_time(delta_st, h, g=G) -> float:
-    """Time in s to travel the static displacement at the start and end of a
-    ground mode at the touchdown speed ``sqrt(2 g h)`` (thesis Eq. 3.5):
-    ``t_st = 2 delta_st / sqrt(2 g h)``."""
+    """Time to travel the static displacement at the touchdown speed (thesis Eq. 3.5).
+
+    Parameters
+    ----------
+    delta_st : float
+        Static displacement in m (Eq. 3.4).
+    h : float
+        Dropping height in m.
+    g : float, optional
+        Gravitational acceleration in m/s^2.
+
+    Returns
+    -------
+    float
+        ``t_st = 2 delta_st / sqrt(2 g h)`` in s: the static displacement is
+        travelled at the start and at the end of a ground mode.
+    """
     delta_st = check_positive("delta_st", delta_st)
     h = check_positive("h", h)
     return 2.0 * delta_st / math.sqrt(2.0 * check_positive("g", g) * h)
@@ -37,7 +66,7 @@ def travel_time(delta_st, h, g=G) -> float:
 
 def corrected_ground_frequency(f_ground, delta_st, h, g=G, t_st_decimals=None) -> float:
     """Ground-mode frequency corrected for the static-displacement travel
-    (thesis Eq. 3.6): ``Omega_g = 1 / (1 / f_ground - t_st)`` in Hz.
+    (thesis Eq. 3.6): ``Omega_g = 1 / (1 / f_ground - t_st)``.
 
     Parameters
     ----------
@@ -52,6 +81,11 @@ def corrected_ground_frequency(f_ground, delta_st, h, g=G, t_st_decimals=None) -
     t_st_decimals : int or None, optional
         Round the travel time to this many decimals before applying Eq. 3.6,
         as the thesis's printed results imply; None keeps it unrounded.
+
+    Returns
+    -------
+    float
+        Omega_g in Hz.
     """
     f_ground = check_positive("f_ground", f_ground)
     t_st = travel_time(delta_st, h, g)
@@ -75,12 +109,24 @@ def _one_dof(system):
 
 
 def ground_period(system: OneDOF, h) -> float:
-    """Duration in s of one ground mode of the undamped one-DOF system
-    (thesis Eqs. B.1-B.2): ``t_g = [pi + 2 arctan(sqrt(M g / (2 K h)))] / omega_n``.
+    """Duration of one ground mode of the undamped one-DOF system (thesis Eqs. B.1-B.2).
 
-    The mass enters at ``x = 0`` with speed ``sqrt(2 g h)``; the equilibrium is
-    a static displacement ``M g / K`` lower, so the ground mode is more than
-    half an oscillation.
+    ``t_g = [pi + 2 arctan(sqrt(M g / (2 K h)))] / omega_n``. The mass enters at
+    ``x = 0`` with speed ``sqrt(2 g h)``; the equilibrium is a static
+    displacement ``M g / K`` lower, so the ground mode is more than half an
+    oscillation.
+
+    Parameters
+    ----------
+    system : OneDOF
+        The undamped one-DOF system.
+    h : float
+        Dropping height in m.
+
+    Returns
+    -------
+    float
+        The ground-mode duration in s.
     """
     s = _one_dof(system)
     h = check_positive("h", h)
@@ -88,7 +134,20 @@ def ground_period(system: OneDOF, h) -> float:
 
 
 def flight_period(h, g=G) -> float:
-    """Duration in s of one flight mode (thesis Eq. B.3): ``t_f = 2 sqrt(2 h / g)``."""
+    """Duration of one flight mode (thesis Eq. B.3).
+
+    Parameters
+    ----------
+    h : float
+        Dropping height in m (the height of every bounce without damping).
+    g : float, optional
+        Gravitational acceleration in m/s^2.
+
+    Returns
+    -------
+    float
+        ``t_f = 2 sqrt(2 h / g)`` in s.
+    """
     return 2.0 * math.sqrt(2.0 * check_positive("h", h) / check_positive("g", g))
 
 
@@ -99,10 +158,19 @@ def one_dof_motion(system: OneDOF, h, t):
     The motion is periodic with period ``ground_period + flight_period``:
     a cosine about the static equilibrium in ground mode, a parabola in flight.
 
+    Parameters
+    ----------
+    system : OneDOF
+        The undamped one-DOF system.
+    h : float
+        Dropping height in m.
+    t : array_like
+        Times in s.
+
     Returns
     -------
     x, v : ndarray
-        Same shape as ``t``.
+        Displacement (m) and velocity (m/s), of the shape of ``t``.
     """
     s = _one_dof(system)
     h = check_positive("h", h)

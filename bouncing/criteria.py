@@ -36,7 +36,18 @@ PREDICTIONS = ("chaotic", "regular")
 
 
 def halves(n: int):
-    """Index arrays (fit, score): even and odd positions of ``n`` values."""
+    """Index arrays for a held-out split of ``n`` values.
+
+    Parameters
+    ----------
+    n : int
+        Number of values (>= 2).
+
+    Returns
+    -------
+    tuple of ndarray
+        ``(fit, score)``: the even and the odd positions.
+    """
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 2:
         raise ValueError(f"n must be an integer >= 2, got {n!r}")
     idx = np.arange(n)
@@ -52,7 +63,20 @@ def _labels(labels) -> np.ndarray:
 
 
 def confusion(predicted_chaotic, labels) -> np.ndarray:
-    """Counts, rows :data:`LABELS`, columns :data:`PREDICTIONS`."""
+    """Confusion matrix of a chaos criterion against reference labels.
+
+    Parameters
+    ----------
+    predicted_chaotic : array_like of bool
+        The criterion's verdict per value.
+    labels : array_like of str
+        The reference labels (:data:`LABELS`), of the same length.
+
+    Returns
+    -------
+    ndarray
+        Counts, rows :data:`LABELS`, columns :data:`PREDICTIONS`.
+    """
     pred = np.asarray(predicted_chaotic, dtype=bool)
     labels = _labels(labels)
     if pred.shape != labels.shape:
@@ -68,8 +92,18 @@ def confusion(predicted_chaotic, labels) -> np.ndarray:
 
 
 def balanced_accuracy(matrix) -> float:
-    """Mean of the hit rates on chaotic and on regular orbits (undecided row
-    ignored); 0.5 is chance, 1 is perfect. NaN when a class is absent."""
+    """Mean of the hit rates on chaotic and on regular orbits.
+
+    Parameters
+    ----------
+    matrix : ndarray
+        A :func:`confusion` matrix (its undecided row is ignored).
+
+    Returns
+    -------
+    float
+        0.5 is chance, 1 is perfect; NaN when a class is absent.
+    """
     m = np.asarray(matrix)
     chaotic, regular = m[0].sum(), m[1].sum()
     if chaotic == 0 or regular == 0:
@@ -78,9 +112,23 @@ def balanced_accuracy(matrix) -> float:
 
 
 def fit_threshold(values, labels) -> float:
-    """The threshold t (predict chaotic when value >= t) with the highest
-    balanced accuracy on the decided labels; ties go to the lowest t.
-    Candidates are midpoints between consecutive distinct values."""
+    """The threshold with the highest balanced accuracy on the decided labels.
+
+    Candidates are midpoints between consecutive distinct values; ties go to
+    the lowest threshold.
+
+    Parameters
+    ----------
+    values : array_like of float
+        The criterion's values (high means chaotic).
+    labels : array_like of str
+        The reference labels.
+
+    Returns
+    -------
+    float
+        The threshold t: predict chaotic when value >= t.
+    """
     v = np.asarray(values, dtype=float)
     labels = _labels(labels)
     keep = labels != "undecided"
@@ -122,11 +170,25 @@ class CriterionScore:
 
 
 def score_criterion(name, values, labels, swap=False) -> CriterionScore:
-    """Fit on the even positions, score on the odd ones (:func:`halves`;
-    ``swap=True``: the other way round).
+    """Fit a criterion on the even positions and score it on the odd ones.
 
     ``values`` of dtype bool are a yes/no criterion (nothing is fitted);
     otherwise a threshold is fitted with :func:`fit_threshold`.
+
+    Parameters
+    ----------
+    name : str
+        The criterion's name.
+    values : array_like
+        Its values, float or bool.
+    labels : array_like of str
+        The reference labels.
+    swap : bool, optional
+        Fit on the odd positions and score on the even ones.
+
+    Returns
+    -------
+    CriterionScore
     """
     values = np.asarray(values)
     labels = _labels(labels)

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_interval, check_nonnegative, check_positive
+from .modal import static_equilibrium
 from .models import OneDOF, TwoDOF
 from .solvers import simulate
 from .trajectory import Trajectory
@@ -27,6 +28,15 @@ def count_bounces(traj: Trajectory) -> int:
 
     A drop starts at its first touchdown, so every ground-to-flight switch of
     the run is one bounce (the last flight may be cut short by the run's end).
+
+    Parameters
+    ----------
+    traj : Trajectory
+        A run.
+
+    Returns
+    -------
+    int
     """
     if not isinstance(traj, Trajectory):
         raise ValueError(f"traj must be a bouncing.Trajectory, got {type(traj).__name__}")
@@ -38,10 +48,9 @@ def _equilibrium_energy(system) -> float:
     """Mechanical energy (same reference as Trajectory.energy) at static equilibrium."""
     g = system.g
     if system.dof == 1:
-        x = -system.M * g / system.K
+        (x,) = static_equilibrium(system)
         return system.M * g * x + 0.5 * system.K * x * x
-    x2 = -(system.M1 + system.M2) * g / system.K2
-    x1 = x2 - system.M1 * g / system.K1
+    x1, x2 = static_equilibrium(system)
     return (
         system.M1 * g * x1
         + system.M2 * g * x2
@@ -51,8 +60,20 @@ def _equilibrium_energy(system) -> float:
 
 
 def settling_time(traj: Trajectory, fraction=0.01) -> float:
-    """Time (s) after which the energy above static equilibrium stays below
-    ``fraction`` of its initial value; NaN if the run ends before that."""
+    """Time after which the energy above static equilibrium stays small.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        A damped run.
+    fraction : float, optional
+        Fraction of the initial excess energy that counts as at rest.
+
+    Returns
+    -------
+    float
+        The time in s; NaN if the run ends before that.
+    """
     if not isinstance(traj, Trajectory):
         raise ValueError(f"traj must be a bouncing.Trajectory, got {type(traj).__name__}")
     fraction = check_positive("fraction", fraction)
@@ -64,7 +85,20 @@ def settling_time(traj: Trajectory, fraction=0.01) -> float:
 
 
 def with_damping(system, c):
-    """A copy of ``system`` with its contact damper set to ``c`` (N s/m)."""
+    """A copy of a system with its contact damper set.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The system.
+    c : float
+        Contact damping in N s/m (>= 0): ``C2`` of a two-DOF system, ``C`` of a
+        one-DOF system.
+
+    Returns
+    -------
+    OneDOF or TwoDOF
+    """
     c = check_nonnegative("C2" if isinstance(system, TwoDOF) else "C", c)
     if isinstance(system, TwoDOF):
         return dataclasses.replace(system, C2=c)
@@ -125,6 +159,10 @@ def critical_damping(
     n_check : int, optional
         Number of evenly spaced values over the bracket at which the property
         is checked for monotonicity (the bisection assumes it).
+
+    Returns
+    -------
+    CriticalDamping
     """
     h = check_positive("h", h)
     tol = check_positive("tol", tol)

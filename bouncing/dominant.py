@@ -14,7 +14,7 @@ import numpy as np
 from . import thesis
 from .models import TwoDOF
 from .solvers import simulate
-from .spectrum import BIN_HZ, SpectrumSetting, dominant, mode_spectrum
+from .spectrum import BIN_HZ, ModeSpectrum, SpectrumSetting, dominant, mode_spectrum
 
 __all__ = [
     "DOMINANT_TABLES",
@@ -34,8 +34,6 @@ __all__ = [
     "scoreboard",
     "best_setting",
     "book_frequencies",
-    "sensitivity",
-    "accurate_score",
     "cases",
     "CASES",
 ]
@@ -83,8 +81,14 @@ def candidate_settings() -> list:
 
 
 def dominant_tables() -> list[dict]:
-    """The 18 tables of dominant frequencies: number, system, case, and per
-    mode the listed frequencies (corrected) and the starred one."""
+    """The 18 tables of dominant frequencies of the thesis.
+
+    Returns
+    -------
+    list of dict
+        Per table: number, system, K2, h, figure, and per mode the listed
+        frequencies (corrected), their rows and the starred one.
+    """
     out = []
     for number in DOMINANT_TABLES:
         tab = thesis.table(number)
@@ -166,15 +170,29 @@ def run_for_setting(system, K2, h, setting, dt=RUN_DT, dh=0.0):
 
 
 def table_spectra(table: dict, setting, dt=RUN_DT, dh=0.0) -> dict:
-    """Spectra of one table's case under ``setting``: per mode the
-    frequencies, amplitudes, the n strongest peaks (n = rows listed) and the
-    most dominant frequency."""
+    """Spectra of one table's case under ``setting``.
+
+    Parameters
+    ----------
+    table : dict
+        One of :func:`dominant_tables`.
+    setting : SpectrumSetting
+        The analysis setting.
+    dt, dh : float, optional
+        As for :func:`run_for_setting`.
+
+    Returns
+    -------
+    dict
+        Mode name to :class:`~bouncing.spectrum.ModeSpectrum`, with as many
+        peaks as the thesis lists for that mode.
+    """
     traj = run_for_setting(table["system"], table["K2"], table["h"], setting, dt, dh)
     out = {}
     for mode, data in table["modes"].items():
         f, a = mode_spectrum(traj, mode, setting)
         top, most = dominant(f, a, len(data["listed"]))
-        out[mode] = {"freqs": f, "amp": a, "top": top, "most": most}
+        out[mode] = ModeSpectrum(f, a, top, most)
     return out
 
 
@@ -196,18 +214,31 @@ def within(a, b, bins):
 
 
 def score(setting, dt=RUN_DT, dh=0.0) -> dict:
-    """How many starred and listed frequencies ``setting`` reproduces, in the
-    same bin (exact) and within one bin (near)."""
+    """How many starred and listed frequencies a setting reproduces.
+
+    Parameters
+    ----------
+    setting : SpectrumSetting
+        The analysis setting.
+    dt, dh : float, optional
+        As for :func:`run_for_setting`.
+
+    Returns
+    -------
+    dict
+        Counts in the same bin (``*_exact``) and within one bin (``*_near``),
+        and the totals ``n_star`` and ``n_listed``.
+    """
     counts = dict(star_exact=0, star_near=0, listed_exact=0, listed_near=0, n_star=0, n_listed=0)
     for table in dominant_tables():
         spectra = table_spectra(table, setting, dt, dh)
         for mode, data in table["modes"].items():
             ours = spectra[mode]
             counts["n_star"] += 1
-            counts["star_exact"] += within(ours["most"], data["star"], 0)
-            counts["star_near"] += within(ours["most"], data["star"], BIN_TOLERANCE)
+            counts["star_exact"] += within(ours.most, data["star"], 0)
+            counts["star_near"] += within(ours.most, data["star"], BIN_TOLERANCE)
             for f in data["listed"]:
-                gap = float(np.min(np.abs(ours["top"] - f)))
+                gap = float(np.min(np.abs(ours.top - f)))
                 counts["n_listed"] += 1
                 counts["listed_exact"] += within(gap, 0.0, 0)
                 counts["listed_near"] += within(gap, 0.0, BIN_TOLERANCE)
@@ -216,8 +247,16 @@ def score(setting, dt=RUN_DT, dh=0.0) -> dict:
 
 @cache
 def scoreboard() -> list:
-    """Every candidate with its score, best first (starred values within a
-    bin, then listed values within a bin, then exact matches)."""
+    """Every candidate setting with its score, best first, computed once per process.
+
+    Sorted by starred values within a bin, then listed values within a bin,
+    then exact matches.
+
+    Returns
+    -------
+    list of tuple
+        ``(setting, score)`` pairs.
+    """
     rows = [(s, score(s)) for s in candidate_settings()]
     rows.sort(
         key=lambda r: (
@@ -231,51 +270,42 @@ def scoreboard() -> list:
 
 
 def best_setting():
-    """The single setting used for every case: the top of the scoreboard."""
+    """The single setting used for every case: the top of the scoreboard.
+
+    Returns
+    -------
+    SpectrumSetting
+    """
     return scoreboard()[0][0]
 
 
 def book_frequencies(table: dict, setting=None, dt=RUN_DT, dh=0.0) -> dict:
-    """Per mode of a table: for each listed thesis frequency, the nearest of
-    our n strongest peaks, and our most dominant frequency."""
+    """This book's peaks beside a table's listed frequencies.
+
+    Parameters
+    ----------
+    table : dict
+        One of :func:`dominant_tables`.
+    setting : SpectrumSetting, optional
+        Default :func:`best_setting`.
+    dt, dh : float, optional
+        As for :func:`run_for_setting`.
+
+    Returns
+    -------
+    dict
+        Per mode: ``nearest`` (for each listed thesis frequency, the nearest of
+        our n strongest peaks), ``most`` (our most dominant frequency) and
+        ``top`` (the peaks), in Hz.
+    """
     setting = setting or best_setting()
     spectra = table_spectra(table, setting, dt, dh)
     out = {}
     for mode, data in table["modes"].items():
-        top = spectra[mode]["top"]
+        top = spectra[mode].top
         nearest = [float(top[np.argmin(np.abs(top - f))]) for f in data["listed"]]
-        out[mode] = {"nearest": nearest, "most": spectra[mode]["most"], "top": top}
+        out[mode] = {"nearest": nearest, "most": spectra[mode].most, "top": top}
     return out
-
-
-def sensitivity() -> list[dict]:
-    """Do the most dominant frequencies survive a halved time step and a
-    1e-9 m change of the dropping height? One row per table and mode."""
-    setting = best_setting()
-    rows = []
-    for table in dominant_tables():
-        base = book_frequencies(table, setting)
-        half = book_frequencies(table, setting, dt=RUN_DT / 2)
-        nudged = book_frequencies(table, setting, dh=1e-9)
-        for mode in table["modes"]:
-            b, d, n = base[mode]["most"], half[mode]["most"], nudged[mode]["most"]
-            rows.append(
-                {
-                    "table": table["table"],
-                    "mode": mode,
-                    "base": b,
-                    "half_dt": d,
-                    "nudged": n,
-                    "fragile": not (within(b, d, 0) and within(b, n, 0)),
-                }
-            )
-    return rows
-
-
-def accurate_score() -> dict:
-    """The chosen setting applied to RK4 at 10 us (the most accurate
-    integrator the book has), sampled on the same grid."""
-    return score(best_setting(), dt=1e-5)
 
 
 #: The six chaotic cases of Sections 3.3-3.5 (K2 in N/m, h in m), in thesis order.
@@ -283,7 +313,15 @@ CASES = ((570.0, 0.2), (3670.0, 0.2), (445.0, 0.5), (1860.0, 0.5), (2010.0, 1.0)
 
 
 def cases() -> list[dict]:
-    """The six chaotic cases of Sections 3.3-3.5 with their tables and figures."""
+    """The six chaotic cases of Sections 3.3-3.5 with their tables and figures.
+
+    Returns
+    -------
+    list of dict
+        Per case: ``K2``, ``h``, ``section``, the tables (``two_dof``,
+        ``total``, ``separated``), the ``period`` row and the thesis's figure
+        numbers.
+    """
     out = []
     period = {(r["K"], r["h"]): r for r in thesis.period_diagram_rows()}
     for K2, h in CASES:
@@ -315,6 +353,18 @@ def cases() -> list[dict]:
 
 
 def run_for(table: dict, setting=None):
-    """The run behind a table under ``setting`` (default: the chosen one)."""
+    """The run behind a table under a setting.
+
+    Parameters
+    ----------
+    table : dict
+        One of :func:`dominant_tables`.
+    setting : SpectrumSetting, optional
+        Default :func:`best_setting`.
+
+    Returns
+    -------
+    Trajectory
+    """
     setting = setting or best_setting()
     return run_for_setting(table["system"], table["K2"], table["h"], setting)

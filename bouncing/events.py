@@ -45,6 +45,11 @@ def _hermite_slope(s, q0, q1, d0, d1):
 def switch_times(traj: Trajectory):
     """Times of every mode switch after ``t = 0``.
 
+    Parameters
+    ----------
+    traj : Trajectory
+        A run; switch times are interpolated between its samples.
+
     Returns
     -------
     times : ndarray
@@ -104,7 +109,18 @@ class ModeIntervals:
         return self.end - self.start
 
     def periods(self, ground: bool) -> np.ndarray:
-        """Lengths of the complete intervals of one mode."""
+        """Durations of the complete intervals of one mode.
+
+        Parameters
+        ----------
+        ground : bool
+            True for ground mode, False for flight mode.
+
+        Returns
+        -------
+        ndarray
+            Durations in s.
+        """
         keep = self.complete & (self.ground == ground)
         return self.duration[keep]
 
@@ -115,6 +131,15 @@ def mode_intervals(traj: Trajectory) -> ModeIntervals:
     The interval that contains ``t = 0`` counts as complete when the run
     starts exactly at a touchdown (contact coordinate zero and moving down),
     as every dropped system of the thesis does.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        A run.
+
+    Returns
+    -------
+    ModeIntervals
     """
     times, to_ground = switch_times(traj)
     start = np.concatenate([[traj.t[0]], times])

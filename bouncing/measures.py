@@ -42,7 +42,15 @@ from ._validation import check_interval, check_positive
 from .models import G, release_velocity
 from .trajectory import Trajectory
 
-__all__ = ["PhasePlaneMeasures", "phase_plane_measures", "thesis_band", "scaled_band", "SPACING"]
+__all__ = [
+    "PhasePlaneMeasures",
+    "phase_plane_measures",
+    "thesis_band",
+    "scaled_band",
+    "velocity_grid",
+    "section_measures",
+    "SPACING",
+]
 
 #: Default spacing of the velocity grid in m/s.
 SPACING = 0.01
@@ -52,7 +60,15 @@ _N_BRANCH = 4  # (flight, ground) x (v1 falling, v1 rising)
 
 @dataclass(frozen=True)
 class PhasePlaneMeasures:
-    """Sum of standard deviations (m) and area (m^2/s) of a body phase plane."""
+    """Sum of standard deviations and area of a body phase plane.
+
+    Attributes
+    ----------
+    sum_std : float
+        Sum of standard deviations in m.
+    area : float
+        Area in m^2/s.
+    """
 
     sum_std: float
     area: float
@@ -61,10 +77,21 @@ class PhasePlaneMeasures:
 
 
 def thesis_band(h: float) -> tuple:
-    """The thesis's v1 band for dropping height ``h``: (-1, 1) m/s at 0.2 m,
-    (-2, 2) m/s at 0.5 and 1.0 m. Other heights scale the band with the
-    touchdown speed, ``+-0.5 sqrt(2 g h)`` (about the thesis's choices),
-    rounded to a multiple of 0.05 m/s so that the usual grid spacings divide it."""
+    """The thesis's v1 band for a dropping height.
+
+    (-1, 1) m/s at 0.2 m, (-2, 2) m/s at 0.5 and 1.0 m. Other heights scale
+    the band with the touchdown speed (:func:`scaled_band`).
+
+    Parameters
+    ----------
+    h : float
+        Dropping height in m.
+
+    Returns
+    -------
+    tuple of float
+        ``(low, high)`` in m/s.
+    """
     h = check_positive("h", h)
     table = {0.2: 1.0, 0.5: 2.0, 1.0: 2.0}
     for key, half in table.items():
@@ -74,16 +101,45 @@ def thesis_band(h: float) -> tuple:
 
 
 def scaled_band(h: float) -> tuple:
-    """A v1 band that scales with the touchdown speed: ``+-0.5 sqrt(2 g h)``
-    rounded to a multiple of 0.05 m/s (used for maps over many heights)."""
+    """A v1 band that scales with the touchdown speed (for maps over many heights).
+
+    Parameters
+    ----------
+    h : float
+        Dropping height in m.
+
+    Returns
+    -------
+    tuple of float
+        ``+-0.5 sqrt(2 g h)`` rounded to a multiple of 0.05 m/s, in m/s.
+    """
     h = check_positive("h", h)
     half = max(1, round(0.5 * release_velocity(h, G) / 0.05)) * 0.05
     return (-half, half)
 
 
 @njit(cache=True)
-def _section_measures(x, v, ground, lo, spacing, n_grid, split_branches=True):
-    """Sum of std and area of x at the crossings of v = grid points (see module doc)."""
+def section_measures(x, v, ground, lo, spacing, n_grid, split_branches=True):
+    """Sum of std and area of x at the crossings of v = grid points (compiled).
+
+    Parameters
+    ----------
+    x, v : ndarray
+        Body displacement (m) and velocity (m/s) samples.
+    ground : ndarray of bool
+        Ground-mode flags.
+    lo, spacing : float
+        Lower end of the band and grid spacing in m/s.
+    n_grid : int
+        Number of grid cells.
+    split_branches : bool, optional
+        As for :func:`phase_plane_measures`.
+
+    Returns
+    -------
+    tuple of float
+        ``(sum_std, area)`` (see the module docstring).
+    """
     n_cells = n_grid * _N_BRANCH
     count = np.zeros(n_cells, dtype=np.int64)
     mean = np.zeros(n_cells)
@@ -131,7 +187,21 @@ def _section_measures(x, v, ground, lo, spacing, n_grid, split_branches=True):
     return total_std, total_area
 
 
-def _grid(band, spacing):
+def velocity_grid(band, spacing):
+    """The velocity grid of the measures.
+
+    Parameters
+    ----------
+    band : (float, float)
+        The v1 band in m/s.
+    spacing : float
+        Grid spacing in m/s; must divide the band.
+
+    Returns
+    -------
+    tuple
+        ``(low, high, spacing, n_cells)``.
+    """
     lo, hi = check_interval("band", band, "m/s")
     spacing = check_positive("spacing", spacing)
     n_grid = int(round((hi - lo) / spacing))
@@ -161,6 +231,10 @@ def phase_plane_measures(
         File crossings by branch (the default). False pools all crossings at
         a velocity, a literal reading of the thesis that scores even a
         repeated orbit high; kept to show why the branches must be split.
+
+    Returns
+    -------
+    PhasePlaneMeasures
     """
     if not isinstance(traj, Trajectory):
         raise ValueError(f"traj must be a bouncing.Trajectory, got {type(traj).__name__}")
@@ -168,8 +242,8 @@ def phase_plane_measures(
         if traj.h is None:
             raise ValueError("band must be given for a trajectory without a dropping height")
         band = thesis_band(traj.h)
-    lo, hi, spacing, n_grid = _grid(band, spacing)
-    s, a = _section_measures(
+    lo, hi, spacing, n_grid = velocity_grid(band, spacing)
+    s, a = section_measures(
         np.ascontiguousarray(traj.x[:, 0]),
         np.ascontiguousarray(traj.v[:, 0]),
         traj.contact,

@@ -28,9 +28,6 @@ __all__ = [
     "THESIS_TWO_DOF",
     "check_system",
     "mode_matrix",
-    "natural_frequencies",
-    "ground_mode_shapes",
-    "fastest_rate",
     "release_velocity",
     "drop_state",
     "sample_count",
@@ -89,7 +86,18 @@ class OneDOF:
         check_choice("contact_law", self.contact_law, CONTACT_LAWS)
 
     def in_contact(self, x, v):
-        """Ground-mode mask for displacements and velocities of the mass."""
+        """Ground-mode mask.
+
+        Parameters
+        ----------
+        x, v : array_like
+            Displacements (m) and velocities (m/s) of the mass.
+
+        Returns
+        -------
+        ndarray of bool
+            True where the system is in ground mode.
+        """
         return _in_contact(x, v, self.K, self.C, self.contact_law)
 
     dof = 1
@@ -100,7 +108,18 @@ class OneDOF:
         return float(np.sqrt(self.K / self.M))
 
     def matrices(self, ground: bool):
-        """Mass, stiffness and damping matrices of one mode, as 1x1 arrays."""
+        """Mass, stiffness and damping matrices of one mode.
+
+        Parameters
+        ----------
+        ground : bool
+            True for ground mode, False for flight mode.
+
+        Returns
+        -------
+        tuple of ndarray
+            ``(M, K, C)``, each 1x1.
+        """
         k = self.K if ground else 0.0
         c = self.C if ground else 0.0
         return np.array([[self.M]]), np.array([[k]]), np.array([[c]])
@@ -149,13 +168,35 @@ class TwoDOF:
         check_choice("contact_law", self.contact_law, CONTACT_LAWS)
 
     def in_contact(self, x2, v2):
-        """Ground-mode mask for foot displacements and velocities."""
+        """Ground-mode mask.
+
+        Parameters
+        ----------
+        x2, v2 : array_like
+            Foot displacements (m) and velocities (m/s).
+
+        Returns
+        -------
+        ndarray of bool
+            True where the system is in ground mode.
+        """
         return _in_contact(x2, v2, self.K2, self.C2, self.contact_law)
 
     dof = 2
 
     def matrices(self, ground: bool):
-        """Mass, stiffness and damping matrices (2x2) of one mode (Eqs. 2.3-2.6)."""
+        """Mass, stiffness and damping matrices of one mode.
+
+        Parameters
+        ----------
+        ground : bool
+            True for ground mode, False for flight mode.
+
+        Returns
+        -------
+        tuple of ndarray
+            ``(M, K, C)``, each 2x2 (Eqs. 2.3-2.6).
+        """
         k2 = self.K2 if ground else 0.0
         c2 = self.C2 if ground else 0.0
         mass = np.diag([self.M1, self.M2])
@@ -169,7 +210,13 @@ class TwoDOF:
         return np.array([self.M1, self.M2])
 
     def one_dof_equivalent(self) -> OneDOF:
-        """System c of the thesis: M = M1 + M2 on the foot spring K = K2 (Section 3.2)."""
+        """System c of the thesis: M = M1 + M2 on the foot spring K = K2 (Section 3.2).
+
+        Returns
+        -------
+        OneDOF
+            With the foot damper, gravity and contact law of this system.
+        """
         return OneDOF(
             M=self.M1 + self.M2, K=self.K2, C=self.C2, g=self.g, contact_law=self.contact_law
         )
@@ -207,81 +254,6 @@ def mode_matrix(system, ground: bool) -> np.ndarray:
     a[n:, :n] = -minv @ stiffness
     a[n:, n:] = -minv @ damping
     return a
-
-
-def ground_mode_shapes(M1: float, M2: float, K1: float, K2: float) -> tuple:
-    """Normal modes of the two-DOF system in ground mode, in closed form.
-
-    Parameters
-    ----------
-    M1, M2 : float
-        Body and foot mass in kg.
-    K1, K2 : float
-        Leg and foot stiffness in N/m.
-
-    Returns
-    -------
-    tuple of float
-        ``(w_a, w_b, p_a, p_b)``: the two angular frequencies (rad/s, w_a < w_b)
-        and the foot/body amplitude ratios x2/x1 of the two mode shapes.
-
-    Notes
-    -----
-    The one place this closed form is written in Python; the compiled exact
-    flow carries a copy that ``tests/test_models.py`` shows equal bit for bit.
-    """
-    s = M1 * (K1 + K2) + M2 * K1
-    root = math.sqrt(s * s - 4.0 * M1 * M2 * K1 * K2)
-    wa = math.sqrt((s - root) / (2.0 * M1 * M2))
-    wb = math.sqrt((s + root) / (2.0 * M1 * M2))
-    return wa, wb, (K1 - wa * wa * M1) / K1, (K1 - wb * wb * M1) / K1
-
-
-def natural_frequencies(system: TwoDOF) -> dict:
-    """Natural frequencies in Hz of the thesis's systems a, b and c.
-
-    Parameters
-    ----------
-    system : TwoDOF
-        The two-DOF system; its damping is ignored (undamped frequencies).
-
-    Returns
-    -------
-    dict
-        ``a1``, ``a2`` (system a: two-DOF in ground mode, Eq. 3.1), ``b``
-        (system b: the non-zero frequency of the free two-DOF system in flight,
-        Eq. 3.2) and ``c`` (system c: M1 + M2 on K2, Eq. 3.3), all in Hz.
-    """
-    if not isinstance(system, TwoDOF):
-        raise ValueError(f"system must be a TwoDOF, got {type(system).__name__}")
-    m1, m2, k1, k2 = system.M1, system.M2, system.K1, system.K2
-    wa, wb, _, _ = ground_mode_shapes(m1, m2, k1, k2)
-    two_pi = 2.0 * np.pi
-    return {
-        "a1": wa / two_pi,
-        "a2": wb / two_pi,
-        "b": float(np.sqrt((m1 + m2) * k1 / (m1 * m2)) / two_pi),
-        "c": float(np.sqrt(k2 / (m1 + m2)) / two_pi),
-    }
-
-
-def fastest_rate(system) -> float:
-    """Angular frequency of the fastest mode of ``system``.
-
-    Parameters
-    ----------
-    system : OneDOF or TwoDOF
-        The bouncing system.
-
-    Returns
-    -------
-    float
-        Largest ``|eigenvalue|`` (1/s) of the flight and ground mode matrices.
-    """
-    check_system(system)
-    return max(
-        float(np.max(np.abs(np.linalg.eigvals(mode_matrix(system, g))))) for g in (True, False)
-    )
 
 
 def release_velocity(h: float, g: float = G) -> float:

@@ -24,7 +24,8 @@ from .dominant import (
     run_for_setting,
     within,
 )
-from .models import TwoDOF, natural_frequencies
+from .modal import natural_frequencies
+from .models import TwoDOF
 from .solvers import simulate
 from .spectrum import dominant, mode_spectrum
 

@@ -10,6 +10,7 @@ are that setting.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -25,6 +26,7 @@ __all__ = [
     "SpectrumSetting",
     "mode_spectrum",
     "dominant",
+    "ModeSpectrum",
     "period_diagram",
     "BIN_HZ",
 ]
@@ -52,6 +54,7 @@ def separate(traj: Trajectory, mode: str, signal: str = "x1", every: int = 1) ->
     Parameters
     ----------
     traj : Trajectory
+        The run.
     mode : {"flight", "ground", "total"}
         Which samples to keep ("total": all, no separation).
     signal : str, optional
@@ -59,6 +62,11 @@ def separate(traj: Trajectory, mode: str, signal: str = "x1", every: int = 1) ->
     every : int, optional
         Keep every ``every``-th sample of the run before separating (the
         sampling interval of the record is then ``every * traj.dt``).
+
+    Returns
+    -------
+    ndarray
+        The joined record.
     """
     if not isinstance(traj, Trajectory):
         raise ValueError(f"traj must be a bouncing.Trajectory, got {type(traj).__name__}")
@@ -79,6 +87,17 @@ def amplitude_spectrum(samples, dt, n_fft=1024, remove_mean=False):
     that a sinusoid of amplitude A filling the record shows a peak of A
     (``2 |X_k| / n``, with n the number of real samples; the DC bin is
     ``|X_0| / n``, the mean).
+
+    Parameters
+    ----------
+    samples : array_like
+        The record.
+    dt : float
+        Its sampling interval in s.
+    n_fft : int, optional
+        FFT length.
+    remove_mean : bool, optional
+        Subtract the record's mean first.
 
     Returns
     -------
@@ -104,6 +123,19 @@ def peaks(amplitude, n=None, include_dc=True):
 
     A peak is a bin higher than both neighbours (the DC bin only needs to be
     higher than bin 1). Ties keep the lower frequency first.
+
+    Parameters
+    ----------
+    amplitude : array_like
+        A one-sided amplitude spectrum.
+    n : int, optional
+        Keep only the ``n`` strongest.
+    include_dc : bool, optional
+        Whether the DC bin may be a peak.
+
+    Returns
+    -------
+    ndarray of int
     """
     a = check_array("amplitude", amplitude)
     if a.size < 3:
@@ -156,11 +188,27 @@ class SpectrumSetting:
         check_choice("mode_selection", self.mode_selection, ("stage", "step"))
 
     def signal_for(self, dof: int) -> str:
-        """The signal name for a system with ``dof`` degrees of freedom."""
+        """The setting's signal name for a system.
+
+        Parameters
+        ----------
+        dof : int
+            Degrees of freedom of the system (1 or 2).
+
+        Returns
+        -------
+        str
+            E.g. ``"x1"`` for the two-DOF system, ``"x"`` for the one-DOF system.
+        """
         return self.signal if dof == 2 else self.signal[0]
 
     def label(self) -> str:
-        """Short description for tables."""
+        """Short description for tables.
+
+        Returns
+        -------
+        str
+        """
         mean = "mean removed" if self.remove_mean else "mean kept"
         return (
             f"{self.sample_dt:g} s x {self.n_fft}, {self.signal}, {self.record}, {mean}, "
@@ -171,8 +219,25 @@ class SpectrumSetting:
 def mode_spectrum(traj: Trajectory, mode: str, setting: SpectrumSetting):
     """Amplitude spectrum of one mode's separated data under ``setting``.
 
-    Raises ValueError when a ``first`` record is asked of a run too short to
-    fill ``n_fft`` samples.
+    Parameters
+    ----------
+    traj : Trajectory
+        The run.
+    mode : {"flight", "ground", "total"}
+        Which data.
+    setting : SpectrumSetting
+        The analysis setting.
+
+    Returns
+    -------
+    freqs, amplitude : ndarray
+        As :func:`amplitude_spectrum`.
+
+    Raises
+    ------
+    ValueError
+        When a ``first`` record is asked of a run too short to fill ``n_fft``
+        samples.
     """
     every = int(round(setting.sample_dt / traj.dt))
     if every < 1 or abs(every * traj.dt - setting.sample_dt) > 1e-9:
@@ -189,17 +254,62 @@ def mode_spectrum(traj: Trajectory, mode: str, setting: SpectrumSetting):
     return amplitude_spectrum(rec, setting.sample_dt, setting.n_fft, setting.remove_mean)
 
 
+class ModeSpectrum(NamedTuple):
+    """The spectrum of one mode's separated data and its peaks.
+
+    Attributes
+    ----------
+    freqs : ndarray
+        Bin frequencies in Hz.
+    amplitude : ndarray
+        Amplitudes (m for a displacement signal).
+    top : ndarray
+        The strongest peaks in Hz, strongest first, DC included.
+    most : float
+        The most dominant frequency: the strongest peak above 0 Hz.
+    """
+
+    freqs: np.ndarray
+    amplitude: np.ndarray
+    top: np.ndarray
+    most: float
+
+
 def dominant(freqs, amplitude, n):
-    """The ``n`` strongest peaks (Hz, strongest first, DC included) and the
-    most dominant frequency: the strongest peak above 0 Hz."""
+    """The strongest peaks of a spectrum and its most dominant frequency.
+
+    Parameters
+    ----------
+    freqs, amplitude : ndarray
+        A spectrum, as :func:`amplitude_spectrum` returns it.
+    n : int
+        Number of peaks to keep.
+
+    Returns
+    -------
+    tuple
+        ``(top, most)``: the ``n`` strongest peaks in Hz (strongest first, DC
+        included) and the strongest peak above 0 Hz (NaN when there is none).
+    """
     idx = peaks(amplitude)
     non_dc = idx[idx > 0]
     return freqs[idx[:n]], float(freqs[non_dc[0]]) if non_dc.size else float("nan")
 
 
 def period_diagram(traj: Trajectory):
-    """Mode against time as a step function: ``(t, mode)`` with mode 1 in
-    flight and 0 in ground, switch times interpolated between samples."""
+    """Mode against time as a step function.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        The run.
+
+    Returns
+    -------
+    t, mode : ndarray
+        Switch times (interpolated between samples) and the mode from each:
+        1 in flight, 0 in ground.
+    """
     iv = mode_intervals(traj)
     t = np.concatenate([iv.start, [iv.end[-1]]])
     mode = np.concatenate([(~iv.ground).astype(float), [float(not iv.ground[-1])]])

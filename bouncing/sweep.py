@@ -20,10 +20,10 @@ from numba import njit, prange
 
 from . import thesis
 from ._validation import check_choice, check_positive, check_positive_values
-from .measures import SPACING, _grid, _section_measures, thesis_band
+from .measures import SPACING, section_measures, thesis_band, velocity_grid
 from .models import THESIS_TWO_DOF, TwoDOF, release_velocity
 from .solvers import MODE_SELECTIONS, get_solver
-from .solvers._rk4_kernels import _rk4_two_dof_into
+from .solvers._rk4_kernels import rk4_two_dof_into
 
 __all__ = ["SweepResult", "sweep", "thesis_sweep_settings", "thesis_sweep", "DURATION"]
 
@@ -75,11 +75,11 @@ def _sweep_kernel(
 ):
     for j in prange(k2s.shape[0]):
         buf = np.empty((n_steps + 1, 4))
-        _rk4_two_dof_into(
+        rk4_two_dof_into(
             buf, M1, M2, K1, k2s[j], 0.0, g, 0.0, 0.0, v0, v0, dt, n_steps, per_stage, False, 1
         )
         ground = buf[:, 1] <= 0.0
-        s, a = _section_measures(
+        s, a = section_measures(
             np.ascontiguousarray(buf[:, 0]),
             np.ascontiguousarray(buf[:, 2]),
             ground,
@@ -154,7 +154,7 @@ def sweep(
     duration, dt, n_steps = get_solver("rk4").steps(stiffest, duration, dt)
     if band is None:
         band = thesis_band(h)
-    lo, hi, spacing, n_grid = _grid(band, spacing)
+    lo, hi, spacing, n_grid = velocity_grid(band, spacing)
     out_std = np.empty(k2.size)
     out_area = np.empty(k2.size)
     v0 = -release_velocity(h, stiffest.g)

@@ -14,6 +14,7 @@ from functools import lru_cache
 from importlib import resources
 
 __all__ = [
+    "verdict_cases",
     "values",
     "table",
     "natural_frequency_rows",
@@ -38,12 +39,29 @@ def _load() -> dict:
 
 
 def values() -> dict:
-    """The whole transcription as a dict (a copy: callers may modify it)."""
+    """The whole transcription of the thesis's published values.
+
+    Returns
+    -------
+    dict
+        A copy: callers may modify it.
+    """
     return copy.deepcopy(_load())
 
 
 def table(number: str) -> dict:
-    """One table of the thesis by its number, e.g. ``table("3.2")``."""
+    """One table of the thesis by its number.
+
+    Parameters
+    ----------
+    number : str
+        E.g. ``"3.2"``.
+
+    Returns
+    -------
+    dict
+        The table as transcribed (a copy).
+    """
     key = "table_" + str(number).replace(".", "_")
     data = _load()
     if key not in data:
@@ -53,8 +71,14 @@ def table(number: str) -> dict:
 
 
 def natural_frequency_rows() -> list[dict]:
-    """Rows of Tables 3.1, 3.10 and 3.19: natural frequencies in Hz of
-    systems a (``a1``, ``a2``), b and c, with the table, ``h`` and ``K2``."""
+    """Rows of Tables 3.1, 3.10 and 3.19.
+
+    Returns
+    -------
+    list of dict
+        Natural frequencies in Hz of systems a (``a1``, ``a2``), b and c, with
+        the table, ``h`` and ``K2``.
+    """
     rows = []
     for number in _NATURAL_FREQUENCY_TABLES:
         tab = table(number)
@@ -74,8 +98,14 @@ def natural_frequency_rows() -> list[dict]:
 
 
 def one_dof_cases() -> list[dict]:
-    """The six one-DOF cases of Section 2.3 (Figures 2.2-2.4): figure, h, M, K,
-    the thesis's behaviour and, where the caption was misprinted, the caption."""
+    """The six one-DOF cases of Section 2.3 (Figures 2.2-2.4).
+
+    Returns
+    -------
+    list of dict
+        Figure, h, M, K, the thesis's behaviour and, where the caption was
+        misprinted, the printed caption and the OCR notes.
+    """
     return [
         {
             "figure": c["figure"],
@@ -91,8 +121,14 @@ def one_dof_cases() -> list[dict]:
 
 
 def two_dof_cases() -> list[dict]:
-    """The six two-DOF cases of Section 2.5 (Figures 2.6-2.11): figure, h, K2
-    and the thesis's verdict (``"chaotic"`` or ``"repeated bouncing"``)."""
+    """The six two-DOF cases of Section 2.5 (Figures 2.6-2.11).
+
+    Returns
+    -------
+    list of dict
+        Figure, h, K2 and the thesis's verdict (``"chaotic"`` or
+        ``"repeated bouncing"``).
+    """
     return [
         {
             "figure": c["figure"],
@@ -106,9 +142,15 @@ def two_dof_cases() -> list[dict]:
 
 
 def period_diagram_rows() -> list[dict]:
-    """Tables 3.5, 3.9, 3.14, 3.18, 3.23, 3.27: one-DOF (M = 11 kg, K = K2)
-    ground- and flight-mode periods (s) read from the period diagrams and
-    the frequencies the thesis prints for them (Hz)."""
+    """Tables 3.5, 3.9, 3.14, 3.18, 3.23 and 3.27: the one-DOF periods.
+
+    One-DOF (M = 11 kg, K = K2) ground- and flight-mode periods (s) read from
+    the period diagrams and the frequencies the thesis prints for them (Hz).
+
+    Returns
+    -------
+    list of dict
+    """
     rows = []
     for number in _PERIOD_DIAGRAM_TABLES:
         tab = table(number)
@@ -133,10 +175,51 @@ def period_diagram_rows() -> list[dict]:
 
 
 def correction(correction_id: str) -> dict:
-    """One recorded correction (``OCR-..``, ``FFT-..`` or ``TH-..``) by its id."""
+    """One recorded correction of the transcription by its id.
+
+    Parameters
+    ----------
+    correction_id : str
+        ``OCR-..``, ``FFT-..`` or ``TH-..``.
+
+    Returns
+    -------
+    dict
+    """
     data = _load()
     for key in ("ocr_corrections", "fft_bin_corrections", "thesis_internal_inconsistencies"):
         for item in data[key]:
             if item["id"] == correction_id:
                 return copy.deepcopy(item)
     raise ValueError(f"correction_id must be a recorded correction id, got {correction_id!r}")
+
+
+def verdict_cases() -> list[dict]:
+    """Every two-DOF case the thesis gives a verdict on.
+
+    Chapter 2's six, the six chaotic selections of Chapter 3, the Section 4.2
+    examples and the two verification cases of Section 3.6.
+
+    Returns
+    -------
+    list of dict
+        ``K2``, ``h``, ``source`` and ``thesis`` (its verdict), by height then K2.
+    """
+    cases = {}
+    data = values()
+
+    def add(k2, h, source, verdict):
+        cases.setdefault((float(k2), h), {"source": source, "thesis": verdict})
+
+    for c in two_dof_cases():
+        add(c["K2"], c["h"], f"Figure {c['figure']}", c["behaviour"])
+    for g in data["chapter_3_selected_chaotic_K2"]["by_height"]:
+        for k in g["K2_N_per_m"]:
+            add(k, g["h_m"], f"Section {g['section']}", "chaotic")
+    for f in data["chapter_4_spring_selection"]["figures"]:
+        add(f["K2_N_per_m"], f["h_m"], f"Figure {f['figure']}", "repeated bouncing")
+    for v in data["section_3_6_verification"]["cases"]:
+        word = "chaotic" if v["thesis_conclusion"].startswith("chaotic") else "repeated bouncing"
+        add(v["K2_N_per_m"], v["h_m"], "Section 3.6", word)
+    order = sorted(cases, key=lambda key: (key[1], key[0]))
+    return [{"K2": k, "h": h, **cases[(k, h)]} for k, h in order]

@@ -62,10 +62,13 @@ class Trajectory:
         return self.v[:, self.system.dof - 1]
 
     def energy(self) -> np.ndarray:
-        """Total mechanical energy per sample in J.
+        """Mechanical energy at every sample (gravity, springs in contact, motion).
 
-        Kinetic plus gravitational (zero at the reference positions) plus
-        spring energy; the contact spring stores energy only in ground mode.
+        Returns
+        -------
+        ndarray
+            Energy in J, relative to the masses at rest at x = 0 with unstretched
+            springs.
         """
         s = self.system
         g = s.g

@@ -1,12 +1,8 @@
 """Tests of bouncing.models: parameter validation and natural frequencies."""
 
-import math
-
-import numpy as np
 import pytest
 
-from bouncing import OneDOF, TwoDOF, natural_frequencies, thesis
-from bouncing.models import mode_matrix
+from bouncing import OneDOF, TwoDOF
 
 
 @pytest.mark.parametrize(
@@ -62,34 +58,6 @@ def test_parameters_are_frozen_floats():
     assert isinstance(s.K2, float) and s.K2 == 570.0
     with pytest.raises(AttributeError):
         s.K2 = 1.0
-
-
-@pytest.mark.parametrize(
-    "row", thesis.natural_frequency_rows(), ids=lambda r: f"T{r['table']}-{r['K2']}"
-)
-def test_natural_frequencies_match_thesis_tables(row):
-    """Eqs. 3.1-3.3 give Tables 3.1, 3.10 and 3.19 to 4 decimals."""
-    f = natural_frequencies(TwoDOF(K2=row["K2"]))
-    for name in ("a1", "a2", "b", "c"):
-        assert round(f[name], 4) == pytest.approx(row[name], abs=1e-12), name
-
-
-@pytest.mark.parametrize("k2", [100.0, 570.0, 1860.0, 4500.0])
-def test_natural_frequencies_agree_with_mode_eigenvalues(k2):
-    """The closed forms equal the eigenfrequencies of the mode matrices."""
-    s = TwoDOF(K2=k2)
-    f = natural_frequencies(s)
-    ground = np.sort(np.abs(np.linalg.eigvals(mode_matrix(s, True)).imag)) / (2 * math.pi)
-    flight = np.sort(np.abs(np.linalg.eigvals(mode_matrix(s, False)).imag)) / (2 * math.pi)
-    assert ground[::2] == pytest.approx([f["a1"], f["a2"]], rel=1e-10)
-    assert flight[-1] == pytest.approx(f["b"], rel=1e-10)
-    assert f["c"] == pytest.approx(s.one_dof_equivalent().omega_n / (2 * math.pi), rel=1e-14)
-
-
-def test_natural_frequencies_rejects_one_dof():
-    """natural_frequencies needs a TwoDOF."""
-    with pytest.raises(ValueError, match="system must be a TwoDOF"):
-        natural_frequencies(OneDOF(M=1.0, K=1.0))
 
 
 def test_one_dof_equivalent_is_system_c():

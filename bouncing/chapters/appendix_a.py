@@ -52,8 +52,14 @@ GRID = 1e-3  # s, the common sampling grid
 
 @cache
 def runs():
-    """Trajectories at every step of the study, keyed by dt; the fine runs
-    are sampled on the common 1 ms grid."""
+    """Trajectories at every step of the study.
+
+    Returns
+    -------
+    dict
+        Time step (s) to :class:`~bouncing.Trajectory`; the fine runs are
+        sampled on the common 1 ms grid.
+    """
     out = {}
     for dt in COARSE_STEPS:
         out[dt] = simulate(SYSTEM, H, DURATION, dt=dt)
@@ -63,12 +69,34 @@ def runs():
 
 
 def separation(a, b) -> np.ndarray:
-    """Largest displacement difference (m) of the two masses at each sample."""
+    """Largest displacement difference of the two masses at each sample.
+
+    Parameters
+    ----------
+    a, b : Trajectory
+        Two runs on the same time grid.
+
+    Returns
+    -------
+    ndarray
+        ``max(|x1a - x1b|, |x2a - x2b|)`` in m per sample.
+    """
     return np.max(np.abs(a.x - b.x), axis=1)
 
 
 def separation_times(thresholds=(1e-6, 1e-3)) -> list[dict]:
-    """How long pairs of runs stay within each threshold of each other (s)."""
+    """How long pairs of runs stay within each threshold of each other.
+
+    Parameters
+    ----------
+    thresholds : sequence of float, optional
+        Displacement differences in m.
+
+    Returns
+    -------
+    list of dict
+        Per pair of time steps, the first time (s) each threshold is exceeded.
+    """
     r = runs()
     pairs = [
         ("1 ms vs 10 us", r[1e-3], r[1e-5]),
@@ -93,9 +121,15 @@ def _dominant(traj, mode):
 
 
 def statistics() -> list[dict]:
-    """The chapter's measures for each step: sum of std, area, mean flight and
-    ground interval, bounce count, and the dominant flight and ground
-    frequencies of x1 (0.01 s sampling, 1024-point FFT, mean removed)."""
+    """The chapter's measures for each time step.
+
+    Returns
+    -------
+    list of dict
+        Per step: sum of std, area, mean flight and ground interval, bounce
+        count, and the dominant flight and ground frequencies of x1 (0.01 s
+        sampling, 1024-point FFT, mean removed).
+    """
     rows = []
     for dt, full in runs().items():
         keep = full.t <= STATISTICS_DURATION + 1e-9
@@ -126,7 +160,12 @@ def statistics() -> list[dict]:
     label="tab-a",
 )
 def comparisons() -> list[Comparison]:
-    """The thesis's claim that 1 ms and 10 us give identical responses."""
+    """The thesis's claim that 1 ms and 10 us give identical responses.
+
+    Returns
+    -------
+    list of Comparison
+    """
     row = separation_times()[0]
     t6, t3 = row[1e-6], row[1e-3]
     book = "identical" if np.isinf(t3) else f"part after {t3:.1f} s"

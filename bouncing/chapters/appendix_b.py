@@ -30,8 +30,23 @@ DT = 1e-3
 
 
 def measured_periods(system: OneDOF, h: float, duration=DURATION, dt=DT) -> dict:
-    """Mean, min and max of the complete ground and flight intervals of a
-    simulated drop (RK4), with switch times interpolated between samples."""
+    """Ground and flight intervals of a simulated drop (RK4).
+
+    Parameters
+    ----------
+    system : OneDOF
+        The one-DOF system.
+    h : float
+        Dropping height in m.
+    duration, dt : float, optional
+        Length and RK4 step of the run in s.
+
+    Returns
+    -------
+    dict
+        Per mode ("ground", "flight"): ``mean``, ``min``, ``max`` (s) and ``n``
+        of its complete intervals, switch times interpolated between samples.
+    """
     intervals = mode_intervals(simulate(system, h, duration, dt=dt))
     out = {}
     for mode, ground in (("ground", True), ("flight", False)):
@@ -66,8 +81,14 @@ def _period_table():
 
 
 def period_table() -> list[dict]:
-    """One row per period-diagram table: thesis periods and frequencies, the
-    closed-form periods and the simulated ones (s)."""
+    """One row per period-diagram table of the thesis.
+
+    Returns
+    -------
+    list of dict
+        The thesis's periods and frequencies, the closed-form periods and the
+        simulated ones (s).
+    """
     return [dict(r) for r in _period_table()]
 
 
@@ -98,7 +119,12 @@ def _note(row, mode, what) -> str:
     label="tab-b-periods",
 )
 def comparisons() -> list[Comparison]:
-    """Period-diagram periods and frequencies against the simulated periods."""
+    """Period-diagram periods and frequencies against the simulated periods.
+
+    Returns
+    -------
+    list of Comparison
+    """
     dt = DT
     items = []
     for row in _period_table():
@@ -137,8 +163,25 @@ def comparisons() -> list[Comparison]:
 
 
 def period_error_vs_dt(system: OneDOF, h: float, dts, duration=DURATION) -> dict:
-    """Largest error (s) of the simulated ground and flight intervals against
-    Eqs. B.2 and B.3, for each time step in ``dts``."""
+    """Error of the simulated intervals against Eqs. B.2 and B.3 per time step.
+
+    Parameters
+    ----------
+    system : OneDOF
+        The one-DOF system.
+    h : float
+        Dropping height in m.
+    dts : sequence of float
+        RK4 steps in s.
+    duration : float, optional
+        Length of each run in s.
+
+    Returns
+    -------
+    dict
+        ``dt``, ``ground`` and ``flight``: the steps and the largest interval
+        errors (s) at each.
+    """
     exact = {
         "ground": analytic.ground_period(system, h),
         "flight": analytic.flight_period(h, system.g),

@@ -32,7 +32,6 @@ from ..sweep import thesis_sweep, thesis_sweep_settings
 __all__ = [
     "LYAPUNOV_DURATION",
     "SECTION_DURATION",
-    "thesis_cases",
     "exact_checks",
     "exponents",
     "SPECTRUM_DURATION",
@@ -59,32 +58,16 @@ MAP_HEIGHTS = np.arange(0.05, 1.0001, 0.025)
 SECTION_DURATION = 300.0
 
 
-def thesis_cases() -> list[dict]:
-    """Every two-DOF case the thesis gives a verdict on: Chapter 2's six, the
-    six chaotic selections of Chapter 3, the Section 4.2 examples and the
-    two verification cases of Section 3.6."""
-    cases = {}
-    data = thesis.values()
-
-    def add(k2, h, source, verdict):
-        cases.setdefault((float(k2), h), {"source": source, "thesis": verdict})
-
-    for c in thesis.two_dof_cases():
-        add(c["K2"], c["h"], f"Figure {c['figure']}", c["behaviour"])
-    for g in data["chapter_3_selected_chaotic_K2"]["by_height"]:
-        for k in g["K2_N_per_m"]:
-            add(k, g["h_m"], f"Section {g['section']}", "chaotic")
-    for f in data["chapter_4_spring_selection"]["figures"]:
-        add(f["K2_N_per_m"], f["h_m"], f"Figure {f['figure']}", "repeated bouncing")
-    for v in data["section_3_6_verification"]["cases"]:
-        word = "chaotic" if v["thesis_conclusion"].startswith("chaotic") else "repeated bouncing"
-        add(v["K2_N_per_m"], v["h_m"], "Section 3.6", word)
-    order = sorted(cases, key=lambda key: (key[1], key[0]))
-    return [{"K2": k, "h": h, **cases[(k, h)]} for k, h in order]
-
-
 def exact_checks() -> dict:
-    """Energy conservation over 100 s and agreement with DOP853 over 5 s."""
+    """Energy conservation of the exact solver over 100 s and its agreement with
+    DOP853 over 5 s.
+
+    Returns
+    -------
+    dict
+        ``energy_relative`` (largest relative energy change) and ``gaps``
+        ((K2, h) to the largest displacement difference in m).
+    """
     tr = simulate(TwoDOF(K2=1860.0), 0.5, 100.0, method="exact")
     e = tr.energy()
     gaps = {}
@@ -99,11 +82,19 @@ def exact_checks() -> dict:
 
 @cache
 def exponents() -> list[dict]:
-    """Largest Lyapunov exponent of each thesis case over LYAPUNOV_DURATION:
-    tangent vector on the exact flow beside the two-trajectory RK4 (1 ms)
+    """Largest Lyapunov exponent of each thesis case over LYAPUNOV_DURATION.
+
+    The tangent vector on the exact flow beside the two-trajectory RK4 (1 ms)
     estimate of Chapter 2, through the same batch code and thresholds as the
-    sweeps and the map."""
-    cases = thesis_cases()
+    sweeps and the map.
+
+    Returns
+    -------
+    list of dict
+        :func:`bouncing.thesis.verdict_cases` with ``exact``, ``exact_half``, ``rk4``,
+        ``rk4_half`` (1/s) and both verdicts.
+    """
+    cases = thesis.verdict_cases()
     k2 = [c["K2"] for c in cases]
     h = [c["h"] for c in cases]
     exact = lyapunov_exponents(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, K2=k2)
@@ -128,10 +119,18 @@ SPECTRUM_DURATION = 400.0
 
 @cache
 def spectrum_checks() -> dict:
-    """Checks of the tangent-vector method: the full spectrum (QR) pairs and
-    sums to ~0 without damping and to -(C2/M2) x contact fraction with it;
-    the fast single-vector kernel agrees with it; regular orbits stay near
-    ln(T)/T."""
+    """Checks of the tangent-vector method.
+
+    The full spectrum (QR) pairs and sums to ~0 without damping and to
+    -(C2/M2) x contact fraction with it; the fast single-vector kernel agrees
+    with it; regular orbits stay near ln(T)/T.
+
+    Returns
+    -------
+    dict
+        ``chaotic`` (rows per case), ``damped`` (per C2) and ``one_dof`` (per
+        case).
+    """
     chaotic = [(1860.0, 0.5), (3670.0, 0.2), (2010.0, 1.0)]
     rows = []
     k2s, hs = [k for k, _ in chaotic], [h for _, h in chaotic]
@@ -162,7 +161,18 @@ def spectrum_checks() -> dict:
 
 
 def sections(cases) -> dict:
-    """Touchdown Poincare sections (body x1, v1) of exact runs, keyed by (K2, h)."""
+    """Touchdown Poincare sections of exact runs.
+
+    Parameters
+    ----------
+    cases : iterable of (float, float)
+        (K2 in N/m, h in m) pairs.
+
+    Returns
+    -------
+    dict
+        (K2, h) to the states at every touchdown (rows x1, x2, v1, v2).
+    """
     out = {}
     for K2, h in cases:
         tr = simulate(TwoDOF(K2=float(K2)), h, SECTION_DURATION, method="exact", dt=0.01)
@@ -172,11 +182,15 @@ def sections(cases) -> dict:
 
 @cache
 def exponent_map():
-    """Exact-flow largest exponent over MAP_HEIGHTS x MAP_K2 (rows: heights)
-    at LYAPUNOV_DURATION and its first half."""
+    """Exact-flow largest exponent over MAP_HEIGHTS x MAP_K2, computed once per process.
+
+    Returns
+    -------
+    LyapunovResult
+        Arrays of shape (heights, K2) at LYAPUNOV_DURATION and its first half.
+    """
     k2, h = np.meshgrid(MAP_K2, MAP_HEIGHTS)
-    batch = lyapunov_exponents(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, K2=k2)
-    return {"exponent": batch.exponent, "exponent_half": batch.exponent_half}
+    return lyapunov_exponents(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, K2=k2)
 
 
 #: The thesis's criteria tested over the sweeps: the two measures of
@@ -188,9 +202,16 @@ CRITERIA = ("sum of standard deviations", "area", "relationship 1", "relationshi
 
 @cache
 def sweep_labels() -> list[dict]:
-    """Per sweep of Figures 3.2-3.4: the K2 values, the exact-flow and the
-    RK4 (1 ms) two-trajectory exponents and labels at LYAPUNOV_DURATION, and
-    every criterion's value (measures from the thesis's 14 s RK4 runs)."""
+    """Exponents, labels and criteria over the sweeps of Figures 3.2-3.4.
+
+    Returns
+    -------
+    list of dict
+        Per sweep: the K2 values, the exact-flow and RK4 (1 ms) two-trajectory
+        exponents and labels at LYAPUNOV_DURATION (also as LyapunovResult),
+        the measures (SweepResult, from the thesis's 14 s RK4 runs) and every
+        criterion's value.
+    """
     setting = best_setting()
     out = []
     for st in thesis_sweep_settings():
@@ -208,6 +229,7 @@ def sweep_labels() -> list[dict]:
                 "rk4": rk4.exponent, "rk4_half": rk4.exponent_half,
                 "exact_label": labels(exact.exponent, exact.exponent_half),
                 "rk4_label": labels(rk4.exponent, rk4.exponent_half),
+                "exact_result": exact, "rk4_result": rk4, "measures": measures,
                 "criteria": dict(zip(CRITERIA, (measures.sum_std, measures.area, r1, r2, r1 | r2),
                                      strict=True)),
             }
@@ -216,10 +238,21 @@ def sweep_labels() -> list[dict]:
 
 
 def criterion_scores(reference="exact", swap=False) -> list[dict]:
-    """Each criterion scored against the ``reference`` labels ("exact" or
-    "rk4"): thresholds fitted per sweep on one half of its K2 values and
-    scored on the other (``swap``: the halves exchanged); confusion matrices
-    summed over the three sweeps."""
+    """Each criterion scored against Lyapunov labels on held-out K2 values.
+
+    Parameters
+    ----------
+    reference : {"exact", "rk4"}, optional
+        Which labels are the reference.
+    swap : bool, optional
+        Exchange the fit and score halves.
+
+    Returns
+    -------
+    list of dict
+        Per criterion: the confusion matrix summed over the three sweeps, its
+        balanced accuracy and the per-sweep :class:`~bouncing.criteria.CriterionScore`.
+    """
     rows = []
     for name in CRITERIA:
         per_sweep = [
@@ -240,8 +273,14 @@ def criterion_scores(reference="exact", swap=False) -> list[dict]:
 
 
 def flips() -> np.ndarray:
-    """Label counts over all sweeps: rows exact-flow label, columns RK4
-    label (both in LABELS order)."""
+    """Label counts over all sweeps, exact flow against RK4.
+
+    Returns
+    -------
+    ndarray
+        (3, 3) counts: rows the exact-flow label, columns the RK4 label (both in
+        :data:`bouncing.lyapunov.LABELS` order).
+    """
     m = np.zeros((3, 3), dtype=int)
     for sw in sweep_labels():
         for a, b in zip(sw["exact_label"], sw["rk4_label"], strict=True):
@@ -250,18 +289,26 @@ def flips() -> np.ndarray:
 
 
 def map_summary() -> dict:
-    """Label counts of the map and how well its chaotic exponents converge
-    (|exponent(T) - exponent(T/2)| as a fraction of exponent(T))."""
+    """Label counts of the map and how well its chaotic exponents converge.
+
+    Returns
+    -------
+    dict
+        ``n``, ``counts`` per label, ``chaotic_within_20pct`` and
+        ``chaotic_median_change`` (|exponent(T) - exponent(T/2)| / exponent(T)),
+        and the ``labels`` array.
+    """
     m = exponent_map()
-    lab = labels(m["exponent"].ravel(), m["exponent_half"].ravel())
+    lam, half = m.exponent.ravel(), m.exponent_half.ravel()
+    lab = labels(lam, half)
     chaotic = lab == "chaotic"
-    rel = np.abs(m["exponent"].ravel() - m["exponent_half"].ravel()) / m["exponent"].ravel()
+    rel = np.abs(lam - half) / lam
     return {
         "n": int(lab.size),
         "counts": {name: int(np.count_nonzero(lab == name)) for name in LABELS},
         "chaotic_within_20pct": int(np.count_nonzero(chaotic & (rel < 0.2))),
         "chaotic_median_change": float(np.median(rel[chaotic])) if chaotic.any() else np.nan,
-        "labels": lab.reshape(m["exponent"].shape),
+        "labels": lab.reshape(m.exponent.shape),
     }
 
 
@@ -270,9 +317,20 @@ FINE_DT = 1e-4
 
 
 def flip_check(n=5) -> list[dict]:
-    """Up to ``n`` sweep points that are regular on the exact flow but chaotic
-    with RK4 at 1 ms (evenly spread over them), re-estimated with RK4 at
-    FINE_DT: does the exponent fall back as the step shrinks?"""
+    """Regular-to-chaotic RK4 flips re-estimated with a finer step.
+
+    Parameters
+    ----------
+    n : int, optional
+        Number of sweep points, evenly spread over those regular on the exact
+        flow but chaotic with RK4 at 1 ms.
+
+    Returns
+    -------
+    list of dict
+        Per point: the exact, RK4 1 ms and RK4 FINE_DT exponents (1/s) and the
+        fine verdict.
+    """
     pts = [
         (float(k), sw["h"], float(a), float(b))
         for sw in sweep_labels()
@@ -296,7 +354,12 @@ def flip_check(n=5) -> list[dict]:
     label="tab-beyond",
 )
 def comparisons() -> list[Comparison]:
-    """Each thesis verdict against the exact-flow Lyapunov verdict."""
+    """Each thesis verdict against the exact-flow Lyapunov verdict.
+
+    Returns
+    -------
+    list of Comparison
+    """
     items = []
     for row in exponents():
         items.append(

@@ -30,7 +30,18 @@ PHASE_PLANE_DURATION = 14.0
 
 
 def one_dof_runs(duration=PHASE_PLANE_DURATION):
-    """``(case, trajectory)`` for the six one-DOF cases of Figures 2.2-2.4."""
+    """The six one-DOF cases of Figures 2.2-2.4.
+
+    Parameters
+    ----------
+    duration : float, optional
+        Length of each run in s.
+
+    Returns
+    -------
+    list of tuple
+        ``(case, trajectory)`` pairs.
+    """
     return [
         (case, simulate(OneDOF(M=case["M"], K=case["K"]), case["h"], duration))
         for case in thesis.one_dof_cases()
@@ -38,7 +49,18 @@ def one_dof_runs(duration=PHASE_PLANE_DURATION):
 
 
 def two_dof_runs(duration=PHASE_PLANE_DURATION):
-    """``(case, trajectory)`` for the six two-DOF cases of Figures 2.6-2.11."""
+    """The six two-DOF cases of Figures 2.6-2.11.
+
+    Parameters
+    ----------
+    duration : float, optional
+        Length of each run in s.
+
+    Returns
+    -------
+    list of tuple
+        ``(case, trajectory)`` pairs.
+    """
     return [
         (case, simulate(TwoDOF(K2=case["K2"]), case["h"], duration))
         for case in thesis.two_dof_cases()
@@ -52,8 +74,19 @@ REPEATED_SPREAD = 1e-3
 
 
 def one_dof_regularity(traj) -> float:
-    """Largest relative spread ((max - min) / mean) of the ground- or
-    flight-mode durations of a run: zero for exactly repeated bouncing."""
+    """Largest relative spread of the ground- or flight-mode durations of a run.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        A run with at least one complete interval of each mode.
+
+    Returns
+    -------
+    float
+        ``(max - min) / mean`` of the worse mode: zero for exactly repeated
+        bouncing.
+    """
     intervals = mode_intervals(traj)
     spreads = []
     for ground in (True, False):
@@ -66,16 +99,37 @@ def one_dof_regularity(traj) -> float:
 
 @cache
 def two_trajectory_exponent(K2, h):
-    """Two-trajectory (RK4) Lyapunov estimate of one two-DOF drop over
-    LYAPUNOV_DURATION, computed once per process."""
+    """Two-trajectory (RK4) Lyapunov estimate of one two-DOF drop, computed once per process.
+
+    Parameters
+    ----------
+    K2 : float
+        Foot stiffness in N/m.
+    h : float
+        Dropping height in m.
+
+    Returns
+    -------
+    LyapunovResult
+        Over LYAPUNOV_DURATION.
+    """
     return lyapunov_exponents(TwoDOF(K2=float(K2)), h, LYAPUNOV_DURATION, "rk4")
 
 
 def two_dof_verdicts(extra=((570, 0.2),)) -> list[dict]:
     """Thesis verdict and measured Lyapunov verdict of each two-DOF case.
 
-    ``extra`` adds cases that are not in Chapter 2 (by default K2 = 570 N/m at
-    h = 0.2 m, the value Chapters 3 and 4 use where Chapter 2 uses 575).
+    Parameters
+    ----------
+    extra : sequence of (float, float), optional
+        Cases that are not in Chapter 2 (by default K2 = 570 N/m at h = 0.2 m,
+        the value Chapters 3 and 4 use where Chapter 2 uses 575).
+
+    Returns
+    -------
+    list of dict
+        The thesis's case with ``exponent``, ``exponent_half``, ``verdict`` and
+        ``book_behaviour`` (the verdict in the thesis's words).
     """
     rows = []
     cases = thesis.two_dof_cases() + [
@@ -117,7 +171,12 @@ def _note(row, rows) -> str:
     label="tab-ch2-verdicts",
 )
 def comparisons() -> list[Comparison]:
-    """The thesis's verdicts on the Chapter 2 cases against measured ones."""
+    """The thesis's verdicts on the Chapter 2 cases against measured ones.
+
+    Returns
+    -------
+    list of Comparison
+    """
     items = []
     for case, traj in one_dof_runs():
         spread = one_dof_regularity(traj)

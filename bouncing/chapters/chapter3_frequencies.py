@@ -5,7 +5,8 @@ from __future__ import annotations
 
 from .. import thesis
 from ..comparisons import Comparison, register
-from ..models import TwoDOF, natural_frequencies
+from ..modal import natural_frequencies
+from ..models import TwoDOF
 
 __all__ = ["natural_frequency_table", "comparisons", "TOLERANCE_HZ"]
 

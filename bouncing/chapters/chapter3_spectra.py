@@ -4,10 +4,19 @@ through the one analysis setting of :mod:`bouncing.dominant`."""
 from __future__ import annotations
 
 from ..comparisons import Comparison, register
-from ..dominant import BIN_TOLERANCE, SYMBOL, book_frequencies, dominant_tables, within
+from ..dominant import (
+    BIN_TOLERANCE,
+    RUN_DT,
+    SYMBOL,
+    best_setting,
+    book_frequencies,
+    dominant_tables,
+    score,
+    within,
+)
 from ..spectrum import BIN_HZ
 
-__all__ = ["spectra_comparisons", "compare_lines"]
+__all__ = ["spectra_comparisons", "compare_lines", "sensitivity", "accurate_score"]
 
 
 def _listed_note(row, mine, n) -> str:
@@ -107,3 +116,44 @@ def compare_lines(table: dict) -> list[str]:
             f"book {ours[mode]['most']:.4f} Hz"
         )
     return lines
+
+
+def sensitivity() -> list[dict]:
+    """Do the most dominant frequencies survive a halved step and a nudged height?
+
+    Returns
+    -------
+    list of dict
+        One row per table and mode: ``base``, ``half_dt`` and ``nudged``
+        (h + 1e-9 m) in Hz and whether any moved (``fragile``).
+    """
+    setting = best_setting()
+    rows = []
+    for table in dominant_tables():
+        base = book_frequencies(table, setting)
+        half = book_frequencies(table, setting, dt=RUN_DT / 2)
+        nudged = book_frequencies(table, setting, dh=1e-9)
+        for mode in table["modes"]:
+            b, d, n = base[mode]["most"], half[mode]["most"], nudged[mode]["most"]
+            rows.append(
+                {
+                    "table": table["table"],
+                    "mode": mode,
+                    "base": b,
+                    "half_dt": d,
+                    "nudged": n,
+                    "fragile": not (within(b, d, 0) and within(b, n, 0)),
+                }
+            )
+    return rows
+
+
+def accurate_score() -> dict:
+    """The chosen setting applied to RK4 at 10 us, sampled on the same grid.
+
+    Returns
+    -------
+    dict
+        As :func:`score`.
+    """
+    return score(best_setting(), dt=1e-5)

@@ -56,7 +56,14 @@ def _critical_or_none(K2, h, law):
 
 
 def table_4_1() -> list[dict]:
-    """Rows of Table 4.1 with this book's C_cr under both contact laws."""
+    """Rows of Table 4.1 with this book's C_cr under both contact laws.
+
+    Returns
+    -------
+    list of dict
+        ``K2``, ``h``, ``thesis`` and per law the critical damping (N s/m, None
+        outside the bracket) and whether the bracket was monotone.
+    """
     rows = []
     for row in thesis.table("4.1")["rows"]:
         out = {"K2": row["K2_N_per_m"], "h": row["h_m"], "thesis": row["C_cr_N_s_per_m"]}
@@ -69,7 +76,14 @@ def table_4_1() -> list[dict]:
 
 
 def sweep_cases() -> list[dict]:
-    """The C2 values of Figures 4.4-4.8 with the thesis's bounce counts."""
+    """The C2 values of Figures 4.4-4.8 with the thesis's bounce counts.
+
+    Returns
+    -------
+    list of dict
+        ``C2``, ``figure``, ``cycles`` (None where the thesis gives none),
+        ``K2`` and ``h``.
+    """
     sweep = thesis.values()["chapter_4_damping_study"]["sweep"]
     return [
         {
@@ -84,8 +98,24 @@ def sweep_cases() -> list[dict]:
 
 
 def bounce_summary(system, h, duration=DURATION) -> dict:
-    """Bounce count, bounces with foot clearance above VISIBLE_HOP, settling
-    time (energy within 1 % of equilibrium) of one damped drop."""
+    """Bounces and time to rest of one damped drop.
+
+    Parameters
+    ----------
+    system : TwoDOF
+        The damped system.
+    h : float
+        Dropping height in m.
+    duration : float, optional
+        Length of the run in s.
+
+    Returns
+    -------
+    dict
+        ``bounces`` (every lift-off), ``visible`` (those whose foot clears
+        VISIBLE_HOP), ``clearances`` (m), ``settling`` (s; energy within 1 % of
+        equilibrium, NaN when not reached) and the ``trajectory``.
+    """
     traj = simulate(system, h, duration)
     x2 = traj.x[:, 1]
     c = traj.contact
@@ -107,7 +137,24 @@ def bounce_summary(system, h, duration=DURATION) -> dict:
 
 
 def tradeoff(C2_values, K2=1860.0, h=0.5, law="linear", duration=DURATION) -> dict:
-    """Bounce count and settling time against foot damping."""
+    """Bounce count and settling time against foot damping.
+
+    Parameters
+    ----------
+    C2_values : sequence of float
+        Foot damping values in N s/m.
+    K2, h : float, optional
+        Foot stiffness (N/m) and dropping height (m).
+    law : {"linear", "no-tension"}, optional
+        The contact law.
+    duration : float, optional
+        Length of each run in s.
+
+    Returns
+    -------
+    dict
+        Arrays ``C2``, ``bounces``, ``visible`` and ``settling``.
+    """
     bounces, visible, settle = [], [], []
     for c in C2_values:
         s = bounce_summary(TwoDOF(K2=K2, C2=float(c), contact_law=law), h, duration)
@@ -154,7 +201,12 @@ def _count_note(summary, case) -> str:
     label="tab-damping",
 )
 def comparisons() -> list[Comparison]:
-    """Table 4.1 and the bounce counts of Section 4.3, under both contact laws."""
+    """Table 4.1 and the bounce counts of Section 4.3, under both contact laws.
+
+    Returns
+    -------
+    list of Comparison
+    """
     items = []
     for row in table_4_1():
         for law in CONTACT_LAWS:
@@ -232,12 +284,27 @@ def comparisons() -> list[Comparison]:
 
 
 def step_error(dts, K2=1860.0, C2=25.0, h=0.5, duration=3.0, reference=1e-6) -> dict:
-    """Largest displacement error (m) over ``duration`` of RK4 at each step in
-    ``dts`` against a ``reference``-step run, on the coarsest step's grid, for
-    both contact laws and both mode selections.
+    """RK4's displacement error with a foot damper, per time step.
 
     With damping the ground force jumps at touchdown (from 0 to C2 |v2|), so
     a step that straddles it is only first-order accurate.
+
+    Parameters
+    ----------
+    dts : sequence of float
+        RK4 steps in s (multiples of the coarsest's divisor grid).
+    K2, C2, h : float, optional
+        Foot stiffness (N/m), foot damping (N s/m), dropping height (m).
+    duration : float, optional
+        Length of each run in s.
+    reference : float, optional
+        Step of the reference run in s.
+
+    Returns
+    -------
+    dict
+        Per (contact law, mode selection), the largest displacement error (m)
+        at each step, on the coarsest step's grid.
     """
     dts = np.asarray(dts, dtype=float)
     grid = float(dts.max())

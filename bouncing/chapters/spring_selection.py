@@ -30,7 +30,20 @@ LOW_PERCENTILE = 25.0
 
 
 def rank_label(values: np.ndarray, value: float) -> tuple:
-    """Percentile of ``value`` among ``values`` and its label (high/low/middle)."""
+    """Percentile of ``value`` among ``values`` and its label.
+
+    Parameters
+    ----------
+    values : ndarray
+        A sweep's measure.
+    value : float
+        One value of it.
+
+    Returns
+    -------
+    tuple
+        ``(percentile, label)`` with label "high", "low" or "middle".
+    """
     pct = 100.0 * float(np.mean(values < value))
     if pct >= HIGH_PERCENTILE:
         return pct, "high"
@@ -40,8 +53,14 @@ def rank_label(values: np.ndarray, value: float) -> tuple:
 
 
 def selections() -> list[dict]:
-    """The thesis's K2 choices by height: the chaotic selections (expected
-    high) and the repeated-bouncing ones (expected low)."""
+    """The thesis's K2 choices by height.
+
+    Returns
+    -------
+    list of dict
+        The chaotic selections (expected "high") and the repeated-bouncing
+        springs and ranges (expected "low"), with their figure.
+    """
     out = []
     figure_of = {s["h"]: s["figure"] for s in thesis_sweep_settings()}
     for group in thesis.values()["chapter_3_selected_chaotic_K2"]["by_height"]:
@@ -88,9 +107,17 @@ def _evaluate(row, result, measure):
 
 
 def robustness() -> list[dict]:
-    """Labels of the thesis's choices, and rank agreement with the default
-    sweep, under other velocity spacings, the area instead of the sum, a
-    longer run, and pooled (unsplit) branches."""
+    """Labels of the thesis's choices under other readings of the measure.
+
+    Other velocity spacings, the area instead of the sum, a longer run, and
+    pooled (unsplit) branches, with rank agreement against the default sweep.
+
+    Returns
+    -------
+    list of dict
+        Per variant: agreements, total, the smallest Spearman rank correlation
+        and the choices whose label flipped.
+    """
     variants = [
         ("default: sum of std, spacing 0.01 m/s, 14 s", {}, "sum_std"),
         ("area instead of sum of std", {}, "area"),
@@ -127,12 +154,26 @@ def robustness() -> list[dict]:
 
 
 def height_map(heights, K2, duration=DURATION):
-    """Sum of standard deviations per velocity grid point (m) over a grid of
-    dropping heights and foot stiffnesses.
+    """Sum of standard deviations per velocity grid point over heights and stiffnesses.
 
     One band rule for every row, the thesis's heights included
     (:func:`bouncing.measures.scaled_band`); dividing by the number of grid
-    points keeps rows with wider bands comparable."""
+    points keeps rows with wider bands comparable.
+
+    Parameters
+    ----------
+    heights : array_like
+        Dropping heights in m.
+    K2 : array_like
+        Foot stiffnesses in N/m.
+    duration : float, optional
+        Length of each drop in s.
+
+    Returns
+    -------
+    ndarray
+        Shape (heights, K2), in m.
+    """
     heights = np.asarray(heights, dtype=float)
     K2 = np.asarray(K2, dtype=float)
     grid = np.empty((heights.size, K2.size))
@@ -157,7 +198,12 @@ def _quantity(row):
     label="tab-spring-selection",
 )
 def comparisons() -> list[Comparison]:
-    """Are the thesis's chaotic choices high and its repeated choices low?"""
+    """Are the thesis's chaotic choices high and its repeated choices low?
+
+    Returns
+    -------
+    list of Comparison
+    """
     items = []
     for row in selections():
         result = thesis_sweep(row["figure"])

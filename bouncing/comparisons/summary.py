@@ -23,7 +23,13 @@ class SummaryPage:
         self.groups = [(name, ComparisonTable(collect(name), digits)) for name in sections()]
 
     def counts(self) -> dict:
-        """Number of comparisons per status, over all sections."""
+        """Number of comparisons per status, over all sections.
+
+        Returns
+        -------
+        dict
+            Status to count.
+        """
         out = {s: 0 for s in STATUSES}
         for _, t in self.groups:
             for k, v in t.counts().items():

@@ -39,7 +39,13 @@ class ComparisonTable:
         self.digits = digits
 
     def rows(self):
-        """The table's cells as strings, one tuple per comparison (``columns``)."""
+        """The table's cells as strings, one tuple per comparison.
+
+        Returns
+        -------
+        list of tuple of str
+            In the order of ``columns``.
+        """
         d = self.digits
         return [
             (
@@ -56,14 +62,25 @@ class ComparisonTable:
         ]
 
     def counts(self) -> dict:
-        """Number of comparisons per status."""
+        """Number of comparisons per status.
+
+        Returns
+        -------
+        dict
+            Status to count.
+        """
         out = {s: 0 for s in STATUSES}
         for c in self.comparisons:
             out[c.status] += 1
         return out
 
     def summary(self) -> str:
-        """One line of counts per status."""
+        """One line of counts per status.
+
+        Returns
+        -------
+        str
+        """
         n = self.counts()
         return (
             f"{len(self.comparisons)} comparisons: {n['reproduced']} reproduced, "
@@ -118,7 +135,18 @@ class ComparisonTable:
 
 
 def md_cell(text: str) -> str:
-    """``text`` made safe for one cell of a MyST list-table (no pipes, no newlines)."""
+    """A text made safe for one cell of a MyST list-table.
+
+    Parameters
+    ----------
+    text : str
+        The cell's text.
+
+    Returns
+    -------
+    str
+        The text with pipes escaped and newlines replaced by spaces.
+    """
     return text.replace("|", "\\|").replace("\n", " ")
 
 

@@ -30,8 +30,10 @@ from __future__ import annotations
 import numpy as np
 from scipy.linalg import expm
 
-from ..models import fastest_rate, mode_matrix, release_velocity
-from ..solvers.exact import ModeFlow, contact_parts, ground_modes, next_switch, scan_spacing
+from ..modal import fastest_rate
+from ..models import mode_matrix, release_velocity
+from ..solvers.modes import ModeFlow, ground_modes
+from ..solvers.switches import contact_parts, next_switch, scan_spacing
 from . import _tangent_kernels
 
 __all__ = ["qr_spectrum", "compiled_largest"]

@@ -14,7 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..models import fastest_rate, release_velocity
+from ..modal import fastest_rate
+from ..models import release_velocity
 from ..solvers import get_solver
 from . import _two_trajectory_kernels
 

@@ -10,12 +10,21 @@ from matplotlib.colors import LogNorm
 __all__ = ["measure_figure", "height_map_figure", "tradeoff_figure"]
 
 
-def measure_figure(result, marks=()):
+def measure_figure(result, high=(), low=()):
     """Thesis Figures 3.2-3.4: (a) sum of standard deviations and (b) area
     against foot stiffness, with the thesis's chosen K2 marked.
 
-    ``marks`` holds dicts with ``K2`` and ``expected`` ("high" for the chaotic
-    selections, "low" for the repeated-bouncing springs).
+    Parameters
+    ----------
+    result : SweepResult
+        The sweep (:func:`bouncing.sweep`).
+    high, low : sequence of float, optional
+        Foot stiffnesses (N/m) the thesis chose as chaotic (marked with
+        triangles) and as repeated bouncing (circles).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     fig, axes = plt.subplots(2, 1, figsize=(9.0, 6.0), sharex=True)
     for ax, values, label in (
@@ -23,11 +32,10 @@ def measure_figure(result, marks=()):
         (axes[1], result.area, "(b) area [m$^2$/s]"),
     ):
         ax.plot(result.K2, values, color="k", lw=0.6)
-        for kind, marker, color, text in (
-            ("high", "v", "#d62728", "thesis: chaotic selection"),
-            ("low", "o", "#2ca02c", "thesis: repeated bouncing"),
+        for ks, marker, color, text in (
+            (high, "v", "#d62728", "thesis: chaotic selection"),
+            (low, "o", "#2ca02c", "thesis: repeated bouncing"),
         ):
-            ks = [m["K2"] for m in marks if m["expected"] == kind and "K2" in m]
             idx = [int(np.argmin(np.abs(result.K2 - k))) for k in ks]
             if idx:
                 ax.plot(
@@ -44,9 +52,25 @@ def measure_figure(result, marks=()):
     return fig
 
 
-def height_map_figure(heights, K2, grid, marks=(), thesis_heights=(0.2, 0.5, 1.0)):
+def height_map_figure(heights, K2, grid, high=(), low=(), thesis_heights=(0.2, 0.5, 1.0)):
     """Map of the sum of standard deviations over dropping height and foot
-    stiffness (log colour scale), with the thesis's heights and choices."""
+    stiffness (log colour scale), with the thesis's heights and choices.
+
+    Parameters
+    ----------
+    heights, K2 : ndarray
+        The grid's dropping heights (m, rows) and foot stiffnesses (N/m).
+    grid : ndarray
+        The measure, shape (heights, K2).
+    high, low : sequence of (float, float), optional
+        (K2, h) of the thesis's chaotic and repeated-bouncing choices.
+    thesis_heights : sequence of float, optional
+        Heights drawn as dashed lines.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     fig, ax = plt.subplots(figsize=(9.0, 5.0))
     floor = max(float(np.min(grid[grid > 0])), 1e-4)
     mesh = ax.pcolormesh(
@@ -60,9 +84,8 @@ def height_map_figure(heights, K2, grid, marks=(), thesis_heights=(0.2, 0.5, 1.0
     fig.colorbar(mesh, ax=ax, label="sum of standard deviations per grid point [m]")
     for h in thesis_heights:
         ax.axhline(h, color="w", lw=0.6, ls="--")
-    for kind, marker, color in (("high", "v", "#00e5ff"), ("low", "o", "#7CFC00")):
-        pts = [(m["K2"], m["h"]) for m in marks if m["expected"] == kind and "K2" in m]
-        if pts:
+    for kind, pts, marker, color in (("high", high, "v", "#00e5ff"), ("low", low, "o", "#7CFC00")):
+        if len(pts):
             k, h = zip(*pts, strict=True)
             ax.plot(
                 k,
@@ -82,8 +105,18 @@ def height_map_figure(heights, K2, grid, marks=(), thesis_heights=(0.2, 0.5, 1.0
 
 
 def tradeoff_figure(results):
-    """Bounce count and settling time against foot damping, one line per
-    contact law (``results`` maps a law to :func:`damping_study.tradeoff`)."""
+    """Bounce count and settling time against foot damping, one line per law.
+
+    Parameters
+    ----------
+    results : mapping of str to mapping
+        Contact law to arrays ``C2`` (N s/m), ``bounces``, ``visible`` (bounce
+        counts) and ``settling`` (s) of one length.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     fig, axes = plt.subplots(2, 1, figsize=(8.0, 5.5), sharex=True)
     for law, r in results.items():
         axes[0].step(r["C2"], r["bounces"], where="mid", label=f"{law}: every lift-off")

@@ -31,8 +31,10 @@ def phase_plane(ax, traj, mass=0, velocity_scale=None, label_modes=True, title=N
 
     Parameters
     ----------
-    ax : matplotlib Axes
+    ax : matplotlib.axes.Axes
+        Where to draw.
     traj : Trajectory
+        The run.
     mass : int, optional
         0 for the body (x1 or x), 1 for the foot (x2).
     velocity_scale : float or None, optional
@@ -41,6 +43,12 @@ def phase_plane(ax, traj, mass=0, velocity_scale=None, label_modes=True, title=N
     label_modes : bool, optional
         Colour flight and ground mode differently and add a legend.
     title : str, optional
+        The panel's title.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        ``ax``.
     """
     if mass not in range(traj.system.dof):
         raise ValueError(f"mass must be in 0..{traj.system.dof - 1}, got {mass!r}")
@@ -67,9 +75,20 @@ def phase_plane(ax, traj, mass=0, velocity_scale=None, label_modes=True, title=N
 
 
 def one_dof_figure(runs):
-    """Thesis-style figure of two one-DOF runs: panels (a) and (b) in the
-    thesis's axes (top) and with v / omega_n, where ground mode is a circle
-    about the static equilibrium (bottom)."""
+    """Thesis-style figure of two one-DOF runs.
+
+    Panels (a) and (b) in the thesis's axes (top) and with v / omega_n, where
+    ground mode is a circle about the static equilibrium (bottom).
+
+    Parameters
+    ----------
+    runs : sequence of (dict, Trajectory)
+        Two ``(case, trajectory)`` pairs; the case gives the title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     fig, axes = plt.subplots(2, len(runs), figsize=(4.2 * len(runs), 7.0), squeeze=False)
     for col, (_case, traj) in enumerate(runs):
         letter = "abcdefgh"[col]
@@ -82,7 +101,17 @@ def one_dof_figure(runs):
 
 
 def two_dof_figure(traj):
-    """Thesis-style figure of a two-DOF run: (a) body and (b) foot phase planes."""
+    """Thesis-style figure of a two-DOF run: (a) body and (b) foot phase planes.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        A two-DOF run.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.8))
     phase_plane(axes[0], traj, mass=0, title="(a) body phase plane ($M_1$)")
     phase_plane(axes[1], traj, mass=1, title="(b) foot phase plane ($M_2$)")
@@ -91,10 +120,21 @@ def two_dof_figure(traj):
 
 
 def equilibrium_circle_figure(traj):
-    """The one-DOF phase plane in Appendix B's axes (x against v / omega_n):
-    the ground mode is an arc of a circle about the static equilibrium
+    """The one-DOF phase plane in Appendix B's axes (x against v / omega_n).
+
+    The ground mode is an arc of a circle about the static equilibrium
     ``-M g / K``; the angle it sweeps below the contact line x = 0 is
-    ``pi + 2 arctan(sqrt(M g / (2 K h)))`` (thesis Eq. B.1)."""
+    ``pi + 2 arctan(sqrt(M g / (2 K h)))`` (thesis Eq. B.1).
+
+    Parameters
+    ----------
+    traj : Trajectory
+        A one-DOF run.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     s = traj.system
     fig, ax = plt.subplots(figsize=(5.0, 5.0))
     phase_plane(ax, traj, velocity_scale=s.omega_n)
@@ -117,7 +157,19 @@ def equilibrium_circle_figure(traj):
 
 
 def body_phase_planes(runs, titles):
-    """Body phase planes of several runs side by side (Appendix A)."""
+    """Body phase planes of several runs side by side (Appendix A).
+
+    Parameters
+    ----------
+    runs : sequence of Trajectory
+        The runs.
+    titles : sequence of str
+        One title per run.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     fig, axes = plt.subplots(1, len(runs), figsize=(4.0 * len(runs), 3.8), squeeze=False)
     for ax, traj, title in zip(axes[0], runs, titles, strict=True):
         phase_plane(ax, traj, mass=0, title=title)
@@ -126,7 +178,19 @@ def body_phase_planes(runs, titles):
 
 
 def sections_figure(sections, titles):
-    """Touchdown Poincare sections (body x1 against v1), one panel per case."""
+    """Touchdown Poincare sections (body x1 against v1), one panel per case.
+
+    Parameters
+    ----------
+    sections : mapping
+        Case to the states at its touchdowns (rows x1, x2, v1, v2).
+    titles : sequence of str
+        One title per case.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     n = len(sections)
     cols = 3
     rows = (n + cols - 1) // cols

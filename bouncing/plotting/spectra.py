@@ -13,8 +13,23 @@ __all__ = ["waveform_figure", "spectra_figure", "period_diagram_figure", "loglog
 
 
 def waveform_figure(traj, setting, seconds=10.24):
-    """The separated flight-mode and ground-mode records, each joined end to
-    end (thesis Figures 3.5, 3.11, ...), against record time."""
+    """The separated flight-mode and ground-mode records against record time.
+
+    Each mode's samples are joined end to end (thesis Figures 3.5, 3.11, ...).
+
+    Parameters
+    ----------
+    traj : Trajectory
+        The run.
+    setting : SpectrumSetting
+        Gives the signal and the sampling interval.
+    seconds : float, optional
+        Length of record shown.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     every = int(round(setting.sample_dt / traj.dt))
     sig = setting.signal_for(traj.system.dof)
     fig, axes = plt.subplots(2, 1, figsize=(9.0, 4.5), sharex=True)
@@ -29,18 +44,31 @@ def waveform_figure(traj, setting, seconds=10.24):
 
 
 def spectra_figure(spectra, fmax=15.0, title=None):
-    """Amplitude spectra of the modes in ``spectra`` (from
-    :func:`bouncing.chapters.chapter3.table_spectra`), to ``fmax`` Hz, with the
-    most dominant frequency marked."""
+    """Amplitude spectra of several modes, with the most dominant frequency marked.
+
+    Parameters
+    ----------
+    spectra : mapping of str to ModeSpectrum
+        Mode name ("flight", "ground" or "total") to its spectrum, e.g. from
+        :func:`bouncing.dominant.table_spectra`.
+    fmax : float, optional
+        Highest frequency shown in Hz.
+    title : str, optional
+        Title of the top panel.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     colors = {"flight": FLIGHT_COLOR, "ground": GROUND_COLOR, "total": "k"}
     fig, axes = plt.subplots(len(spectra), 1, figsize=(9.0, 2.3 * len(spectra)), squeeze=False)
     for ax, (mode, s) in zip(axes[:, 0], spectra.items(), strict=True):
-        keep = s["freqs"] <= fmax
-        ax.plot(s["freqs"][keep], s["amp"][keep], color=colors[mode], lw=0.8)
-        ax.axvline(s["most"], color="0.4", ls=":", lw=0.8)
+        keep = s.freqs <= fmax
+        ax.plot(s.freqs[keep], s.amplitude[keep], color=colors[mode], lw=0.8)
+        ax.axvline(s.most, color="0.4", ls=":", lw=0.8)
         ax.annotate(
-            f"{s['most']:.4f} Hz",
-            (s["most"], ax.get_ylim()[1]),
+            f"{s.most:.4f} Hz",
+            (s.most, ax.get_ylim()[1]),
             xytext=(4, -12),
             textcoords="offset points",
             fontsize=8,
@@ -54,7 +82,19 @@ def spectra_figure(spectra, fmax=15.0, title=None):
 
 
 def period_diagram_figure(traj, seconds=14.0):
-    """The period diagram: flight (1) or ground (0) mode against time."""
+    """The period diagram: flight (1) or ground (0) mode against time.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        The run.
+    seconds : float, optional
+        Time span shown.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     t, mode = period_diagram(traj)
     fig, ax = plt.subplots(figsize=(9.0, 1.8))
     ax.step(t, mode, where="post", color="k", lw=0.8)
@@ -66,8 +106,24 @@ def period_diagram_figure(traj, seconds=14.0):
 
 
 def loglog_convergence(ax, dts, errors, label, order_ref=None):
-    """Plot error against time step on log-log axes, with the fitted slope
-    in the legend and an optional reference slope."""
+    """Error against time step on log-log axes, with the fitted slope in the legend.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    dts, errors : array_like
+        Time steps (s) and errors.
+    label : str
+        Legend label (the fitted slope is appended).
+    order_ref : float, optional
+        Draw a reference line of this slope.
+
+    Returns
+    -------
+    float
+        The fitted slope.
+    """
     dts = np.asarray(dts, dtype=float)
     errors = np.asarray(errors, dtype=float)
     slope = float(np.polyfit(np.log(dts), np.log(errors), 1)[0])

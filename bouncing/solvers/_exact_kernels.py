@@ -10,8 +10,8 @@ mode has the real closed form
 (flight: free fall of the centre of mass plus the leg oscillation; ground:
 two normal modes about the static equilibrium). ``g = 0`` in
 :func:`coefficients` gives the tangent flow. The ground-mode shapes are a
-compiled copy of :func:`bouncing.models.ground_mode_shapes`, shown equal bit
-for bit by ``tests/test_models.py``.
+compiled copy of :func:`bouncing.modal.ground_mode_shapes`, shown equal bit
+for bit by ``tests/test_modal.py``.
 
 Switches (x2 = 0) are found by safe steps: with |x2''| <= a2 (from the
 closed form), x2 cannot reach zero within the time where

@@ -103,7 +103,7 @@ def _accel_two_dof(x1, x2, v2, ground, M1, M2, K1, K2, C2, g, no_tension):
 
 
 @njit(cache=True)
-def _rk4_two_dof_into(
+def rk4_two_dof_into(
     out, M1, M2, K1, K2, C2, g, x10, x20, v10, v20, dt, n_steps, per_stage, no_tension, save_every
 ):
     """RK4 for one two-DOF trajectory, writing every ``save_every``-th sample
@@ -187,7 +187,7 @@ def rk4_two_dof(
     """Integrate the two-DOF system; return samples as an (n_steps // save_every + 1, 4)
     array with columns ``x1, x2, v1, v2``."""
     out = np.empty((n_steps // save_every + 1, 4))
-    _rk4_two_dof_into(
+    rk4_two_dof_into(
         out,
         M1,
         M2,
@@ -213,7 +213,7 @@ def rk4_state(dof, p, y, dt, n_steps, per_stage, no_tension, buf):
     """Advance the state ``y`` (x..., v...) in place by ``n_steps`` RK4 steps;
     ``p`` holds (M1, M2, K1, K2, C2, g) or (M, K, C, g)."""
     if dof == 2:
-        _rk4_two_dof_into(
+        rk4_two_dof_into(
             buf, p[0], p[1], p[2], p[3], p[4], p[5], y[0], y[1], y[2], y[3],
             dt, n_steps, per_stage, no_tension, n_steps,
         )  # fmt: skip

@@ -30,12 +30,22 @@ def _rk4_amplification(z):
 
 
 def max_stable_dt(system) -> float:
-    """Largest RK4 time step (s) that is stable in both modes of ``system``.
+    """Largest RK4 time step that is stable in both modes of ``system``.
 
     RK4 applied to ``y' = A y`` is stable when ``|R(lambda dt)| <= 1`` for
     every eigenvalue ``lambda`` of ``A``; for an undamped oscillator of
     angular frequency ``omega`` this is ``dt <= 2 sqrt(2) / omega``. Zero
     eigenvalues (free fall, rigid-body flight) impose no limit.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The bouncing system.
+
+    Returns
+    -------
+    float
+        The step limit in s.
     """
     check_system(system)
     limit = math.inf

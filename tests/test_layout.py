@@ -1,0 +1,132 @@
+"""Tests of the package's layout: one-way imports, module sizes, documented API."""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+import bouncing
+
+PACKAGE = Path(bouncing.__file__).parent
+MODULES = sorted(p for p in PACKAGE.rglob("*.py"))
+
+#: Layers from the bottom; a module may import its own layer and those below.
+LAYERS = [
+    {"_validation", "thesis"},
+    {"models"},
+    {"modal"},
+    {"trajectory"},
+    {"solvers", "events"},
+    {"analytic", "spectrum", "measures", "sweep", "damping", "lyapunov", "criteria"},
+    {"dominant", "relationships"},
+    {"comparisons", "plotting"},
+    {"chapters"},
+    {"cli", "__init__", "__main__"},
+]
+
+
+def _unit(path: Path) -> str:
+    """The top-level unit of a module: its subpackage or module name."""
+    return path.relative_to(PACKAGE).parts[0].removesuffix(".py")
+
+
+def _layer(unit: str) -> int:
+    return next(i for i, names in enumerate(LAYERS) if unit in names)
+
+
+def _imports(path: Path) -> set:
+    """Units of the package a module imports (relative imports resolved)."""
+    tree = ast.parse(path.read_text())
+    rel = path.relative_to(PACKAGE).parts[:-1]
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.level:
+            base = list(rel[: len(rel) - node.level + 1])
+            parts = base + (node.module.split(".") if node.module else [])
+            if parts:
+                out.add(parts[0].removesuffix(".py"))
+            else:  # "from . import x" at the package root
+                out |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith("bouncing"):
+            parts = node.module.split(".")
+            out.add(parts[1] if len(parts) > 1 else node.names[0].name)
+    return out
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(PACKAGE)))
+def test_imports_flow_down_the_layers(path):
+    """No module imports from a layer above its own."""
+    unit = _unit(path)
+    if unit in ("__init__", "__main__"):
+        return
+    for other in _imports(path) - {unit}:
+        assert _layer(other) <= _layer(unit), f"{unit} imports {other} from a higher layer"
+
+
+def test_every_unit_has_a_layer():
+    """Every module and subpackage of the package sits in one layer."""
+    units = {_unit(p) for p in MODULES}
+    placed = set().union(*LAYERS)
+    assert units <= placed, sorted(units - placed)
+
+
+def test_no_chapter_imports_another():
+    """What two pages share lives below them, not in a chapter."""
+    for path in (PACKAGE / "chapters").glob("*.py"):
+        if path.name == "__init__.py":
+            continue
+        text = path.read_text()
+        assert "from . import" not in text and "from .chapter" not in text, path.name
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(PACKAGE)))
+def test_no_module_over_400_lines(path):
+    """Every module stays under 400 lines."""
+    n = len(path.read_text().splitlines())
+    assert n <= 400, f"{n} lines"
+
+
+def _public_defs():
+    for path in MODULES:
+        rel = path.relative_to(PACKAGE)
+        if any(part.startswith("_") and part != "__init__.py" for part in rel.parts):
+            continue
+        tree = ast.parse(path.read_text())
+        for node in tree.body:
+            if isinstance(node, (ast.FunctionDef, ast.ClassDef)) and not node.name.startswith("_"):
+                yield rel, node, None
+            if isinstance(node, ast.ClassDef) and not node.name.startswith("_"):
+                for item in node.body:
+                    if not isinstance(item, ast.FunctionDef) or item.name.startswith("_"):
+                        continue
+                    if "property" not in {getattr(d, "id", None) for d in item.decorator_list}:
+                        yield rel, item, node.name
+
+
+@pytest.mark.parametrize(
+    "rel, node, owner",
+    list(_public_defs()),
+    ids=lambda x: x.name if isinstance(x, ast.AST) else (str(x) if x else ""),
+)
+def test_public_definitions_have_numpydoc_sections(rel, node, owner):
+    """Every public class documents its Parameters or Attributes; every public
+    function and method its Parameters (when it takes any) and Returns."""
+    doc = ast.get_docstring(node) or ""
+    if isinstance(node, ast.ClassDef):
+        assert "Parameters\n" in doc or "Attributes\n" in doc, f"{rel}: {node.name}"
+        return
+    args = [a.arg for a in node.args.args + node.args.kwonlyargs if a.arg not in ("self", "cls")]
+    assert "Returns\n" in doc, f"{rel}: {owner or ''}.{node.name} has no Returns section"
+    if args:
+        assert "Parameters\n" in doc, f"{rel}: {owner or ''}.{node.name} has no Parameters section"
+
+
+def test_public_api_is_exported():
+    """The top-level API names the systems, solvers, analyses and the registry."""
+    for name in (
+        "OneDOF", "TwoDOF", "simulate", "integrate", "Trajectory", "natural_frequencies",
+        "lyapunov_exponents", "LyapunovResult", "sweep", "phase_plane_measures", "collect",
+        "table", "summary", "SOLVERS",
+    ):  # fmt: skip
+        assert name in bouncing.__all__ and hasattr(bouncing, name), name
+    assert set(bouncing.solvers.SOLVERS) == {"rk4", "exact"}
