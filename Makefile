@@ -48,8 +48,8 @@ test: venv lint
 	$(BIN)/python -m pytest --nbval --nbval-current-env tests $(NOTEBOOKS)
 
 lint: venv
-	$(BIN)/ruff check bouncing tests benchmarks
-	$(BIN)/ruff format --check bouncing tests benchmarks
+	$(BIN)/ruff check bouncing tests benchmarks $(NOTEBOOKS)
+	$(BIN)/ruff format --check bouncing tests benchmarks $(NOTEBOOKS)
 
 # Re-execute the notebooks in place (after a change to bouncing/ that is meant
 # to change results), so the committed outputs that nbval compares are current.

@@ -24,6 +24,7 @@ from .dominant import (
     run_for_setting,
     within,
 )
+from .lyapunov import DURATION, lyapunov_exponents
 from .modal import natural_frequencies
 from .models import TwoDOF
 from .solvers import simulate
@@ -159,7 +160,8 @@ def verification() -> list[dict]:
     Returns
     -------
     list of dict
-        Per case: the thesis's values and conclusion, and this book's.
+        Per case: the thesis's values and conclusion, this book's, and the
+        two-trajectory (RK4) Lyapunov estimate of the drop (``lyapunov``).
     """
     rows = []
     for case in thesis.values()["section_3_6_verification"]["cases"]:
@@ -177,6 +179,7 @@ def verification() -> list[dict]:
                 ),
                 "thesis_relationship_1": case["relationship_1_holds"],
                 "thesis_conclusion": case["thesis_conclusion"],
+                "lyapunov": lyapunov_exponents(TwoDOF(K2=K2), h, DURATION, "rk4"),
             }
         )  # fmt: skip
     return rows

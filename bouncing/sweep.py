@@ -25,10 +25,22 @@ from .models import THESIS_TWO_DOF, TwoDOF, release_velocity
 from .solvers import MODE_SELECTIONS, get_solver
 from .solvers._rk4_kernels import rk4_two_dof_into
 
-__all__ = ["SweepResult", "sweep", "thesis_sweep_settings", "thesis_sweep", "DURATION"]
+__all__ = [
+    "SweepResult",
+    "sweep",
+    "thesis_sweep_settings",
+    "thesis_sweep",
+    "DURATION",
+    "MAP_K2",
+    "MAP_HEIGHTS",
+]
 
 #: Simulated time per drop in s: the span of the thesis's period diagrams.
 DURATION = 14.0
+#: The grid of the design maps over foot stiffness (N/m) and dropping height
+#: (m): Section 4.2's range of K2, heights around the thesis's three.
+MAP_K2 = np.arange(100.0, 4500.1, 20.0)
+MAP_HEIGHTS = np.arange(0.05, 1.0001, 0.025)
 
 
 @dataclass(frozen=True, eq=False)

@@ -27,7 +27,7 @@ from ..models import THESIS_TWO_DOF, TwoDOF
 from ..relationships import frequency_criteria
 from ..solvers import simulate, touchdown_section
 from ..solvers.reference import solve_ivp_drop
-from ..sweep import thesis_sweep, thesis_sweep_settings
+from ..sweep import MAP_HEIGHTS, MAP_K2, thesis_sweep, thesis_sweep_settings
 
 __all__ = [
     "LYAPUNOV_DURATION",
@@ -37,8 +37,6 @@ __all__ = [
     "SPECTRUM_DURATION",
     "spectrum_checks",
     "sections",
-    "MAP_K2",
-    "MAP_HEIGHTS",
     "exponent_map",
     "sweep_labels",
     "CRITERIA",
@@ -50,9 +48,6 @@ __all__ = [
     "comparisons",
 ]
 
-#: The Lyapunov map's grid: the design map of Section 4.2 (N/m and m).
-MAP_K2 = np.arange(100.0, 4500.1, 20.0)
-MAP_HEIGHTS = np.arange(0.05, 1.0001, 0.025)
 
 #: Run length of the Poincare sections in s.
 SECTION_DURATION = 300.0

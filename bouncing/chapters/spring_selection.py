@@ -18,6 +18,8 @@ __all__ = [
     "LOW_PERCENTILE",
     "rank_label",
     "selections",
+    "marked_stiffnesses",
+    "marked_cases",
     "robustness",
     "height_map",
     "comparisons",
@@ -91,6 +93,43 @@ def selections() -> list[dict]:
     for row in out:
         row["figure"] = figure_of[row["h"]]
     return out
+
+
+def marked_stiffnesses(figure: str) -> tuple:
+    """The thesis's single choices on one sweep, for marking its figure.
+
+    Parameters
+    ----------
+    figure : {"3.2", "3.3", "3.4"}
+        The thesis figure of the sweep.
+
+    Returns
+    -------
+    tuple of list
+        ``(high, low)``: foot stiffnesses (N/m) chosen as chaotic and as
+        repeated bouncing (ranges left out).
+    """
+    rows = [r for r in selections() if r["figure"] == figure and "K2" in r]
+    return (
+        [r["K2"] for r in rows if r["expected"] == "high"],
+        [r["K2"] for r in rows if r["expected"] == "low"],
+    )
+
+
+def marked_cases() -> tuple:
+    """The thesis's single choices at every height, for marking a map.
+
+    Returns
+    -------
+    tuple of list
+        ``(high, low)``: (K2, h) pairs chosen as chaotic and as repeated
+        bouncing.
+    """
+    rows = [r for r in selections() if "K2" in r]
+    return (
+        [(r["K2"], r["h"]) for r in rows if r["expected"] == "high"],
+        [(r["K2"], r["h"]) for r in rows if r["expected"] == "low"],
+    )
 
 
 def _evaluate(row, result, measure):

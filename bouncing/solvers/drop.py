@@ -8,8 +8,8 @@ import dataclasses
 
 import numpy as np
 
-from .._validation import check_choice, check_positive, check_real
-from ..models import check_system, release_velocity
+from .._validation import check_choice, check_real
+from ..models import check_system, drop_state
 from ..trajectory import Trajectory
 from .registry import get_solver
 from .rk4 import MODE_SELECTIONS
@@ -88,20 +88,18 @@ def simulate(
     Trajectory
         The run, with ``h`` set.
     """
-    check_system(system)
-    h = check_positive("h", h)
-    v0 = -release_velocity(h, system.g)
+    y0 = drop_state(system, h)
     traj = integrate(
         system,
-        [0.0] * system.dof,
-        [v0] * system.dof,
+        y0[: system.dof],
+        y0[system.dof :],
         duration,
         dt=dt,
         method=method,
         mode_selection=mode_selection,
         save_every=save_every,
     )
-    return dataclasses.replace(traj, h=h)
+    return dataclasses.replace(traj, h=float(h))
 
 
 def _check_save_every(save_every, n_steps):
