@@ -61,3 +61,11 @@ def test_fastest_rate_is_the_stiffer_ground_mode():
     """The fastest two-DOF mode is system a's second frequency (rad/s)."""
     s = TwoDOF(K2=1860.0)
     assert fastest_rate(s) == pytest.approx(2 * math.pi * natural_frequencies(s)["a2"], rel=1e-12)
+
+
+@pytest.mark.parametrize("k2", [445.0, 1860.0, 3775.0])
+def test_compiled_equilibrium_equals_the_python_closed_form(k2):
+    """The exact flow's compiled ground-mode equilibrium equals static_equilibrium bit for bit."""
+    c = np.empty((2, 7))
+    _exact_kernels.coefficients(c, True, 0.0, 0.0, 0.0, 0.0, 10.0, 1.0, 1000.0, k2, 9.81)
+    assert [c[0, 0], c[1, 0]] == list(static_equilibrium(TwoDOF(K2=k2)))

@@ -74,7 +74,7 @@ def phase_plane(ax, traj, mass=0, velocity_scale=None, label_modes=True, title=N
     return ax
 
 
-def one_dof_figure(runs):
+def one_dof_figure(trajectories):
     """Thesis-style figure of two one-DOF runs.
 
     Panels (a) and (b) in the thesis's axes (top) and with v / omega_n, where
@@ -82,15 +82,16 @@ def one_dof_figure(runs):
 
     Parameters
     ----------
-    runs : sequence of (dict, Trajectory)
-        Two ``(case, trajectory)`` pairs; the case gives the title.
+    trajectories : sequence of Trajectory
+        One-DOF runs, one column each.
 
     Returns
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = plt.subplots(2, len(runs), figsize=(4.2 * len(runs), 7.0), squeeze=False)
-    for col, (_case, traj) in enumerate(runs):
+    n = len(trajectories)
+    fig, axes = plt.subplots(2, n, figsize=(4.2 * n, 7.0), squeeze=False)
+    for col, traj in enumerate(trajectories):
         letter = "abcdefgh"[col]
         s = traj.system
         phase_plane(axes[0, col], traj, title=f"({letter}) K = {s.K:g} N/m")
