@@ -62,10 +62,13 @@ lab: venv
 	$(BIN)/jupyter lab book/
 
 # Regenerate requirements.txt from requirements.in in a throwaway environment.
+# Existing pins are kept (so a new dependency does not move numpy or numba and
+# with them the results' bits); `make lock UPGRADE=1` re-resolves everything.
 lock:
 	rm -rf /tmp/bouncing-lock && $(PYTHON) -m venv /tmp/bouncing-lock
 	/tmp/bouncing-lock/bin/python -m pip install --quiet --upgrade "pip==26.3"
-	/tmp/bouncing-lock/bin/python -m pip install --quiet -r requirements.in
+	/tmp/bouncing-lock/bin/python -m pip install --quiet -r requirements.in \
+	  $(if $(UPGRADE),,$(if $(wildcard requirements.txt),-c requirements.txt))
 	{ echo "# Pinned for Python 3.11 (generated from requirements.in by \`make lock\`; do not edit by hand)"; \
 	  /tmp/bouncing-lock/bin/python -m pip freeze --exclude-editable; } > requirements.txt
 

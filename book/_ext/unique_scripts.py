@@ -22,7 +22,9 @@ def _dedupe(app, pagename, templatename, context, doctree):
         if key not in seen:
             seen.add(key)
             unique.append(script)
-    context["script_files"] = unique
+    # in place: Sphinx's MathJax handler runs after this one and appends its
+    # script to this very list; a new list would leave MathJax off every page
+    context.setdefault("script_files", [])[:] = unique
 
 
 def setup(app):
