@@ -41,12 +41,31 @@ launch_buttons:
 sphinx:
   local_extensions:
     unique_scripts: book/_ext
+  extra_extensions:
+    - sphinx.ext.autodoc
+    - sphinx.ext.napoleon   # renders the package's numpydoc docstrings
+    - sphinx.ext.viewcode   # source links from the API reference
+    - sphinx_design
   config:
-    numfig: true
-    numfig_secnum_depth: 0
-    numfig_format:
-      figure: "Figure %s"
-      table: "Table %s"
+    # A figure's or table's identity is the thesis number it rebuilds, which
+    # its caption leads with; the book does not number them again.
+    numfig: false
+    autodoc_member_order: bysource
+    autodoc_typehints: none
+    autodoc_default_options:
+      members: true
+      show-inheritance: false
+    napoleon_google_docstring: false
+    napoleon_numpy_docstring: true
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    napoleon_preprocess_types: false
+    napoleon_use_ivar: true
+    # Parameter types are descriptions ("ndarray", "array_like", "float or
+    # None", {"rk4", "exact"}), not references; every py: reference in prose
+    # must still resolve.
+    nitpick_ignore_regex:
+      - ["py:class", "([a-z_][a-z0-9_ ]*|None|matplotlib\\..*|\\{.*|.*\\}|\".*|.*\"|\\(.*|.*\\))"]
     # text/markdown outputs (the comparison tables) are parsed as MyST, so they
     # can be numbered {list-table}s
     nb_render_markdown_format: myst

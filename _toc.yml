@@ -17,4 +17,15 @@ parts:
     chapters:
       - file: book/summary
       - file: book/rerun
+      - file: book/api/index
+        sections:
+          - file: book/api/models
+          - file: book/api/solvers
+          - file: book/api/analyses
+          - file: book/api/spectra
+          - file: book/api/measures
+          - file: book/api/lyapunov
+          - file: book/api/comparisons
+          - file: book/api/plotting
+      - file: book/exec_stats
       - file: book/references

@@ -1,11 +1,11 @@
 """bouncing: the models, solvers and analyses behind the bouncing-book.
 
 A reproducible edition of a thesis on chaotic bouncing spring-mass systems.
-The layers, from the bottom: the systems (:mod:`.models`, :class:`Trajectory`);
+The layers, from the bottom: the systems (:mod:`.models`, :class:`~bouncing.trajectory.Trajectory`);
 the solvers behind one registry (:mod:`.solvers`); the analyses (switch
 events, spectra, phase-plane measures, sweeps, damping, Lyapunov exponents,
 criteria); the comparisons with the thesis (:mod:`.comparisons`), filled by
-the book's pages (:mod:`.chapters`); and the figures (:mod:`.plotting`).
+the book's pages (``chapters``); and the figures (:mod:`.plotting`).
 """
 
 from . import (

@@ -4,7 +4,7 @@ A criterion either gives a number (the thesis's sum of standard deviations
 or phase-plane area: high means chaotic) or a yes/no (its frequency
 relationships: holding means chaotic). The reference labels are
 ``"chaotic"``, ``"regular"`` or ``"undecided"`` (from the Lyapunov
-exponent, :func:`bouncing.lyapunov.classify`); undecided orbits are shown
+exponent, :func:`~bouncing.lyapunov.verdict.classify`); undecided orbits are shown
 in the confusion matrix but left out of the scores.
 
 Thresholds are chosen on one half of the values (:func:`halves`: every
@@ -70,12 +70,12 @@ def confusion(predicted_chaotic, labels) -> np.ndarray:
     predicted_chaotic : array_like of bool
         The criterion's verdict per value.
     labels : array_like of str
-        The reference labels (:data:`LABELS`), of the same length.
+        The reference labels (:data:`~bouncing.lyapunov.verdict.LABELS`), of the same length.
 
     Returns
     -------
     ndarray
-        Counts, rows :data:`LABELS`, columns :data:`PREDICTIONS`.
+        Counts, rows :data:`~bouncing.lyapunov.verdict.LABELS`, columns :data:`PREDICTIONS`.
     """
     pred = np.asarray(predicted_chaotic, dtype=bool)
     labels = _labels(labels)

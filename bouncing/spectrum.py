@@ -31,10 +31,10 @@ __all__ = [
     "BIN_HZ",
 ]
 
-#: The thesis's frequency resolution: every printed frequency is a multiple.
+#: The thesis's frequency resolution in Hz (every printed frequency is a multiple).
 BIN_HZ = 100.0 / 1024.0
 
-#: Signal names: displacement or velocity of the body (1) or foot (2).
+#: Signal names, displacement or velocity of the body (1) or foot (2).
 SIGNALS = ("x1", "v1", "x2", "v2", "x", "v")
 
 
@@ -169,7 +169,7 @@ class SpectrumSetting:
     remove_mean : bool
         Subtract the record's mean before the transform.
     mode_selection : {"stage", "step"}
-        How the RK4 step picks the mode (see :func:`bouncing.integrate`).
+        How the RK4 step picks the mode (see :func:`~bouncing.solvers.drop.integrate`).
     """
 
     sample_dt: float = 0.01

@@ -3,7 +3,7 @@
 :func:`sweep` runs one drop per foot stiffness and returns the phase-plane
 measures of each (:mod:`bouncing.measures`). The batch is split across the
 machine's cores by numba; every trajectory runs the very same scalar RK4 code
-as :func:`bouncing.simulate` and the very same measure code as
+as :func:`~bouncing.solvers.drop.simulate` and the very same measure code as
 :func:`bouncing.measures.phase_plane_measures`, with no reduction across the
 batch, so a value's result is bit-identical whether it runs alone or in a
 batch of thousands, on one thread or many.
@@ -35,7 +35,7 @@ __all__ = [
     "MAP_HEIGHTS",
 ]
 
-#: Simulated time per drop in s: the span of the thesis's period diagrams.
+#: Simulated time per drop in s (the span of the thesis's period diagrams).
 DURATION = 14.0
 #: The grid of the design maps over foot stiffness (N/m) and dropping height
 #: (m): Section 4.2's range of K2, heights around the thesis's three.
@@ -133,7 +133,7 @@ def sweep(
     spacing : float, optional
         Velocity grid spacing of the measures in m/s.
     mode_selection : {"stage", "step"}, optional
-        As for :func:`bouncing.simulate`.
+        As for :func:`~bouncing.solvers.drop.simulate`.
     split_branches : bool, optional
         As for :func:`bouncing.measures.phase_plane_measures`.
     system : TwoDOF, optional

@@ -26,7 +26,7 @@ class Trajectory:
         The simulated system.
     h : float or None
         Dropping height in m, or None for a trajectory started from an
-        arbitrary state (:func:`bouncing.integrate`).
+        arbitrary state (:func:`~bouncing.solvers.drop.integrate`).
     dt : float
         Sample interval in s: the time step, or a multiple of it when only
         every ``options["save_every"]``-th step was kept.
@@ -53,7 +53,7 @@ class Trajectory:
 
     @property
     def contact_coordinate(self) -> np.ndarray:
-        """Displacement of the contact spring's end: ``x`` (one-DOF) or ``x2``."""
+        """Displacement of the contact spring's end (``x`` of one DOF, ``x2`` of two)."""
         return self.x[:, self.system.dof - 1]
 
     @property

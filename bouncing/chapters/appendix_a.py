@@ -57,7 +57,7 @@ def runs():
     Returns
     -------
     dict
-        Time step (s) to :class:`~bouncing.Trajectory`; the fine runs are
+        Time step (s) to :class:`~bouncing.trajectory.Trajectory`; the fine runs are
         sampled on the common 1 ms grid.
     """
     out = {}

@@ -274,7 +274,7 @@ def flips() -> np.ndarray:
     -------
     ndarray
         (3, 3) counts: rows the exact-flow label, columns the RK4 label (both in
-        :data:`bouncing.lyapunov.LABELS` order).
+        :data:`~bouncing.lyapunov.verdict.LABELS` order).
     """
     m = np.zeros((3, 3), dtype=int)
     for sw in sweep_labels():

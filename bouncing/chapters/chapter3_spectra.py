@@ -154,6 +154,6 @@ def accurate_score() -> dict:
     Returns
     -------
     dict
-        As :func:`score`.
+        As :func:`~bouncing.dominant.score`.
     """
     return score(best_setting(), dt=1e-5)

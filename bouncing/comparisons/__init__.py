@@ -1,8 +1,8 @@
 """Every published number of the thesis beside this book's.
 
-:class:`Comparison` is one record; chapters register their sections with
-:func:`register`; :func:`collect`, :func:`records` and :func:`write_json`
-read the registry; :func:`table` and :func:`summary` render it for the book
+:class:`~bouncing.comparisons.record.Comparison` is one record; chapters register their sections with
+:func:`~bouncing.comparisons.registry.register`; :func:`~bouncing.comparisons.registry.collect`, :func:`~bouncing.comparisons.registry.records` and :func:`~bouncing.comparisons.registry.write_json`
+read the registry; :func:`~bouncing.comparisons.summary.table` and :func:`summary` render it for the book
 and the command line. ``python -m bouncing reproduce`` prints or writes it.
 """
 

@@ -3,7 +3,7 @@
 A chapter module registers a provider, a function returning its
 :class:`~bouncing.comparisons.record.Comparison` records, with the section's
 title and the page and table where the book shows it. The registry knows
-nothing of the chapters: importing :mod:`bouncing.chapters` (which
+nothing of the chapters: importing ``bouncing.chapters`` (which
 ``import bouncing`` does) fills it, in book order.
 """
 

@@ -1,7 +1,7 @@
 """Compiled tangent-vector kernel on the exact flow of the undamped two-DOF
-system: the fast path of :func:`bouncing.lyapunov.lyapunov` (maps and whole
+system: the fast path of :func:`~bouncing.lyapunov` (maps and whole
 sweeps). The tangent dynamics of a mode are the mode's own linear flow
-without gravity, so the closed form of :mod:`bouncing.solvers._exact_kernels`
+without gravity, so the closed form of ``bouncing.solvers._exact_kernels``
 carries the tangent vector too; without a foot damper the force is
 continuous at contact and the saltation matrix is the identity."""
 

@@ -1,6 +1,6 @@
 """Compiled two-trajectory (Benettin) kernels: a reference run and a run
 displaced by ``d0`` advanced side by side with the RK4 kernels of
-:mod:`bouncing.solvers._rk4_kernels`, the second pulled back to ``d0`` after
+``bouncing.solvers._rk4_kernels``, the second pulled back to ``d0`` after
 every chunk. Elementwise arithmetic only, so a batch gives the same bits as
 single runs."""
 

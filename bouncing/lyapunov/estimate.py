@@ -2,12 +2,12 @@
 
 ``method`` names a solver of the registry (:mod:`bouncing.solvers`):
 
-* ``"exact"``: tangent vectors on the exact flow (:mod:`.tangent`). The
+* ``"exact"``: tangent vectors on the exact flow (``tangent``). The
   largest exponent of undamped two-DOF drops runs on the compiled flow;
   damped and one-DOF systems, and ``spectrum=True``, take the QR path, which
   also gives the full spectrum.
 * ``"rk4"``: the two-trajectory estimate with the thesis's RK4 at ``dt``
-  (:mod:`.two_trajectory`).
+  (``two_trajectory``).
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ from .two_trajectory import two_trajectory_exponents
 
 __all__ = ["DURATION", "lyapunov_exponents"]
 
-#: Default run length in s: long enough that ln(T)/T = 0.007 1/s lies well
+#: Default run length in s, long enough that ln(T)/T = 0.007 1/s lies well
 #: below the chaos threshold.
 DURATION = 1000.0
 #: RK4 step of the two-trajectory estimate when none is given (the thesis's).

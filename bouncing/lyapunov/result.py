@@ -72,7 +72,7 @@ class LyapunovResult:
 
     @property
     def label(self):
-        """The verdict (:func:`bouncing.lyapunov.classify`): a str, or an array of str."""
+        """The verdict (:func:`~bouncing.lyapunov.verdict.classify`): a str, or an array of str."""
         out = labels(self.exponent, self.exponent_half)
         return str(out) if out.ndim == 0 else out
 

@@ -13,7 +13,7 @@ switch and at least every ``renormalize_every`` seconds (Benettin et al.),
 and the logs of the diagonal of R accumulate into the spectrum.
 
 The tangent norm weights positions by the angular frequency of the fastest
-mode (:func:`bouncing.models.fastest_rate`), so a position error counts as
+mode (:func:`~bouncing.modal.fastest_rate`), so a position error counts as
 the velocity error it turns into within a bounce; in plain SI units the norm
 of a tangent vector swings by a factor omega^2 within every ground phase.
 The limit T -> inf does not depend on the norm; finite-time values of a

@@ -1,6 +1,6 @@
 """Matplotlib figures of the book. Every function takes arrays or package
-result objects (a :class:`~bouncing.Trajectory`, a
-:class:`~bouncing.SweepResult`, ...) and returns the figure."""
+result objects (a :class:`~bouncing.trajectory.Trajectory`, a
+:class:`~bouncing.sweep.SweepResult`, ...) and returns the figure."""
 
 from .chaos import convergence_figure, exponent_map_figure, sweep_exponent_figure
 from .measures import height_map_figure, measure_figure, tradeoff_figure

@@ -1,5 +1,5 @@
 """Figures of the Lyapunov exponents: maps, convergence, sweeps. They take
-:class:`~bouncing.LyapunovResult` objects (and a :class:`~bouncing.SweepResult`)."""
+:class:`~bouncing.lyapunov.result.LyapunovResult` objects (and a :class:`~bouncing.sweep.SweepResult`)."""
 
 from __future__ import annotations
 

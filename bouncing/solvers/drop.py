@@ -32,9 +32,9 @@ def integrate(
         Simulated time in s (> 0); the last sample is at
         ``floor(duration / dt) * dt``.
     dt : float, optional
-        Time step in s; must not exceed :func:`bouncing.max_stable_dt` for RK4.
+        Time step in s; must not exceed :func:`~bouncing.solvers.rk4.max_stable_dt` for RK4.
     method : {"rk4", "exact"}, optional
-        A name of :data:`bouncing.solvers.SOLVERS`. ``"rk4"``: the classical
+        A name of :data:`~bouncing.solvers.registry.SOLVERS`. ``"rk4"``: the classical
         fourth-order Runge-Kutta method with a fixed step, as in the thesis.
         ``"exact"``: each mode propagated in closed form and every switch
         located to machine precision; ``dt`` is then only the sampling

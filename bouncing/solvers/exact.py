@@ -1,5 +1,5 @@
 """Exact event-driven simulation: each mode propagated in closed form
-(:mod:`.modes`), every switch located to machine precision (:mod:`.switches`),
+(``modes``), every switch located to machine precision (``switches``),
 sampled on a regular grid. Registered as the ``"exact"`` solver.
 """
 
@@ -49,7 +49,7 @@ def simulate_exact(system, y0, duration, dt, compiled=True) -> ExactRun:
     """Exact event-driven run sampled every ``dt`` from state ``y0``.
 
     The undamped two-DOF system runs on the compiled closed form of
-    :mod:`bouncing.solvers._exact_kernels` (``compiled=False`` forces the
+    ``bouncing.solvers._exact_kernels`` (``compiled=False`` forces the
     general path below, which the tests compare it with).
 
     Parameters

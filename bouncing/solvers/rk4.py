@@ -1,5 +1,5 @@
 """The thesis's integrator: classical fourth-order Runge-Kutta (RK4) with a
-fixed step, compiled in :mod:`bouncing.solvers._rk4_kernels`.
+fixed step, compiled in ``bouncing.solvers._rk4_kernels``.
 
 Mode selection inside a step (``mode_selection``): "stage" (the default)
 evaluates the contact condition in the right-hand side at every stage;
