@@ -41,6 +41,7 @@ launch_buttons:
 sphinx:
   local_extensions:
     unique_scripts: book/_ext
+    thesis_numbers: book/_ext
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon   # renders the package's numpydoc docstrings

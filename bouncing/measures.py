@@ -1,7 +1,7 @@
 """The thesis's phase-plane measures: "sum of standard deviations" and "area".
 
 The thesis (Section 3.2) takes the body phase plane (x1 against v1), and at
-each point of the velocity axis within a band (|v1| <= 1 m/s at h = 0.2 m,
+each point of the velocity axis within a band (``|v1| <= 1`` m/s at h = 0.2 m,
 2 m/s at 0.5 and 1.0 m) the standard deviation of x1; these are summed over
 the band. It also computes an "area" of the phase plane over the band. It
 states neither the velocity spacing nor what the area is.

@@ -8,7 +8,7 @@ from ..comparisons import Comparison, register
 from ..modal import natural_frequencies
 from ..models import TwoDOF
 
-__all__ = ["natural_frequency_table", "comparisons", "TOLERANCE_HZ"]
+__all__ = ["natural_frequency_table", "comparisons", "TOLERANCE_HZ", "PIVOT"]
 
 _SYMBOLS = {"a1": "omega_a1", "a2": "omega_a2", "b": "omega_b", "c": "omega_c"}
 _NAMES = {
@@ -56,7 +56,21 @@ def comparisons() -> list[Comparison]:
                     thesis=row[name],
                     book=round(row["book"][name], 10),
                     tolerance=TOLERANCE_HZ,
+                    decimals=4,
                     tolerance_reason="printed to 4 decimals: half a unit of the last digit",
                 )
             )
     return items
+
+
+def _pivot_row(c) -> str:
+    case = c.quantity[c.quantity.index("(") + 1 : c.quantity.rindex(")")]
+    return f"{c.where}, {case}"
+
+
+def _pivot_column(c) -> str:
+    return c.key.rsplit(".", 1)[1]
+
+
+#: Grid of the natural-frequency comparisons: one row per case, one column per frequency.
+PIVOT = (_pivot_row, _pivot_column)

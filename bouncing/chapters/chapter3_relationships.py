@@ -121,6 +121,7 @@ def relationship_comparisons() -> list[Comparison]:
                     thesis=t[f"{sym}_hz"],
                     book=round(row[sym], 4),
                     tolerance=round(tol + 1e-6, 6),
+                    decimals=4,
                     tolerance_reason=(
                         "as for the tables (one FFT bin; Eq. 3.6 rounding; 4 decimals)"
                     ),

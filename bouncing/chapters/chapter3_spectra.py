@@ -68,6 +68,7 @@ def spectra_comparisons() -> list[Comparison]:
                         thesis=row["f_hz"],
                         book=round(mine, 4),
                         tolerance=tol,
+                        decimals=4,
                         tolerance_reason=reason,
                         thesis_printed=row["printed"] if row.get("corrected") else None,
                         note=_listed_note(row, mine, len(data["rows"])),
@@ -82,6 +83,7 @@ def spectra_comparisons() -> list[Comparison]:
                     thesis=data["star"],
                     book=round(ours[mode]["most"], 4),
                     tolerance=tol,
+                    decimals=4,
                     tolerance_reason=reason,
                 )
             )

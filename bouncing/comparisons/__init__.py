@@ -1,15 +1,17 @@
 """Every published number of the thesis beside this book's.
 
-:class:`~bouncing.comparisons.record.Comparison` is one record; chapters register their sections with
-:func:`~bouncing.comparisons.registry.register`; :func:`~bouncing.comparisons.registry.collect`, :func:`~bouncing.comparisons.registry.records` and :func:`~bouncing.comparisons.registry.write_json`
-read the registry; :func:`~bouncing.comparisons.summary.table` and :func:`summary` render it for the book
-and the command line. ``python -m bouncing reproduce`` prints or writes it.
-"""
+:class:`~bouncing.comparisons.record.Comparison` is one record; chapters register their
+sections with :func:`~bouncing.comparisons.registry.register`;
+:func:`~bouncing.comparisons.registry.collect`,
+:func:`~bouncing.comparisons.registry.records` and
+:func:`~bouncing.comparisons.registry.write_json` read the registry;
+:func:`~bouncing.comparisons.summary.table` and :func:`summary` render it for the book
+and the command line. ``python -m bouncing reproduce`` prints or writes it."""
 
 from .record import STATUSES, Comparison
 from .registry import Section, collect, records, register, section, sections, write_json
 from .summary import SummaryPage, summary, table
-from .tables import ComparisonTable, NumberedTable
+from .tables import ComparisonTable, NumberedTable, Table, TabSet
 
 __all__ = [
     "Comparison",
@@ -23,6 +25,8 @@ __all__ = [
     "write_json",
     "ComparisonTable",
     "NumberedTable",
+    "Table",
+    "TabSet",
     "SummaryPage",
     "summary",
     "table",

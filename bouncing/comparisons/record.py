@@ -37,6 +37,9 @@ class Comparison:
         Explanation of a difference, or a correction applied to the thesis value.
     thesis_printed : str or None
         The value as printed, where it differs from ``thesis``.
+    decimals : int or None
+        Decimals the thesis prints this quantity with, where its transcribed
+        value does not show them (a printed 2.8320 is stored as 2.832).
     """
 
     key: str
@@ -49,6 +52,7 @@ class Comparison:
     tolerance_reason: str
     note: str = ""
     thesis_printed: str | None = None
+    decimals: int | None = None
 
     @property
     def status(self) -> str:

@@ -5,9 +5,20 @@ from __future__ import annotations
 
 import html
 
+from .format import as_printed, math_text, printed_decimals
 from .record import STATUSES
 
-__all__ = ["ComparisonTable", "NumberedTable", "md_cell"]
+__all__ = [
+    "ComparisonTable",
+    "NumberedTable",
+    "Table",
+    "TabSet",
+    "md_cell",
+    "display_value",
+]
+
+#: Comparisons beyond this many rows are shown per group, each group collapsed.
+LONG_TABLE = 24
 
 
 def _fmt(value, digits):
@@ -117,21 +128,27 @@ class ComparisonTable:
             f"<p>{html.escape(self.summary())}</p>" + (f"<ul>{notes}</ul>" if notes else "")
         )
 
-    def numbered(self, name: str, caption: str) -> NumberedTable:
-        """The table as a numbered MyST table for the book.
+    def numbered(self, name: str, caption: str, group=None, pivot=None) -> NumberedTable:
+        """The table as a labelled MyST table for the book.
 
         Parameters
         ----------
         name : str
             The table's label.
         caption : str
-            Its caption.
+            Its caption; it leads with the thesis tables it rebuilds.
+        group : callable, optional
+            ``group(comparison) -> str``: long tables are shown one group per
+            collapsed block (default: by ``where``).
+        pivot : tuple of callable, optional
+            ``(row, column)`` functions of a comparison: show the comparisons as
+            a grid, one cell per (row, column), instead of one row each.
 
         Returns
         -------
         NumberedTable
         """
-        return NumberedTable(self, name, caption)
+        return NumberedTable(self, name, caption, group=group, pivot=pivot)
 
 
 def md_cell(text: str) -> str:
@@ -150,12 +167,139 @@ def md_cell(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
 
 
-class NumberedTable:
-    """A :class:`ComparisonTable` rendered as a MyST ``{list-table}`` with a
-    name and caption, so the book numbers it and can reference it.
+class Table:
+    """Rows of results shown as a MyST table in the book and as aligned text
+    elsewhere (a terminal, nbval).
 
-    A notebook cell that ends with this object gives a ``text/markdown``
-    output, which myst-nb parses as MyST (``nb_render_markdown_format: myst``).
+    Parameters
+    ----------
+    header : sequence of str
+        Column headings (MyST markup allowed).
+    rows : sequence of sequence
+        The cells; numbers are written with ``str`` (format them first).
+    caption : str, optional
+        The caption; with ``name`` the table can be referenced.
+    name : str, optional
+        The table's label.
+    collapse : str, optional
+        Put the table in a closed dropdown with this title.
+    """
+
+    def __init__(self, header, rows, caption=None, name=None, collapse=None):
+        self.header = [str(h) for h in header]
+        self.rows = [[str(c) for c in r] for r in rows]
+        self.caption = caption
+        self.name = name
+        self.collapse = collapse
+
+    def __str__(self):
+        rows = [self.header] + self.rows
+        widths = [max(len(r[i]) for r in rows) for i in range(len(self.header))]
+        lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip()
+                 for r in rows]  # fmt: skip
+        lines.insert(1, "  ".join("-" * w for w in widths))
+        return "\n".join(([self.caption] if self.caption else []) + lines)
+
+    __repr__ = __str__
+
+    def markdown(self) -> str:
+        """The table as MyST.
+
+        Returns
+        -------
+        str
+        """
+        lines = [f"```{{list-table}} {self.caption or ''}".rstrip()]
+        if self.name:
+            lines.append(f":name: {self.name}")
+        lines += [":header-rows: 1", ":class: results", ""]
+        lines.append("* - " + "\n  - ".join(md_cell(h) for h in self.header))
+        for r in self.rows:
+            lines.append("* - " + "\n  - ".join(md_cell(c) or "\u2014" for c in r))
+        lines.append("```")
+        text = "\n".join(lines)
+        if self.collapse:
+            text = f"::::{{dropdown}} {self.collapse}\n{text}\n::::"
+        return text + "\n"
+
+    def _repr_markdown_(self):
+        return self.markdown()
+
+
+class TabSet:
+    """Parts of a page shown one at a time, as tabs (sphinx-design).
+
+    Parameters
+    ----------
+    tabs : sequence of (str, str)
+        ``(title, body)`` pairs; the body is MyST (text, tables, and
+        ``{glue:figure}`` directives for figures glued in the notebook).
+    """
+
+    def __init__(self, tabs):
+        self.tabs = list(tabs)
+
+    def __str__(self):
+        return "\n".join(f"[tab] {title}" for title, _ in self.tabs)
+
+    __repr__ = __str__
+
+    def _repr_markdown_(self):
+        parts = ["::::::{tab-set}"]
+        for title, body in self.tabs:
+            parts += [f":::::{{tab-item}} {title}", body.strip(), ":::::"]
+        parts.append("::::::")
+        return "\n".join(parts) + "\n"
+
+
+def display_value(c, value) -> str:
+    """A thesis or book value of a comparison, written as the thesis prints it.
+
+    Parameters
+    ----------
+    c : Comparison
+        The comparison (its thesis value sets the digits).
+    value : float, int, str or None
+        The value to write.
+
+    Returns
+    -------
+    str
+        Labels as they are, numbers at the thesis's printed decimals (rounded
+        half up), integers without decimals, None as an em dash.
+    """
+    if value is None:
+        return "\u2014"
+    if isinstance(value, str) or isinstance(c.thesis, str):
+        return str(value)
+    decimals = (
+        c.decimals if c.decimals is not None else printed_decimals(c.thesis, c.thesis_printed)
+    )
+    return as_printed(value, decimals)
+
+
+def _status(c) -> str:
+    return {"reproduced": "✓ reproduced", "differs": "**✗ differs**"}.get(c.status, c.status)
+
+
+def _tolerance(c) -> str:
+    if c.tolerance is None:
+        return "same label"
+    unit = f" {c.unit}" if c.unit else ""
+    if c.tolerance == 0:
+        return "exact"
+    return f"± {c.tolerance:.2g}{unit}"
+
+
+class NumberedTable:
+    """A :class:`ComparisonTable` rendered compactly for the book.
+
+    One row per comparison (thesis, this book, tolerance, status) with values
+    at the thesis's printed digits and symbols as math; a long table is shown
+    as a labelled count per group followed by each group's rows in a closed
+    dropdown; ``pivot`` shows a grid instead. Notes are numbered below the
+    table. A notebook cell that ends with this object gives a
+    ``text/markdown`` output, which myst-nb parses as MyST.
 
     Parameters
     ----------
@@ -165,45 +309,80 @@ class NumberedTable:
         The table's label.
     caption : str
         Its caption.
+    group : callable, optional
+        ``group(comparison) -> str`` for long tables (default: ``where``).
+    pivot : tuple of callable, optional
+        ``(row, column)`` functions for a grid.
     """
 
-    def __init__(self, table: ComparisonTable, name: str, caption: str):
+    def __init__(self, table: ComparisonTable, name: str, caption: str, group=None, pivot=None):
         self.table = table
         self.name = name
         self.caption = caption
+        self.group = group or (lambda c: c.where)
+        self.pivot = pivot
 
     def __str__(self):
         return str(self.table)
 
     __repr__ = __str__
 
-    def _repr_markdown_(self):
-        cols = ("quantity", "where", "thesis", "this book", "tolerance", "status")
-        lines = [
-            f"```{{list-table}} {self.caption}",
-            f":name: {self.name}",
-            ":header-rows: 1",
-            ":class: comparison",
-            ":widths: 34 16 14 14 10 12",
-            "",
-            "* - " + "\n  - ".join(cols),
-        ]
-        for c, row in zip(self.table.comparisons, self.table.rows(), strict=True):
-            _, where, quantity, thesis, book, unit, tol, status = row
-            unit = f" {unit}" if unit else ""
-            thesis = f"{thesis}{unit}"
-            if c.thesis_printed:
-                thesis = f"{thesis} (printed {c.thesis_printed})"
-            book = f"{book}{unit}" if c.book is not None else book
-            tol = f"± {tol}{unit}" if c.tolerance is not None else "same label"
-            cells = [quantity, where, thesis, book, tol, f"**{status}**"]
-            lines.append("* - " + "\n  - ".join(md_cell(x) for x in cells))
-        lines.append("```")
-        lines.append("")
-        lines.append(self.table.summary() + ".")
+    def _notes(self):
         notes = [c for c in self.table.comparisons if c.note]
+        return {id(c): i for i, c in enumerate(notes, start=1)}, notes
+
+    def _rows(self, comparisons, marks):
+        rows = []
+        for c in comparisons:
+            unit = f" {c.unit}" if c.unit and not isinstance(c.thesis, str) else ""
+            thesis = display_value(c, c.thesis) + unit
+            if c.thesis_printed:
+                thesis += f" (printed {c.thesis_printed})"
+            mark = f" [{marks[id(c)]}]" if id(c) in marks else ""
+            rows.append([math_text(c.quantity) + mark, thesis,
+                         display_value(c, c.book) + (unit if c.book is not None else ""),
+                         _tolerance(c), _status(c)])  # fmt: skip
+        return rows
+
+    def _grid(self, marks):
+        row_of, col_of = self.pivot
+        rows, cols, cells = [], [], {}
+        for c in self.table.comparisons:
+            r, k = row_of(c), col_of(c)
+            rows += [r] if r not in rows else []
+            cols += [k] if k not in cols else []
+            ok = "✓" if c.status == "reproduced" else "✗"
+            mark = f" [{marks[id(c)]}]" if id(c) in marks else ""
+            cells[(r, k)] = f"{display_value(c, c.thesis)} / {display_value(c, c.book)} {ok}{mark}"
+        header = [""] + [math_text(k) for k in cols]
+        body = [[math_text(r)] + [cells.get((r, k), "") for k in cols] for r in rows]
+        return Table(header, body, self.caption, self.name).markdown()
+
+    def _repr_markdown_(self):
+        marks, notes = self._notes()
+        comps = self.table.comparisons
+        header = ["quantity", "thesis", "this book", "tolerance", "status"]
+        if self.pivot:
+            out = [self._grid(marks), "Each cell: thesis / this book; ✓ within the tolerance."]
+        elif len(comps) <= LONG_TABLE:
+            out = [Table(header, self._rows(comps, marks), self.caption, self.name).markdown()]
+        else:
+            groups = {}
+            for c in comps:
+                groups.setdefault(self.group(c), []).append(c)
+            counts = [
+                [g, len(cs), sum(c.status == "reproduced" for c in cs),
+                 sum(c.status == "differs" for c in cs)]
+                for g, cs in groups.items()
+            ]  # fmt: skip
+            out = [Table(["group", "comparisons", "reproduced", "differ"], counts,
+                         self.caption, self.name).markdown()]  # fmt: skip
+            for g, cs in groups.items():
+                n_bad = sum(c.status == "differs" for c in cs)
+                title = f"{g}: {len(cs)} comparisons" + (f", {n_bad} differ" if n_bad else "")
+                out.append(Table(header, self._rows(cs, marks), collapse=title).markdown())
+        out.append(self.table.summary() + ".")
         if notes:
-            lines.append("")
-            for c in notes:
-                lines.append(f"- `{c.key}`: {md_cell(c.note)}")
-        return "\n".join(lines) + "\n"
+            out.append("\n".join(f"{i}. {md_cell(math_text(c.note))}"
+                                  for i, c in enumerate(notes, start=1)))  # fmt: skip
+        return "\n\n".join(out) + "\n"

@@ -12,6 +12,7 @@ from .phase import (
     sections_figure,
     two_dof_figure,
 )
+from .schematics import one_dof_schematic, systems_figure, two_dof_schematic
 from .spectra import loglog_convergence, period_diagram_figure, spectra_figure, waveform_figure
 from .style import FLIGHT_COLOR, GROUND_COLOR, LABEL_COLORS, style
 
@@ -36,4 +37,7 @@ __all__ = [
     "exponent_map_figure",
     "convergence_figure",
     "sweep_exponent_figure",
+    "one_dof_schematic",
+    "two_dof_schematic",
+    "systems_figure",
 ]

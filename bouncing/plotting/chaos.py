@@ -1,5 +1,6 @@
 """Figures of the Lyapunov exponents: maps, convergence, sweeps. They take
-:class:`~bouncing.lyapunov.result.LyapunovResult` objects (and a :class:`~bouncing.sweep.SweepResult`)."""
+:class:`~bouncing.lyapunov.result.LyapunovResult` objects (and a
+:class:`~bouncing.sweep.SweepResult`)."""
 
 from __future__ import annotations
 
@@ -37,7 +38,7 @@ def exponent_map_figure(result, chaotic=(), repeated=()):
     matplotlib.figure.Figure
     """
     K2, heights, exponent = result.K2[0], result.h[:, 0], result.exponent
-    fig, axes = plt.subplots(2, 1, figsize=(9.0, 8.0), sharex=True)
+    fig, axes = plt.subplots(2, 1, figsize=(6.8, 7.2), sharex=True)
     mesh = axes[0].pcolormesh(
         K2, heights, exponent, cmap="viridis", vmin=0.0, vmax=float(np.max(exponent)),
         shading="nearest",
@@ -53,7 +54,7 @@ def exponent_map_figure(result, chaotic=(), repeated=()):
         _case_marks(ax, chaotic, repeated)
         ax.set_ylabel("dropping height h [m]")
         ax.set_title(title, fontsize=10, loc="left")
-    axes[0].legend(fontsize=8, loc="lower right")
+    axes[0].legend(fontsize=10, loc="lower right")
     axes[1].set_xlabel("foot stiffness $K_2$ [N/m]")
     fig.tight_layout()
     return fig
@@ -74,7 +75,7 @@ def convergence_figure(result):
     """
     exponent, exponent_half = np.ravel(result.exponent), np.ravel(result.exponent_half)
     duration = result.duration
-    fig, ax = plt.subplots(figsize=(6.0, 5.0))
+    fig, ax = plt.subplots(figsize=(6.0, 4.8))
     ax.loglog(exponent, exponent_half, ".", ms=2, color="k", alpha=0.4)
     lo = max(float(np.min(exponent[exponent > 0])), 1e-4)
     hi = float(np.max(exponent_half)) * 1.2
@@ -86,7 +87,7 @@ def convergence_figure(result):
     ax.axhline(np.log(duration / 2) / (duration / 2), color="#2ca02c", ls=":", lw=1.0)
     ax.set_xlabel(f"exponent over T = {duration:g} s [1/s]")
     ax.set_ylabel(f"exponent over T/2 = {duration / 2:g} s [1/s]")
-    ax.legend(fontsize=8, loc="upper left")
+    ax.legend(fontsize=10, loc="upper left")
     fig.tight_layout()
     return fig
 
@@ -110,7 +111,7 @@ def sweep_exponent_figure(exact, rk4, measures, titles):
     matplotlib.figure.Figure
     """
     n = len(exact)
-    fig, axes = plt.subplots(n, 2, figsize=(11.0, 3.0 * n), squeeze=False)
+    fig, axes = plt.subplots(n, 2, figsize=(6.8, 2.6 * n), squeeze=False)
     for row, ex, rk, ms, title in zip(axes, exact, rk4, measures, titles, strict=True):
         ax = row[0]
         ax.semilogy(rk.K2, rk.exponent, color="#ff7f0e", lw=0.6, label="RK4 1 ms")
@@ -119,14 +120,14 @@ def sweep_exponent_figure(exact, rk4, measures, titles):
         ax.axhline(REGULAR_BELOW, color="#1f77b4", ls="--", lw=0.8)
         ax.set_ylabel("exponent [1/s]")
         ax.set_title(title, fontsize=10, loc="left")
-        ax.legend(fontsize=8, loc="lower right")
+        ax.legend(fontsize=10, loc="lower right")
         ax = row[1]
         labels = ex.label
         for name, color in LABEL_COLORS.items():
             keep = labels == name
             ax.plot(ms.K2[keep], ms.sum_std[keep], ".", ms=2.5, color=color, label=name)
         ax.set_ylabel("sum of std. dev. [m]")
-        ax.legend(fontsize=8, loc="upper left", markerscale=3)
+        ax.legend(fontsize=10, loc="upper left", markerscale=3)
     for ax in axes[-1]:
         ax.set_xlabel("foot stiffness $K_2$ [N/m]")
     fig.tight_layout()

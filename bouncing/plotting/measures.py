@@ -26,7 +26,7 @@ def measure_figure(result, high=(), low=()):
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = plt.subplots(2, 1, figsize=(9.0, 6.0), sharex=True)
+    fig, axes = plt.subplots(2, 1, figsize=(6.8, 5.4), sharex=True)
     for ax, values, label in (
         (axes[0], result.sum_std, "(a) sum of standard deviations [m]"),
         (axes[1], result.area, "(b) area [m$^2$/s]"),
@@ -42,7 +42,7 @@ def measure_figure(result, high=(), low=()):
                     result.K2[idx], values[idx], marker, color=color, ms=6, ls="none", label=text
                 )
         ax.set_ylabel(label)
-        ax.legend(fontsize=8, loc="upper left")
+        ax.legend(fontsize=10, loc="upper left")
     axes[1].set_xlabel("foot stiffness $K_2$ [N/m]")
     axes[0].set_title(
         f"h = {result.h} m, $v_1$ band {result.band[0]:g} to {result.band[1]:g} m/s, "
@@ -71,7 +71,7 @@ def height_map_figure(heights, K2, grid, high=(), low=(), thesis_heights=(0.2, 0
     -------
     matplotlib.figure.Figure
     """
-    fig, ax = plt.subplots(figsize=(9.0, 5.0))
+    fig, ax = plt.subplots(figsize=(6.8, 4.4))
     floor = max(float(np.min(grid[grid > 0])), 1e-4)
     mesh = ax.pcolormesh(
         K2,
@@ -99,7 +99,7 @@ def height_map_figure(heights, K2, grid, high=(), low=(), thesis_heights=(0.2, 0
             )
     ax.set_xlabel("foot stiffness $K_2$ [N/m]")
     ax.set_ylabel("dropping height h [m]")
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(fontsize=10, loc="lower right")
     fig.tight_layout()
     return fig
 
@@ -117,16 +117,16 @@ def tradeoff_figure(results):
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = plt.subplots(2, 1, figsize=(8.0, 5.5), sharex=True)
+    fig, axes = plt.subplots(2, 1, figsize=(6.8, 5.0), sharex=True)
     for law, r in results.items():
         axes[0].step(r["C2"], r["bounces"], where="mid", label=f"{law}: every lift-off")
         axes[0].step(r["C2"], r["visible"], where="mid", ls=":", label=f"{law}: foot clears 1 mm")
         axes[1].plot(r["C2"], r["settling"], label=law)
     axes[0].set_ylabel("bounces")
     axes[0].set_yscale("symlog", linthresh=10)
-    axes[0].legend(fontsize=8)
+    axes[0].legend(fontsize=10)
     axes[1].set_ylabel("time to rest [s]")
     axes[1].set_xlabel("foot damping $C_2$ [N s/m]")
-    axes[1].legend(fontsize=8)
+    axes[1].legend(fontsize=10)
     fig.tight_layout()
     return fig

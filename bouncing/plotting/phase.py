@@ -64,7 +64,7 @@ def phase_plane(ax, traj, mass=0, velocity_scale=None, label_modes=True, title=N
         ground = traj.contact
         ax.plot(_split(v, ~ground), _split(x, ~ground), color=FLIGHT_COLOR, label="flight mode")
         ax.plot(_split(v, ground), _split(x, ground), color=GROUND_COLOR, label="ground mode")
-        ax.legend(loc="lower right", fontsize=8)
+        ax.legend(loc="lower right", fontsize=10)
     else:
         ax.plot(v, x, color="k")
     ax.set_xlabel(vlabel)
@@ -90,7 +90,7 @@ def one_dof_figure(trajectories):
     matplotlib.figure.Figure
     """
     n = len(trajectories)
-    fig, axes = plt.subplots(2, n, figsize=(4.2 * n, 7.0), squeeze=False)
+    fig, axes = plt.subplots(2, n, figsize=(3.4 * n, 6.4), squeeze=False)
     for col, traj in enumerate(trajectories):
         letter = "abcdefgh"[col]
         s = traj.system
@@ -113,7 +113,7 @@ def two_dof_figure(traj):
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.8))
+    fig, axes = plt.subplots(1, 2, figsize=(6.8, 3.2))
     phase_plane(axes[0], traj, mass=0, title="(a) body phase plane ($M_1$)")
     phase_plane(axes[1], traj, mass=1, title="(b) foot phase plane ($M_2$)")
     fig.tight_layout()
@@ -147,10 +147,10 @@ def equilibrium_circle_figure(traj):
         (0.0, -delta),
         xytext=(8, -14),
         textcoords="offset points",
-        fontsize=8,
+        fontsize=10,
     )
     ax.annotate(
-        "ground contact $x = 0$", (0.0, 0.0), xytext=(8, 4), textcoords="offset points", fontsize=8
+        "ground contact $x = 0$", (0.0, 0.0), xytext=(8, 4), textcoords="offset points", fontsize=10
     )
     ax.set_aspect("equal", adjustable="datalim")
     fig.tight_layout()
@@ -171,7 +171,7 @@ def body_phase_planes(runs, titles):
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = plt.subplots(1, len(runs), figsize=(4.0 * len(runs), 3.8), squeeze=False)
+    fig, axes = plt.subplots(1, len(runs), figsize=(2.3 * len(runs), 2.9), squeeze=False)
     for ax, traj, title in zip(axes[0], runs, titles, strict=True):
         phase_plane(ax, traj, mass=0, title=title)
     fig.tight_layout()
@@ -195,10 +195,10 @@ def sections_figure(sections, titles):
     n = len(sections)
     cols = 3
     rows = (n + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(4.0 * cols, 3.4 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(2.3 * cols, 2.3 * rows), squeeze=False)
     for ax, pts, title in zip(axes.flat, sections.values(), titles, strict=False):
         ax.plot(pts[:, 2], pts[:, 0], ".", ms=2.5, color="k")
-        ax.set_title(title, fontsize=9)
+        ax.set_title(title, fontsize=10)
         ax.locator_params(axis="x", nbins=4)
         ax.ticklabel_format(axis="both", style="sci", scilimits=(-3, 4), useOffset=True)
         ax.set_xlabel("$v_1$ at touchdown [m/s]")

@@ -132,7 +132,7 @@ def systems_figure():
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = plt.subplots(1, 3, figsize=(9.0, 4.0))
+    fig, axes = plt.subplots(1, 3, figsize=(6.8, 3.4))
     ax = axes[0]
     _ground(ax, -0.55, 0.55, 0.0)
     _spring(ax, 0.0, 0.0, 0.62, "$K_2$")

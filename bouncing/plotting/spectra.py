@@ -32,7 +32,7 @@ def waveform_figure(traj, setting, seconds=10.24):
     """
     every = int(round(setting.sample_dt / traj.dt))
     sig = setting.signal_for(traj.system.dof)
-    fig, axes = plt.subplots(2, 1, figsize=(9.0, 4.5), sharex=True)
+    fig, axes = plt.subplots(2, 1, figsize=(6.8, 3.8), sharex=True)
     for ax, mode, color in ((axes[0], "flight", FLIGHT_COLOR), (axes[1], "ground", GROUND_COLOR)):
         rec = separate(traj, mode, sig, every=every)
         n = min(rec.size, int(round(seconds / setting.sample_dt)))
@@ -43,14 +43,17 @@ def waveform_figure(traj, setting, seconds=10.24):
     return fig
 
 
-def spectra_figure(spectra, fmax=15.0, title=None):
-    """Amplitude spectra of several modes, with the most dominant frequency marked.
+def spectra_figure(spectra, thesis=None, fmax=15.0, title=None):
+    """Amplitude spectra of several modes, with the thesis's peaks beside this book's.
 
     Parameters
     ----------
     spectra : mapping of str to ModeSpectrum
         Mode name ("flight", "ground" or "total") to its spectrum, e.g. from
         :func:`bouncing.dominant.table_spectra`.
+    thesis : mapping of str to sequence of float, optional
+        Mode name to the frequencies (Hz) the thesis lists: drawn as open
+        triangles above the spectrum, this book's nearest peaks as dots.
     fmax : float, optional
         Highest frequency shown in Hz.
     title : str, optional
@@ -61,23 +64,32 @@ def spectra_figure(spectra, fmax=15.0, title=None):
     matplotlib.figure.Figure
     """
     colors = {"flight": FLIGHT_COLOR, "ground": GROUND_COLOR, "total": "k"}
-    fig, axes = plt.subplots(len(spectra), 1, figsize=(9.0, 2.3 * len(spectra)), squeeze=False)
+    n = len(spectra)
+    fig, axes = plt.subplots(n, 1, figsize=(6.8, 1.9 * n + 0.5), squeeze=False, sharex=True)
     for ax, (mode, s) in zip(axes[:, 0], spectra.items(), strict=True):
         keep = s.freqs <= fmax
-        ax.plot(s.freqs[keep], s.amplitude[keep], color=colors[mode], lw=0.8)
-        ax.axvline(s.most, color="0.4", ls=":", lw=0.8)
-        ax.annotate(
-            f"{s.most:.4f} Hz",
-            (s.most, ax.get_ylim()[1]),
-            xytext=(4, -12),
-            textcoords="offset points",
-            fontsize=8,
-        )
-        ax.set_ylabel(f"{mode} amplitude [m]")
-    axes[-1, 0].set_xlabel("frequency [Hz]")
+        ax.plot(s.freqs[keep], s.amplitude[keep], color=colors[mode], lw=0.9)
+        top = float(np.max(s.amplitude[keep]))
+        ax.set_ylim(0.0, 1.25 * top)
+        ax.axvline(s.most, color="0.4", ls=":", lw=0.9)
+        ax.annotate(f"{s.most:.4f} Hz", (s.most, 0.8 * top), xytext=(5, 0),
+                    textcoords="offset points", fontsize=9.5)  # fmt: skip
+        if thesis and mode in thesis:
+            listed = np.asarray(thesis[mode], dtype=float)
+            ax.plot(listed, np.full(listed.size, 1.13 * top), "v", mfc="none", mec="#ff7f0e",
+                    ms=6, ls="none", label="frequencies the thesis lists")  # fmt: skip
+            idx = [int(np.argmin(np.abs(s.freqs - f))) for f in s.top]
+            ax.plot(s.freqs[idx], s.amplitude[idx], "o", color="k", ms=3.5, ls="none",
+                    label="this book's peaks")  # fmt: skip
+        ax.set_ylabel(f"{mode} [m]")
+    if thesis:
+        fig.legend(*axes[0, 0].get_legend_handles_labels(), loc="upper center", ncols=2,
+                   frameon=False, bbox_to_anchor=(0.5, 1.0))  # fmt: skip
+    axes[-1, 0].set_xlabel("frequency [Hz]; dotted: most dominant frequency")
+    axes[-1, 0].set_xlim(0.0, fmax)
     if title:
         axes[0, 0].set_title(title)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.93 if thesis else 1.0))
     return fig
 
 
@@ -96,7 +108,7 @@ def period_diagram_figure(traj, seconds=14.0):
     matplotlib.figure.Figure
     """
     t, mode = period_diagram(traj)
-    fig, ax = plt.subplots(figsize=(9.0, 1.8))
+    fig, ax = plt.subplots(figsize=(6.8, 1.7))
     ax.step(t, mode, where="post", color="k", lw=0.8)
     ax.set_xlim(0.0, seconds)
     ax.set_yticks([0, 1], ["ground", "flight"])
@@ -133,5 +145,5 @@ def loglog_convergence(ax, dts, errors, label, order_ref=None):
         ax.loglog(dts, ref, "k:", lw=0.8, label=f"slope {order_ref}")
     ax.set_xlabel("time step dt [s]")
     ax.set_ylabel("error [s]")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=10)
     return slope

@@ -25,7 +25,14 @@ def style():
             "savefig.dpi": 100,
             "axes.grid": True,
             "grid.alpha": 0.3,
-            "font.size": 10,
+            # figures are drawn at about the width they are shown (6.8 in at
+            # 100 dpi in a 680 px column), so 10 pt text is ~14 px on screen
+            "font.size": 10.5,
+            "axes.titlesize": 11,
+            "axes.labelsize": 10.5,
+            "legend.fontsize": 10,
+            "xtick.labelsize": 10,
+            "ytick.labelsize": 10,
             "lines.linewidth": 0.8,
         }
     )

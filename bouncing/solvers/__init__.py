@@ -1,11 +1,11 @@
 """Time integrators of the bouncing systems, behind one registry.
 
-``SOLVERS`` maps a method name to a :class:`~bouncing.solvers.registry.Solver`: ``"rk4"`` (the thesis's
-fixed-step method, :mod:`.rk4`) and ``"exact"`` (closed-form modes with
-switches to machine precision, :mod:`.exact`). :func:`~bouncing.solvers.drop.simulate` and
-:func:`~bouncing.solvers.drop.integrate` run any of them; :mod:`.reference` holds the
-``solve_ivp`` baseline used for cross-checks and benchmarks.
-"""
+``SOLVERS`` maps a method name to a :class:`~bouncing.solvers.registry.Solver`:
+``"rk4"`` (the thesis's fixed-step method, :mod:`.rk4`) and ``"exact"`` (closed-form
+modes with switches to machine precision, :mod:`.exact`).
+:func:`~bouncing.solvers.drop.simulate` and :func:`~bouncing.solvers.drop.integrate` run
+any of them; :mod:`.reference` holds the ``solve_ivp`` baseline used for cross-checks
+and benchmarks."""
 
 from . import exact, rk4  # noqa: F401  (importing them registers the solvers)
 from .drop import integrate, simulate

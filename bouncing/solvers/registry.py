@@ -1,9 +1,8 @@
 """One registry from a method name to its solver.
 
-:func:`~bouncing.solvers.drop.simulate`, :func:`~bouncing.solvers.drop.integrate`, the sweeps and the
-Lyapunov estimates all look a method up here, so a method name means the
-same integrator everywhere and an unknown name gives the same error.
-"""
+:func:`~bouncing.solvers.drop.simulate`, :func:`~bouncing.solvers.drop.integrate`, the
+sweeps and the Lyapunov estimates all look a method up here, so a method name means the
+same integrator everywhere and an unknown name gives the same error."""
 
 from __future__ import annotations
 

@@ -10,7 +10,7 @@ x2). Switch times are found by scanning the closed form on a fine grid and
 bisecting to machine precision. No double crossing is missed: between two
 scan points where e keeps its sign, e cannot reach zero when the scan
 points lie farther from zero than ``a_max * delta**2 / 8``, with ``a_max`` a
-bound on |e''| over the interval taken from the closed form; otherwise the
+bound on ``|e''|`` over the interval taken from the closed form; otherwise the
 segment is refined. (The undamped two-DOF system's compiled path has its
 own safe-step search in ``_exact_kernels``; the tests show both find the
 same switches.)

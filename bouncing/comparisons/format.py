@@ -1,0 +1,88 @@
+"""How the book writes a comparison's numbers and symbols: values at the
+thesis's printed digits, rounded as the thesis rounds (half up), counts as
+integers, and the thesis's symbols as math."""
+
+from __future__ import annotations
+
+import math
+import re
+from decimal import ROUND_HALF_UP, Decimal
+
+__all__ = ["printed_decimals", "as_printed", "math_text"]
+
+
+def printed_decimals(value, printed=None) -> int:
+    """Decimals the thesis prints a value with.
+
+    Parameters
+    ----------
+    value : float or int
+        The value as transcribed (its shortest repr keeps the printed digits,
+        but for trailing zeros).
+    printed : str, optional
+        The value exactly as printed, where the transcription records it.
+
+    Returns
+    -------
+    int
+        Number of digits after the decimal point (0 for integers).
+    """
+    text = printed if printed else repr(value)
+    text = text.strip().split()[0]
+    if "e" in text.lower() or isinstance(value, bool):
+        return 4
+    if isinstance(value, int) or (isinstance(value, float) and value.is_integer()):
+        if not printed:
+            return 0  # the transcription stores printed integers as floats too
+    if "." not in text:
+        return 0
+    return len(text.split(".")[1].rstrip(")"))
+
+
+def as_printed(value, decimals: int) -> str:
+    """A number written with ``decimals`` digits, rounded half up as the thesis does.
+
+    Parameters
+    ----------
+    value : float or int
+        The number.
+    decimals : int
+        Digits after the decimal point.
+
+    Returns
+    -------
+    str
+        E.g. ``as_printed(0.78125, 4) == "0.7813"`` (round-half-even would give 0.7812).
+    """
+    if isinstance(value, float) and not math.isfinite(value):
+        return "—"
+    q = Decimal(1).scaleb(-decimals)
+    return str(Decimal(repr(value)).quantize(q, rounding=ROUND_HALF_UP))
+
+
+_SYMBOLS = [
+    (re.compile(r"\bOmega_(df|dg|st|sf|sg|g)(\d*)\b"), lambda m: rf"$\Omega_{{{m[1]}{m[2]}}}$"),
+    (re.compile(r"\bomega_(a1|a2|b|c|n)\b"), lambda m: rf"$\omega_{{{m[1]}}}$"),
+    (re.compile(r"\bdelta_st\b"), lambda m: r"$\delta_{st}$"),
+    (re.compile(r"\bt_st\b"), lambda m: r"$t_{st}$"),
+    (re.compile(r"\bC_cr\b"), lambda m: r"$C_{cr}$"),
+    (re.compile(r"\b([KMC])([12])\b"), lambda m: rf"${m[1]}_{m[2]}$"),
+]
+
+
+def math_text(text: str) -> str:
+    """The thesis's symbols in ``text`` written as MyST math.
+
+    Parameters
+    ----------
+    text : str
+        Plain text, e.g. ``"Omega_dg2 ~= omega_c (K2 = 570 N/m)"``.
+
+    Returns
+    -------
+    str
+        E.g. ``"$\\Omega_{dg2}$ ≈ $\\omega_{c}$ ($K_2$ = 570 N/m)"``.
+    """
+    for pattern, repl in _SYMBOLS:
+        text = pattern.sub(repl, text)
+    return text.replace("~=", "≈")
