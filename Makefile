@@ -56,7 +56,8 @@ lint: venv
 notebooks: venv
 	$(BIN)/jupyter nbconvert --to notebook --execute --inplace \
 	  --ExecutePreprocessor.timeout=900 --ExecutePreprocessor.kernel_name=python3 \
-	  --ExecutePreprocessor.record_timing=False $(NOTEBOOKS)
+	  --ExecutePreprocessor.record_timing=False \
+	  $(NOTEBOOKS)
 
 lab: venv
 	$(BIN)/jupyter lab book/

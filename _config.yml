@@ -70,6 +70,9 @@ sphinx:
     # text/markdown outputs (the comparison tables) are parsed as MyST, so they
     # can be numbered {list-table}s
     nb_render_markdown_format: myst
+    # the explorer's sliders live only in a running notebook; the static site
+    # loads no widget scripts (and nothing from a CDN)
+    nb_ipywidgets_js: {}
     bibtex_reference_style: author_year
     bibtex_default_style: plain
     html_show_copyright: false

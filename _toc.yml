@@ -9,6 +9,7 @@ parts:
       - file: book/chapter3
       - file: book/damping_study
       - file: book/beyond
+      - file: book/explorer
   - caption: Appendices
     chapters:
       - file: book/appendix_a
@@ -16,6 +17,7 @@ parts:
   - caption: About this book
     chapters:
       - file: book/summary
+      - file: book/thesis_index
       - file: book/rerun
       - file: book/api/index
         sections:
@@ -27,5 +29,6 @@ parts:
           - file: book/api/lyapunov
           - file: book/api/comparisons
           - file: book/api/plotting
+          - file: book/api/chapters
       - file: book/exec_stats
       - file: book/references

@@ -8,6 +8,7 @@ import math
 import sys
 
 import numpy as np
+from tqdm import tqdm
 
 from . import (
     chapters,  # noqa: F401  (importing the chapters fills the comparison registry)
@@ -58,7 +59,7 @@ def parse_range(text: str) -> np.ndarray:
 
 
 def text_progress(stream=sys.stderr):
-    """A progress callback drawing a one-line bar on ``stream``.
+    """A progress callback drawing a tqdm bar (count, rate and ETA) on ``stream``.
 
     Parameters
     ----------
@@ -68,16 +69,17 @@ def text_progress(stream=sys.stderr):
     Returns
     -------
     callable
-        ``report(done, total)``.
+        ``report(done, total)``; the bar closes when ``done == total``.
     """
+    bar = None
 
     def report(done, total):
-        width = 40
-        filled = int(width * done / total)
-        stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} drops")
-        if done == total:
-            stream.write("\n")
-        stream.flush()
+        nonlocal bar
+        if bar is None:
+            bar = tqdm(total=total, unit="drop", file=stream, dynamic_ncols=True)
+        bar.update(done - bar.n)
+        if done >= total:
+            bar.close()
 
     return report
 

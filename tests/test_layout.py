@@ -21,7 +21,7 @@ LAYERS = [
     {"dominant", "relationships"},
     {"comparisons", "plotting"},
     {"chapters"},
-    {"cli", "__init__", "__main__"},
+    {"cli", "explorer", "__init__", "__main__"},
 ]
 
 

@@ -16,8 +16,10 @@ from . import (  # noqa: I001  (book order, not alphabetical: it is the registra
     chapter3_relationships,
     damping_study,
     beyond,
+    beyond_tables,
     appendix_a,
     appendix_b,
+    thesis_index,
 )
 
 __all__ = [
@@ -29,6 +31,8 @@ __all__ = [
     "chapter3_relationships",
     "damping_study",
     "beyond",
+    "beyond_tables",
     "appendix_a",
     "appendix_b",
+    "thesis_index",
 ]

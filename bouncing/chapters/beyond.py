@@ -188,7 +188,7 @@ def exponent_map():
     return lyapunov_exponents(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, K2=k2)
 
 
-#: The thesis's criteria tested over the sweeps: the two measures of
+#: The thesis's criteria tested over the sweeps, the two measures of
 #: Figures 3.2-3.4 (high = chaotic) and the relationships of Section 3.6
 #: (holding = chaotic), alone and either of the two.
 CRITERIA = ("sum of standard deviations", "area", "relationship 1", "relationship 2",
@@ -290,7 +290,7 @@ def map_summary() -> dict:
     -------
     dict
         ``n``, ``counts`` per label, ``chaotic_within_20pct`` and
-        ``chaotic_median_change`` (|exponent(T) - exponent(T/2)| / exponent(T)),
+        ``chaotic_median_change`` (``|exponent(T) - exponent(T/2)| / exponent(T)``),
         and the ``labels`` array.
     """
     m = exponent_map()

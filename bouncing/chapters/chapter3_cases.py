@@ -49,7 +49,7 @@ def case_title(case: dict) -> str:
     str
         E.g. "K2 = 570 N/m, h = 0.2 m (3.3.1)".
     """
-    return f"K2 = {case['K2']:g} N/m, h = {case['h']} m ({case['section']})"
+    return f"$K_2$ = {case['K2']:g} N/m, h = {case['h']} m ({case['section']})"
 
 
 def _thesis_peaks(table):

@@ -17,7 +17,7 @@ _NAMES = {
     "b": "system b, natural frequency",
     "c": "system c, natural frequency",
 }
-#: printed to 4 decimals: half a unit of the last digit
+#: printed to 4 decimals, half a unit of the last digit
 TOLERANCE_HZ = 5e-5
 
 
@@ -72,5 +72,5 @@ def _pivot_column(c) -> str:
     return c.key.rsplit(".", 1)[1]
 
 
-#: Grid of the natural-frequency comparisons: one row per case, one column per frequency.
+#: Grid of the natural-frequency comparisons, one row per case, one column per frequency.
 PIVOT = (_pivot_row, _pivot_column)

@@ -25,12 +25,21 @@ def _verification_note(row) -> str:
         f"omega_c - Omega_g/2 = {row['omega_c'] - row['Omega_g'] / 2:+.4f} Hz"
     )
     if row["relationship_1"] != row["thesis_relationship_1"]:
+        # the thesis states no threshold for '~='; which thresholds fit its verdicts?
         s1860 = case_symbols(1860.0, 0.5)
-        note += (
-            f"; the thesis accepts |omega_c - Omega_dg2| = "
-            f"{abs(s1860['omega_c'] - s1860['Omega_dg2']):.4f} Hz at 1860 N/m as '~=', so no "
-            "single threshold gives both of its verdicts: an inconsistency in the thesis"
-        )
+        accepted = abs(s1860["omega_c"] - s1860["Omega_dg2"]) / BIN_HZ
+        rejected = abs(row["Omega_dg"] - row["omega_c"]) / BIN_HZ
+        if accepted < rejected:
+            note += (
+                f"; the thesis accepts {accepted:.2f} bins as '~=' at 1860 N/m and rejects "
+                f"{rejected:.2f} bins here: any threshold between the two gives both of its "
+                f"verdicts, this book's fixed {APPROX_BINS}-bin band does not"
+            )
+        else:
+            note += (
+                f"; the thesis accepts {accepted:.2f} bins as '~=' at 1860 N/m but rejects "
+                f"{rejected:.2f} bins here: no single threshold gives both verdicts"
+            )
     return note
 
 

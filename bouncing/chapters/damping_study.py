@@ -27,15 +27,15 @@ __all__ = [
     "comparisons",
 ]
 
-#: Length of each damped run in s: long enough for the lightest damping of
-#: the sweep (10 N s/m) to come to rest; C_cr does not change at 28 s.
+#: Length of each damped run in s; C_cr does not change at 28 s. The lightest
+#: dampings of the sweep (5 and 10 N s/m) have not come to rest by its end.
 DURATION = 30.0
 #: Search bracket for C_cr in N s/m (its top is well inside RK4's stability
 #: limit at 1 ms for these springs).
 BRACKET = (0.0, 1500.0)
 #: Bisection tolerance for C_cr in N s/m.
 TOLERANCE = 0.1
-#: Relative tolerance for comparing C_cr with Table 4.1: the thesis states no
+#: Relative tolerance for comparing C_cr with Table 4.1, the thesis states no
 #: search resolution; its values carry two or three significant figures.
 RELATIVE_TOLERANCE = 0.05
 #: A bounce whose foot clearance stays below this (m) is counted separately
@@ -179,7 +179,8 @@ def _ccr_note(row, law) -> str:
     if book is not None and abs(book - row["thesis"]) > RELATIVE_TOLERANCE * row["thesis"]:
         return (
             f"{monotone}; the threshold does not move with a 0.1 ms step or a doubled run "
-            "(tested), so the gap is the thesis's: it states no search resolution"
+            "(tested for K2 = 570 N/m); the thesis states no search resolution, so the gap "
+            "may be its resolution or a difference in the models"
         )
     return monotone
 
@@ -286,7 +287,7 @@ def comparisons() -> list[Comparison]:
 def step_error(dts, K2=1860.0, C2=25.0, h=0.5, duration=3.0, reference=1e-6) -> dict:
     """RK4's displacement error with a foot damper, per time step.
 
-    With damping the ground force jumps at touchdown (from 0 to C2 |v2|), so
+    With damping the ground force jumps at touchdown (from 0 to ``C2 |v2|``), so
     a step that straddles it is only first-order accurate.
 
     Parameters

@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+from .format import math_text
 from .record import STATUSES
 from .registry import collect, section, sections
-from .tables import ComparisonTable, md_cell
+from .tables import ComparisonTable, NumberedTable, Table, display_value
 
 __all__ = ["SummaryPage", "summary", "table"]
 
@@ -48,35 +49,37 @@ class SummaryPage:
     __repr__ = __str__
 
     def _repr_markdown_(self):
-        out = []
+        head = ["section", "comparisons", "reproduced", "differ", "shown in"]
+        rows, differ, details = [], [], []
         for name, t in self.groups:
             sec = section(name)
-            doc, label, title = sec.page, sec.label, sec.title
-            out += [
-                f"## {title}",
-                "",
-                f"{t.summary()}. Computed in {{doc}}`{doc}`, table {{numref}}`{label}`.",
-                "",
-                f"```{{list-table}} {title}: every comparison",
-                f":name: summary-{name.replace('_', '-')}",
-                ":header-rows: 1",
-                ":class: comparison",
-                ":widths: 28 22 12 12 10 16",
-                "",
-                "* - quantity\n  - where\n  - thesis\n  - this book\n  - status\n  - explanation",
-            ]
-            for c, row in zip(t.comparisons, t.rows(), strict=True):
-                _, where, quantity, thesis_v, book_v, unit, _, status = row
-                unit = f" {unit}" if unit else ""
-                link = f"{{ref}}`{md_cell(where)} <{label}>`"
-                cells = [
-                    md_cell(quantity), link, f"{thesis_v}{unit}",
-                    f"{book_v}{unit}" if c.book is not None else book_v,
-                    f"**{status}**", md_cell(c.note) or "\u2014",
-                ]  # fmt: skip
-                out.append("* - " + "\n  - ".join(cells))
-            out += ["```", ""]
-        return "\n".join(out) + "\n"
+            n = t.counts()
+            link = f"{{ref}}`{sec.title} <{sec.label}>`"
+            rows.append([sec.title, len(t.comparisons), n["reproduced"], n["differs"], link])
+            for c in t.comparisons:
+                if c.status == "differs":
+                    differ.append([
+                        math_text(c.quantity), c.where,
+                        f"{display_value(c, c.thesis)} / {display_value(c, c.book)}",
+                        math_text(c.note) or "\u2014",
+                    ])  # fmt: skip
+            detail = NumberedTable(t, f"summary-{name.replace('_', '-')}", f"{sec.title}")
+            details.append(
+                f":::::{{dropdown}} {sec.title}: every comparison\n{detail._repr_markdown_()}:::::"
+            )
+        out = [
+            Table(head, rows, "Comparisons per section", "summary-counts").markdown(),
+            "## Every difference, with its reason",
+            Table(
+                ["quantity", "where", "thesis / this book", "reason"],
+                differ,
+                "The comparisons that differ",
+                "summary-differences",
+            ).markdown(),  # fmt: skip
+            "## Every comparison, by section",
+            *details,
+        ]
+        return "\n\n".join(out) + "\n"
 
 
 def summary() -> SummaryPage:

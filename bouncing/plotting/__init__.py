@@ -6,14 +6,23 @@ from .chaos import convergence_figure, exponent_map_figure, sweep_exponent_figur
 from .measures import height_map_figure, measure_figure, tradeoff_figure
 from .phase import (
     body_phase_planes,
+    energy_error_figure,
     equilibrium_circle_figure,
+    modes_legend,
     one_dof_figure,
     phase_plane,
     sections_figure,
+    separation_figure,
     two_dof_figure,
 )
 from .schematics import one_dof_schematic, systems_figure, two_dof_schematic
-from .spectra import loglog_convergence, period_diagram_figure, spectra_figure, waveform_figure
+from .spectra import (
+    convergence_lines_figure,
+    loglog_convergence,
+    period_diagram_figure,
+    spectra_figure,
+    waveform_figure,
+)
 from .style import FLIGHT_COLOR, GROUND_COLOR, LABEL_COLORS, style
 
 __all__ = [
@@ -26,11 +35,15 @@ __all__ = [
     "two_dof_figure",
     "equilibrium_circle_figure",
     "body_phase_planes",
+    "modes_legend",
     "sections_figure",
+    "separation_figure",
+    "energy_error_figure",
     "waveform_figure",
     "spectra_figure",
     "period_diagram_figure",
     "loglog_convergence",
+    "convergence_lines_figure",
     "measure_figure",
     "height_map_figure",
     "tradeoff_figure",

@@ -6,6 +6,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.colors import LogNorm
+from matplotlib.ticker import FixedLocator, NullFormatter, ScalarFormatter
 
 __all__ = ["measure_figure", "height_map_figure", "tradeoff_figure"]
 
@@ -26,9 +27,9 @@ def measure_figure(result, high=(), low=()):
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = plt.subplots(2, 1, figsize=(6.8, 5.4), sharex=True)
+    fig, axes = plt.subplots(2, 1, figsize=(6.8, 5.6), sharex=True)
     for ax, values, label in (
-        (axes[0], result.sum_std, "(a) sum of standard deviations [m]"),
+        (axes[0], result.sum_std, "(a) sum of std. dev. [m]"),
         (axes[1], result.area, "(b) area [m$^2$/s]"),
     ):
         ax.plot(result.K2, values, color="k", lw=0.6)
@@ -38,17 +39,15 @@ def measure_figure(result, high=(), low=()):
         ):
             idx = [int(np.argmin(np.abs(result.K2 - k))) for k in ks]
             if idx:
-                ax.plot(
-                    result.K2[idx], values[idx], marker, color=color, ms=6, ls="none", label=text
-                )
+                ax.plot(result.K2[idx], values[idx], marker, color=color, mec="k", ms=7,
+                        ls="none", label=text)  # fmt: skip
         ax.set_ylabel(label)
-        ax.legend(fontsize=10, loc="upper left")
+        ax.set_ylim(0.0, 1.08 * float(np.max(values)))
     axes[1].set_xlabel("foot stiffness $K_2$ [N/m]")
-    axes[0].set_title(
-        f"h = {result.h} m, $v_1$ band {result.band[0]:g} to {result.band[1]:g} m/s, "
-        f"{result.duration:g} s per drop"
-    )
-    fig.tight_layout()
+    # the legend sits above the plots: inside, it would hide the peaks it marks
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="upper center", ncols=2,
+               frameon=False, bbox_to_anchor=(0.5, 1.0))  # fmt: skip
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.94))
     return fig
 
 
@@ -105,26 +104,41 @@ def height_map_figure(heights, K2, grid, high=(), low=(), thesis_heights=(0.2, 0
 
 
 def tradeoff_figure(results):
-    """Bounce count and settling time against foot damping, one line per law.
+    """Bounce count and time to rest against foot damping, for each contact law.
 
     Parameters
     ----------
     results : mapping of str to mapping
         Contact law to arrays ``C2`` (N s/m), ``bounces``, ``visible`` (bounce
-        counts) and ``settling`` (s) of one length.
+        counts) and ``settling`` (s, NaN when the run ends first) of one length.
 
     Returns
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = plt.subplots(2, 1, figsize=(6.8, 5.0), sharex=True)
-    for law, r in results.items():
-        axes[0].step(r["C2"], r["bounces"], where="mid", label=f"{law}: every lift-off")
-        axes[0].step(r["C2"], r["visible"], where="mid", ls=":", label=f"{law}: foot clears 1 mm")
-        axes[1].plot(r["C2"], r["settling"], label=law)
+    fig, axes = plt.subplots(2, 1, figsize=(6.8, 5.4), sharex=True)
+    styles = {"linear": {"color": "k"}, "no-tension": {"color": "#ff7f0e"}}
+    for i, (law, r) in enumerate(results.items()):
+        st = styles.get(law, {"color": f"C{i}"})
+        # where the laws give the same counts the markers sit on the first law's lines
+        if i == 0:
+            axes[0].step(
+                r["C2"], r["bounces"], where="mid", lw=1.4, label=f"{law}: every lift-off", **st
+            )
+            axes[0].step(r["C2"], r["visible"], where="mid", lw=1.4, ls="--",
+                         label=f"{law}: foot clears 1 mm", **st)  # fmt: skip
+        else:
+            axes[0].plot(
+                r["C2"], r["bounces"], "o", mfc="none", ms=5, label=f"{law}: every lift-off", **st
+            )
+            axes[0].plot(r["C2"], r["visible"], "x", ms=5, label=f"{law}: foot clears 1 mm", **st)
+        axes[1].plot(r["C2"], r["settling"], lw=1.4, ls="-" if i == 0 else "--", label=law, **st)
     axes[0].set_ylabel("bounces")
-    axes[0].set_yscale("symlog", linthresh=10)
-    axes[0].legend(fontsize=10)
+    axes[0].set_yscale("symlog", linthresh=1.0, linscale=0.5)  # keeps zero bounces on the axis
+    axes[0].yaxis.set_major_locator(FixedLocator([0, 1, 2, 5, 10, 20, 50, 100]))
+    axes[0].yaxis.set_major_formatter(ScalarFormatter())
+    axes[0].yaxis.set_minor_formatter(NullFormatter())
+    axes[0].legend(fontsize=9.5, ncols=2)
     axes[1].set_ylabel("time to rest [s]")
     axes[1].set_xlabel("foot damping $C_2$ [N s/m]")
     axes[1].legend(fontsize=10)

@@ -14,7 +14,10 @@ __all__ = [
     "two_dof_figure",
     "equilibrium_circle_figure",
     "body_phase_planes",
+    "modes_legend",
     "sections_figure",
+    "separation_figure",
+    "energy_error_figure",
 ]
 
 
@@ -26,7 +29,7 @@ def _split(values, mask):
     return np.where(keep, values, np.nan)
 
 
-def phase_plane(ax, traj, mass=0, velocity_scale=None, label_modes=True, title=None):
+def phase_plane(ax, traj, mass=0, velocity_scale=None, label_modes=True, title=None, legend=True):
     """Draw the phase plane of one mass of ``traj`` on ``ax``.
 
     Parameters
@@ -44,6 +47,9 @@ def phase_plane(ax, traj, mass=0, velocity_scale=None, label_modes=True, title=N
         Colour flight and ground mode differently and add a legend.
     title : str, optional
         The panel's title.
+    legend : bool, optional
+        Add the modes' legend to this panel (figures with several panels
+        put one legend above them instead, see :func:`modes_legend`).
 
     Returns
     -------
@@ -64,7 +70,8 @@ def phase_plane(ax, traj, mass=0, velocity_scale=None, label_modes=True, title=N
         ground = traj.contact
         ax.plot(_split(v, ~ground), _split(x, ~ground), color=FLIGHT_COLOR, label="flight mode")
         ax.plot(_split(v, ground), _split(x, ground), color=GROUND_COLOR, label="ground mode")
-        ax.legend(loc="lower right", fontsize=10)
+        if legend:
+            ax.legend(loc="best", fontsize=9.5, framealpha=0.85)
     else:
         ax.plot(v, x, color="k")
     ax.set_xlabel(vlabel)
@@ -72,6 +79,26 @@ def phase_plane(ax, traj, mass=0, velocity_scale=None, label_modes=True, title=N
     if title:
         ax.set_title(title)
     return ax
+
+
+def modes_legend(fig, ax):
+    """One legend of the flight and ground modes above all panels of a figure.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    ax : matplotlib.axes.Axes
+        A panel drawn by :func:`phase_plane` with ``label_modes=True``.
+
+    Returns
+    -------
+    float
+        The top of the area left for the panels (for ``tight_layout``'s ``rect``).
+    """
+    fig.legend(*ax.get_legend_handles_labels(), loc="upper center", ncols=2, frameon=False,
+               bbox_to_anchor=(0.5, 1.0))  # fmt: skip
+    return 1.0 - 0.3 / fig.get_figheight()
 
 
 def one_dof_figure(trajectories):
@@ -94,10 +121,10 @@ def one_dof_figure(trajectories):
     for col, traj in enumerate(trajectories):
         letter = "abcdefgh"[col]
         s = traj.system
-        phase_plane(axes[0, col], traj, title=f"({letter}) K = {s.K:g} N/m")
-        phase_plane(axes[1, col], traj, velocity_scale=s.omega_n, label_modes=True)
+        phase_plane(axes[0, col], traj, title=f"({letter}) K = {s.K:g} N/m", legend=False)
+        phase_plane(axes[1, col], traj, velocity_scale=s.omega_n, legend=False)
         axes[1, col].set_aspect("equal", adjustable="datalim")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, modes_legend(fig, axes[0, 0])))
     return fig
 
 
@@ -113,10 +140,10 @@ def two_dof_figure(traj):
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = plt.subplots(1, 2, figsize=(6.8, 3.2))
-    phase_plane(axes[0], traj, mass=0, title="(a) body phase plane ($M_1$)")
-    phase_plane(axes[1], traj, mass=1, title="(b) foot phase plane ($M_2$)")
-    fig.tight_layout()
+    fig, axes = plt.subplots(1, 2, figsize=(6.8, 3.4))
+    phase_plane(axes[0], traj, mass=0, title="(a) body phase plane ($M_1$)", legend=False)
+    phase_plane(axes[1], traj, mass=1, title="(b) foot phase plane ($M_2$)", legend=False)
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, modes_legend(fig, axes[0])))
     return fig
 
 
@@ -173,8 +200,8 @@ def body_phase_planes(runs, titles):
     """
     fig, axes = plt.subplots(1, len(runs), figsize=(2.3 * len(runs), 2.9), squeeze=False)
     for ax, traj, title in zip(axes[0], runs, titles, strict=True):
-        phase_plane(ax, traj, mass=0, title=title)
-    fig.tight_layout()
+        phase_plane(ax, traj, mass=0, title=title, legend=False)
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, modes_legend(fig, axes[0, 0])))
     return fig
 
 
@@ -193,17 +220,74 @@ def sections_figure(sections, titles):
     matplotlib.figure.Figure
     """
     n = len(sections)
-    cols = 3
+    cols = 2
     rows = (n + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(2.3 * cols, 2.3 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(6.8, 2.6 * rows), squeeze=False)
     for ax, pts, title in zip(axes.flat, sections.values(), titles, strict=False):
-        ax.plot(pts[:, 2], pts[:, 0], ".", ms=2.5, color="k")
-        ax.set_title(title, fontsize=10)
-        ax.locator_params(axis="x", nbins=4)
-        ax.ticklabel_format(axis="both", style="sci", scilimits=(-3, 4), useOffset=True)
-        ax.set_xlabel("$v_1$ at touchdown [m/s]")
-        ax.set_ylabel("$x_1$ at touchdown [m]")
+        # deviations from the section's mean, in mm and mm/s: the spread of a
+        # quasi-periodic section is small, and absolute values would need an
+        # offset text that collides with the axis label
+        v0, x0 = float(np.mean(pts[:, 2])), float(np.mean(pts[:, 0]))
+        ax.plot(1e3 * (pts[:, 2] - v0), 1e3 * (pts[:, 0] - x0), ".", ms=2.5, color="k")
+        ax.set_title(f"{title}\nmean $x_1$ = {1e3 * x0:.2f} mm, $v_1$ = {v0:.3f} m/s", fontsize=9.5)
+        ax.locator_params(axis="both", nbins=4)
+        ax.ticklabel_format(axis="both", useOffset=False, style="plain")
+        ax.set_xlabel("$v_1$ − mean [mm/s]")
+        ax.set_ylabel("$x_1$ − mean [mm]")
     for ax in list(axes.flat)[n:]:
         ax.set_visible(False)
+    fig.tight_layout()
+    return fig
+
+
+def separation_figure(pairs, thresholds=(1e-6, 1e-3)):
+    """Largest displacement difference between pairs of runs against time.
+
+    Parameters
+    ----------
+    pairs : sequence of dict
+        Per pair: ``pair`` (its name), ``t`` (s) and ``separation`` (m), as
+        :func:`bouncing.chapters.appendix_a.separation_times` returns them.
+    thresholds : sequence of float, optional
+        Differences (m) drawn as dotted lines.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, ax = plt.subplots(figsize=(6.8, 3.8))
+    # wide light lines under narrow dark ones: pairs that coincide stay visible
+    widths, styles = (3.2, 1.4, 1.0), ("-", "--", "-")
+    for i, row in enumerate(pairs):
+        ax.semilogy(row["t"], np.maximum(row["separation"], 1e-18), lw=widths[i % 3],
+                    ls=styles[i % 3], alpha=0.55 if i == 0 else 1.0, label=row["pair"])  # fmt: skip
+    for thr in thresholds:
+        ax.axhline(thr, color="0.5", ls=":", lw=0.8)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("largest displacement\ndifference [m]")
+    ax.legend(fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def energy_error_figure(runs):
+    """Relative energy error of undamped runs against time, one line per time step.
+
+    Parameters
+    ----------
+    runs : mapping of float to Trajectory
+        Time step (s) to an undamped run.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, ax = plt.subplots(figsize=(6.8, 3.8))
+    for dt, traj in runs.items():
+        e = traj.energy()
+        ax.semilogy(traj.t, np.maximum(np.abs(e - e[0]) / e[0], 1e-17), label=f"dt = {dt:g} s")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("|E - E(0)| / E(0)")
+    ax.legend(fontsize=9.5, ncols=2)
     fig.tight_layout()
     return fig

@@ -5,11 +5,18 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import NullFormatter
 
 from ..spectrum import period_diagram, separate
 from .style import FLIGHT_COLOR, GROUND_COLOR
 
-__all__ = ["waveform_figure", "spectra_figure", "period_diagram_figure", "loglog_convergence"]
+__all__ = [
+    "waveform_figure",
+    "spectra_figure",
+    "period_diagram_figure",
+    "loglog_convergence",
+    "convergence_lines_figure",
+]
 
 
 def waveform_figure(traj, setting, seconds=10.24):
@@ -143,7 +150,41 @@ def loglog_convergence(ax, dts, errors, label, order_ref=None):
     if order_ref is not None:
         ref = errors[-1] * (dts / dts[-1]) ** order_ref
         ax.loglog(dts, ref, "k:", lw=0.8, label=f"slope {order_ref}")
-    ax.set_xlabel("time step dt [s]")
+    # the steps themselves label the axis; minor-tick labels of a short log
+    # axis would overprint each other
+    ax.set_xticks(dts, labels=[f"{d * 1e3:g}" for d in dts])
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.yaxis.set_minor_formatter(NullFormatter())
+    ax.set_xlabel("time step dt [ms]")
     ax.set_ylabel("error [s]")
     ax.legend(fontsize=10)
     return slope
+
+
+def convergence_lines_figure(dts, errors, ylabel, order_ref=None):
+    """Errors against the time step on log-log axes, one line per case.
+
+    Parameters
+    ----------
+    dts : array_like
+        Time steps in s.
+    errors : mapping of str to array_like
+        Legend label to the errors at ``dts``.
+    ylabel : str
+        Label of the error axis.
+    order_ref : float, optional
+        Draw a reference line of this slope through the first case.
+
+    Returns
+    -------
+    tuple
+        ``(figure, slopes)``: the figure and the fitted slope per label.
+    """
+    fig, ax = plt.subplots(figsize=(6.8, 4.2))
+    slopes = {}
+    for i, (label, err) in enumerate(errors.items()):
+        ref = order_ref if i == 0 else None
+        slopes[label] = loglog_convergence(ax, dts, err, label, order_ref=ref)
+    ax.set_ylabel(ylabel)
+    fig.tight_layout()
+    return fig, slopes

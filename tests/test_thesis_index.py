@@ -1,0 +1,24 @@
+"""Tests of bouncing.chapters.thesis_index: every thesis figure and table has a rebuild."""
+
+from pathlib import Path
+
+from bouncing import thesis
+from bouncing.chapters import thesis_index
+
+BOOK = Path(__file__).resolve().parents[1] / "book"
+
+
+def test_every_thesis_figure_and_table_is_rebuilt():
+    """The pages' captions name every figure and table of the thesis."""
+    found = thesis_index.rebuilt(BOOK)
+    figures = {f["figure"] for f in thesis.values()["figures"]}
+    tables = {v["table"] for k, v in thesis.values().items() if k.startswith("table_")}
+    assert figures <= set(found["figures"]), sorted(figures - set(found["figures"]))
+    assert tables <= set(found["tables"]), sorted(tables - set(found["tables"]))
+
+
+def test_caption_numbers_expand_ranges():
+    """'Thesis Tables 3.2-3.4, 3.6 and 4.1' names five tables."""
+    got = thesis_index._numbers("Thesis Tables 3.2-3.4, 3.6 and 4.1: x")
+    assert got == ["3.2", "3.3", "3.4", "3.6", "4.1"]
+    assert thesis_index._numbers("Beyond the thesis: x") == []
