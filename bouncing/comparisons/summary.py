@@ -49,13 +49,13 @@ class SummaryPage:
     __repr__ = __str__
 
     def _repr_markdown_(self):
-        head = ["section", "comparisons", "reproduced", "differ", "shown in"]
+        head = ["section (linked to its table)", "comparisons", "reproduced", "differ"]
         rows, differ, details = [], [], []
         for name, t in self.groups:
             sec = section(name)
             n = t.counts()
             link = f"{{ref}}`{sec.title} <{sec.label}>`"
-            rows.append([sec.title, len(t.comparisons), n["reproduced"], n["differs"], link])
+            rows.append([link, len(t.comparisons), n["reproduced"], n["differs"]])
             for c in t.comparisons:
                 if c.status == "differs":
                     differ.append([

@@ -54,9 +54,12 @@ def exponent_map_figure(result, chaotic=(), repeated=()):
         _case_marks(ax, chaotic, repeated)
         ax.set_ylabel("dropping height h [m]")
         ax.set_title(title, fontsize=10, loc="left")
-    axes[0].legend(fontsize=10, loc="lower right")
     axes[1].set_xlabel("foot stiffness $K_2$ [N/m]")
-    fig.tight_layout()
+    if len(chaotic) or len(repeated):
+        # above the maps: inside, the legend would hide part of them
+        fig.legend(*axes[0].get_legend_handles_labels(), loc="upper center", ncols=2,
+                   frameon=False, bbox_to_anchor=(0.5, 1.0))  # fmt: skip
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.96 if (len(chaotic) or len(repeated)) else 1.0))
     return fig
 
 
