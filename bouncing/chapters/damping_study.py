@@ -272,8 +272,8 @@ def comparisons() -> list[Comparison]:
             note="the same quantity as Table 4.1's first row; "
             + _ccr_note(
                 {
-                    "K2": 570,
-                    "thesis": 20.0,
+                    "K2": ex["K2_N_per_m"],
+                    "thesis": float(ex["C2_threshold_N_s_per_m"]),
                     "linear": None if res is None else res.value,
                     "linear monotone": None if res is None else res.monotone,
                 },
