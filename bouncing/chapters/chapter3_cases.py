@@ -21,19 +21,19 @@ from ..plotting import period_diagram_figure, spectra_figure, waveform_figure
 
 __all__ = ["case_title", "case_figures", "case_tab"]
 
+#: Per figure kind, the function that draws it and the one that computes its data.
 _DRAWN = {
-    "wave_forms": ("waveform_figure", "run_for"),
-    "spectrum": ("spectra_figure", "table_spectra"),
-    "period_diagram": ("period_diagram_figure", "run_for"),
-    "total_spectrum": ("spectra_figure", "table_spectra"),
-    "separated_spectrum": ("spectra_figure", "table_spectra"),
-    "one_dof_period_diagram": ("period_diagram_figure", "run_for"),
+    "wave_forms": (waveform_figure, run_for),
+    "spectrum": (spectra_figure, table_spectra),
+    "period_diagram": (period_diagram_figure, run_for),
+    "total_spectrum": (spectra_figure, table_spectra),
+    "separated_spectrum": (spectra_figure, table_spectra),
+    "one_dof_period_diagram": (period_diagram_figure, run_for),
 }
-_MODULES = {
-    "waveform_figure": "bouncing.plotting.spectra",
-    "spectra_figure": "bouncing.plotting.spectra",
-    "period_diagram_figure": "bouncing.plotting.spectra",
-}
+
+
+def _ref(func) -> str:
+    return f"{{py:func}}`~{func.__module__}.{func.__name__}`"
 
 
 def case_title(case: dict) -> str:
@@ -107,10 +107,7 @@ def case_figures(case: dict) -> dict:
     for kind, (fig, text) in made.items():
         plot, data = _DRAWN[kind]
         number = case["figures"][kind]
-        caption = (
-            f"Thesis Figure {number}: {text}. Drawn by "
-            f"{{py:func}}`~{_MODULES[plot]}.{plot}` from {{py:func}}`~bouncing.dominant.{data}`."
-        )
+        caption = f"Thesis Figure {number}: {text}. Drawn by {_ref(plot)} from {_ref(data)}."
         out[number] = (fig, caption)
         plt.close(fig)
     return out

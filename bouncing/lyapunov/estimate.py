@@ -156,8 +156,6 @@ def _result(shape, k2, heights, out, full, duration, method) -> LyapunovResult:
         return float(a) if a.ndim == 0 else a.copy()
 
     spec = None if full is None else tuple(f.reshape(shape + f.shape[-1:]) for f in full)
-    if spec is not None and not shape:
-        spec = tuple(s.copy() for s in spec)
     return LyapunovResult(
         K2=shaped(k2),
         h=shaped(heights),

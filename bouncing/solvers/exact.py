@@ -9,12 +9,11 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validation import check_positive
 from ..models import sample_count
 from ..trajectory import Trajectory
 from . import _exact_kernels
 from .modes import ModeFlow
-from .registry import Solver, register_solver
+from .registry import Solver, check_times, register_solver
 from .switches import contact_parts, next_switch, scan_spacing
 
 __all__ = ["ExactRun", "simulate_exact", "touchdown_section", "EXACT"]
@@ -149,15 +148,6 @@ def touchdown_section(traj):
     return states[falling]
 
 
-def _steps(system, duration, dt):
-    """Sampling settings of an exact run: ``(duration, dt, n_samples)``."""
-    duration = check_positive("duration", duration)
-    dt = check_positive("dt", dt)
-    if dt > duration:
-        raise ValueError(f"dt must be <= duration ({duration!r} s), got {dt!r}")
-    return duration, dt, sample_count(duration, dt)
-
-
 def _run(system, y0, n_steps, dt, mode_selection, save_every):
     step = dt * save_every
     run = simulate_exact(system, y0, n_steps * dt, step)
@@ -185,7 +175,7 @@ EXACT = register_solver(
     Solver(
         name="exact",
         summary="closed-form modes, switch times to machine precision, sampled every dt",
-        steps=_steps,
+        steps=lambda system, duration, dt: check_times(duration, dt),
         run=_run,
     )
 )

@@ -9,9 +9,10 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from .._validation import check_choice
+from .._validation import check_choice, check_positive
+from ..models import sample_count
 
-__all__ = ["Solver", "register_solver", "get_solver", "SOLVERS"]
+__all__ = ["Solver", "register_solver", "get_solver", "check_times", "SOLVERS"]
 
 
 @dataclass(frozen=True)
@@ -41,6 +42,28 @@ class Solver:
 
 #: Every registered solver by name, in registration order.
 SOLVERS: dict = {}
+
+
+def check_times(duration, dt) -> tuple:
+    """The time settings every solver checks: duration and step.
+
+    Parameters
+    ----------
+    duration : float
+        Simulated time in s (> 0).
+    dt : float
+        Step (RK4) or sampling interval (exact) in s, at most ``duration``.
+
+    Returns
+    -------
+    tuple
+        ``(duration, dt, n_steps)`` as floats and an int.
+    """
+    duration = check_positive("duration", duration)
+    dt = check_positive("dt", dt)
+    if dt > duration:
+        raise ValueError(f"dt must be <= duration ({duration!r} s), got {dt!r}")
+    return duration, dt, sample_count(duration, dt)
 
 
 def register_solver(solver: Solver) -> Solver:

@@ -12,11 +12,10 @@ import math
 
 import numpy as np
 
-from .._validation import check_positive
-from ..models import check_system, mode_matrix, sample_count
+from ..models import check_system, mode_matrix
 from ..trajectory import Trajectory
 from . import _rk4_kernels
-from .registry import Solver, register_solver
+from .registry import Solver, check_times, register_solver
 
 __all__ = ["MODE_SELECTIONS", "max_stable_dt", "check_step", "propagate", "RK4"]
 
@@ -88,17 +87,14 @@ def check_step(system, duration, dt):
     tuple
         ``(duration, dt, n_steps)`` as floats and an int.
     """
-    duration = check_positive("duration", duration)
-    dt = check_positive("dt", dt)
-    if dt > duration:
-        raise ValueError(f"dt must be <= duration ({duration!r} s), got {dt!r}")
+    duration, dt, n_steps = check_times(duration, dt)
     limit = max_stable_dt(system)
     if dt > limit:
         raise ValueError(
             f"dt = {dt!r} s is too coarse for the fastest mode of {system!r}: "
             f"RK4 is unstable above dt = {limit:.6g} s (allowed range (0, {limit:.6g}])"
         )
-    return duration, dt, sample_count(duration, dt)
+    return duration, dt, n_steps
 
 
 def propagate(system, x0, v0, dt, n_steps, per_stage=True, save_every=1):
