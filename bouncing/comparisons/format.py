@@ -28,15 +28,9 @@ def printed_decimals(value, printed=None) -> int:
         Number of digits after the decimal point (0 for integers).
     """
     text = printed if printed else repr(value)
-    text = text.strip().split()[0]
-    if "e" in text.lower() or isinstance(value, bool):
-        return 4
-    if isinstance(value, int) or (isinstance(value, float) and value.is_integer()):
-        if not printed:
-            return 0  # the transcription stores printed integers as floats too
-    if "." not in text:
-        return 0
-    return len(text.split(".")[1].rstrip(")"))
+    if not printed and float(value).is_integer():
+        return 0  # the transcription stores printed integers as floats too
+    return max(0, -Decimal(text.strip().split()[0].rstrip(")")).as_tuple().exponent)
 
 
 def as_printed(value, decimals: int) -> str:
