@@ -14,6 +14,7 @@ from . import (
     chapters,  # noqa: F401  (importing the chapters fills the comparison registry)
     comparisons,
 )
+from .comparisons.evidence import headline
 from .lyapunov import classify, lyapunov_exponents
 from .models import THESIS_TWO_DOF
 from .sweep import sweep
@@ -91,11 +92,25 @@ def _reproduce(args) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     if args.json:
-        n = comparisons.write_json(args.json, args.section)
-        print(f"wrote {n} records to {args.json}")
+        n, k = comparisons.write_json(args.json, args.section)
+        print(f"wrote {n} records and {k} inference items to {args.json}")
     else:
         print(table)
+        for item in comparisons.inference(args.section):
+            print(_inference_line(item))
+    print("\n".join(headline(table.comparisons).lines()))
     return 0
+
+
+def _inference_line(item) -> str:
+    rng = ""
+    if item.consistent_range is not None:
+        lo, hi = item.consistent_range
+        rng = f"; consistent with every thesis verdict: [{lo:.4g}, {hi:.4g})"
+    return (
+        f"inference {item.name}: chosen {item.chosen}; in sample {item.in_sample:.0%}, "
+        f"held out {item.held_out:.0%}, chance {item.chance:.0%} (n = {item.n}){rng}"
+    )
 
 
 def _sweep(args) -> int:
@@ -177,7 +192,11 @@ def main(argv=None) -> int:
     sub = parser.add_subparsers(dest="command", required=True)
     rep = sub.add_parser("reproduce", help="list every thesis value beside this book's")
     rep.add_argument("--section", help="only this section (e.g. chapter2, chapter3, appendix_b)")
-    rep.add_argument("--json", metavar="FILE", help="write the records as JSON to FILE")
+    rep.add_argument(
+        "--json",
+        metavar="FILE",
+        help='write {"records": [...], "inference": [...]} as JSON to FILE',
+    )
     rep.set_defaults(func=_reproduce)
     swp = sub.add_parser(
         "sweep", help="sum of standard deviations and area for a range of foot stiffnesses"

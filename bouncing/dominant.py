@@ -134,17 +134,17 @@ def system_of(kind: str, K2: float):
 
 
 @cache
-def _run(system, K2, h, duration, mode_selection, dt=RUN_DT, dh=0.0):
+def _run(system, K2, h, duration, mode_selection, dt=RUN_DT, dh=0.0, method="rk4"):
     s = system_of(system, K2)
     if dt >= RUN_DT:
-        return simulate(s, h + dh, duration, dt=dt, mode_selection=mode_selection)
+        return simulate(s, h + dh, duration, dt=dt, mode_selection=mode_selection, method=method)
     return simulate(
         s, h + dh, duration, dt=dt, mode_selection=mode_selection,
-        save_every=int(round(RUN_DT / dt)),
+        save_every=int(round(RUN_DT / dt)), method=method,
     )  # fmt: skip
 
 
-def run_for_setting(system, K2, h, setting, dt=RUN_DT, dh=0.0):
+def run_for_setting(system, K2, h, setting, dt=RUN_DT, dh=0.0, method="rk4"):
     """The run a setting needs: long enough to fill 'first' records, else 14 s.
 
     Parameters
@@ -159,6 +159,8 @@ def run_for_setting(system, K2, h, setting, dt=RUN_DT, dh=0.0):
         RK4 step in s (finer steps are sampled on the 1 ms grid).
     dh : float, optional
         A nudge of the dropping height in m.
+    method : {"rk4", "exact"}, optional
+        The solver (the exact flow is sampled on the same grid).
 
     Returns
     -------
@@ -166,10 +168,10 @@ def run_for_setting(system, K2, h, setting, dt=RUN_DT, dh=0.0):
         The run, cached per process.
     """
     duration = FIRST_DURATION if setting.record == "first" else PADDED_DURATION
-    return _run(system, K2, h, duration, setting.mode_selection, dt, dh)
+    return _run(system, K2, h, duration, setting.mode_selection, dt, dh, method)
 
 
-def table_spectra(table: dict, setting, dt=RUN_DT, dh=0.0) -> dict:
+def table_spectra(table: dict, setting, dt=RUN_DT, dh=0.0, method="rk4") -> dict:
     """Spectra of one table's case under ``setting``.
 
     Parameters
@@ -178,7 +180,7 @@ def table_spectra(table: dict, setting, dt=RUN_DT, dh=0.0) -> dict:
         One of :func:`dominant_tables`.
     setting : SpectrumSetting
         The analysis setting.
-    dt, dh : float, optional
+    dt, dh, method : optional
         As for :func:`run_for_setting`.
 
     Returns
@@ -187,7 +189,7 @@ def table_spectra(table: dict, setting, dt=RUN_DT, dh=0.0) -> dict:
         Mode name to :class:`~bouncing.spectrum.ModeSpectrum`, with as many
         peaks as the thesis lists for that mode.
     """
-    traj = run_for_setting(table["system"], table["K2"], table["h"], setting, dt, dh)
+    traj = run_for_setting(table["system"], table["K2"], table["h"], setting, dt, dh, method)
     out = {}
     for mode, data in table["modes"].items():
         f, a = mode_spectrum(traj, mode, setting)

@@ -51,8 +51,8 @@ APPROX_BINS = 2
 EQUAL_BINS = 1
 
 
-def omega_g(f_ground, K2, h) -> float:
-    """Eq. 3.6 (unrounded travel time) for system c, M1 + M2 on K2.
+def omega_g(f_ground, K2, h, t_st_decimals=None) -> float:
+    """Eq. 3.6 (unrounded travel time unless asked) for system c, M1 + M2 on K2.
 
     Parameters
     ----------
@@ -60,6 +60,8 @@ def omega_g(f_ground, K2, h) -> float:
         The one-DOF most dominant ground frequency in Hz.
     K2, h : float
         Foot stiffness (N/m) and dropping height (m).
+    t_st_decimals : int, optional
+        Round the travel time to this many decimals first, as the thesis does.
 
     Returns
     -------
@@ -67,7 +69,8 @@ def omega_g(f_ground, K2, h) -> float:
         The corrected ground frequency Omega_g in Hz.
     """
     mass = TwoDOF(K2=K2).one_dof_equivalent().M
-    return analytic.corrected_ground_frequency(f_ground, analytic.static_displacement(mass, K2), h)
+    delta = analytic.static_displacement(mass, K2)
+    return analytic.corrected_ground_frequency(f_ground, delta, h, t_st_decimals=t_st_decimals)
 
 
 def case_symbols(K2: float, h: float) -> dict:
@@ -97,6 +100,7 @@ def case_symbols(K2: float, h: float) -> dict:
                 values[f"{sym}{row['i']}"] = mine
             if sym == "Omega_sg":
                 values["Omega_g"] = omega_g(ours[mode]["most"], K2, h)
+                values["Omega_sg_most"] = ours[mode]["most"]
     return values
 
 

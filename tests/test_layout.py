@@ -18,7 +18,7 @@ LAYERS = [
     {"trajectory"},
     {"solvers", "events"},
     {"analytic", "spectrum", "measures", "sweep", "damping", "lyapunov", "criteria"},
-    {"dominant", "relationships"},
+    {"dominant", "relationships", "peak_checks"},
     {"comparisons", "plotting"},
     {"chapters"},
     {"cli", "explorer", "__init__", "__main__"},

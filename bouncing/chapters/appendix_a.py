@@ -187,5 +187,5 @@ def comparisons() -> list[Comparison]:
                 f"over the first {STATISTICS_DURATION:g} s their sums of standard deviations "
                 f"differ by {100 * rel:.1f} %"
             ),
-        )
+        ).explained("chaos sensitivity")  # the drop is chaotic: trajectories part, statistics agree
     ]

@@ -143,7 +143,7 @@ def comparisons() -> list[Comparison]:
                     tolerance=dt,
                     tolerance_reason="the thesis read periods off diagrams sampled every 1 ms",
                     note=_note(row, mode, "period"),
-                )
+                ).explained("thesis inconsistent")  # its note prints Eqs. B.2 and B.3
             )
             freq = 1.0 / period
             items.append(
@@ -157,7 +157,9 @@ def comparisons() -> list[Comparison]:
                     tolerance=round(freq * freq * dt, 6),
                     tolerance_reason="one 1 ms sample of period, propagated: f^2 * dt",
                     note=_note(row, mode, "frequency"),
-                )
+                    evidence="derived",  # 1 / period
+                    derived_from=f"table_{tab}.{mode}.period",
+                ).explained("thesis inconsistent")  # its note prints 1 / period
             )
     return items
 

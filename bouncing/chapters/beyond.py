@@ -5,6 +5,7 @@ Lyapunov labels over the sweeps of Figures 3.2-3.4."""
 
 from __future__ import annotations
 
+import re
 from functools import cache
 
 import numpy as np
@@ -20,6 +21,7 @@ from ..lyapunov import (
     THESIS_WORDS,
     classify,
     labels,
+    lyapunov_ensemble,
     lyapunov_exponents,
 )
 from ..lyapunov import DURATION as LYAPUNOV_DURATION
@@ -77,34 +79,39 @@ def exact_checks() -> dict:
 
 @cache
 def exponents() -> list[dict]:
-    """Largest Lyapunov exponent of each thesis case over LYAPUNOV_DURATION.
+    """Largest Lyapunov exponent of each thesis case over LYAPUNOV_DURATION,
+    as an ensemble of the drop and 8 drops nudged by 1e-9 to 1e-6 m.
 
     The tangent vector on the exact flow beside the two-trajectory RK4 (1 ms)
     estimate of Chapter 2, through the same batch code and thresholds as the
-    sweeps and the map.
+    sweeps and the map; each verdict is the ensemble medians'.
 
     Returns
     -------
     list of dict
         :func:`bouncing.thesis.verdict_cases` with ``exact``, ``exact_half``, ``rk4``,
-        ``rk4_half`` (1/s) and both verdicts.
+        ``rk4_half`` (ensemble medians, 1/s), both verdicts, and both
+        :class:`~bouncing.lyapunov.ensemble.Ensemble` (``exact_ensemble``,
+        ``rk4_ensemble``).
     """
     cases = thesis.verdict_cases()
     k2 = [c["K2"] for c in cases]
     h = [c["h"] for c in cases]
-    exact = lyapunov_exponents(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, K2=k2)
-    rk4 = lyapunov_exponents(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, "rk4", K2=k2)
+    exact = lyapunov_ensemble(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, K2=k2)
+    rk4 = lyapunov_ensemble(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, "rk4", K2=k2)
     return [
         {
             **case,
-            "exact": float(exact.exponent[i]),
-            "exact_half": float(exact.exponent_half[i]),
-            "rk4": float(rk4.exponent[i]),
-            "rk4_half": float(rk4.exponent_half[i]),
-            "exact_verdict": classify(exact.exponent[i], exact.exponent_half[i]),
-            "rk4_verdict": classify(rk4.exponent[i], rk4.exponent_half[i]),
+            "exact": e.median,
+            "exact_half": e.median_half,
+            "rk4": r.median,
+            "rk4_half": r.median_half,
+            "exact_verdict": e.label,
+            "rk4_verdict": r.label,
+            "exact_ensemble": e,
+            "rk4_ensemble": r,
         }
-        for i, case in enumerate(cases)
+        for case, e, r in zip(cases, exact, rk4, strict=True)
     ]
 
 
@@ -342,6 +349,14 @@ def flip_check(n=5) -> list[dict]:
     return rows
 
 
+def _chapter2_claim(source: str) -> dict:
+    """A verdict Chapter 2 already compares (Figures 2.6-2.11) is derived from it."""
+    m = re.fullmatch(r"Figure 2\.(\d+)", source)
+    if not m:
+        return {}
+    return {"evidence": "derived", "derived_from": f"figure_2_{m[1]}.behaviour"}
+
+
 @register(
     "beyond",
     title="Beyond the thesis: exact-flow verdicts",
@@ -367,13 +382,17 @@ def comparisons() -> list[Comparison]:
                 book=THESIS_WORDS[row["exact_verdict"]],
                 tolerance=None,
                 tolerance_reason=(
-                    f"tangent-vector exponent over {LYAPUNOV_DURATION:g} s: chaotic above "
-                    f"{CHAOTIC_ABOVE} 1/s at T and T/2, regular below {REGULAR_BELOW} 1/s"
+                    f"median tangent-vector exponent over {LYAPUNOV_DURATION:g} s of the drop "
+                    f"and 8 nudged by 1e-9 to 1e-6 m: chaotic above {CHAOTIC_ABOVE} 1/s at T "
+                    f"and T/2, regular below {REGULAR_BELOW} 1/s"
                 ),
                 note=(
-                    f"exact {row['exact']:.3f} 1/s (T/2: {row['exact_half']:.3f}); "
-                    f"RK4 two-trajectory {row['rk4']:.3f} 1/s ({row['rk4_verdict']})"
+                    f"exact {row['exact_ensemble'].text()}, T/2 median "
+                    f"{row['exact_half']:.3f}, {row['exact_ensemble'].agree} "
+                    f"{row['exact_verdict']}; RK4 two-trajectory {row['rk4_ensemble'].text()} "
+                    f"({row['rk4_verdict']})"
                 ),
-            )
+                **_chapter2_claim(row["source"]),
+            ).explained("thesis unclear")  # the thesis judged chaos by eye
         )
     return items

@@ -9,8 +9,8 @@ from .. import thesis
 from ..comparisons import Comparison, register
 from ..events import mode_intervals
 from ..lyapunov import DURATION as LYAPUNOV_DURATION
-from ..lyapunov import THESIS_WORDS, lyapunov_exponents
-from ..models import OneDOF, TwoDOF
+from ..lyapunov import THESIS_WORDS, lyapunov_ensemble
+from ..models import THESIS_TWO_DOF, OneDOF, TwoDOF
 from ..solvers import simulate
 
 __all__ = [
@@ -98,8 +98,15 @@ def one_dof_regularity(traj) -> float:
 
 
 @cache
+def _ensembles(cases, method):
+    k2 = [k for k, _ in cases]
+    h = [h for _, h in cases]
+    return lyapunov_ensemble(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, method, K2=k2)
+
+
 def two_trajectory_exponent(K2, h):
-    """Two-trajectory (RK4) Lyapunov estimate of one two-DOF drop, computed once per process.
+    """Two-trajectory (RK4) Lyapunov ensemble of one two-DOF drop (the drop and
+    8 nudged ones), computed once per process.
 
     Parameters
     ----------
@@ -110,14 +117,17 @@ def two_trajectory_exponent(K2, h):
 
     Returns
     -------
-    LyapunovResult
+    Ensemble
         Over LYAPUNOV_DURATION.
     """
-    return lyapunov_exponents(TwoDOF(K2=float(K2)), h, LYAPUNOV_DURATION, "rk4")
+    return _ensembles(((float(K2), float(h)),), "rk4")[0]
 
 
 def two_dof_verdicts(extra=((570, 0.2),)) -> list[dict]:
     """Thesis verdict and measured Lyapunov verdict of each two-DOF case.
+
+    The verdict is the RK4 two-trajectory ensemble's (median of the drop and
+    8 nudged drops); the exact-flow ensemble is given beside it.
 
     Parameters
     ----------
@@ -128,40 +138,58 @@ def two_dof_verdicts(extra=((570, 0.2),)) -> list[dict]:
     Returns
     -------
     list of dict
-        The thesis's case with ``exponent``, ``exponent_half``, ``verdict`` and
+        The thesis's case with ``exponent`` and ``exponent_half`` (ensemble
+        medians), ``ensemble`` and ``exact`` (the two
+        :class:`~bouncing.lyapunov.ensemble.Ensemble`), ``verdict`` and
         ``book_behaviour`` (the verdict in the thesis's words).
     """
-    rows = []
     cases = thesis.two_dof_cases() + [
         {"figure": None, "h": h, "K2": k2, "behaviour": None} for k2, h in extra
     ]
-    for case in cases:
-        est = two_trajectory_exponent(case["K2"], case["h"])
-        label = est.label
+    key = tuple((float(c["K2"]), float(c["h"])) for c in cases)
+    rows = []
+    for case, est, ex in zip(cases, _ensembles(key, "rk4"), _ensembles(key, "exact"), strict=True):
         rows.append(
             {
                 **case,
-                "exponent": est.exponent,
-                "exponent_half": est.exponent_half,
-                "verdict": label,
-                "book_behaviour": THESIS_WORDS[label],
+                "exponent": est.median,
+                "exponent_half": est.median_half,
+                "ensemble": est,
+                "exact": ex,
+                "verdict": est.label,
+                "book_behaviour": THESIS_WORDS[est.label],
             }
         )
     return rows
 
 
-def _note(row, rows) -> str:
-    """Where the thesis and the measured verdict differ, say what that hinges on."""
+def _measured(row) -> str:
+    e, x = row["ensemble"], row["exact"]
+    return (
+        f"RK4 two-trajectory {e.text()}, {e.agree} {row['verdict']}; exact flow {x.text()}, "
+        f"{x.agree} {x.label}"
+    )
+
+
+def _note(row, rows) -> dict:
+    """Note and cause: where the thesis and the measured verdict differ, what was
+    measured and what it hinges on."""
+    note = _measured(row)
     if row["book_behaviour"] == row["behaviour"]:
-        return ""
+        return {"note": note}
+    if (
+        row["exact"].label != row["verdict"]
+        and THESIS_WORDS[row["exact"].label] == row["behaviour"]
+    ):
+        # the exact flow agrees with the thesis: RK4's 1 ms step decides the verdict
+        return {"note": note, "cause": "discretisation"}
     if row["K2"] == 575:
         alt = next(r for r in rows if r["K2"] == 570 and r["h"] == row["h"])
-        return (
-            f"finite-time Lyapunov exponent {row['exponent']:.3f} 1/s at K2 = 575 N/m "
-            f"({row['verdict']}); at K2 = 570 N/m, the value of Chapters 3-4, it is "
-            f"{alt['exponent']:.3f} 1/s ({alt['verdict']})"
+        note += (
+            f"; at K2 = 570 N/m, the value of Chapters 3-4 for this drop, {_measured(alt)}; "
+            "the thesis judged its verdicts by eye from the phase planes"
         )
-    return f"finite-time Lyapunov exponent {row['exponent']:.3f} 1/s ({row['verdict']})"
+    return {"note": note, "cause": "thesis unclear"}
 
 
 @register(
@@ -218,9 +246,10 @@ def comparisons() -> list[Comparison]:
                 thesis=row["behaviour"],
                 book=row["book_behaviour"],
                 tolerance=None,
-                tolerance_reason="label from the finite-time Lyapunov exponent over 1000 s "
-                "(chaotic above 0.05 1/s at T and T/2, regular below 0.025 1/s)",
-                note=_note(row, rows),
+                tolerance_reason="label from the median finite-time Lyapunov exponent "
+                "over 1000 s of the drop and 8 drops nudged by 1e-9 to 1e-6 m (chaotic "
+                "above 0.05 1/s at T and T/2, regular below 0.025 1/s)",
+                **_note(row, rows),
             )
         )
     return items

@@ -3,13 +3,19 @@ thesis states for each case, and its two verification cases, as comparisons."""
 
 from __future__ import annotations
 
+import re
+
 from .. import thesis
-from ..comparisons import Comparison, register
+from ..comparisons import Comparison, Inference, register, register_inference
+from ..comparisons.format import as_printed
+from ..dominant import SYMBOL, dominant_tables
+from ..held_out import interval_fit
 from ..relationships import (
     APPROX_BINS,
     CASE_KEYS,
     EQUAL_BINS,
     case_symbols,
+    omega_g,
     relationships,
     static_correction,
     verification,
@@ -25,22 +31,62 @@ def _verification_note(row) -> str:
         f"omega_c - Omega_g/2 = {row['omega_c'] - row['Omega_g'] / 2:+.4f} Hz"
     )
     if row["relationship_1"] != row["thesis_relationship_1"]:
-        # the thesis states no threshold for '~='; which thresholds fit its verdicts?
-        s1860 = case_symbols(1860.0, 0.5)
-        accepted = abs(s1860["omega_c"] - s1860["Omega_dg2"]) / BIN_HZ
-        rejected = abs(row["Omega_dg"] - row["omega_c"]) / BIN_HZ
-        if accepted < rejected:
+        # the thesis states no threshold for '~='; which thresholds fit all its verdicts?
+        gaps, verdicts = _band_verdicts("~=", "book")
+        lo, hi = interval_fit(gaps, verdicts, APPROX_BINS).consistent_range
+        if lo < hi:
             note += (
-                f"; the thesis accepts {accepted:.2f} bins as '~=' at 1860 N/m and rejects "
-                f"{rejected:.2f} bins here: any threshold between the two gives both of its "
-                f"verdicts, this book's fixed {APPROX_BINS}-bin band does not"
+                f"; the thesis states no band for '~=': any band from {lo:.2f} to {hi:.2f} "
+                f"bins gives all {len(gaps)} of its '~=' verdicts, this book's fixed "
+                f"{APPROX_BINS}-bin band gives {sum(g <= APPROX_BINS for g in gaps)} 'holds' "
+                f"where it has {sum(verdicts)}"
             )
         else:
             note += (
-                f"; the thesis accepts {accepted:.2f} bins as '~=' at 1860 N/m but rejects "
-                f"{rejected:.2f} bins here: no single threshold gives both verdicts"
+                f"; no band gives all {len(gaps)} of the thesis's '~=' verdicts on this "
+                f"book's numbers (largest accepted gap {lo:.2f} bins, smallest rejected "
+                f"{hi:.2f})"
             )
     return note
+
+
+def _omega_g_note(K2, h, printed) -> str:
+    """What the thesis's rounding of the travel time does to Eq. 3.6, computed."""
+    # the thesis's arithmetic: frequency and travel time each rounded to 4
+    # decimals, as printed, before Eq. 3.6
+    most = float(as_printed(case_symbols(K2, h)["Omega_sg_most"], 4))
+    rounded = omega_g(most, K2, h, t_st_decimals=4)
+    same = as_printed(rounded, 4) == as_printed(printed, 4)
+    return (
+        "this book applies Eq. 3.6 unrounded; with the frequency and the travel time "
+        f"each rounded to 4 decimals first, as the thesis prints them, it gives "
+        f"{as_printed(rounded, 4)} Hz" + (", the thesis's value" if same else "")
+    )
+
+
+def _symbol_keys(K2, h) -> dict:
+    """Record key of each tabulated symbol of one case (its dominant frequencies)."""
+    keys = {"Omega_g": f"section_3_6.K2_{K2:g}.Omega_g"}
+    for table in dominant_tables():
+        if (table["K2"], table["h"]) != (K2, h):
+            continue
+        tab = table["table"].replace(".", "_")
+        for mode, data in table["modes"].items():
+            sym = SYMBOL[(table["system"], mode)]
+            for row in data["rows"]:
+                keys[f"{sym}{row['i']}"] = f"table_{tab}.{mode}.{sym}{row['i']}"
+            if sym == "Omega_sg":
+                keys["most_sg"] = f"table_{tab}.{mode}.most_dominant"
+    return keys
+
+
+def _derived_from(expr, keys) -> dict:
+    """A relationship evaluated on the book's peaks is derived from the first
+    tabulated symbol it uses (the peaks are chosen nearest the thesis's values)."""
+    for name in re.findall(r"Omega_\w+", expr):
+        if name in keys:
+            return {"evidence": "derived", "derived_from": keys[name]}
+    raise ValueError(f"relationship {expr!r} uses no tabulated symbol")
 
 
 @register(
@@ -92,6 +138,10 @@ def relationship_comparisons() -> list[Comparison]:
                 tolerance=0.0015,
                 tolerance_reason="the thesis rounds the travel time to 4 decimals first "
                 "(up to 0.0012 Hz), from the same FFT bin",
+                note=_omega_g_note(K2, h, printed),
+                # Eq. 3.6 applied to the most dominant one-DOF ground frequency
+                evidence="derived",
+                derived_from=_symbol_keys(K2, h)["most_sg"],
             )
         )
     for row in relationships():
@@ -110,11 +160,13 @@ def relationship_comparisons() -> list[Comparison]:
                     f"{row['thesis_lhs']:.4f} vs {row['thesis_rhs']:.4f} Hz"
                     + ("" if row["thesis_holds"] else " (outside the band even with its numbers)")
                 ),
+                **_derived_from(row["expr"], _symbol_keys(row["K2"], row["h"])),
             )
         )
     for row in verification():
         t = row["thesis"]
         case = f"K2 = {row['K2']:g} N/m, h = {row['h']} m"
+        prefix = f"section_3_6.verification.K2_{row['K2']:g}"
         for sym, name, tol in (
             ("Omega_sg", "one-DOF most dominant ground frequency", 1.01 * BIN_HZ),
             ("Omega_g", "corrected ground frequency (Eq. 3.6)", 0.0015),
@@ -123,22 +175,27 @@ def relationship_comparisons() -> list[Comparison]:
         ):
             items.append(
                 Comparison(
-                    key=f"section_3_6.verification.K2_{row['K2']:g}.{sym}",
+                    key=f"{prefix}.{sym}",
                     where="Section 3.6 (verification)",
                     quantity=f"{name} ({case})",
                     unit="Hz",
                     thesis=t[f"{sym}_hz"],
-                    book=round(row[sym], 4),
+                    book=float(row[sym]),
                     tolerance=round(tol + 1e-6, 6),
                     decimals=4,
                     tolerance_reason=(
                         "as for the tables (one FFT bin; Eq. 3.6 rounding; 4 decimals)"
                     ),
+                    **(
+                        {"evidence": "derived", "derived_from": f"{prefix}.Omega_sg"}
+                        if sym == "Omega_g"
+                        else {}
+                    ),
                 )
             )
         items.append(
             Comparison(
-                key=f"section_3_6.verification.K2_{row['K2']:g}.relationship_1",
+                key=f"{prefix}.relationship_1",
                 where="Section 3.6 (verification)",
                 quantity=f"relationship 1, Omega_dg ~= omega_c ~= Omega_g / 2 ({case})",
                 unit="",
@@ -147,6 +204,68 @@ def relationship_comparisons() -> list[Comparison]:
                 tolerance=None,
                 tolerance_reason=f"each '~=' within {APPROX_BINS} FFT bins",
                 note=_verification_note(row),
+                cause=(
+                    None
+                    if row["relationship_1"] == row["thesis_relationship_1"]
+                    else "thesis unclear"
+                ),  # fmt: skip
+                evidence="derived",  # from the three frequencies above
+                derived_from=f"{prefix}.Omega_dg",
             )
         )
     return items
+
+
+def _band_verdicts(op: str, numbers: str) -> tuple:
+    """Gaps in FFT bins and the thesis's verdicts for every relationship with ``op``.
+
+    A chained relationship holds when its largest gap does, so that is its value.
+    ``numbers`` is "book" or "thesis": whose frequencies measure the gaps.
+    """
+    gaps, verdicts = [], []
+    for row in relationships():
+        if row["op"] == op:
+            gaps.append(abs(row[f"{numbers}_lhs"] - row[f"{numbers}_rhs"]) / BIN_HZ)
+            verdicts.append(True)  # the thesis states every listed relationship as holding
+    if op == "~=":
+        for row in verification():
+            t = row["thesis"]
+            dg, wc, og = (
+                (row["Omega_dg"], row["omega_c"], row["Omega_g"]) if numbers == "book"
+                else (t["Omega_dg_hz"], t["omega_c_hz"], t["Omega_g_hz"])
+            )  # fmt: skip
+            gaps.append(max(abs(dg - wc), abs(wc - og / 2)) / BIN_HZ)
+            verdicts.append(bool(row["thesis_relationship_1"]))
+    return gaps, verdicts
+
+
+def _band_item(op: str, chosen: int) -> Inference:
+    gaps, verdicts = _band_verdicts(op, "book")
+    fit = interval_fit(gaps, verdicts, chosen)
+    lo, hi = interval_fit(*_band_verdicts(op, "thesis"), chosen).consistent_range
+    return Inference(
+        name=f"section_3_6_band_{'approx' if op == '~=' else 'equal'}",
+        question=f"Section 3.6: how close, in FFT bins, two frequencies must be for '{op}'",
+        chosen=chosen,
+        in_sample=fit.in_sample,
+        held_out=fit.held_out,
+        chance=fit.chance,
+        n=fit.n,
+        consistent_range=fit.consistent_range,
+        detail=(
+            f"{fit.n} thesis verdicts ({sum(verdicts)} 'holds'); gaps measured on this book's "
+            f"frequencies; on the thesis's own numbers the consistent bands are "
+            f"[{lo:.2f}, {hi:.2f}) bins"
+        ),
+    )
+
+
+@register_inference("chapter3_relationships")
+def band_inference() -> list[Inference]:
+    """The '~=' and '=' bands of Section 3.6, against the thesis's verdicts.
+
+    Returns
+    -------
+    list of Inference
+    """
+    return [_band_item("~=", APPROX_BINS), _band_item("=", EQUAL_BINS)]

@@ -3,7 +3,7 @@ through the one analysis setting of :mod:`bouncing.dominant`."""
 
 from __future__ import annotations
 
-from ..comparisons import Comparison, register
+from ..comparisons import Comparison, Inference, register, register_inference
 from ..dominant import (
     BIN_TOLERANCE,
     RUN_DT,
@@ -14,24 +14,31 @@ from ..dominant import (
     score,
     within,
 )
+from ..held_out import fft_setting_folds
+from ..peak_checks import peak_check
 from ..spectrum import BIN_HZ
 
 __all__ = ["spectra_comparisons", "compare_lines", "sensitivity", "accurate_score"]
 
 
-def _listed_note(row, mine, n) -> str:
-    notes = []
+def _listed(table, mode, row, mine) -> dict:
+    """Note and cause of one listed value (a missing one measured by
+    :mod:`bouncing.peak_checks`)."""
+    notes, cause = [], None
     if row.get("corrected"):
         notes.append(
             f"thesis value corrected from the printed {row['printed']} ({row['correction_id']})"
         )
     if not within(mine, row["f_hz"], BIN_TOLERANCE):
-        notes.append(
-            f"not among this book's {n} strongest peaks within one bin (nearest {mine:.4f} Hz): "
-            "the thesis does not say how it chose the peaks it lists, and the weak peaks of "
-            "a chaotic spectrum move with the arithmetic"
-        )
-    return "; ".join(notes)
+        check = peak_check(table, mode, row["f_hz"])
+        notes.append(f"not among this book's {check.n_listed} strongest peaks; {check.text()}")
+        if any(check.found.values()):
+            cause = "chaos sensitivity"
+        else:
+            # a local maximum of ours, ranked lower: the thesis states no rule for its list
+            notes.append("the thesis does not say how it chose the peaks it lists")
+            cause = "thesis unclear"
+    return {"note": "; ".join(notes), "cause": cause}
 
 
 @register(
@@ -66,12 +73,14 @@ def spectra_comparisons() -> list[Comparison]:
                         quantity=f"{system} {mode} dominant frequency {sym}{row['i']} ({case})",
                         unit="Hz",
                         thesis=row["f_hz"],
-                        book=round(mine, 4),
+                        book=float(mine),
                         tolerance=tol,
                         decimals=4,
                         tolerance_reason=reason,
                         thesis_printed=row["printed"] if row.get("corrected") else None,
-                        note=_listed_note(row, mine, len(data["rows"])),
+                        **_listed(table, mode, row, mine),
+                        # the 0 Hz term: the mean of the data, a peak of every spectrum
+                        evidence="trivial" if row["f_hz"] == 0.0 else "independent",
                     )
                 )  # fmt: skip
             items.append(
@@ -81,7 +90,7 @@ def spectra_comparisons() -> list[Comparison]:
                     quantity=f"{system} {mode} most dominant frequency ({case})",
                     unit="Hz",
                     thesis=data["star"],
-                    book=round(ours[mode]["most"], 4),
+                    book=float(ours[mode]["most"]),
                     tolerance=tol,
                     decimals=4,
                     tolerance_reason=reason,
@@ -159,3 +168,36 @@ def accurate_score() -> dict:
         As :func:`~bouncing.dominant.score`.
     """
     return score(best_setting(), dt=1e-5)
+
+
+@register_inference("chapter3_spectra")
+def setting_inference() -> list[Inference]:
+    """The spectrum setting, chosen leave-one-case-out.
+
+    Returns
+    -------
+    list of Inference
+    """
+    folds = fft_setting_folds()
+    n = folds.total
+    return [
+        Inference(
+            name="fft_setting",
+            question="Chapter 3: the spectrum setting (one of 96) used for every case",
+            chosen=best_setting().label(),
+            in_sample=folds.in_sample / n,
+            held_out=folds.held_out / n,
+            chance=folds.chance / n,
+            n=n,
+            detail=(
+                f"{n} values (starred and listed, 0 Hz terms left out); in sample "
+                f"{folds.in_sample}, held out {folds.held_out}, another case's spectrum "
+                f"{folds.chance:.1f}; "
+                + (
+                    "every fold chose the same setting"
+                    if folds.same_every_fold
+                    else "folds chose: " + "; ".join(sorted(set(folds.chosen)))
+                )
+            ),
+        )
+    ]

@@ -33,8 +33,8 @@ DURATION = 30.0
 #: Search bracket for C_cr in N s/m (its top is well inside RK4's stability
 #: limit at 1 ms for these springs).
 BRACKET = (0.0, 1500.0)
-#: Bisection tolerance for C_cr in N s/m.
-TOLERANCE = 0.1
+#: Bisection tolerance for C_cr in N s/m: finer than any printed digit.
+TOLERANCE = 0.01
 #: Relative tolerance for comparing C_cr with Table 4.1, the thesis states no
 #: search resolution; its values carry two or three significant figures.
 RELATIVE_TOLERANCE = 0.05
@@ -44,8 +44,11 @@ VISIBLE_HOP = 1e-3
 
 
 @cache
-def _critical(K2, h, law):
-    return critical_damping(TwoDOF(K2=K2, contact_law=law), h, bracket=BRACKET, tol=TOLERANCE)
+def _critical(K2, h, law, dt=1e-3, duration=14.0):
+    return critical_damping(
+        TwoDOF(K2=K2, contact_law=law), h, bracket=BRACKET, tol=TOLERANCE, dt=dt,
+        duration=duration,
+    )  # fmt: skip
 
 
 def _critical_or_none(K2, h, law):
@@ -169,6 +172,17 @@ def tradeoff(C2_values, K2=1860.0, h=0.5, law="linear", duration=DURATION) -> di
     }
 
 
+def _reading(law, key) -> dict:
+    """The no-tension law is a second reading of the same thesis number."""
+    if law == "linear":
+        return {}
+    return {"evidence": "derived", "derived_from": f"{key}.linear"}
+
+
+def _cause(differs, cause):
+    return cause if differs else None
+
+
 def _ccr_note(row, law) -> str:
     monotone = (
         "bracket checked monotone"
@@ -176,13 +190,18 @@ def _ccr_note(row, law) -> str:
         else ("bounce count not monotone in C2 over the bracket")
     )
     book = row[law]
+    note = f"bisection to {TOLERANCE:g} N s/m, {monotone}"
     if book is not None and abs(book - row["thesis"]) > RELATIVE_TOLERANCE * row["thesis"]:
-        return (
-            f"{monotone}; the threshold does not move with a 0.1 ms step or a doubled run "
-            "(tested for K2 = 570 N/m); the thesis states no search resolution, so the gap "
-            "may be its resolution or a difference in the models"
+        # measured here, for this case: does the threshold move with the arithmetic?
+        K2, h = float(row["K2"]), float(row["h"])
+        fine = _critical(K2, h, law, dt=1e-4).value
+        long = _critical(K2, h, law, duration=28.0).value
+        note += (
+            f"; with a 0.1 ms step it is {fine:.2f}, over a 28 s run {long:.2f} N s/m; "
+            "the thesis states neither its search resolution nor its contact law, so the "
+            "gap may be its resolution or a difference between the models"
         )
-    return monotone
+    return note
 
 
 def _count_note(summary, case) -> str:
@@ -233,6 +252,12 @@ def comparisons() -> list[Comparison]:
                     tolerance_reason="5 %: the thesis gives two or three significant figures "
                     "and no search resolution",
                     note=note or _ccr_note(row, law),
+                    **_reading(law, f"table_4_1.K2_{row['K2']}.C_cr"),
+                    cause=_cause(
+                        book is None
+                        or abs(book - row["thesis"]) > RELATIVE_TOLERANCE * row["thesis"],
+                        "thesis unclear",
+                    ),  # fmt: skip
                 )
             )
     for case in sweep_cases():
@@ -254,6 +279,8 @@ def comparisons() -> list[Comparison]:
                     tolerance=0.0,
                     tolerance_reason="a count: every lift-off after the first touchdown",
                     note=_count_note(s, case),
+                    **_reading(law, f"section_4_3.C2_{case['C2']:g}.bounces"),
+                    cause=_cause(s["bounces"] != case["cycles"], "thesis unclear"),
                 )
             )
     ex = thesis.values()["chapter_4_damping_study"]["critical_example"]
@@ -267,12 +294,21 @@ def comparisons() -> list[Comparison]:
             unit="N s/m",
             thesis=float(ex["C2_threshold_N_s_per_m"]),
             book=None if res is None else round(res.value, 2),
+            cause=_cause(
+                res is None
+                or abs(res.value - ex["C2_threshold_N_s_per_m"])
+                > RELATIVE_TOLERANCE * ex["C2_threshold_N_s_per_m"],
+                "thesis unclear",
+            ),
             tolerance=round(RELATIVE_TOLERANCE * ex["C2_threshold_N_s_per_m"], 3),
             tolerance_reason="as Table 4.1",
+            evidence="derived",  # the same number as Table 4.1's first row
+            derived_from=f"table_4_1.K2_{ex['K2_N_per_m']}.C_cr.linear",
             note="the same quantity as Table 4.1's first row; "
             + _ccr_note(
                 {
                     "K2": ex["K2_N_per_m"],
+                    "h": ex["h_m"],
                     "thesis": float(ex["C2_threshold_N_s_per_m"]),
                     "linear": None if res is None else res.value,
                     "linear monotone": None if res is None else res.monotone,

@@ -8,7 +8,8 @@ import numpy as np
 from scipy.stats import spearmanr
 
 from .. import thesis
-from ..comparisons import Comparison, register
+from ..comparisons import Comparison, Inference, register, register_inference
+from ..held_out import interval_fit
 from ..measures import scaled_band
 from ..sweep import DURATION, sweep, thesis_sweep, thesis_sweep_settings
 
@@ -223,6 +224,17 @@ def height_map(heights, K2, duration=DURATION):
     return grid
 
 
+def _key(row, figure_part, key_k, measure):
+    return f"figure_{row['figure'].replace('.', '_')}{figure_part}.{key_k}.{measure}"
+
+
+def _derived(derived, key_k, row, measure):
+    """Evidence fields: derived from the sum-of-std record of the same choice."""
+    if not derived:
+        return {}
+    return {"evidence": "derived", "derived_from": _key(row, "a", key_k, measure)}
+
+
 def _quantity(row):
     if "K2_range" in row:
         lo, hi = row["K2_range"]
@@ -266,7 +278,7 @@ def comparisons() -> list[Comparison]:
             section = "Section 4.2" if row["source"] == "4.2" else "Sections 3.3-3.5"
             items.append(
                 Comparison(
-                    key=f"figure_{row['figure'].replace('.', '_')}{figure_part}.{key_k}.{measure}",
+                    key=_key(row, figure_part, key_k, measure),
                     where=f"Figure {row['figure']}({figure_part}), {section}",
                     quantity=f"{what} for {_quantity(row)}",
                     unit="",
@@ -275,6 +287,50 @@ def comparisons() -> list[Comparison]:
                     tolerance=None,
                     tolerance_reason=criterion,
                     note=note,
+                    # the area ranks the sweeps as the sum does (Spearman 0.99)
+                    **_derived(measure == "area", key_k, row, "sum_std"),
                 )
             )
     return items
+
+
+@register_inference("spring_selection")
+def percentile_inference() -> list[Inference]:
+    """The high and low percentile cut-offs, against the thesis's single choices.
+
+    Returns
+    -------
+    list of Inference
+    """
+    pct, high = [], []
+    for row in selections():
+        if "K2" in row:  # a range's verdict depends on the low cut-off and a fraction
+            pct.append(_evaluate(row, thesis_sweep(row["figure"]), "sum_std")[0])
+            high.append(row["expected"] == "high")
+    pct, high = np.array(pct), np.array(high)
+    items = []
+    # "high" when the percentile is at or above the cut: fit on -percentile
+    fit = interval_fit(-pct, high, -HIGH_PERCENTILE)
+    lo, hi = fit.consistent_range
+    items.append((fit, "high", HIGH_PERCENTILE, (-hi, -lo), "at or above"))
+    fit = interval_fit(pct, ~high, LOW_PERCENTILE)
+    items.append((fit, "low", LOW_PERCENTILE, fit.consistent_range, "at or below"))
+    return [
+        Inference(
+            name=f"spring_selection_{label}_percentile",
+            question=f"Sections 3.2 and 4.2: the percentile of a sweep {where} which a "
+            f"foot stiffness counts as {label}",
+            chosen=chosen,
+            in_sample=fit.in_sample,
+            held_out=fit.held_out,
+            chance=fit.chance,
+            n=fit.n,
+            consistent_range=rng,
+            detail=(
+                f"{fit.n} single choices of the thesis ({int(high.sum())} chaotic, "
+                f"{int((~high).sum())} repeated), sum of standard deviations; the cut-off "
+                f"must lie in the range given"
+            ),
+        )
+        for fit, label, chosen, rng, where in items
+    ]

@@ -8,14 +8,29 @@ sections with :func:`~bouncing.comparisons.registry.register`;
 :func:`~bouncing.comparisons.summary.table` and :func:`summary` render it for the book
 and the command line. ``python -m bouncing reproduce`` prints or writes it."""
 
-from .record import STATUSES, Comparison
-from .registry import Section, collect, records, register, section, sections, write_json
+from .record import CAUSES, EVIDENCE, STATUSES, Comparison, Inference
+from .registry import (
+    Section,
+    collect,
+    inference,
+    records,
+    register,
+    register_inference,
+    section,
+    sections,
+    write_json,
+)
 from .summary import SummaryPage, summary, table
 from .tables import ComparisonTable, NumberedTable, Table, TabSet
 
 __all__ = [
     "Comparison",
+    "Inference",
     "STATUSES",
+    "EVIDENCE",
+    "CAUSES",
+    "register_inference",
+    "inference",
     "Section",
     "register",
     "sections",

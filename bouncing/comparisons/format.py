@@ -8,7 +8,7 @@ import math
 import re
 from decimal import ROUND_HALF_UP, Decimal
 
-__all__ = ["printed_decimals", "as_printed", "math_text"]
+__all__ = ["printed_decimals", "printed_unit", "round_to", "as_printed", "math_text"]
 
 
 def printed_decimals(value, printed=None) -> int:
@@ -31,6 +31,50 @@ def printed_decimals(value, printed=None) -> int:
     if not printed and float(value).is_integer():
         return 0  # the transcription stores printed integers as floats too
     return max(0, -Decimal(text.strip().split()[0].rstrip(")")).as_tuple().exponent)
+
+
+def printed_unit(value, decimals: int) -> float:
+    """One unit of the last significant printed digit.
+
+    With decimals that is ``10**-decimals``. A printed integer's trailing
+    zeros are not significant (420 has two significant figures, unit 10), but
+    every value is taken to carry at least two (20 has unit 1).
+
+    Parameters
+    ----------
+    value : float or int
+        The value as printed.
+    decimals : int
+        Its printed decimals.
+
+    Returns
+    -------
+    float
+    """
+    if decimals > 0 or not float(value).is_integer() or value == 0:
+        return 10.0**-decimals
+    digits = str(abs(int(value)))
+    zeros = len(digits) - len(digits.rstrip("0"))
+    return 10.0 ** max(0, min(zeros, len(digits) - 2))
+
+
+def round_to(value, unit: float) -> Decimal:
+    """``value`` rounded half up to a multiple of ``unit`` (a power of ten).
+
+    Parameters
+    ----------
+    value : float or int
+        The number.
+    unit : float
+        A power of ten, e.g. ``1e-4`` or ``10``.
+
+    Returns
+    -------
+    Decimal
+        Exact, so two values compare equal only when they print alike.
+    """
+    q = Decimal(1).scaleb(round(math.log10(unit)))
+    return Decimal(repr(float(value))).quantize(q, rounding=ROUND_HALF_UP)
 
 
 def as_printed(value, decimals: int) -> str:

@@ -3,11 +3,25 @@
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
-__all__ = ["Comparison", "STATUSES"]
+from .format import printed_decimals, printed_unit, round_to
+
+__all__ = ["Comparison", "Inference", "STATUSES", "EVIDENCE", "CAUSES"]
 
 STATUSES = ("reproduced", "differs", "not-attempted")
+#: What a record adds: a check of its own, one that follows from another
+#: record (``derived_from``), or the 0 Hz term that matches almost by itself.
+EVIDENCE = ("independent", "derived", "trivial")
+#: Why a value differs (every "differs" record names one).
+CAUSES = (
+    "OCR",
+    "thesis unclear",
+    "thesis inconsistent",
+    "chaos sensitivity",
+    "discretisation",
+    "this book's shortfall",
+)
 
 
 @dataclass(frozen=True)
@@ -40,6 +54,12 @@ class Comparison:
     decimals : int or None
         Decimals the thesis prints this quantity with, where its transcribed
         value does not show them (a printed 2.8320 is stored as 2.832).
+    evidence : {"independent", "derived", "trivial"}
+        What the record adds to the count (:data:`EVIDENCE`).
+    derived_from : str or None
+        For ``evidence="derived"``, the key of the record it follows from.
+    cause : str or None
+        For a difference, one of :data:`CAUSES`; the note gives the measurement.
     """
 
     key: str
@@ -53,6 +73,67 @@ class Comparison:
     note: str = ""
     thesis_printed: str | None = None
     decimals: int | None = None
+    evidence: str = "independent"
+    derived_from: str | None = None
+    cause: str | None = None
+
+    def __post_init__(self):
+        if self.evidence not in EVIDENCE:
+            raise ValueError(f"evidence must be one of {EVIDENCE}, got {self.evidence!r}")
+        if (self.evidence == "derived") != (self.derived_from is not None):
+            raise ValueError(
+                f"{self.key}: derived_from is required with evidence='derived' and only then"
+            )
+        if self.cause is not None and self.cause not in CAUSES:
+            raise ValueError(f"cause must be one of {CAUSES}, got {self.cause!r}")
+
+    @property
+    def numeric(self) -> bool:
+        """Whether the thesis value is a number compared within a tolerance."""
+        return self.tolerance is not None
+
+    @property
+    def unit_printed(self) -> float | None:
+        """One unit of the thesis's last printed digit (None for labels).
+
+        A count (tolerance 0) is exact: its unit is 0.
+        """
+        if not self.numeric:
+            return None
+        if self.tolerance == 0:
+            return 0.0
+        d = self.decimals
+        if d is None:
+            d = printed_decimals(self.thesis, self.thesis_printed)
+        return printed_unit(self.thesis, d)
+
+    @property
+    def status_printed(self) -> str | None:
+        """The status at the thesis's printed precision: ``reproduced`` when this
+        book's value, rounded half up to the thesis's last printed digit, is the
+        thesis's value; None for labels."""
+        if not self.numeric:
+            return None
+        if self.book is None:
+            return "not-attempted"
+        if isinstance(self.book, str) or not math.isfinite(self.book):
+            return "differs"
+        unit = self.unit_printed
+        if unit == 0:
+            return "reproduced" if self.book == self.thesis else "differs"
+        same = round_to(self.book, unit) == round_to(self.thesis, unit)
+        return "reproduced" if same else "differs"
+
+    @property
+    def scaled_gap(self) -> float | None:
+        """``(book - thesis) / tolerance`` for a numeric record with a value
+        (None otherwise); 0 when both are equal and the tolerance is 0."""
+        if not self.numeric or self.book is None or isinstance(self.book, str):
+            return None
+        gap = float(self.book) - float(self.thesis)
+        if self.tolerance == 0:
+            return 0.0 if gap == 0 else math.copysign(math.inf, gap)
+        return gap / self.tolerance
 
     @property
     def status(self) -> str:
@@ -67,14 +148,82 @@ class Comparison:
             return "differs"
         return "reproduced" if abs(self.book - self.thesis) <= self.tolerance else "differs"
 
+    def explained(self, cause: str) -> Comparison:
+        """This comparison with ``cause`` attached if it differs (unchanged if not).
+
+        Parameters
+        ----------
+        cause : str
+            One of :data:`CAUSES`.
+
+        Returns
+        -------
+        Comparison
+        """
+        return replace(self, cause=cause) if self.status == "differs" else self
+
     def record(self) -> dict:
         """The comparison as a JSON-ready dict.
 
         Returns
         -------
         dict
-            Every field, and ``status``.
+            Every field, ``status`` and ``status_printed``.
         """
         out = asdict(self)
         out["status"] = self.status
+        out["status_printed"] = self.status_printed
+        return out
+
+
+@dataclass(frozen=True)
+class Inference:
+    """A choice fitted to the thesis's own answers, scored on answers it did not see.
+
+    Attributes
+    ----------
+    name : str
+        Short name, e.g. ``fft_setting``.
+    question : str
+        What was chosen, in words.
+    chosen : object
+        The book's choice (a setting label, a cut-off).
+    in_sample : float
+        Agreement with the thesis on the answers the choice was fitted to (0-1).
+    held_out : float
+        Agreement on answers left out of the fit (0-1).
+    chance : float
+        Agreement of the book's answers with the thesis's answers for other
+        cases (0-1): what a choice with no information would score.
+    n : int
+        Number of answers scored.
+    consistent_range : tuple or None
+        ``(low, high)`` of the cut-offs that give every thesis verdict, where
+        the choice is a cut-off.
+    detail : str
+        How it was computed, and what else it showed.
+    """
+
+    name: str
+    question: str
+    chosen: object
+    in_sample: float
+    held_out: float
+    chance: float
+    n: int
+    consistent_range: tuple | None = None
+    detail: str = ""
+
+    def record(self) -> dict:
+        """The item as a JSON-ready dict (an infinite bound written as None).
+
+        Returns
+        -------
+        dict
+        """
+        out = asdict(self)
+        if self.consistent_range is not None:
+            out["consistent_range"] = [
+                x if math.isfinite(x) else None for x in self.consistent_range
+            ]
         return out

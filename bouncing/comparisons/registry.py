@@ -12,9 +12,19 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 
-from .record import Comparison
+from .record import Comparison, Inference
 
-__all__ = ["Section", "register", "sections", "section", "collect", "records", "write_json"]
+__all__ = [
+    "Section",
+    "register",
+    "sections",
+    "section",
+    "collect",
+    "records",
+    "register_inference",
+    "inference",
+    "write_json",
+]
 
 
 @dataclass(frozen=True)
@@ -133,8 +143,48 @@ def records(name: str | None = None) -> list[dict]:
     return [c.record() for c in collect(name)]
 
 
-def write_json(path, name: str | None = None) -> int:
-    """Write :func:`records` to ``path``.
+_INFERENCE: dict = {}
+
+
+def register_inference(name: str):
+    """Decorator registering ``func() -> Inference`` under a section's name.
+
+    Parameters
+    ----------
+    name : str
+        The section the fitted choice belongs to.
+
+    Returns
+    -------
+    callable
+        The decorator; it returns ``func`` unchanged.
+    """
+
+    def wrap(func):
+        _INFERENCE.setdefault(name, []).append(func)
+        return func
+
+    return wrap
+
+
+def inference(name: str | None = None) -> list[Inference]:
+    """The held-out checks of every fitted choice, or of one section's.
+
+    Parameters
+    ----------
+    name : str, optional
+        A section name; all sections when None.
+
+    Returns
+    -------
+    list of Inference
+    """
+    names = list(_INFERENCE) if name is None else [section(name).name]
+    return [item for n in names for f in _INFERENCE.get(n, []) for item in f()]
+
+
+def write_json(path, name: str | None = None) -> tuple:
+    """Write ``{"records": [...], "inference": [...]}`` to ``path``.
 
     Parameters
     ----------
@@ -145,11 +195,12 @@ def write_json(path, name: str | None = None) -> int:
 
     Returns
     -------
-    int
-        The number of records written.
+    tuple of int
+        The numbers of records and of inference items written.
     """
     recs = records(name)
+    items = [i.record() for i in inference(name)]
     with open(path, "w", encoding="utf-8") as fh:
-        json.dump(recs, fh, indent=1)
+        json.dump({"records": recs, "inference": items}, fh, indent=1)
         fh.write("\n")
-    return len(recs)
+    return len(recs), len(items)

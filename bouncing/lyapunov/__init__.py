@@ -6,14 +6,20 @@ one verdict rule.
 vectors, ``method="exact"``) or with the thesis's RK4 (two trajectories,
 ``method="rk4"``), and returns a :class:`~bouncing.lyapunov.result.LyapunovResult`.
 :func:`~bouncing.lyapunov.verdict.classify` turns an exponent into the book's label,
-:data:`~bouncing.lyapunov.verdict.THESIS_WORDS` into the thesis's words."""
+:data:`~bouncing.lyapunov.verdict.THESIS_WORDS` into the thesis's words;
+:func:`~bouncing.lyapunov.ensemble.lyapunov_ensemble` gives the median and range over
+nearby drops, from which the book takes its verdicts."""
 
+from .ensemble import NUDGES, Ensemble, lyapunov_ensemble
 from .estimate import DURATION, lyapunov_exponents
 from .result import LyapunovResult
 from .verdict import CHAOTIC_ABOVE, LABELS, REGULAR_BELOW, THESIS_WORDS, classify, labels
 
 __all__ = [
     "lyapunov_exponents",
+    "lyapunov_ensemble",
+    "Ensemble",
+    "NUDGES",
     "LyapunovResult",
     "DURATION",
     "classify",
