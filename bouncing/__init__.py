@@ -16,8 +16,10 @@ from . import (
     damping,
     dominant,
     events,
+    held_out,
     lyapunov,
     measures,
+    peak_checks,
     relationships,
     solvers,
     spectrum,
@@ -26,7 +28,7 @@ from . import (
 from .comparisons import Comparison, collect, summary, table
 from .damping import critical_damping
 from .events import ModeIntervals, mode_intervals, switch_times
-from .lyapunov import LyapunovResult, classify, lyapunov_exponents
+from .lyapunov import Ensemble, LyapunovResult, classify, lyapunov_ensemble, lyapunov_exponents
 from .measures import PhasePlaneMeasures, phase_plane_measures
 from .modal import natural_frequencies
 from .models import THESIS_TWO_DOF, OneDOF, TwoDOF, drop_state
@@ -59,6 +61,8 @@ __all__ = [
     "sweep",
     "critical_damping",
     "lyapunov_exponents",
+    "lyapunov_ensemble",
+    "Ensemble",
     "LyapunovResult",
     "classify",
     # the registry of comparisons with the thesis
@@ -73,7 +77,9 @@ __all__ = [
     "damping",
     "dominant",
     "events",
+    "held_out",
     "measures",
+    "peak_checks",
     "relationships",
     "solvers",
     "lyapunov",

@@ -106,7 +106,7 @@ def _inference_line(item) -> str:
     rng = ""
     if item.consistent_range is not None:
         lo, hi = item.consistent_range
-        rng = f"; consistent with every thesis verdict: [{lo:.4g}, {hi:.4g})"
+        rng = f"; every thesis verdict holds for cut-offs between {lo:.4g} and {hi:.4g}"
     return (
         f"inference {item.name}: chosen {item.chosen}; in sample {item.in_sample:.0%}, "
         f"held out {item.held_out:.0%}, chance {item.chance:.0%} (n = {item.n}){rng}"

@@ -10,7 +10,7 @@ import numpy as np
 
 from ._validation import check_interval, check_nonnegative, check_positive
 from .modal import static_equilibrium
-from .models import OneDOF, TwoDOF
+from .models import CONTACT_LAWS, OneDOF, TwoDOF
 from .solvers import simulate
 from .trajectory import Trajectory
 
@@ -20,6 +20,7 @@ __all__ = [
     "with_damping",
     "CriticalDamping",
     "critical_damping",
+    "step_error",
 ]
 
 
@@ -202,3 +203,48 @@ def critical_damping(
         monotone=bool(switches == 1),
         contact_law=system.contact_law,
     )
+
+
+def step_error(dts, K2=1860.0, C2=25.0, h=0.5, duration=3.0, reference=1e-6) -> dict:
+    """RK4's displacement error with a foot damper, per time step.
+
+    With damping the ground force jumps at touchdown (from 0 to ``C2 |v2|``), so
+    a step that straddles it is only first-order accurate.
+
+    Parameters
+    ----------
+    dts : sequence of float
+        RK4 steps in s (multiples of the coarsest's divisor grid).
+    K2, C2, h : float, optional
+        Foot stiffness (N/m), foot damping (N s/m), dropping height (m).
+    duration : float, optional
+        Length of each run in s.
+    reference : float, optional
+        Step of the reference run in s.
+
+    Returns
+    -------
+    dict
+        Per (contact law, mode selection), the largest displacement error (m)
+        at each step, on the coarsest step's grid.
+    """
+    dts = np.asarray(dts, dtype=float)
+    grid = float(dts.max())
+    out = {"dt": dts}
+    for law in CONTACT_LAWS:
+        system = TwoDOF(K2=K2, C2=C2, contact_law=law)
+        ref = simulate(system, h, duration, dt=reference, save_every=int(round(grid / reference)))
+        for sel in ("stage", "step"):
+            errs = []
+            for dt in dts:
+                run = simulate(
+                    system,
+                    h,
+                    duration,
+                    dt=float(dt),
+                    mode_selection=sel,
+                    save_every=int(round(grid / dt)),
+                )
+                errs.append(float(np.max(np.abs(run.x - ref.x))))
+            out[(law, sel)] = np.array(errs)
+    return out

@@ -10,13 +10,14 @@ from dataclasses import dataclass
 
 import matplotlib.pyplot as plt
 
+from . import thesis
 from .lyapunov import lyapunov_exponents
 from .models import TwoDOF
 from .plotting import modes_legend, phase_plane
 from .solvers import simulate
 from .spectrum import amplitude_spectrum, dominant, separate
 
-__all__ = ["ExplorerView", "update", "controls", "DURATION", "LYAPUNOV_DURATION"]
+__all__ = ["ExplorerView", "example", "update", "controls", "DURATION", "LYAPUNOV_DURATION"]
 
 #: Length of the drawn drop in s (the span of the thesis's figures).
 DURATION = 14.0
@@ -47,15 +48,27 @@ class ExplorerView:
     most_dominant: float
 
 
-def update(K2=1860.0, h=0.5, C2=0.0, method="exact", figure=None) -> ExplorerView:
+def example() -> dict:
+    """The drop the explorer opens with: the thesis's chaotic example of Figure 2.8.
+
+    Returns
+    -------
+    dict
+        ``K2`` (N/m) and ``h`` (m), from the thesis's values.
+    """
+    case = next(c for c in thesis.two_dof_cases() if c["figure"] == "2.8")
+    return {"K2": float(case["K2"]), "h": float(case["h"])}
+
+
+def update(K2=None, h=None, C2=0.0, method="exact", figure=None) -> ExplorerView:
     """Simulate one drop and draw it.
 
     Parameters
     ----------
     K2 : float, optional
-        Foot stiffness in N/m.
+        Foot stiffness in N/m (default: :func:`example`'s).
     h : float, optional
-        Dropping height in m.
+        Dropping height in m (default: :func:`example`'s).
     C2 : float, optional
         Foot damping in N s/m.
     method : {"exact", "rk4"}, optional
@@ -67,6 +80,8 @@ def update(K2=1860.0, h=0.5, C2=0.0, method="exact", figure=None) -> ExplorerVie
     -------
     ExplorerView
     """
+    K2 = example()["K2"] if K2 is None else K2
+    h = example()["h"] if h is None else h
     system = TwoDOF(K2=K2, C2=C2)
     traj = simulate(system, h, DURATION, method=method)
     lam = lyapunov_exponents(system, h, LYAPUNOV_DURATION, method)
@@ -112,12 +127,13 @@ def controls():
             out.clear_output(wait=True)
             display(view.figure)  # noqa: F821  (IPython's display in a notebook)
 
+    start = example()
     sliders = widgets.interactive(
         redraw,
         K2=widgets.FloatSlider(
-            value=1860.0, min=100.0, max=4500.0, step=5.0, description="K2 [N/m]"
+            value=start["K2"], min=100.0, max=4500.0, step=5.0, description="K2 [N/m]"
         ),
-        h=widgets.FloatSlider(value=0.5, min=0.05, max=1.5, step=0.01, description="h [m]"),
+        h=widgets.FloatSlider(value=start["h"], min=0.05, max=1.5, step=0.01, description="h [m]"),
         C2=widgets.FloatSlider(value=0.0, min=0.0, max=300.0, step=1.0, description="C2 [N s/m]"),
         method=widgets.ToggleButtons(options=["exact", "rk4"], description="solver"),
     )

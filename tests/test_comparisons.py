@@ -9,7 +9,9 @@ import pytest
 from bouncing import comparisons
 from bouncing.comparisons import Comparison
 
-FIELDS = {"key", "where", "quantity", "unit", "thesis", "book", "tolerance", "status", "note"}
+FIELDS = {"key", "where", "quantity", "unit", "thesis", "book", "tolerance", "status", "note",
+          "status_printed", "evidence", "derived_from", "cause"}  # fmt: skip
+INFERENCE_FIELDS = {"name", "chosen", "in_sample", "held_out", "chance", "consistent_range"}
 
 
 def _c(thesis, book, tol):
@@ -76,8 +78,9 @@ def test_cli_writes_json(tmp_path):
         check=True,
         capture_output=True,
     )
-    recs = json.loads(out.read_text())
-    assert len(recs) == 24 and all(FIELDS <= set(r) for r in recs)
+    data = json.loads(out.read_text())
+    assert set(data) == {"records", "inference"}
+    assert len(data["records"]) == 24 and all(FIELDS <= set(r) for r in data["records"])
 
 
 def test_cli_rejects_unknown_section():
@@ -105,6 +108,22 @@ def test_readme_counts_are_current():
         sum(counts.values()),
         counts["reproduced"],
         counts["differs"],
+    ]
+    from bouncing.comparisons.evidence import headline
+
+    ind = headline(comparisons.collect()).independent()
+    m = re.search(
+        r"(\d+)\s+of\s+the\s+\d+\s+comparisons\s+are\s+independent\s+evidence;\s+(\d+)\s+of"
+        r"\s+them\s+are\s+reproduced\s+at\s+the\s+thesis's\s+printed\s+precision\s+\(labels"
+        r"\s+exactly\),\s+(\d+)\s+within\s+the\s+analysis\s+tolerance,\s+and\s+(\d+)\s+differ",
+        readme,
+    )
+    assert m, "README must give the independent headline at both levels"
+    assert [int(g) for g in m.groups()] == [
+        sum(ind.values()),
+        ind["as printed"],
+        ind["as printed"] + ind["within tolerance"],
+        ind["differs"],
     ]
 
 
@@ -141,3 +160,93 @@ def test_every_chapter_3_table_frequency_is_registered():
                     for k in keys
                 ), (number, mode, row["i"])
     assert expected == 142
+
+
+def test_status_printed_rounds_half_up_at_the_printed_digit():
+    """Printed level: book rounded half up to the thesis's last printed digit must equal it."""
+    c = Comparison("k", "Table 0", "q", "Hz", 0.7813, 0.78125, 0.1, "bin", decimals=4)
+    assert c.status_printed == "reproduced"  # round-half-even would give 0.7812
+    assert _c(2.4317, 2.43178, 0.0015).status_printed == "differs"
+    assert _c(2.4317, 2.43178, 0.0015).status == "reproduced"
+    assert _c("chaotic", "chaotic", None).status_printed is None
+
+
+def test_printed_unit_of_integers():
+    """420 has two significant figures (unit 10); 20 keeps two (unit 1); counts are exact."""
+    assert _c(420.0, 411.9, 21.0).unit_printed == 10.0
+    assert _c(420.0, 416.0, 21.0).status_printed == "reproduced"
+    assert _c(20.0, 21.29, 1.0).unit_printed == 1.0
+    assert _c(20.0, 21.29, 1.0).status_printed == "differs"
+    assert _c(14.0, 15.0, 0.0).status_printed == "differs"
+    assert _c(14.0, 14.0, 0.0).status_printed == "reproduced"
+
+
+def test_derived_needs_its_source():
+    """evidence='derived' requires derived_from, and an unknown cause is rejected."""
+    with pytest.raises(ValueError, match="derived_from"):
+        Comparison("k", "T", "q", "", 1.0, 1.0, 0.1, "r", evidence="derived")
+    with pytest.raises(ValueError, match="evidence must be one of"):
+        Comparison("k", "T", "q", "", 1.0, 1.0, 0.1, "r", evidence="maybe")
+    with pytest.raises(ValueError, match="cause must be one of"):
+        Comparison("k", "T", "q", "", 1.0, 2.0, 0.1, "r", cause="bad luck")
+
+
+def test_every_record_is_classified():
+    """Every difference names a cause; every derived record points at a registered key."""
+    recs = comparisons.records()
+    keys = {r["key"] for r in recs}
+    for r in recs:
+        assert r["evidence"] in comparisons.EVIDENCE
+        if r["status"] == "differs":
+            assert r["cause"] in comparisons.CAUSES, r["key"]
+        else:
+            assert r["cause"] is None, r["key"]
+        if r["evidence"] == "derived":
+            assert r["derived_from"] in keys, (r["key"], r["derived_from"])
+        if r["tolerance"] is None:
+            assert r["status_printed"] is None
+    trivial = [r for r in recs if r["evidence"] == "trivial"]
+    assert len(trivial) == 30 and all(r["thesis"] == 0.0 for r in trivial)
+
+
+def test_no_note_blames_the_thesis_without_a_printed_check():
+    """A note that says 'inconsistent' or 'error' of the thesis prints the number that shows it."""
+    import re
+
+    for r in comparisons.records():
+        if re.search(r"inconsisten|error of the thesis|thesis's error", r["note"]):
+            assert re.search(r"\d+\.\d+", r["note"]), r["key"]
+            assert r["cause"] == "thesis inconsistent", r["key"]
+
+
+def test_inference_items():
+    """Each fitted choice reports in-sample, held-out and chance agreement within [0, 1]."""
+    items = [i.record() for i in comparisons.inference()]
+    names = {i["name"] for i in items}
+    assert {
+        "fft_setting",
+        "section_3_6_band_approx",
+        "spring_selection_high_percentile",
+        "spring_selection_low_percentile",
+    } <= names
+    for i in items:
+        assert INFERENCE_FIELDS <= set(i)
+        for k in ("in_sample", "held_out", "chance"):
+            assert 0.0 <= i[k] <= 1.0, (i["name"], k)
+    fft = next(i for i in items if i["name"] == "fft_setting")
+    # the held-out score cannot beat the in-sample one, and chance lies far below both
+    assert fft["chance"] < 0.5 * fft["held_out"] <= 0.5 * fft["in_sample"]
+    band = next(i for i in items if i["name"] == "section_3_6_band_approx")
+    lo, hi = band["consistent_range"]
+    assert lo < hi  # a band exists that gives every one of the thesis's verdicts
+
+
+def test_headline_counts_independent_evidence():
+    """The headline splits the records into independent, derived and trivial at three levels."""
+    from bouncing.comparisons.evidence import headline
+
+    h = headline(comparisons.collect())
+    assert sum(sum(v.values()) for v in h.by_evidence.values()) == h.total
+    ind = h.independent()
+    assert ind["as printed"] > ind["within tolerance"] > 0
+    assert sum(h.causes.values()) == comparisons.table().counts()["differs"]

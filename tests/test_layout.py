@@ -18,7 +18,7 @@ LAYERS = [
     {"trajectory"},
     {"solvers", "events"},
     {"analytic", "spectrum", "measures", "sweep", "damping", "lyapunov", "criteria"},
-    {"dominant", "relationships", "peak_checks"},
+    {"dominant", "relationships", "peak_checks", "held_out"},
     {"comparisons", "plotting"},
     {"chapters"},
     {"cli", "explorer", "__init__", "__main__"},

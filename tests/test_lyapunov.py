@@ -156,3 +156,35 @@ def test_verdict_bands():
     assert classify(0.04, 0.04) == "undecided"
     assert list(labels([0.3, 0.01], [0.3, 0.02])) == ["chaotic", "regular"]
     assert set(LABELS) == {"chaotic", "regular", "undecided"}
+
+
+def test_ensemble_members_are_the_single_drops():
+    """Each ensemble member equals the single drop from its nudged height (bit for bit)."""
+    from bouncing import TwoDOF, lyapunov_ensemble, lyapunov_exponents
+
+    (ens,) = lyapunov_ensemble(TwoDOF(K2=1860.0), 0.5, 50.0, nudges=(0.0, 1e-9, 1e-6))
+    for d, lam in zip((0.0, 1e-9, 1e-6), ens.exponents, strict=True):
+        assert lam == lyapunov_exponents(TwoDOF(K2=1860.0), 0.5 + d, 50.0).exponent
+    assert ens.low <= ens.median <= ens.high
+
+
+def test_ensemble_verdicts():
+    """A chaotic drop's ensemble is chaotic with a spread; a regular one is regular and tight."""
+    from bouncing import THESIS_TWO_DOF, lyapunov_ensemble
+
+    chaotic, regular = lyapunov_ensemble(THESIS_TWO_DOF, [0.5, 0.5], K2=[1860.0, 3080.0])
+    assert chaotic.label == "chaotic" and chaotic.high > chaotic.low
+    assert regular.label == "regular" and regular.agree == regular.exponents.size
+    assert chaotic.exponents.size == 9
+
+
+def test_ensemble_rejects_bad_nudges():
+    """Negative or too few nudges are refused by name."""
+    import pytest
+
+    from bouncing import TwoDOF, lyapunov_ensemble
+
+    with pytest.raises(ValueError, match="nudges"):
+        lyapunov_ensemble(TwoDOF(K2=1860.0), 0.5, 10.0, nudges=(0.0, -1e-9))
+    with pytest.raises(ValueError, match="nudges"):
+        lyapunov_ensemble(TwoDOF(K2=1860.0), 0.5, 10.0, nudges=(0.0,))

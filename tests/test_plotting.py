@@ -25,3 +25,18 @@ def test_phase_plane_rejects_missing_mass():
     with pytest.raises(ValueError, match="mass must be in 0..1"):
         plotting.phase_plane(ax, tr, mass=2)
     plt.close(fig)
+
+
+def test_evidence_figure_draws_every_numeric_record():
+    """The summary picture has a bar per chapter and a point per numeric comparison."""
+    from bouncing import comparisons
+    from bouncing.comparisons.evidence import picture
+    from bouncing.plotting import evidence_figure
+
+    data = picture(comparisons.collect())
+    fig = evidence_figure(**data)
+    bars, points = fig.axes[0], fig.axes[1]
+    assert len(bars.patches) == 3 * len(data["chapters"])
+    drawn = sum(len(ln.get_xdata()) for ln in points.get_lines() if ln.get_linestyle() == "None")
+    assert drawn == len(data["gaps"])
+    plt.close(fig)

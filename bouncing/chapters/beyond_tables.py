@@ -24,13 +24,19 @@ def verdict_table(rows) -> Table:
     Table
     """
     return Table(
-        ["case", "source", "thesis", "exact λ(T) / λ(T/2) [1/s]", "exact", "RK4 λ(T) [1/s]", "RK4"],
+        ["case", "source", "thesis", "exact: median λ(T) (range) / λ(T/2) [1/s]", "exact",
+         "RK4: median λ(T) (range) [1/s]", "RK4"],
         [[f"K2 = {r['K2']:g} N/m, h = {r['h']} m", r["source"], r["thesis"],
-          f"{r['exact']:.3f} / {r['exact_half']:.3f}", r["exact_verdict"], f"{r['rk4']:.3f}",
-          r["rk4_verdict"]] for r in rows],
-        caption="Every two-DOF case the thesis gives a verdict on, on the exact flow and with RK4",
+          f"{_spread(r['exact_ensemble'])} / {r['exact_half']:.3f}", r["exact_verdict"],
+          _spread(r["rk4_ensemble"]), r["rk4_verdict"]] for r in rows],
+        caption="Every two-DOF case the thesis gives a verdict on, on the exact flow and with "
+        "RK4: the median over nine nearby drops, and their range",
         name="tab-beyond-cases",
     )  # fmt: skip
+
+
+def _spread(e) -> str:
+    return f"{e.median:.3f} ({e.low:.3f}-{e.high:.3f})"
 
 
 def score_table(scores, reference: str) -> Table:

@@ -10,7 +10,7 @@ import numpy as np
 
 from .. import thesis
 from ..comparisons import Comparison, register
-from ..damping import count_bounces, critical_damping, settling_time
+from ..damping import count_bounces, critical_damping, settling_time, step_error
 from ..models import CONTACT_LAWS, TwoDOF
 from ..solvers import simulate
 
@@ -20,6 +20,8 @@ __all__ = [
     "TOLERANCE",
     "VISIBLE_HOP",
     "table_4_1",
+    "critical_example",
+    "critical_checks",
     "sweep_cases",
     "bounce_summary",
     "tradeoff",
@@ -76,6 +78,45 @@ def table_4_1() -> list[dict]:
             out[f"{law} monotone"] = None if res is None else res.monotone
         rows.append(out)
     return rows
+
+
+def critical_example() -> dict:
+    """The thesis's worked example of Section 4.3 (C2 above which the drop never
+    leaves the ground).
+
+    Returns
+    -------
+    dict
+        ``K2`` (N/m), ``h`` (m) and ``C2`` (N s/m), from the thesis's values.
+    """
+    ex = thesis.values()["chapter_4_damping_study"]["critical_example"]
+    return {
+        "K2": float(ex["K2_N_per_m"]),
+        "h": float(ex["h_m"]),
+        "C2": float(ex["C2_threshold_N_s_per_m"]),
+    }
+
+
+def critical_checks(K2: float, h: float, law: str = "linear") -> dict:
+    """C_cr of one case at the default step and run, at 0.1 ms and over 28 s.
+
+    Parameters
+    ----------
+    K2, h : float
+        Foot stiffness (N/m) and dropping height (m).
+    law : {"linear", "no-tension"}, optional
+        The contact law.
+
+    Returns
+    -------
+    dict
+        ``default``, ``fine_step`` and ``long_run`` in N s/m.
+    """
+    return {
+        "default": _critical(K2, h, law).value,
+        "fine_step": _critical(K2, h, law, dt=1e-4).value,
+        "long_run": _critical(K2, h, law, duration=28.0).value,
+    }
 
 
 def sweep_cases() -> list[dict]:
@@ -193,11 +234,10 @@ def _ccr_note(row, law) -> str:
     note = f"bisection to {TOLERANCE:g} N s/m, {monotone}"
     if book is not None and abs(book - row["thesis"]) > RELATIVE_TOLERANCE * row["thesis"]:
         # measured here, for this case: does the threshold move with the arithmetic?
-        K2, h = float(row["K2"]), float(row["h"])
-        fine = _critical(K2, h, law, dt=1e-4).value
-        long = _critical(K2, h, law, duration=28.0).value
+        checks = critical_checks(float(row["K2"]), float(row["h"]), law)
         note += (
-            f"; with a 0.1 ms step it is {fine:.2f}, over a 28 s run {long:.2f} N s/m; "
+            f"; with a 0.1 ms step it is {checks['fine_step']:.2f}, over a 28 s run "
+            f"{checks['long_run']:.2f} N s/m; "
             "the thesis states neither its search resolution nor its contact law, so the "
             "gap may be its resolution or a difference between the models"
         )
@@ -318,48 +358,3 @@ def comparisons() -> list[Comparison]:
         )
     )
     return items
-
-
-def step_error(dts, K2=1860.0, C2=25.0, h=0.5, duration=3.0, reference=1e-6) -> dict:
-    """RK4's displacement error with a foot damper, per time step.
-
-    With damping the ground force jumps at touchdown (from 0 to ``C2 |v2|``), so
-    a step that straddles it is only first-order accurate.
-
-    Parameters
-    ----------
-    dts : sequence of float
-        RK4 steps in s (multiples of the coarsest's divisor grid).
-    K2, C2, h : float, optional
-        Foot stiffness (N/m), foot damping (N s/m), dropping height (m).
-    duration : float, optional
-        Length of each run in s.
-    reference : float, optional
-        Step of the reference run in s.
-
-    Returns
-    -------
-    dict
-        Per (contact law, mode selection), the largest displacement error (m)
-        at each step, on the coarsest step's grid.
-    """
-    dts = np.asarray(dts, dtype=float)
-    grid = float(dts.max())
-    out = {"dt": dts}
-    for law in CONTACT_LAWS:
-        system = TwoDOF(K2=K2, C2=C2, contact_law=law)
-        ref = simulate(system, h, duration, dt=reference, save_every=int(round(grid / reference)))
-        for sel in ("stage", "step"):
-            errs = []
-            for dt in dts:
-                run = simulate(
-                    system,
-                    h,
-                    duration,
-                    dt=float(dt),
-                    mode_selection=sel,
-                    save_every=int(round(grid / dt)),
-                )
-                errs.append(float(np.max(np.abs(run.x - ref.x))))
-            out[(law, sel)] = np.array(errs)
-    return out

@@ -19,6 +19,7 @@ __all__ = [
     "LOW_PERCENTILE",
     "rank_label",
     "selections",
+    "repeated_figures",
     "marked_stiffnesses",
     "marked_cases",
     "robustness",
@@ -94,6 +95,27 @@ def selections() -> list[dict]:
     for row in out:
         row["figure"] = figure_of[row["h"]]
     return out
+
+
+def repeated_figures() -> list[dict]:
+    """The thesis's Figures 4.1-4.3: the repeated-bouncing spring shown at each height.
+
+    Returns
+    -------
+    list of dict
+        ``figure``, ``K2`` (N/m), ``h`` (m) and, at heights where the thesis
+        gives one, the low ``K2_range`` (N/m).
+    """
+    ranges = {
+        g["h_m"]: tuple(float(k) for k in g["K2_range_N_per_m"])
+        for g in thesis.values()["chapter_4_spring_selection"]["by_height"]
+        if g.get("K2_range_N_per_m")
+    }
+    return [
+        {"figure": f["figure"], "K2": float(f["K2_N_per_m"]), "h": float(f["h_m"]),
+         "K2_range": ranges.get(f["h_m"])}
+        for f in thesis.values()["chapter_4_spring_selection"]["figures"]
+    ]  # fmt: skip
 
 
 def marked_stiffnesses(figure: str) -> tuple:

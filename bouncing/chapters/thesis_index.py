@@ -40,6 +40,10 @@ def _numbers(text: str) -> list[str]:
     return out
 
 
+#: A ``{glue:figure}`` directive: its label and caption.
+_GLUED = re.compile(r"```\{glue:figure\} \S+\n:name: (\S+)\n\n(.*?)\n```", re.S)
+
+
 def rebuilt(book_dir) -> dict:
     """Where the book rebuilds each thesis figure and table.
 
@@ -63,6 +67,10 @@ def rebuilt(book_dir) -> dict:
             if fig:
                 for n in _numbers(fig.get("caption", "")):
                     figures.setdefault(n, (page, fig["name"]))
+            if cell["cell_type"] == "markdown":  # figures glued from a loop
+                for label, caption in _GLUED.findall("".join(cell["source"])):
+                    for n in _numbers(caption):
+                        figures.setdefault(n, (page, label))
             for out in cell.get("outputs", []):
                 text = "".join(out.get("data", {}).get("text/markdown", ""))
                 for caption, label in _TABLE.findall(text):

@@ -20,7 +20,7 @@ from .registry import (
     sections,
     write_json,
 )
-from .summary import SummaryPage, summary, table
+from .summary import SummaryPage, inference_table, summary, table
 from .tables import ComparisonTable, NumberedTable, Table, TabSet
 
 __all__ = [
@@ -43,6 +43,7 @@ __all__ = [
     "Table",
     "TabSet",
     "SummaryPage",
+    "inference_table",
     "summary",
     "table",
 ]

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from .record import CAUSES, EVIDENCE
 
-__all__ = ["LEVELS", "CHAPTERS", "level", "thesis_chapter", "Headline", "headline"]
+__all__ = ["LEVELS", "CHAPTERS", "level", "thesis_chapter", "Headline", "headline", "picture"]
 
 #: The levels of a record, strongest first.
 LEVELS = ("as printed", "within tolerance", "differs")
@@ -143,3 +143,45 @@ def headline(comparisons) -> Headline:
                 raise ValueError(f"{c.key} differs but names no cause")
             causes[c.cause] += 1
     return Headline(len(comparisons), by, {k: causes[k] for k in CAUSES})
+
+
+def picture(comparisons) -> dict:
+    """The data of the summary page's picture (:func:`bouncing.plotting.evidence_figure`).
+
+    Parameters
+    ----------
+    comparisons : iterable of Comparison
+        The records.
+
+    Returns
+    -------
+    dict
+        ``chapters`` (those with records), ``counts`` (level to the number of
+        independent records per chapter), and per numeric record with a
+        number: ``gaps`` ((book - thesis) / tolerance), ``gap_levels`` and
+        ``gap_chapters``.
+    """
+    comparisons = list(comparisons)
+    present = {thesis_chapter(c) for c in comparisons}
+    chapters = [c for c in CHAPTERS if c in present]
+    counts = {lev: [0] * len(chapters) for lev in LEVELS}
+    gaps, levels, where = [], [], []
+    for c in comparisons:
+        lev = level(c)
+        if lev is None:
+            continue
+        ch = thesis_chapter(c)
+        if c.evidence == "independent":
+            counts[lev][chapters.index(ch)] += 1
+        gap = c.scaled_gap
+        if gap is not None:
+            gaps.append(gap)
+            levels.append(lev)
+            where.append(ch)
+    return {
+        "chapters": chapters,
+        "counts": counts,
+        "gaps": gaps,
+        "gap_levels": levels,
+        "gap_chapters": where,
+    }

@@ -1,27 +1,71 @@
-"""The reproduction summary: every section's comparisons on one page."""
+"""The reproduction summary: every section's comparisons on one page, led by
+how strong the evidence is (:mod:`bouncing.comparisons.evidence`)."""
 
 from __future__ import annotations
 
+from .evidence import headline, level, picture
 from .format import math_text
 from .record import STATUSES
-from .registry import collect, section, sections
+from .registry import collect, inference, section, sections
 from .tables import ComparisonTable, NumberedTable, Table, display_value
 
-__all__ = ["SummaryPage", "summary", "table"]
+__all__ = ["SummaryPage", "summary", "table", "inference_table"]
+
+
+def inference_table(items=None) -> Table:
+    """The held-out checks of the choices fitted to the thesis's answers.
+
+    Parameters
+    ----------
+    items : list of Inference, optional
+        Default: every registered item.
+
+    Returns
+    -------
+    Table
+    """
+    items = inference() if items is None else items
+    rows = []
+    for i in items:
+        rng = "—"
+        if i.consistent_range is not None:
+            lo, hi = i.consistent_range
+            rng = f"{lo:.3g} to {hi:.3g}" if lo <= hi else "none"
+        rows.append([
+            math_text(i.question), str(i.chosen), f"{i.in_sample:.0%}", f"{i.held_out:.0%}",
+            f"{i.chance:.0%}", i.n, rng, i.detail,
+        ])  # fmt: skip
+    return Table(
+        ["choice", "chosen", "in sample", "held out", "chance", "n", "consistent with "
+         "every thesis verdict", "how"],
+        rows,
+        "Choices fitted to the thesis's own answers, scored on answers left out of the fit",
+        "summary-inference",
+    )  # fmt: skip
 
 
 class SummaryPage:
-    """Every comparison grouped by section, with counts and a link from each
-    row to the table that computes it; renders as MyST for the book.
+    """Every comparison grouped by section, with counts by evidence and level
+    and a link from each row to the table that computes it; renders as MyST.
 
     Parameters
     ----------
     digits : int, optional
-        Decimals shown for floats.
+        Decimals shown for floats in the text form.
     """
 
     def __init__(self, digits: int = 4):
         self.groups = [(name, ComparisonTable(collect(name), digits)) for name in sections()]
+
+    @property
+    def comparisons(self) -> list:
+        """Every comparison, in book order.
+
+        Returns
+        -------
+        list of Comparison
+        """
+        return [c for _, t in self.groups for c in t.comparisons]
 
     def counts(self) -> dict:
         """Number of comparisons per status, over all sections.
@@ -32,10 +76,27 @@ class SummaryPage:
             Status to count.
         """
         out = {s: 0 for s in STATUSES}
-        for _, t in self.groups:
-            for k, v in t.counts().items():
-                out[k] += v
+        for c in self.comparisons:
+            out[c.status] += 1
         return out
+
+    def headline(self):
+        """Counts by evidence, level and cause.
+
+        Returns
+        -------
+        Headline
+        """
+        return headline(self.comparisons)
+
+    def picture(self) -> dict:
+        """Arguments of :func:`bouncing.plotting.evidence_figure`.
+
+        Returns
+        -------
+        dict
+        """
+        return picture(self.comparisons)
 
     def __str__(self):
         lines = [f"{name}: {t.summary()}" for name, t in self.groups]
@@ -44,39 +105,54 @@ class SummaryPage:
             f"all: {sum(n.values())} comparisons: {n['reproduced']} reproduced, "
             f"{n['differs']} differ, {n['not-attempted']} not attempted"
         )
-        return "\n".join(lines)
+        return "\n".join(lines + self.headline().lines())
 
     __repr__ = __str__
 
+    def differences(self) -> Table:
+        """Every difference with its cause, evidence kind and measured note.
+
+        Returns
+        -------
+        Table
+        """
+        rows = [
+            [math_text(c.quantity), c.where,
+             f"{display_value(c, c.thesis)} / {display_value(c, c.book)}", c.cause,
+             c.evidence if c.evidence != "derived" else f"derived from `{c.derived_from}`",
+             math_text(c.note) or "\u2014"]
+            for c in self.comparisons if c.status == "differs"
+        ]  # fmt: skip
+        return Table(
+            ["quantity", "where", "thesis / this book", "cause", "evidence", "what was measured"],
+            rows,
+            "The comparisons that differ",
+            "summary-differences",
+        )
+
     def _repr_markdown_(self):
-        head = ["section (linked to its table)", "comparisons", "reproduced", "differ"]
-        rows, differ, details = [], [], []
+        head = ["section (linked to its table)", "comparisons", "independent: as printed",
+                "within tolerance only", "differ", "derived", "0 Hz terms"]  # fmt: skip
+        rows, details = [], []
         for name, t in self.groups:
             sec = section(name)
-            n = t.counts()
-            link = f"{{ref}}`{sec.title} <{sec.label}>`"
-            rows.append([link, len(t.comparisons), n["reproduced"], n["differs"]])
-            for c in t.comparisons:
-                if c.status == "differs":
-                    differ.append([
-                        math_text(c.quantity), c.where,
-                        f"{display_value(c, c.thesis)} / {display_value(c, c.book)}",
-                        math_text(c.note) or "\u2014",
-                    ])  # fmt: skip
+            ind = [c for c in t.comparisons if c.evidence == "independent"]
+            rows.append([
+                f"{{ref}}`{sec.title} <{sec.label}>`", len(t.comparisons),
+                *(sum(level(c) == lev for c in ind) for lev in
+                  ("as printed", "within tolerance", "differs")),
+                sum(c.evidence == "derived" for c in t.comparisons),
+                sum(c.evidence == "trivial" for c in t.comparisons),
+            ])  # fmt: skip
             detail = NumberedTable(t, f"summary-{name.replace('_', '-')}", f"{sec.title}")
             details.append(
                 f":::::{{dropdown}} {sec.title}: every comparison\n{detail._repr_markdown_()}:::::"
             )
         out = [
-            Table(head, rows, "Comparisons per section", "summary-counts").markdown(),
-            "## Every difference, with its reason",
-            Table(
-                ["quantity", "where", "thesis / this book", "reason"],
-                differ,
-                "The comparisons that differ",
-                "summary-differences",
-            ).markdown(),  # fmt: skip
+            "## Every difference, with its cause",
+            self.differences().markdown(),
             "## Every comparison, by section",
+            Table(head, rows, "Comparisons per section", "summary-counts").markdown(),
             *details,
         ]
         return "\n\n".join(out) + "\n"

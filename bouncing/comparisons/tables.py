@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import html
 
+from .evidence import level
 from .format import as_printed, math_text, printed_decimals
 from .record import STATUSES
 
@@ -278,8 +279,17 @@ def display_value(c, value) -> str:
     return as_printed(value, decimals)
 
 
+_LEVEL_MARK = {"as printed": "✓ as printed", "within tolerance": "≈ within tolerance",
+               "differs": "**✗ differs**"}  # fmt: skip
+_EVIDENCE_MARK = {"derived": " (derived)", "trivial": " (0 Hz term)", "independent": ""}
+
+
 def _status(c) -> str:
-    return {"reproduced": "✓ reproduced", "differs": "**✗ differs**"}.get(c.status, c.status)
+    lev = level(c)
+    mark = _LEVEL_MARK[lev] if lev else c.status
+    if c.status == "differs" and c.cause:
+        mark += f": {c.cause}"
+    return mark + _EVIDENCE_MARK[c.evidence]
 
 
 def _tolerance(c) -> str:
@@ -351,7 +361,7 @@ class NumberedTable:
             r, k = row_of(c), col_of(c)
             rows += [r] if r not in rows else []
             cols += [k] if k not in cols else []
-            ok = "✓" if c.status == "reproduced" else "✗"
+            ok = _LEVEL_MARK[level(c)].strip("*")[0] if level(c) else "—"
             mark = f" [{marks[id(c)]}]" if id(c) in marks else ""
             cells[(r, k)] = f"{display_value(c, c.thesis)} / {display_value(c, c.book)} {ok}{mark}"
         header = [""] + [math_text(k) for k in cols]
@@ -363,7 +373,8 @@ class NumberedTable:
         comps = self.table.comparisons
         header = ["quantity", "thesis", "this book", "tolerance", "status"]
         if self.pivot:
-            out = [self._grid(marks), "Each cell: thesis / this book; ✓ within the tolerance."]
+            out = [self._grid(marks), "Each cell: thesis / this book; ✓ as printed, ≈ within "
+                   "the tolerance only, ✗ differs."]  # fmt: skip
         elif len(comps) <= LONG_TABLE:
             out = [Table(header, self._rows(comps, marks), self.caption, self.name).markdown()]
         else:

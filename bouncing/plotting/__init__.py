@@ -3,6 +3,7 @@ result objects (a :class:`~bouncing.trajectory.Trajectory`, a
 :class:`~bouncing.sweep.SweepResult`, ...) and returns the figure."""
 
 from .chaos import convergence_figure, exponent_map_figure, sweep_exponent_figure
+from .evidence import LEVEL_COLORS, evidence_figure
 from .measures import height_map_figure, measure_figure, tradeoff_figure
 from .phase import (
     body_phase_planes,
@@ -27,6 +28,8 @@ from .style import FLIGHT_COLOR, GROUND_COLOR, LABEL_COLORS, style
 
 __all__ = [
     "style",
+    "evidence_figure",
+    "LEVEL_COLORS",
     "FLIGHT_COLOR",
     "GROUND_COLOR",
     "LABEL_COLORS",
