@@ -15,33 +15,34 @@ at equal or better accuracy.
 Then the largest Lyapunov exponent over 1000 s for the same cases, three
 ways: the compiled single tangent vector (``lyapunov_exponents``, the path of
 the map and the sweeps), the general QR spectrum (``spectrum=True``) and
-the RK4 two-trajectory estimate (``method="rk4"``).
+the RK4 two-trajectory estimate (``method="rk4"``). Every timing is the
+median of five runs, in this process.
 
     .venv/bin/python benchmarks/bench_exact.py
 """
 
 from __future__ import annotations
 
-import time
+import sys
+from pathlib import Path
 
 import numpy as np
 
-from bouncing import TwoDOF, simulate
-from bouncing.lyapunov import DURATION as LYAPUNOV_DURATION
-from bouncing.lyapunov import lyapunov_exponents
-from bouncing.solvers.reference import solve_ivp_drop
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from _timing import REPEAT, median_time  # noqa: E402
+
+from bouncing import TwoDOF, simulate  # noqa: E402
+from bouncing.lyapunov import DURATION as LYAPUNOV_DURATION  # noqa: E402
+from bouncing.lyapunov import lyapunov_exponents  # noqa: E402
+from bouncing.solvers.reference import solve_ivp_drop  # noqa: E402
 
 CASES = [(570.0, 0.2), (3670.0, 0.2), (445.0, 0.5), (1860.0, 0.5), (2010.0, 1.0), (2745.0, 1.0)]
 DURATION = 14.0
 
 
-def _time(func, repeat=3):
-    best = np.inf
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = func()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
+def _time(func):
+    return median_time(func)
 
 
 def _exact_general(system, h):
@@ -63,15 +64,15 @@ def main():
     for k2, h in CASES:
         s = TwoDOF(K2=k2)
         t_ex, ex = _time(lambda s=s, h=h: simulate(s, h, DURATION, method="exact"))
-        t_gen, _ = _time(lambda s=s, h=h: _exact_general(s, h), repeat=1)
-        t_ivp, (_, ref, _) = _time(lambda s=s, h=h: solve_ivp_drop(s, h, DURATION), repeat=1)
+        t_gen, _ = _time(lambda s=s, h=h: _exact_general(s, h))
+        t_ivp, (_, ref, _) = _time(lambda s=s, h=h: solve_ivp_drop(s, h, DURATION))
         t_rk, _ = _time(lambda s=s, h=h: simulate(s, h, DURATION))
         gap = np.max(np.abs(ex.x[:5001] - ref[:5001, :2]))
         for key, value in (("exact", t_ex), ("general", t_gen), ("ivp", t_ivp), ("rk4", t_rk)):
             total[key] += value
         times = f"{t_ex * 1e3:10.2f} {t_gen * 1e3:12.1f} {t_ivp * 1e3:14.1f} {t_rk * 1e3:9.2f}"
         print(f"K2 = {k2:5.0f}, h = {h}: {times} {gap:14.1e}")
-    print("(|exact - ivp|: largest gap over the first 5 s, m)")
+    print(f"(|exact - ivp|: largest gap over the first 5 s, m; median of {REPEAT} runs each)")
     print(f"exact is {total['ivp'] / total['exact']:.0f}x faster than solve_ivp (target >= 20x)")
     print(f"the general exact path is {total['ivp'] / total['general']:.1f}x faster than solve_ivp")
     print(f"exact takes {total['exact'] / total['rk4']:.2f}x the time of RK4 at 1 ms")
@@ -90,11 +91,8 @@ def lyapunov():
         t_fast, _ = _time(lambda s=s, h=h, T=LYAPUNOV_DURATION: lyapunov_exponents(s, h, T))
         t_qr, _ = _time(
             lambda s=s, h=h, T=LYAPUNOV_DURATION: lyapunov_exponents(s, h, T, spectrum=True),
-            repeat=1,
         )
-        t_rk, _ = _time(
-            lambda s=s, h=h, T=LYAPUNOV_DURATION: lyapunov_exponents(s, h, T, "rk4"), repeat=1
-        )
+        t_rk, _ = _time(lambda s=s, h=h, T=LYAPUNOV_DURATION: lyapunov_exponents(s, h, T, "rk4"))
         t["fast"] += t_fast
         t["qr"] += t_qr
         t["rk4"] += t_rk

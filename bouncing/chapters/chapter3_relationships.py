@@ -245,7 +245,7 @@ def _band_item(op: str, chosen: int) -> Inference:
     lo, hi = interval_fit(*_band_verdicts(op, "thesis"), chosen).consistent_range
     return Inference(
         name=f"section_3_6_band_{'approx' if op == '~=' else 'equal'}",
-        question=f"Section 3.6: how close, in FFT bins, two frequencies must be for '{op}'",
+        question=f"Section 3.6: the band, in FFT bins, within which two frequencies are '{op}'",
         chosen=chosen,
         in_sample=fit.in_sample,
         held_out=fit.held_out,

@@ -183,7 +183,7 @@ def setting_inference() -> list[Inference]:
     return [
         Inference(
             name="fft_setting",
-            question="Chapter 3: the spectrum setting (one of 96) used for every case",
+            question="Chapter 3: the spectrum setting (1 of 96), for every case",
             chosen=best_setting().label(),
             in_sample=folds.in_sample / n,
             held_out=folds.held_out / n,

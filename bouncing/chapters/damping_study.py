@@ -35,7 +35,7 @@ DURATION = 30.0
 #: Search bracket for C_cr in N s/m (its top is well inside RK4's stability
 #: limit at 1 ms for these springs).
 BRACKET = (0.0, 1500.0)
-#: Bisection tolerance for C_cr in N s/m: finer than any printed digit.
+#: Bisection tolerance for C_cr in N s/m, finer than any printed digit.
 TOLERANCE = 0.01
 #: Relative tolerance for comparing C_cr with Table 4.1, the thesis states no
 #: search resolution; its values carry two or three significant figures.

@@ -340,8 +340,7 @@ def percentile_inference() -> list[Inference]:
     return [
         Inference(
             name=f"spring_selection_{label}_percentile",
-            question=f"Sections 3.2 and 4.2: the percentile of a sweep {where} which a "
-            f"foot stiffness counts as {label}",
+            question=f"Sections 3.2, 4.2: percentile of a sweep {where} which K2 is {label}",
             chosen=chosen,
             in_sample=fit.in_sample,
             held_out=fit.held_out,

@@ -146,7 +146,7 @@ def headline(comparisons) -> Headline:
 
 
 def picture(comparisons) -> dict:
-    """The data of the summary page's picture (:func:`bouncing.plotting.evidence_figure`).
+    """The data of the summary page's picture (:func:`bouncing.plotting.evidence.evidence_figure`).
 
     Parameters
     ----------

@@ -8,7 +8,15 @@ import math
 import re
 from decimal import ROUND_HALF_UP, Decimal
 
-__all__ = ["printed_decimals", "printed_unit", "round_to", "as_printed", "math_text"]
+__all__ = [
+    "printed_decimals",
+    "printed_unit",
+    "round_to",
+    "as_printed",
+    "display_value",
+    "math_text",
+    "md_cell",
+]
 
 
 def printed_decimals(value, printed=None) -> int:
@@ -124,3 +132,45 @@ def math_text(text: str) -> str:
     for pattern, repl in _SYMBOLS:
         text = pattern.sub(repl, text)
     return text.replace("~=", "≈")
+
+
+def display_value(c, value) -> str:
+    """A thesis or book value of a comparison, written as the thesis prints it.
+
+    Parameters
+    ----------
+    c : Comparison
+        The comparison (its thesis value sets the digits).
+    value : float, int, str or None
+        The value to write.
+
+    Returns
+    -------
+    str
+        Labels as they are, numbers at the thesis's printed decimals (rounded
+        half up), integers without decimals, None as an em dash.
+    """
+    if value is None:
+        return "\u2014"
+    if isinstance(value, str) or isinstance(c.thesis, str):
+        return str(value)
+    decimals = (
+        c.decimals if c.decimals is not None else printed_decimals(c.thesis, c.thesis_printed)
+    )
+    return as_printed(value, decimals)
+
+
+def md_cell(text: str) -> str:
+    """A text made safe for one cell of a MyST list-table.
+
+    Parameters
+    ----------
+    text : str
+        The cell's text.
+
+    Returns
+    -------
+    str
+        The text with pipes escaped and newlines replaced by spaces.
+    """
+    return text.replace("|", "\\|").replace("\n", " ")

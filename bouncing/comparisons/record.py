@@ -10,8 +10,9 @@ from .format import printed_decimals, printed_unit, round_to
 __all__ = ["Comparison", "Inference", "STATUSES", "EVIDENCE", "CAUSES"]
 
 STATUSES = ("reproduced", "differs", "not-attempted")
-#: What a record adds: a check of its own, one that follows from another
-#: record (``derived_from``), or the 0 Hz term that matches almost by itself.
+#: What a record adds, a check of its own ("independent"), one that follows
+#: from another record ("derived", see ``derived_from``), or the 0 Hz term
+#: that matches almost by itself ("trivial").
 EVIDENCE = ("independent", "derived", "trivial")
 #: Why a value differs (every "differs" record names one).
 CAUSES = (
@@ -109,9 +110,11 @@ class Comparison:
 
     @property
     def status_printed(self) -> str | None:
-        """The status at the thesis's printed precision: ``reproduced`` when this
-        book's value, rounded half up to the thesis's last printed digit, is the
-        thesis's value; None for labels."""
+        """The status at the thesis's printed precision.
+
+        ``reproduced`` when this book's value, rounded half up to the thesis's
+        last printed digit, is the thesis's value; None for labels.
+        """
         if not self.numeric:
             return None
         if self.book is None:

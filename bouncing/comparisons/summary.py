@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from .evidence import headline, level, picture
 from .format import math_text
-from .record import STATUSES
+from .record import CAUSES, STATUSES
 from .registry import collect, inference, section, sections
-from .tables import ComparisonTable, NumberedTable, Table, display_value
+from .tables import ComparisonTable, NumberedTable, Table, display_value, md_cell
 
 __all__ = ["SummaryPage", "summary", "table", "inference_table"]
 
@@ -26,21 +26,21 @@ def inference_table(items=None) -> Table:
     """
     items = inference() if items is None else items
     rows = []
-    for i in items:
+    for k, i in enumerate(items, start=1):
         rng = "—"
         if i.consistent_range is not None:
             lo, hi = i.consistent_range
-            rng = f"{lo:.3g} to {hi:.3g}" if lo <= hi else "none"
+            rng = f"{lo:.3g} to {hi:.3g}".replace("inf", "∞") if lo <= hi else "none"
         rows.append([
-            math_text(i.question), str(i.chosen), f"{i.in_sample:.0%}", f"{i.held_out:.0%}",
-            f"{i.chance:.0%}", i.n, rng, i.detail,
+            f"{math_text(i.question)} [{k}]", str(i.chosen), f"{i.in_sample:.0%}",
+            f"{i.held_out:.0%}", f"{i.chance:.0%}", i.n, rng,
         ])  # fmt: skip
     return Table(
-        ["choice", "chosen", "in sample", "held out", "chance", "n", "consistent with "
-         "every thesis verdict", "how"],
+        ["choice", "chosen", "in sample", "held out", "chance", "n", "every verdict holds for"],
         rows,
         "Choices fitted to the thesis's own answers, scored on answers left out of the fit",
         "summary-inference",
+        notes=[i.detail for i in items],
     )  # fmt: skip
 
 
@@ -90,7 +90,7 @@ class SummaryPage:
         return headline(self.comparisons)
 
     def picture(self) -> dict:
-        """Arguments of :func:`bouncing.plotting.evidence_figure`.
+        """Arguments of :func:`bouncing.plotting.evidence.evidence_figure`.
 
         Returns
         -------
@@ -109,26 +109,32 @@ class SummaryPage:
 
     __repr__ = __str__
 
-    def differences(self) -> Table:
-        """Every difference with its cause, evidence kind and measured note.
+    def differences(self) -> str:
+        """Every difference, grouped by cause, with its evidence kind and measured note.
 
         Returns
         -------
-        Table
+        str
+            MyST: per cause a bold heading with the count, then one item per
+            difference.
         """
-        rows = [
-            [math_text(c.quantity), c.where,
-             f"{display_value(c, c.thesis)} / {display_value(c, c.book)}", c.cause,
-             c.evidence if c.evidence != "derived" else f"derived from `{c.derived_from}`",
-             math_text(c.note) or "\u2014"]
-            for c in self.comparisons if c.status == "differs"
-        ]  # fmt: skip
-        return Table(
-            ["quantity", "where", "thesis / this book", "cause", "evidence", "what was measured"],
-            rows,
-            "The comparisons that differ",
-            "summary-differences",
-        )
+        out = []
+        for cause in CAUSES:
+            items = [c for c in self.comparisons if c.status == "differs" and c.cause == cause]
+            if not items:
+                continue
+            out.append(f"**{cause.capitalize()}** ({len(items)})\n")
+            for c in items:
+                unit = f" {c.unit}" if c.unit and not isinstance(c.thesis, str) else ""
+                kind = {"derived": f"; derived from `{c.derived_from}`",
+                        "trivial": "; the 0 Hz term"}.get(c.evidence, "")  # fmt: skip
+                out.append(
+                    f"- {md_cell(math_text(c.quantity))}, {c.where}: thesis "
+                    f"{display_value(c, c.thesis)}{unit}, this book "
+                    f"{display_value(c, c.book)}{unit}{kind}. {md_cell(math_text(c.note))}"
+                )
+            out.append("")
+        return "\n".join(out)
 
     def _repr_markdown_(self):
         head = ["section (linked to its table)", "comparisons", "independent: as printed",
@@ -150,7 +156,7 @@ class SummaryPage:
             )
         out = [
             "## Every difference, with its cause",
-            self.differences().markdown(),
+            self.differences(),
             "## Every comparison, by section",
             Table(head, rows, "Comparisons per section", "summary-counts").markdown(),
             *details,

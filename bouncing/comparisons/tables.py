@@ -6,7 +6,7 @@ from __future__ import annotations
 import html
 
 from .evidence import level
-from .format import as_printed, math_text, printed_decimals
+from .format import display_value, math_text, md_cell
 from .record import STATUSES
 
 __all__ = [
@@ -152,22 +152,6 @@ class ComparisonTable:
         return NumberedTable(self, name, caption, group=group, pivot=pivot)
 
 
-def md_cell(text: str) -> str:
-    """A text made safe for one cell of a MyST list-table.
-
-    Parameters
-    ----------
-    text : str
-        The cell's text.
-
-    Returns
-    -------
-    str
-        The text with pipes escaped and newlines replaced by spaces.
-    """
-    return text.replace("|", "\\|").replace("\n", " ")
-
-
 class Table:
     """Rows of results shown as a MyST table in the book and as aligned text
     elsewhere (a terminal, nbval).
@@ -184,14 +168,17 @@ class Table:
         The table's label.
     collapse : str, optional
         Put the table in a closed dropdown with this title.
+    notes : sequence of str, optional
+        Numbered notes below the table (rows refer to them as [1], [2], ...).
     """
 
-    def __init__(self, header, rows, caption=None, name=None, collapse=None):
+    def __init__(self, header, rows, caption=None, name=None, collapse=None, notes=()):
         self.header = [str(h) for h in header]
         self.rows = [[str(c) for c in r] for r in rows]
         self.caption = caption
         self.name = name
         self.collapse = collapse
+        self.notes = [str(n) for n in notes]
 
     def __str__(self):
         rows = [self.header] + self.rows
@@ -218,6 +205,8 @@ class Table:
         for r in self.rows:
             lines.append("* - " + "\n  - ".join(md_cell(c) or "\u2014" for c in r))
         lines.append("```")
+        if self.notes:
+            lines += [""] + [f"{i}. {md_cell(n)}" for i, n in enumerate(self.notes, start=1)]
         text = "\n".join(lines)
         if self.collapse:
             text = f"::::{{dropdown}} {self.collapse}\n{text}\n::::"
@@ -251,32 +240,6 @@ class TabSet:
             parts += [f":::::{{tab-item}} {title}", body.strip(), ":::::"]
         parts.append("::::::")
         return "\n".join(parts) + "\n"
-
-
-def display_value(c, value) -> str:
-    """A thesis or book value of a comparison, written as the thesis prints it.
-
-    Parameters
-    ----------
-    c : Comparison
-        The comparison (its thesis value sets the digits).
-    value : float, int, str or None
-        The value to write.
-
-    Returns
-    -------
-    str
-        Labels as they are, numbers at the thesis's printed decimals (rounded
-        half up), integers without decimals, None as an em dash.
-    """
-    if value is None:
-        return "\u2014"
-    if isinstance(value, str) or isinstance(c.thesis, str):
-        return str(value)
-    decimals = (
-        c.decimals if c.decimals is not None else printed_decimals(c.thesis, c.thesis_printed)
-    )
-    return as_printed(value, decimals)
 
 
 _LEVEL_MARK = {"as printed": "✓ as printed", "within tolerance": "≈ within tolerance",

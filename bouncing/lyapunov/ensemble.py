@@ -18,7 +18,7 @@ from .verdict import classify
 
 __all__ = ["NUDGES", "Ensemble", "lyapunov_ensemble"]
 
-#: Height nudges of the ensemble in m: the drop itself and eight nearby ones.
+#: Height nudges of the ensemble in m, the drop itself and eight nearby ones.
 NUDGES = (0.0, *np.geomspace(1e-9, 1e-6, 8).tolist())
 
 
@@ -27,14 +27,22 @@ class Ensemble(NamedTuple):
 
     Attributes
     ----------
-    K2, h : float
-        Foot stiffness (N/m) and the dropping height before the nudges (m).
-    exponents, halves : ndarray
-        Per member, the exponent over T and over T/2 (1/s).
-    median, median_half : float
-        Their medians (1/s).
-    low, high : float
-        The smallest and largest member exponent (1/s).
+    K2 : float
+        Foot stiffness (N/m).
+    h : float
+        The dropping height before the nudges (m).
+    exponents : ndarray
+        Per member, the exponent over T (1/s).
+    halves : ndarray
+        Per member, the exponent over T/2 (1/s).
+    median : float
+        The median of ``exponents`` (1/s).
+    median_half : float
+        The median of ``halves`` (1/s).
+    low : float
+        The smallest member exponent (1/s).
+    high : float
+        The largest member exponent (1/s).
     label : str
         The verdict of the medians: "chaotic", "regular" or "undecided".
     agree : int
