@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import ast
 import re
+from functools import cache
 
 import numpy as np
 
@@ -24,7 +25,7 @@ from .dominant import (
     run_for_setting,
     within,
 )
-from .lyapunov import DURATION, lyapunov_exponents
+from .lyapunov import DURATION, lyapunov_ensemble
 from .modal import natural_frequencies
 from .models import TwoDOF
 from .solvers import simulate
@@ -158,14 +159,17 @@ def _most(system, K2, h, mode):
     return dominant(f, a, 3)
 
 
+@cache
 def verification() -> list[dict]:
-    """The two verification cases of Section 3.6 through the same pipeline.
+    """The two verification cases of Section 3.6 through the same pipeline,
+    computed once per process (do not modify the rows).
 
     Returns
     -------
     list of dict
         Per case: the thesis's values and conclusion, this book's, and the
-        two-trajectory (RK4) Lyapunov estimate of the drop (``lyapunov``).
+        two-trajectory (RK4) Lyapunov ensemble of the drop (``lyapunov``, an
+        :class:`~bouncing.lyapunov.ensemble.Ensemble`).
     """
     rows = []
     for case in thesis.values()["section_3_6_verification"]["cases"]:
@@ -183,7 +187,7 @@ def verification() -> list[dict]:
                 ),
                 "thesis_relationship_1": case["relationship_1_holds"],
                 "thesis_conclusion": case["thesis_conclusion"],
-                "lyapunov": lyapunov_exponents(TwoDOF(K2=K2), h, DURATION, "rk4"),
+                "lyapunov": lyapunov_ensemble(TwoDOF(K2=K2), h, DURATION, "rk4")[0],
             }
         )  # fmt: skip
     return rows

@@ -6,7 +6,7 @@ from __future__ import annotations
 import html
 
 from .evidence import level
-from .format import display_value, math_text, md_cell
+from .format import as_printed, display_value, math_text, md_cell
 from .record import STATUSES
 
 __all__ = [
@@ -23,11 +23,11 @@ LONG_TABLE = 24
 
 
 def _fmt(value, digits):
-    """A cell: an em dash for None, floats to ``digits`` decimals."""
+    """A cell: an em dash for None, floats to ``digits`` decimals, rounded half up."""
     if value is None:
         return "\u2014"  # an em dash: a bare "-" would start a Markdown list
     if isinstance(value, float):
-        return f"{value:.{digits}f}"
+        return as_printed(value, digits)
     return str(value)
 
 
@@ -44,7 +44,8 @@ class ComparisonTable:
         Decimals shown for floats.
     """
 
-    columns = ("key", "where", "quantity", "thesis", "book", "unit", "tolerance", "status")
+    columns = ("key", "where", "quantity", "thesis", "book", "unit", "tolerance", "status",
+               "as printed", "evidence")  # fmt: skip
 
     def __init__(self, comparisons, digits=4):
         self.comparisons = list(comparisons)
@@ -69,6 +70,8 @@ class ComparisonTable:
                 c.unit,
                 f"{c.tolerance:.3g}" if c.tolerance is not None else "equal",
                 c.status,
+                c.status_printed or "-",
+                c.evidence,
             )
             for c in self.comparisons
         ]
