@@ -310,8 +310,13 @@ def book_frequencies(table: dict, setting=None, dt=RUN_DT, dh=0.0) -> dict:
     return out
 
 
-#: The six chaotic cases of Sections 3.3-3.5 (K2 in N/m, h in m), in thesis order.
-CASES = ((570.0, 0.2), (3670.0, 0.2), (445.0, 0.5), (1860.0, 0.5), (2010.0, 1.0), (2745.0, 1.0))
+#: The six chaotic cases of Sections 3.3-3.5 (K2 in N/m, h in m), in thesis
+#: order: the cases of its two-DOF dominant-frequency tables.
+CASES = tuple(
+    (float(c["K2_N_per_m"]), float(c["h_m"]))
+    for c in (thesis.table(n)["case"] for n in DOMINANT_TABLES)
+    if c["system"] == "2dof"
+)
 
 
 def cases() -> list[dict]:

@@ -201,9 +201,10 @@ def static_correction() -> dict:
     dict
         ``delta_st`` (m) and ``t_st`` (s).
     """
-    mass = TwoDOF(K2=570.0).one_dof_equivalent().M
-    delta = analytic.static_displacement(mass, 570.0)
-    return {"delta_st": delta, "t_st": analytic.travel_time(delta, 0.2)}
+    K2, h = CASES[0]  # the case the thesis works through
+    mass = TwoDOF(K2=K2).one_dof_equivalent().M
+    delta = analytic.static_displacement(mass, K2)
+    return {"delta_st": delta, "t_st": analytic.travel_time(delta, h)}
 
 
 def _ground_flight_peaks(traj, setting):
