@@ -9,6 +9,7 @@ parts:
       - file: book/chapter3
       - file: book/damping_study
       - file: book/beyond
+      - file: book/orbits
       - file: book/explorer
   - caption: Appendices
     chapters:

@@ -19,6 +19,7 @@ from . import (
     held_out,
     lyapunov,
     measures,
+    orbits,
     peak_checks,
     relationships,
     solvers,
@@ -32,6 +33,7 @@ from .lyapunov import Ensemble, LyapunovResult, classify, lyapunov_ensemble, lya
 from .measures import PhasePlaneMeasures, phase_plane_measures
 from .modal import natural_frequencies
 from .models import THESIS_TWO_DOF, OneDOF, TwoDOF, drop_state
+from .orbits import PeriodicOrbit, periodic_orbit, touchdown_map
 from .solvers import METHODS, MODE_SELECTIONS, SOLVERS, integrate, max_stable_dt, simulate
 from .sweep import SweepResult, sweep  # the function: bouncing.sweep(K2, h)
 from .trajectory import Trajectory
@@ -65,6 +67,9 @@ __all__ = [
     "Ensemble",
     "LyapunovResult",
     "classify",
+    "periodic_orbit",
+    "PeriodicOrbit",
+    "touchdown_map",
     # the registry of comparisons with the thesis
     "Comparison",
     "collect",
@@ -79,6 +84,7 @@ __all__ = [
     "events",
     "held_out",
     "measures",
+    "orbits",
     "peak_checks",
     "relationships",
     "solvers",

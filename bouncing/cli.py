@@ -16,7 +16,8 @@ from . import (
 )
 from .comparisons.evidence import headline
 from .lyapunov import classify, lyapunov_exponents
-from .models import THESIS_TWO_DOF
+from .models import THESIS_TWO_DOF, TwoDOF
+from .orbits import periodic_orbit
 from .sweep import sweep
 
 __all__ = ["main", "parse_range", "text_progress"]
@@ -153,6 +154,29 @@ def _lyapunov(args) -> int:
     return 0
 
 
+def _orbit(args) -> int:
+    try:
+        guess = None
+        if args.guess is not None:
+            guess = [float(v) for v in args.guess.split(",")]
+        orbit = periodic_orbit(TwoDOF(K2=args.k2, C2=args.c2), args.h, args.touchdowns, guess)
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    mult = ", ".join(f"{m.real:+.6f}{m.imag:+.6f}j" for m in orbit.multipliers)
+    print(
+        f"period-{orbit.touchdowns} orbit of K2 = {args.k2:g} N/m at the energy of h = "
+        f"{args.h:g} m\n"
+        f"state at touchdown: x1 = {orbit.x[0]:+.9f} m, x2 = {orbit.x[1]:+.9f} m, "
+        f"v1 = {orbit.v[0]:+.9f} m/s, v2 = {orbit.v[1]:+.9f} m/s\n"
+        f"period {orbit.period:.9f} s; multipliers {mult} (|product - 1| = "
+        f"{abs(np.prod(orbit.multipliers) - 1):.1e}); {orbit.stability}\n"
+        f"lowest foot point {orbit.lowest:+.6f} m; Newton: {orbit.steps} steps, relative "
+        f"residual {orbit.residual:.1e}"
+    )
+    return 0
+
+
 def _range_arguments(parser, duration):
     """The options shared by the commands that run one drop per K2."""
     parser.add_argument("--h", type=float, required=True, help="dropping height in m")
@@ -213,5 +237,14 @@ def main(argv=None) -> int:
         "--method", default="exact", help="exact (tangent vector) or rk4 (two-trajectory, 1 ms)"
     )
     lya.set_defaults(func=_lyapunov)
+    orb = sub.add_parser(
+        "orbit", help="a periodic orbit of the two-DOF system, its period and multipliers"
+    )
+    orb.add_argument("--k2", type=float, required=True, help="foot stiffness in N/m")
+    orb.add_argument("--h", type=float, required=True, help="height whose drop fixes the energy")
+    orb.add_argument("--touchdowns", type=int, default=1, help="touchdowns per period (>= 1)")
+    orb.add_argument("--c2", type=float, default=0.0, help="foot damping in N s/m")
+    orb.add_argument("--guess", help="x1,x2,v1,v2 at a touchdown to start Newton from")
+    orb.set_defaults(func=_orbit)
     args = parser.parse_args(argv)
     return args.func(args)

@@ -68,3 +68,27 @@ def test_lyapunov_rejects_bad_method(tmp_path):
                 "--method", "euler")  # fmt: skip
     assert proc.returncode == 2 and "method must be one of" in proc.stderr
     assert not out.exists()
+
+
+def test_orbit_prints_the_orbit():
+    """orbit prints the state, period, multipliers and stability of the periodic orbit."""
+    proc = _run("orbit", "--k2", "3080", "--h", "0.5")
+    assert proc.returncode == 0, proc.stderr
+    assert "period 1.081342" in proc.stdout and "elliptic" in proc.stdout
+
+
+@pytest.mark.parametrize(
+    "args, name",
+    [
+        (["--k2", "-3080", "--h", "0.5"], "K2"),
+        (["--k2", "3080", "--h", "0"], "h"),
+        (["--k2", "3080", "--h", "0.5", "--touchdowns", "0"], "touchdowns"),
+        (["--k2", "3080", "--h", "0.5", "--guess", "0,0,5,-1"], "guess"),
+    ],
+)
+def test_orbit_rejects_bad_input(args, name):
+    """Bad input exits non-zero with a one-line error naming the parameter."""
+    proc = _run("orbit", *args)
+    assert proc.returncode != 0
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and name in lines[0]

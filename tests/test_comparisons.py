@@ -137,6 +137,7 @@ def test_sections_in_book_order():
         "chapter3_relationships",
         "damping_study",
         "beyond",
+        "beyond_orbits",
         "appendix_a",
         "appendix_b",
     ]

@@ -17,7 +17,7 @@ LAYERS = [
     {"modal"},
     {"trajectory"},
     {"solvers", "events"},
-    {"analytic", "spectrum", "measures", "sweep", "damping", "lyapunov", "criteria"},
+    {"analytic", "spectrum", "measures", "sweep", "damping", "lyapunov", "criteria", "orbits"},
     {"dominant", "relationships", "peak_checks", "held_out"},
     {"comparisons", "plotting"},
     {"chapters"},

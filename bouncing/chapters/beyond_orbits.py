@@ -1,0 +1,235 @@
+"""Beyond the thesis, part 2: periodic orbits of the touchdown map, their
+stability, orbit diagrams over K2 with the period-1 branch continued across
+them, and the 0-1 test for chaos as a third indicator."""
+
+from __future__ import annotations
+
+import dataclasses
+from functools import cache
+
+import numpy as np
+
+from .. import thesis
+from ..comparisons import Comparison, register
+from ..criteria import confusion
+from ..lyapunov import DURATION as LYAPUNOV_DURATION
+from ..lyapunov import THESIS_WORDS, labels, lyapunov_ensemble, lyapunov_exponents
+from ..models import THESIS_TWO_DOF, TwoDOF
+from ..orbits import periodic_orbit, touchdown_map
+from ..orbits.diagram import continue_branch, orbit_diagram, touchdown_sequence
+from ..orbits.search import circles, find_orbits
+from ..orbits.zero_one import zero_one_k, zero_one_label
+
+__all__ = [
+    "DIAGRAM_K2",
+    "DIAGRAM_TOUCHDOWNS",
+    "ZERO_ONE_TOUCHDOWNS",
+    "HEIGHTS",
+    "case_orbits",
+    "diagrams",
+    "branch_start",
+    "zero_one_confusion",
+    "checks",
+    "comparisons",
+]
+
+#: The orbit diagrams' stiffness grid (N/m) and touchdowns per drop.
+DIAGRAM_K2 = np.arange(100.0, 4000.0 + 2.5, 5.0)
+DIAGRAM_TOUCHDOWNS = 300
+#: Touchdowns the 0-1 test uses per drop (it needs longer sequences).
+ZERO_ONE_TOUCHDOWNS = 1000
+#: The heights of the thesis's sweeps (Figures 3.2-3.4).
+HEIGHTS = tuple(s["h_m"] for s in thesis.values()["section_3_2_sweep"]["settings"])
+
+
+def branch_start(h: float) -> float:
+    """Where the period-1 branch at a height is first found: the thesis's
+    repeated-bouncing spring of Figures 4.1-4.3 at that height.
+
+    Parameters
+    ----------
+    h : float
+        Dropping height in m.
+
+    Returns
+    -------
+    float
+        K2 in N/m.
+    """
+    figs = thesis.values()["chapter_4_spring_selection"]["figures"]
+    return float(next(f["K2_N_per_m"] for f in figs if f["h_m"] == h))
+
+
+@cache
+def case_orbits() -> list[dict]:
+    """For every two-DOF case the thesis judges: its period-1 to period-6
+    orbits, whether the drop circles an elliptic one, and the other indicators.
+
+    Returns
+    -------
+    list of dict
+        :func:`bouncing.thesis.verdict_cases` with ``orbits`` (PeriodicOrbit
+        list), ``circles`` (bool), ``verdict`` (the thesis's words for it),
+        ``lyapunov`` (the exact-flow Ensemble) and ``zero_one`` (K).
+    """
+    cases = thesis.verdict_cases()
+    ens = lyapunov_ensemble(
+        THESIS_TWO_DOF, [c["h"] for c in cases], LYAPUNOV_DURATION, K2=[c["K2"] for c in cases]
+    )
+    rows = []
+    for case, e in zip(cases, ens, strict=True):
+        system = TwoDOF(K2=case["K2"])
+        orbits = find_orbits(system, case["h"])
+        seq = touchdown_sequence(system, case["h"], ZERO_ONE_TOUCHDOWNS)
+        section = seq[:DIAGRAM_TOUCHDOWNS][:, [0, 2]]
+        around = any(
+            circles(section, (o.x[0], o.v[0]))
+            for o in orbits
+            if o.stability == "elliptic" and o.touchdowns == 1
+        )
+        rows.append({
+            **case, "orbits": orbits, "circles": around,
+            "verdict": "repeated bouncing" if around else "chaotic",
+            "lyapunov": e, "zero_one": zero_one_k(seq[:, 0]),
+        })  # fmt: skip
+    return rows
+
+
+@cache
+def diagrams() -> list[dict]:
+    """The orbit diagram, the continued period-1 branch, the Lyapunov labels and
+    the 0-1 test over DIAGRAM_K2 at each thesis height.
+
+    Returns
+    -------
+    list of dict
+        Per height: ``h``, ``diagram`` (OrbitDiagram), ``branch`` (Branch),
+        ``labels`` (exact-flow Lyapunov labels), ``zero_one`` (K per K2) and
+        the thesis's ``chaotic`` and ``repeated`` choices there.
+    """
+    out = []
+    for h in HEIGHTS:
+        diagram = orbit_diagram(DIAGRAM_K2, h, DIAGRAM_TOUCHDOWNS)
+        branch = continue_branch(DIAGRAM_K2, h, branch_start(h))
+        lyap = lyapunov_exponents(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, K2=DIAGRAM_K2)
+        k01 = np.array([
+            zero_one_k(touchdown_sequence(dataclasses.replace(THESIS_TWO_DOF, K2=float(k)), h,
+                                          ZERO_ONE_TOUCHDOWNS)[:, 0])
+            for k in DIAGRAM_K2
+        ])  # fmt: skip
+        cases = [c for c in thesis.verdict_cases() if c["h"] == h]
+        out.append({
+            "h": h, "diagram": diagram, "branch": branch,
+            "labels": labels(lyap.exponent, lyap.exponent_half), "zero_one": k01,
+            "chaotic": [c["K2"] for c in cases if c["thesis"] == "chaotic"],
+            "repeated": [c["K2"] for c in cases if c["thesis"] != "chaotic"],
+        })  # fmt: skip
+    return out
+
+
+def zero_one_confusion() -> np.ndarray:
+    """The 0-1 test's verdicts against the exact-flow Lyapunov labels, all heights.
+
+    Returns
+    -------
+    ndarray
+        Rows: Lyapunov chaotic, regular, undecided; columns: the test says
+        chaotic, regular.
+    """
+    lab = np.concatenate([d["labels"] for d in diagrams()])
+    says = np.concatenate([[zero_one_label(k) == "chaotic" for k in d["zero_one"]]
+                           for d in diagrams()])  # fmt: skip
+    return confusion(says, lab)
+
+
+def checks() -> dict:
+    """The checks of the touchdown map and the orbits, computed.
+
+    Returns
+    -------
+    dict
+        ``fd_error`` (largest relative gap of the exact Jacobian to central
+        differences, regular and chaotic drops), ``product_error`` (largest
+        ``|m1 m2 - 1|`` over the period-1 orbits of the repeated-bouncing
+        cases), ``one_dof_gap`` (s, the one-DOF period against Appendix B) and
+        ``damped`` (per bounce of a damped drop: det J and the Liouville
+        prediction).
+    """
+    from ..analytic import flight_period, ground_period
+    from ..models import OneDOF, drop_state
+    from ..orbits import section_coordinates
+
+    worst = 0.0
+    for k2, h in ((3080.0, 0.5), (1860.0, 0.5)):
+        s = TwoDOF(K2=k2)
+        y = touchdown_map(s, drop_state(s, h)).state
+        free = section_coordinates(s)
+        exact = touchdown_map(s, y).jacobian[np.ix_(free, free)]
+        cols = []
+        for i in free:
+            d = np.zeros(4)
+            d[i] = 1e-7 * max(1.0, abs(y[i]))
+            cols.append(
+                (touchdown_map(s, y + d).state - touchdown_map(s, y - d).state) / (2 * d[i])
+            )
+        fd = np.column_stack(cols)[free, :]
+        worst = max(worst, float(np.max(np.abs(exact - fd)) / np.max(np.abs(exact))))
+    products = [
+        abs(complex(np.prod(o.multipliers)) - 1.0)
+        for r in case_orbits() if r["thesis"] != "chaotic" for o in r["orbits"][:1]
+    ]  # fmt: skip
+    one = OneDOF(M=11.0, K=570.0)
+    gap = abs(periodic_orbit(one, 0.2).period - ground_period(one, 0.2) - flight_period(0.2))
+    damped = []
+    s = TwoDOF(K2=1860.0, C2=25.0)
+    y = drop_state(s, 0.5)
+    free = section_coordinates(s)
+    for _ in range(3):
+        step = touchdown_map(s, y)
+        det = float(np.linalg.det(step.jacobian[np.ix_(free, free)]))
+        pred = float(np.exp(-s.C2 / s.M2 * step.ground_time) * y[3] / step.state[3])
+        damped.append({"det": det, "liouville": pred, "speed": float(-step.state[3])})
+        y = step.state
+    return {"fd_error": worst, "product_error": max(products), "one_dof_gap": gap,
+            "damped": damped}  # fmt: skip
+
+
+@register(
+    "beyond_orbits",
+    title="Beyond the thesis, part 2: periodic orbits",
+    page="orbits",
+    label="tab-orbits",
+)
+def comparisons() -> list[Comparison]:
+    """Each thesis verdict against "the drop circles an elliptic period-1 orbit".
+
+    Returns
+    -------
+    list of Comparison
+    """
+    items = []
+    for r in case_orbits():
+        beyond_key = f"beyond.K2_{r['K2']:g}.h_{r['h']}.verdict"
+        orbits = ", ".join(f"{o.touchdowns}:{o.stability}" for o in r["orbits"]) or "none"
+        agree = THESIS_WORDS[r["lyapunov"].label]
+        items.append(
+            Comparison(
+                key=f"orbits.K2_{r['K2']:g}.h_{r['h']}.verdict",
+                where=r["source"],
+                quantity=f"behaviour from the periodic orbits (K2 = {r['K2']:g} N/m, "
+                f"h = {r['h']} m)",
+                unit="",
+                thesis=r["thesis"],
+                book=r["verdict"],
+                tolerance=None,
+                tolerance_reason="repeated bouncing when the drop's touchdown section is a "
+                "closed curve around an elliptic period-1 orbit",
+                note=(
+                    f"orbits found (period:stability): {orbits}; Lyapunov "
+                    f"{r['lyapunov'].text()} ({agree}); 0-1 test K = {r['zero_one']:.2f}"
+                ),
+                evidence="derived",  # the same thesis verdict as Beyond's Lyapunov rows
+                derived_from=beyond_key,
+            ).explained("this book's shortfall" if agree == r["thesis"] else "thesis unclear")
+        )
+    return items

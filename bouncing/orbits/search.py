@@ -1,0 +1,116 @@
+"""Every periodic orbit of low period that Newton finds from a drop's own
+touchdowns, and whether the drop circles an elliptic one."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .diagram import touchdown_sequence
+from .periodic import periodic_orbit
+from .touchdown import touchdown_map
+
+__all__ = ["orbit_states", "find_orbits", "circles"]
+
+#: Two touchdown states closer than this (m and m/s) are the same point.
+SAME = 1e-6
+
+
+def orbit_states(system, orbit) -> np.ndarray:
+    """The touchdown states of an orbit over one period.
+
+    Parameters
+    ----------
+    system : TwoDOF
+        The system.
+    orbit : PeriodicOrbit
+        The orbit.
+
+    Returns
+    -------
+    ndarray
+        Shape (touchdowns, 4).
+    """
+    y = np.concatenate([orbit.x, orbit.v])
+    out = [y]
+    for _ in range(orbit.touchdowns - 1):
+        y = touchdown_map(system, y).state
+        out.append(y)
+    return np.array(out)
+
+
+def find_orbits(system, h, periods=range(1, 7), seeds: int = 6, max_steps: int = 10) -> list:
+    """Periodic orbits of minimal period in ``periods``, each found once.
+
+    Newton starts from the first ``seeds`` touchdowns of the drop from ``h``.
+    An orbit is kept when its period is minimal (no earlier return) and it is
+    not one already found (any of its touchdown states).
+
+    Parameters
+    ----------
+    system : TwoDOF
+        An undamped two-DOF system.
+    h : float
+        Dropping height in m (fixes the energy).
+    periods : iterable of int, optional
+        Touchdowns per period to search.
+    seeds : int, optional
+        Starting points.
+    max_steps : int, optional
+        Newton steps per start.
+
+    Returns
+    -------
+    list of PeriodicOrbit
+        In order of period.
+    """
+    starts = touchdown_sequence(system, h, seeds)
+    found, points = [], []
+    for k in periods:
+        for y0 in starts:
+            try:
+                orbit = periodic_orbit(system, h, k, y0, max_steps=max_steps)
+            except ValueError:
+                continue
+            states = orbit_states(system, orbit)
+            if k > 1 and np.min(np.linalg.norm(states[1:] - states[0], axis=1)) < SAME:
+                continue  # returns earlier: a lower period
+            if any(np.min(np.linalg.norm(p - states[0], axis=1)) < SAME for p in points):
+                continue
+            found.append(orbit)
+            points.append(states)
+    return found
+
+
+def circles(section, centre, share: float = 0.9, smooth: float = 0.05) -> bool:
+    """Whether touchdown points lie on a closed curve around a centre.
+
+    Parameters
+    ----------
+    section : ndarray
+        Shape (n, 2): successive ``(x1, v1)`` at touchdown.
+    centre : array_like
+        ``(x1, v1)`` of the orbit.
+    share : float, optional
+        Share of the steps that must turn the same way.
+    smooth : float, optional
+        Largest median jump of the radius between neighbours in angle,
+        relative to the median radius: points on a curve, not a cloud.
+
+    Returns
+    -------
+    bool
+        True when at least ``share`` of the angular steps about the centre have
+        one sign, they add up to at least one full turn, and the points ordered
+        by angle trace a curve.
+    """
+    sec = np.asarray(section, dtype=float)
+    d = sec - np.asarray(centre, dtype=float)
+    scale = np.std(sec, axis=0)
+    scale[scale == 0.0] = 1.0
+    ang = np.unwrap(np.arctan2(d[:, 1] / scale[1], d[:, 0] / scale[0]))
+    step = np.diff(ang)
+    same = max(np.mean(step > 0), np.mean(step < 0))
+    radius = np.hypot(d[:, 0] / scale[0], d[:, 1] / scale[1])
+    order = np.argsort(np.mod(ang, 2 * np.pi))
+    jump = np.median(np.abs(np.diff(radius[order]))) / np.median(radius)
+    return bool(same >= share and abs(ang[-1] - ang[0]) >= 2 * np.pi and jump <= smooth)

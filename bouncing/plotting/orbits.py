@@ -1,0 +1,65 @@
+"""Figures of the periodic orbits: orbit diagrams over foot stiffness with the
+continued period-1 branch."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from .style import LABEL_COLORS
+
+__all__ = ["orbit_diagram_figure"]
+
+
+def orbit_diagram_figure(diagram, labels, branch, chaotic=(), repeated=()):
+    """Body displacement at every touchdown against foot stiffness, coloured by
+    the Lyapunov label, with the period-1 branch over it.
+
+    Parameters
+    ----------
+    diagram : OrbitDiagram
+        :func:`bouncing.orbits.diagram.orbit_diagram`.
+    labels : sequence of str
+        The Lyapunov label of each K2 ("chaotic", "regular", "undecided").
+    branch : Branch
+        :func:`bouncing.orbits.diagram.continue_branch`.
+    chaotic, repeated : sequence of float, optional
+        The thesis's chaotic and repeated-bouncing choices at this height (N/m),
+        marked above the plot.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, ax = plt.subplots(figsize=(10.0, 4.6))
+    labels = np.asarray(labels)
+    n = diagram.x1.shape[1]
+    for lab, color in LABEL_COLORS.items():
+        sel = labels == lab
+        if sel.any():
+            k = np.repeat(diagram.K2[sel], n)
+            ax.plot(k, diagram.x1[sel].ravel(), ",", color=color, alpha=0.5, rasterized=True)
+            ax.plot([], [], "s", color=color, label=f"drop: {lab}")
+    stab = np.asarray(branch.stability)
+    for kind, style in (("elliptic", "-"), ("hyperbolic", "--"), ("flip", ":")):
+        y = np.where(stab == kind, branch.x1, np.nan)
+        ax.plot(branch.K2, y, style, color="k", lw=1.6, label=f"period-1 orbit: {kind}")
+    for at, _, _ in branch.changes:
+        ax.axvline(at, color="k", lw=0.6, ls="-.")
+    if branch.grazes:
+        g = np.asarray(branch.grazes)
+        y = np.interp(g, branch.K2, branch.x1)
+        ax.plot(g, y, "x", color="m", ms=6, mew=1.5, label="orbit grazes", ls="none")
+    top = ax.get_ylim()[1]
+    for ks, marker, color, text in ((chaotic, "v", "#d62728", "thesis: chaotic"),
+                                    (repeated, "o", "#2ca02c", "thesis: repeated")):  # fmt: skip
+        if len(ks):
+            ax.plot(ks, [top] * len(ks), marker, color=color, mec="k", ms=7, clip_on=False,
+                    ls="none", label=text)  # fmt: skip
+    ax.set_xlabel("foot stiffness $K_2$ [N/m]")
+    ax.set_ylabel("$x_1$ at touchdown [m]")
+    ax.set_xlim(diagram.K2[0], diagram.K2[-1])
+    fig.legend(*ax.get_legend_handles_labels(), loc="upper center", ncols=4, frameon=False,
+               fontsize=9, markerscale=1.0)  # fmt: skip
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.86))
+    return fig

@@ -1,0 +1,202 @@
+"""Tests of bouncing.orbits: the touchdown map, its exact Jacobian and periodic orbits."""
+
+import numpy as np
+import pytest
+
+from bouncing import OneDOF, TwoDOF, analytic, integrate
+from bouncing.models import drop_state
+from bouncing.orbits import periodic_orbit, section_coordinates, touchdown_map
+
+REGULAR = [(3080.0, 0.5), (1900.0, 0.2), (550.0, 0.5), (3775.0, 1.0)]
+
+
+def _fd_jacobian(system, y, eps=1e-7):
+    """Central differences of the touchdown map in the section's coordinates."""
+    free = section_coordinates(system)
+    cols = []
+    for i in free:
+        d = np.zeros_like(y)
+        d[i] = eps * max(1.0, abs(y[i]))
+        plus = touchdown_map(system, y + d).state
+        minus = touchdown_map(system, y - d).state
+        cols.append((plus - minus) / (2 * d[i]))
+    return np.column_stack(cols)[free, :]
+
+
+@pytest.mark.parametrize(
+    "system, h",
+    [
+        (TwoDOF(K2=3080.0), 0.5),  # regular
+        (TwoDOF(K2=1860.0), 0.5),  # chaotic
+        (TwoDOF(K2=1860.0, C2=25.0), 0.5),  # damped: the saltation matrix is not the identity
+        (OneDOF(M=11.0, K=570.0, C=5.0), 0.2),
+    ],
+)
+def test_jacobian_matches_central_differences(system, h):
+    """The exact Jacobian equals central finite differences of P to 1e-6 (relative)."""
+    y = touchdown_map(system, drop_state(system, h)).state  # one bounce into the drop
+    free = section_coordinates(system)
+    exact = touchdown_map(system, y).jacobian[np.ix_(free, free)]
+    fd = _fd_jacobian(system, y)
+    assert np.max(np.abs(exact - fd)) <= 1e-6 * np.max(np.abs(exact))
+
+
+def test_saltation_is_the_identity_without_damping():
+    """Without damping the lift-off saltation is the identity: J is the flows' product."""
+    from scipy.linalg import expm
+
+    from bouncing.models import mode_matrix
+
+    s = TwoDOF(K2=3080.0)
+    y = drop_state(s, 0.5)
+    step = touchdown_map(s, y)
+    phi = expm(mode_matrix(s, False) * step.flight_time) @ expm(
+        mode_matrix(s, True) * step.ground_time
+    )
+    # the Jacobian is the projection of the product of the two flows
+    f = mode_matrix(s, False) @ step.state + np.array([0.0, 0.0, -s.g, -s.g])
+    proj = np.eye(4) - np.outer(f, np.eye(4)[1]) / f[1]
+    assert np.allclose(step.jacobian, proj @ phi, rtol=0, atol=1e-12 * np.abs(phi).max())
+    assert np.allclose(step.jacobian[1], 0.0, atol=1e-12)  # d x2 = 0 on the section
+
+
+@pytest.mark.parametrize("k2, h", REGULAR)
+def test_orbit_multipliers_are_a_reciprocal_pair(k2, h):
+    """Undamped: the two multipliers on the energy surface multiply to 1 (to 1e-9)."""
+    orbit = periodic_orbit(TwoDOF(K2=k2), h)
+    assert orbit.residual <= 1e-12
+    assert abs(np.prod(orbit.multipliers) - 1.0) < 1e-9
+
+
+@pytest.mark.parametrize("k2, h", REGULAR[:2])
+def test_orbit_returns_after_one_period(k2, h):
+    """Propagated on the exact flow for one period, the orbit returns to its state (1e-9 m)."""
+    s = TwoDOF(K2=k2)
+    orbit = periodic_orbit(s, h)
+    run = integrate(s, orbit.x, orbit.v, orbit.period, dt=orbit.period / 1000, method="exact")
+    end = np.concatenate([run.x[-1], run.v[-1]])
+    start = np.concatenate([orbit.x, orbit.v])
+    assert run.t[-1] == pytest.approx(orbit.period, abs=1e-12)
+    assert np.max(np.abs(end[:2] - start[:2])) < 1e-9
+
+
+def test_one_dof_period_is_appendix_b():
+    """The one-DOF orbit's period is Appendix B's ground plus flight period (to 1e-12 s)."""
+    s = OneDOF(M=11.0, K=570.0)
+    orbit = periodic_orbit(s, 0.2)
+    closed = analytic.ground_period(s, 0.2) + analytic.flight_period(0.2)
+    assert abs(orbit.period - closed) < 1e-12
+    assert orbit.stability == "neutral" and orbit.multipliers.size == 0
+
+
+def test_energy_conserved_on_the_orbit():
+    """The orbit's touchdown state has the drop's energy."""
+    from bouncing.orbits import drop_energy
+
+    s = TwoDOF(K2=3080.0)
+    o = periodic_orbit(s, 0.5)
+    e = 0.5 * s.M1 * o.v[0] ** 2 + 0.5 * s.M2 * o.v[1] ** 2 + 0.5 * s.K1 * o.x[0] ** 2
+    e += s.M1 * s.g * o.x[0]
+    assert e == pytest.approx(drop_energy(s, 0.5), rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"h": -0.5}, "h"),
+        ({"h": 0.5, "touchdowns": 0}, "touchdowns"),
+        ({"h": 0.5, "touchdowns": 1.5}, "touchdowns"),
+        ({"h": 0.5, "guess": [0.0, 0.0, 5.0, -1.0]}, "guess leaves the section"),
+    ],
+)
+def test_bad_input_is_refused(kwargs, match):
+    """Bad heights, touchdown counts and guesses raise a ValueError naming the problem."""
+    with pytest.raises(ValueError, match=match):
+        periodic_orbit(TwoDOF(K2=3080.0), **kwargs)
+
+
+def test_damped_system_has_no_periodic_orbit():
+    """With damping the search refuses: every drop loses energy at each bounce."""
+    with pytest.raises(ValueError, match="damping"):
+        periodic_orbit(TwoDOF(K2=1860.0, C2=10.0), 0.5)
+
+
+def test_damped_map_contracts_volume():
+    """With damping each bounce contracts volume on the section: det J equals
+    exp(-(C2/M2) t_ground) v2(start) / v2(end), below 1 (Liouville plus the flux through
+    the section; the lift-off saltation has determinant 1)."""
+    s = TwoDOF(K2=1860.0, C2=25.0)
+    y = drop_state(s, 0.5)
+    free = section_coordinates(s)
+    for _ in range(3):
+        step = touchdown_map(s, y)
+        det = np.linalg.det(step.jacobian[np.ix_(free, free)])
+        expected = np.exp(-s.C2 / s.M2 * step.ground_time) * y[3] / step.state[3]
+        assert det == pytest.approx(expected, rel=1e-9)
+        assert abs(det) < 1.0
+        y = step.state
+
+
+def test_touchdown_map_refuses_off_section_states():
+    """A state that is not at a touchdown is refused by name."""
+    with pytest.raises(ValueError, match="touchdown section"):
+        touchdown_map(TwoDOF(K2=3080.0), [0.0, 0.01, -1.0, -1.0])
+
+
+def test_zero_one_separates_regular_from_chaotic():
+    """The 0-1 test gives K near 0 for a regular drop and near 1 for a chaotic one."""
+    from bouncing.orbits.diagram import touchdown_sequence
+    from bouncing.orbits.zero_one import zero_one_k
+
+    regular = touchdown_sequence(TwoDOF(K2=3080.0), 0.5, 1000)[:, 0]
+    chaotic = touchdown_sequence(TwoDOF(K2=1860.0), 0.5, 1000)[:, 0]
+    assert abs(zero_one_k(regular)) < 0.1
+    assert zero_one_k(chaotic) > 0.9
+
+
+def test_zero_one_on_known_sequences():
+    """A quasi-periodic sequence scores near 0, independent noise near 1; short input is refused."""
+    from bouncing.orbits.zero_one import zero_one_k
+
+    n = np.arange(2000)
+    assert abs(zero_one_k(np.cos(0.7 * n) + 0.5 * np.cos(np.sqrt(2) * n))) < 0.1
+    rng = np.random.default_rng(0)
+    assert zero_one_k(rng.standard_normal(2000)) > 0.9
+    with pytest.raises(ValueError, match="at least 100"):
+        zero_one_k(np.ones(10))
+
+
+def test_touchdown_sequence_starts_at_the_drop():
+    """The sequence starts at the drop's own touchdown and every row is on the section."""
+    from bouncing.orbits.diagram import touchdown_sequence
+
+    seq = touchdown_sequence(TwoDOF(K2=1860.0), 0.5, 50)
+    assert seq.shape == (50, 4)
+    assert np.array_equal(seq[0], drop_state(TwoDOF(K2=1860.0), 0.5))
+    assert np.all(np.abs(seq[:, 1]) < 1e-12) and np.all(seq[:, 3] < 0)
+
+
+def test_branch_finds_the_period_doubling():
+    """Continued over 700-900 N/m at h = 0.5 m, the period-1 orbit turns from elliptic to flip
+    once, where its trace passes -2."""
+    from bouncing.orbits.diagram import continue_branch
+
+    b = continue_branch(np.arange(700.0, 900.1, 5.0), 0.5, 800.0)
+    assert len(b.changes) == 1
+    at, before, after = b.changes[0]
+    assert (before, after) == ("elliptic", "flip") and 805.0 < at < 820.0
+    i = int(np.searchsorted(b.K2, at))
+    assert b.trace[i - 1] > -2.0 > b.trace[i]
+
+
+def test_circles_a_curve_not_a_cloud():
+    """Points on a closed curve circle its centre; a cloud around it does not."""
+    from bouncing.orbits.search import circles
+
+    t = 0.37 * np.arange(300)
+    ring = np.column_stack([np.cos(t), 2 * np.sin(t)])
+    assert circles(ring, (0.0, 0.0))
+    rng = np.random.default_rng(1)
+    cloud = rng.standard_normal((300, 2))
+    assert not circles(cloud, (0.0, 0.0))
+    assert not circles(ring + (5.0, 0.0), (0.0, 0.0))  # a curve that does not enclose it
