@@ -200,3 +200,20 @@ def test_circles_a_curve_not_a_cloud():
     cloud = rng.standard_normal((300, 2))
     assert not circles(cloud, (0.0, 0.0))
     assert not circles(ring + (5.0, 0.0), (0.0, 0.0))  # a curve that does not enclose it
+
+
+@pytest.mark.parametrize("c2", [10.0, 25.0, 100.0])
+def test_map_counts_the_simulated_bounces(c2):
+    """Iterated to rest, the damped touchdown map makes as many bounces as the simulation."""
+    from bouncing.damping import count_bounces
+    from bouncing.solvers import simulate
+
+    s = TwoDOF(K2=1860.0, C2=c2)
+    y, n = drop_state(s, 0.5), 0
+    while True:
+        try:
+            y = touchdown_map(s, y).state
+        except ValueError:
+            break
+        n += 1
+    assert n == count_bounces(simulate(s, 0.5, 30.0))

@@ -29,6 +29,9 @@ __all__ = [
     "diagrams",
     "branch_start",
     "zero_one_confusion",
+    "orbit_confusion",
+    "circling",
+    "damped_bounces",
     "checks",
     "comparisons",
 ]
@@ -125,6 +128,86 @@ def diagrams() -> list[dict]:
             "repeated": [c["K2"] for c in cases if c["thesis"] != "chaotic"],
         })  # fmt: skip
     return out
+
+
+def damped_bounces() -> list[dict]:
+    """The touchdown map of the damped drops of Section 4.3, iterated to rest.
+
+    Returns
+    -------
+    list of dict
+        Per damping with a thesis count: ``C2``, ``thesis`` (its bouncing
+        cycles), ``map_bounces`` (touchdowns the map carries on to a lift-off),
+        ``contraction`` (geometric mean of det J per bounce), ``radius``
+        (largest |multiplier| of the product of the Jacobians) and ``speeds``
+        (the foot's touchdown speeds, m/s).
+    """
+    from ..models import drop_state
+    from ..orbits import section_coordinates
+
+    sweep = thesis.values()["chapter_4_damping_study"]["sweep"]
+    rows = []
+    for case in sweep["cases"]:
+        if case.get("bouncing_cycles") is None:
+            continue
+        s = TwoDOF(K2=float(sweep["K2_N_per_m"]), C2=float(case["C2_N_s_per_m"]))
+        y = drop_state(s, float(sweep["h_m"]))
+        free = section_coordinates(s)
+        jac, dets, speeds = np.eye(len(free)), [], [float(-y[3])]
+        while True:
+            try:
+                step = touchdown_map(s, y)
+            except ValueError:  # no lift-off: the drop has come to rest on the ground
+                break
+            j = step.jacobian[np.ix_(free, free)]
+            jac = j @ jac
+            dets.append(abs(float(np.linalg.det(j))))
+            y = step.state
+            speeds.append(float(-y[3]))
+        rows.append({
+            "C2": s.C2, "thesis": int(case["bouncing_cycles"]), "map_bounces": len(dets),
+            "contraction": float(np.exp(np.mean(np.log(dets)))) if dets else float("nan"),
+            "radius": float(np.max(np.abs(np.linalg.eigvals(jac)))), "speeds": speeds,
+        })  # fmt: skip
+    return rows
+
+
+def circling(d) -> np.ndarray:
+    """For one height of :func:`diagrams`: whether each drop circles the
+    branch's elliptic period-1 orbit at its K2 (False off the branch).
+
+    Parameters
+    ----------
+    d : dict
+        One entry of :func:`diagrams`.
+
+    Returns
+    -------
+    ndarray of bool
+    """
+    b = d["branch"]
+    where = {float(k): (x, v) for k, x, v, s in zip(b.K2, b.x1, b.v1, b.stability,
+                                                    strict=True) if s == "elliptic"}  # fmt: skip
+    out = np.zeros(d["diagram"].K2.size, dtype=bool)
+    for i, k in enumerate(d["diagram"].K2):
+        if float(k) in where:
+            sec = np.column_stack([d["diagram"].x1[i], d["diagram"].v1[i]])
+            out[i] = circles(sec, where[float(k)])
+    return out
+
+
+def orbit_confusion() -> np.ndarray:
+    """Circling the elliptic period-1 orbit against the Lyapunov labels, all heights.
+
+    Returns
+    -------
+    ndarray
+        Rows: Lyapunov chaotic, regular, undecided; columns: the drop does not
+        circle the orbit ("chaotic"), it does ("regular").
+    """
+    lab = np.concatenate([d["labels"] for d in diagrams()])
+    around = np.concatenate([circling(d) for d in diagrams()])
+    return confusion(~around, lab)
 
 
 def zero_one_confusion() -> np.ndarray:
