@@ -28,8 +28,10 @@ parts:
           - file: book/api/spectra
           - file: book/api/measures
           - file: book/api/lyapunov
+          - file: book/api/orbits
           - file: book/api/comparisons
           - file: book/api/plotting
           - file: book/api/chapters
+          - file: book/api/chapters_beyond
       - file: book/exec_stats
       - file: book/references

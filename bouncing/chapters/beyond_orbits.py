@@ -139,7 +139,7 @@ def damped_bounces() -> list[dict]:
         Per damping with a thesis count: ``C2``, ``thesis`` (its bouncing
         cycles), ``map_bounces`` (touchdowns the map carries on to a lift-off),
         ``contraction`` (geometric mean of det J per bounce), ``radius``
-        (largest |multiplier| of the product of the Jacobians) and ``speeds``
+        (the largest absolute multiplier of the product of the Jacobians) and ``speeds``
         (the foot's touchdown speeds, m/s).
     """
     from ..models import drop_state

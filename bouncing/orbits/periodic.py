@@ -1,6 +1,7 @@
 """Periodic orbits of the touchdown map by Newton's method.
 
-A period-``k`` orbit is a fixed point of ``P^k`` (:func:`touchdown_map`).
+A period-``k`` orbit is a fixed point of ``P^k``
+(:func:`~bouncing.orbits.touchdown.touchdown_map`).
 Without damping the energy is conserved, so the search runs on the energy
 surface of a drop from height ``h``: the unknowns are the body's ``x1`` and
 ``v1`` at touchdown, and ``v2 < 0`` follows from the energy. The multipliers

@@ -15,7 +15,7 @@ import numpy as np
 
 __all__ = ["FREQUENCIES", "THRESHOLD", "zero_one_k", "zero_one_label"]
 
-#: The test's frequencies: 100 evenly spaced in (pi/5, 4 pi/5), away from resonance.
+#: The test's frequencies, 100 evenly spaced in (pi/5, 4 pi/5), away from resonance.
 FREQUENCIES = np.linspace(np.pi / 5, 4 * np.pi / 5, 100)
 #: K above this counts as chaotic.
 THRESHOLD = 0.5
