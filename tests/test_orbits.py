@@ -5,22 +5,14 @@ import pytest
 
 from bouncing import OneDOF, TwoDOF, analytic, integrate
 from bouncing.models import drop_state
-from bouncing.orbits import periodic_orbit, section_coordinates, touchdown_map
+from bouncing.orbits import (
+    difference_jacobian,
+    periodic_orbit,
+    section_coordinates,
+    touchdown_map,
+)
 
 REGULAR = [(3080.0, 0.5), (1900.0, 0.2), (550.0, 0.5), (3775.0, 1.0)]
-
-
-def _fd_jacobian(system, y, eps=1e-7):
-    """Central differences of the touchdown map in the section's coordinates."""
-    free = section_coordinates(system)
-    cols = []
-    for i in free:
-        d = np.zeros_like(y)
-        d[i] = eps * max(1.0, abs(y[i]))
-        plus = touchdown_map(system, y + d).state
-        minus = touchdown_map(system, y - d).state
-        cols.append((plus - minus) / (2 * d[i]))
-    return np.column_stack(cols)[free, :]
 
 
 @pytest.mark.parametrize(
@@ -37,7 +29,7 @@ def test_jacobian_matches_central_differences(system, h):
     y = touchdown_map(system, drop_state(system, h)).state  # one bounce into the drop
     free = section_coordinates(system)
     exact = touchdown_map(system, y).jacobian[np.ix_(free, free)]
-    fd = _fd_jacobian(system, y)
+    fd = difference_jacobian(system, y)
     assert np.max(np.abs(exact - fd)) <= 1e-6 * np.max(np.abs(exact))
 
 

@@ -19,9 +19,9 @@ from ..lyapunov import (
     LABELS,
     REGULAR_BELOW,
     THESIS_WORDS,
+    case_ensembles,
     classify,
     labels,
-    lyapunov_ensemble,
     lyapunov_exponents,
 )
 from ..lyapunov import DURATION as LYAPUNOV_DURATION
@@ -95,10 +95,9 @@ def exponents() -> list[dict]:
         ``rk4_ensemble``).
     """
     cases = thesis.verdict_cases()
-    k2 = [c["K2"] for c in cases]
-    h = [c["h"] for c in cases]
-    exact = lyapunov_ensemble(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, K2=k2)
-    rk4 = lyapunov_ensemble(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, "rk4", K2=k2)
+    key = tuple((c["K2"], c["h"]) for c in cases)
+    exact = case_ensembles(key, "exact", LYAPUNOV_DURATION)
+    rk4 = case_ensembles(key, "rk4", LYAPUNOV_DURATION)
     return [
         {
             **case,

@@ -13,7 +13,7 @@ from .. import thesis
 from ..comparisons import Comparison, register
 from ..criteria import confusion
 from ..lyapunov import DURATION as LYAPUNOV_DURATION
-from ..lyapunov import THESIS_WORDS, labels, lyapunov_ensemble, lyapunov_exponents
+from ..lyapunov import THESIS_WORDS, case_ensembles, labels, lyapunov_exponents
 from ..models import THESIS_TWO_DOF, TwoDOF
 from ..orbits import periodic_orbit, touchdown_map
 from ..orbits.diagram import continue_branch, orbit_diagram, touchdown_sequence
@@ -76,9 +76,7 @@ def case_orbits() -> list[dict]:
         ``lyapunov`` (the exact-flow Ensemble) and ``zero_one`` (K).
     """
     cases = thesis.verdict_cases()
-    ens = lyapunov_ensemble(
-        THESIS_TWO_DOF, [c["h"] for c in cases], LYAPUNOV_DURATION, K2=[c["K2"] for c in cases]
-    )
+    ens = case_ensembles(tuple((c["K2"], c["h"]) for c in cases), "exact", LYAPUNOV_DURATION)
     rows = []
     for case, e in zip(cases, ens, strict=True):
         system = TwoDOF(K2=case["K2"])
@@ -139,8 +137,9 @@ def damped_bounces() -> list[dict]:
         Per damping with a thesis count: ``C2``, ``thesis`` (its bouncing
         cycles), ``map_bounces`` (touchdowns the map carries on to a lift-off),
         ``contraction`` (geometric mean of det J per bounce), ``radius``
-        (the largest absolute multiplier of the product of the Jacobians) and ``speeds``
-        (the foot's touchdown speeds, m/s).
+        (the largest absolute multiplier of the product of the Jacobians), ``dets``
+        and ``liouville`` (per bounce, det J and its prediction from Liouville's
+        formula) and ``speeds`` (the foot's touchdown speeds, m/s).
     """
     from ..models import drop_state
     from ..orbits import section_coordinates
@@ -153,7 +152,7 @@ def damped_bounces() -> list[dict]:
         s = TwoDOF(K2=float(sweep["K2_N_per_m"]), C2=float(case["C2_N_s_per_m"]))
         y = drop_state(s, float(sweep["h_m"]))
         free = section_coordinates(s)
-        jac, dets, speeds = np.eye(len(free)), [], [float(-y[3])]
+        jac, dets, liouville, speeds = np.eye(len(free)), [], [], [float(-y[3])]
         while True:
             try:
                 step = touchdown_map(s, y)
@@ -161,12 +160,15 @@ def damped_bounces() -> list[dict]:
                 break
             j = step.jacobian[np.ix_(free, free)]
             jac = j @ jac
-            dets.append(abs(float(np.linalg.det(j))))
+            dets.append(float(np.linalg.det(j)))
+            # Liouville: exp(trace A t) in the ground phase, times the flux ratio
+            liouville.append(float(np.exp(-s.C2 / s.M2 * step.ground_time) * y[3] / step.state[3]))
             y = step.state
             speeds.append(float(-y[3]))
         rows.append({
             "C2": s.C2, "thesis": int(case["bouncing_cycles"]), "map_bounces": len(dets),
-            "contraction": float(np.exp(np.mean(np.log(dets)))) if dets else float("nan"),
+            "contraction": float(np.exp(np.mean(np.log(np.abs(dets))))) if dets else float("nan"),
+            "dets": dets, "liouville": liouville,
             "radius": float(np.max(np.abs(np.linalg.eigvals(jac)))), "speeds": speeds,
         })  # fmt: skip
     return rows
@@ -240,7 +242,7 @@ def checks() -> dict:
     """
     from ..analytic import flight_period, ground_period
     from ..models import OneDOF, drop_state
-    from ..orbits import section_coordinates
+    from ..orbits import difference_jacobian, section_coordinates
 
     worst = 0.0
     for k2, h in ((3080.0, 0.5), (1860.0, 0.5)):
@@ -248,14 +250,7 @@ def checks() -> dict:
         y = touchdown_map(s, drop_state(s, h)).state
         free = section_coordinates(s)
         exact = touchdown_map(s, y).jacobian[np.ix_(free, free)]
-        cols = []
-        for i in free:
-            d = np.zeros(4)
-            d[i] = 1e-7 * max(1.0, abs(y[i]))
-            cols.append(
-                (touchdown_map(s, y + d).state - touchdown_map(s, y - d).state) / (2 * d[i])
-            )
-        fd = np.column_stack(cols)[free, :]
+        fd = difference_jacobian(s, y)
         worst = max(worst, float(np.max(np.abs(exact - fd)) / np.max(np.abs(exact))))
     products = [
         abs(complex(np.prod(o.multipliers)) - 1.0)
@@ -263,16 +258,9 @@ def checks() -> dict:
     ]  # fmt: skip
     one = OneDOF(M=11.0, K=570.0)
     gap = abs(periodic_orbit(one, 0.2).period - ground_period(one, 0.2) - flight_period(0.2))
-    damped = []
-    s = TwoDOF(K2=1860.0, C2=25.0)
-    y = drop_state(s, 0.5)
-    free = section_coordinates(s)
-    for _ in range(3):
-        step = touchdown_map(s, y)
-        det = float(np.linalg.det(step.jacobian[np.ix_(free, free)]))
-        pred = float(np.exp(-s.C2 / s.M2 * step.ground_time) * y[3] / step.state[3])
-        damped.append({"det": det, "liouville": pred, "speed": float(-step.state[3])})
-        y = step.state
+    row = next(r for r in damped_bounces() if r["C2"] == 25.0)
+    damped = [{"det": d, "liouville": p} for d, p in zip(row["dets"][:3], row["liouville"][:3],
+                                                         strict=True)]  # fmt: skip
     return {"fd_error": worst, "product_error": max(products), "one_dof_gap": gap,
             "damped": damped}  # fmt: skip
 

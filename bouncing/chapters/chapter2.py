@@ -3,14 +3,12 @@
 
 from __future__ import annotations
 
-from functools import cache
-
 from .. import thesis
 from ..comparisons import Comparison, register
 from ..events import mode_intervals
 from ..lyapunov import DURATION as LYAPUNOV_DURATION
-from ..lyapunov import THESIS_WORDS, lyapunov_ensemble
-from ..models import THESIS_TWO_DOF, OneDOF, TwoDOF
+from ..lyapunov import THESIS_WORDS, case_ensembles
+from ..models import OneDOF, TwoDOF
 from ..solvers import simulate
 
 __all__ = [
@@ -21,7 +19,6 @@ __all__ = [
     "two_dof_runs",
     "one_dof_regularity",
     "two_dof_verdicts",
-    "two_trajectory_exponent",
     "comparisons",
 ]
 
@@ -97,32 +94,6 @@ def one_dof_regularity(traj) -> float:
     return max(spreads)
 
 
-@cache
-def _ensembles(cases, method):
-    k2 = [k for k, _ in cases]
-    h = [h for _, h in cases]
-    return lyapunov_ensemble(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, method, K2=k2)
-
-
-def two_trajectory_exponent(K2, h):
-    """Two-trajectory (RK4) Lyapunov ensemble of one two-DOF drop (the drop and
-    8 nudged ones), computed once per process.
-
-    Parameters
-    ----------
-    K2 : float
-        Foot stiffness in N/m.
-    h : float
-        Dropping height in m.
-
-    Returns
-    -------
-    Ensemble
-        Over LYAPUNOV_DURATION.
-    """
-    return _ensembles(((float(K2), float(h)),), "rk4")[0]
-
-
 def two_dof_verdicts(extra=((570, 0.2),)) -> list[dict]:
     """Thesis verdict and measured Lyapunov verdict of each two-DOF case.
 
@@ -148,7 +119,8 @@ def two_dof_verdicts(extra=((570, 0.2),)) -> list[dict]:
     ]
     key = tuple((float(c["K2"]), float(c["h"])) for c in cases)
     rows = []
-    for case, est, ex in zip(cases, _ensembles(key, "rk4"), _ensembles(key, "exact"), strict=True):
+    rk4, exact = case_ensembles(key, "rk4"), case_ensembles(key, "exact")
+    for case, est, ex in zip(cases, rk4, exact, strict=True):
         rows.append(
             {
                 **case,

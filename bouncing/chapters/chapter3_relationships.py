@@ -204,14 +204,9 @@ def relationship_comparisons() -> list[Comparison]:
                 tolerance=None,
                 tolerance_reason=f"each '~=' within {APPROX_BINS} FFT bins",
                 note=_verification_note(row),
-                cause=(
-                    None
-                    if row["relationship_1"] == row["thesis_relationship_1"]
-                    else "thesis unclear"
-                ),  # fmt: skip
                 evidence="derived",  # from the three frequencies above
                 derived_from=f"{prefix}.Omega_dg",
-            )
+            ).explained("thesis unclear")  # it states no band for '~='
         )
     return items
 

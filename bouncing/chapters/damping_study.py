@@ -220,10 +220,6 @@ def _reading(law, key) -> dict:
     return {"evidence": "derived", "derived_from": f"{key}.linear"}
 
 
-def _cause(differs, cause):
-    return cause if differs else None
-
-
 def _ccr_note(row, law) -> str:
     monotone = (
         "bracket checked monotone"
@@ -293,12 +289,7 @@ def comparisons() -> list[Comparison]:
                     "and no search resolution",
                     note=note or _ccr_note(row, law),
                     **_reading(law, f"table_4_1.K2_{row['K2']}.C_cr"),
-                    cause=_cause(
-                        book is None
-                        or abs(book - row["thesis"]) > RELATIVE_TOLERANCE * row["thesis"],
-                        "thesis unclear",
-                    ),  # fmt: skip
-                )
+                ).explained("thesis unclear")  # no search resolution or contact law stated
             )
     for case in sweep_cases():
         if case["cycles"] is None:
@@ -320,8 +311,7 @@ def comparisons() -> list[Comparison]:
                     tolerance_reason="a count: every lift-off after the first touchdown",
                     note=_count_note(s, case),
                     **_reading(law, f"section_4_3.C2_{case['C2']:g}.bounces"),
-                    cause=_cause(s["bounces"] != case["cycles"], "thesis unclear"),
-                )
+                ).explained("thesis unclear")  # it does not define a bouncing cycle
             )
     ex = thesis.values()["chapter_4_damping_study"]["critical_example"]
     res = _critical_or_none(float(ex["K2_N_per_m"]), float(ex["h_m"]), "linear")
@@ -334,12 +324,6 @@ def comparisons() -> list[Comparison]:
             unit="N s/m",
             thesis=float(ex["C2_threshold_N_s_per_m"]),
             book=None if res is None else round(res.value, 2),
-            cause=_cause(
-                res is None
-                or abs(res.value - ex["C2_threshold_N_s_per_m"])
-                > RELATIVE_TOLERANCE * ex["C2_threshold_N_s_per_m"],
-                "thesis unclear",
-            ),
             tolerance=round(RELATIVE_TOLERANCE * ex["C2_threshold_N_s_per_m"], 3),
             tolerance_reason="as Table 4.1",
             evidence="derived",  # the same number as Table 4.1's first row
@@ -355,6 +339,6 @@ def comparisons() -> list[Comparison]:
                 },
                 "linear",
             ),
-        )
+        ).explained("thesis unclear")
     )
     return items

@@ -10,7 +10,7 @@ vectors, ``method="exact"``) or with the thesis's RK4 (two trajectories,
 :func:`~bouncing.lyapunov.ensemble.lyapunov_ensemble` gives the median and range over
 nearby drops, from which the book takes its verdicts."""
 
-from .ensemble import NUDGES, Ensemble, lyapunov_ensemble
+from .ensemble import NUDGES, Ensemble, case_ensembles, lyapunov_ensemble
 from .estimate import DURATION, lyapunov_exponents
 from .result import LyapunovResult
 from .verdict import CHAOTIC_ABOVE, LABELS, REGULAR_BELOW, THESIS_WORDS, classify, labels
@@ -18,6 +18,7 @@ from .verdict import CHAOTIC_ABOVE, LABELS, REGULAR_BELOW, THESIS_WORDS, classif
 __all__ = [
     "lyapunov_exponents",
     "lyapunov_ensemble",
+    "case_ensembles",
     "Ensemble",
     "NUDGES",
     "LyapunovResult",

@@ -9,14 +9,16 @@ labelled by the median (:func:`~bouncing.lyapunov.verdict.classify`).
 
 from __future__ import annotations
 
+from functools import cache
 from typing import NamedTuple
 
 import numpy as np
 
+from ..models import THESIS_TWO_DOF
 from .estimate import DURATION, lyapunov_exponents
 from .verdict import classify
 
-__all__ = ["NUDGES", "Ensemble", "lyapunov_ensemble"]
+__all__ = ["NUDGES", "Ensemble", "lyapunov_ensemble", "case_ensembles"]
 
 #: Height nudges of the ensemble in m, the drop itself and eight nearby ones.
 NUDGES = (0.0, *np.geomspace(1e-9, 1e-6, 8).tolist())
@@ -137,3 +139,27 @@ def lyapunov_ensemble(
             )
         )
     return out
+
+
+@cache
+def case_ensembles(cases: tuple, method: str = "exact", duration: float = DURATION) -> tuple:
+    """Ensembles of drops of the thesis's two-DOF system, computed once per process
+    (the pages that judge the same cases share them).
+
+    Parameters
+    ----------
+    cases : tuple of (float, float)
+        ``(K2, h)`` pairs in N/m and m.
+    method : {"exact", "rk4"}, optional
+        The estimator.
+    duration : float, optional
+        Simulated time per drop in s.
+
+    Returns
+    -------
+    tuple of Ensemble
+        One per case, in order.
+    """
+    k2 = [float(k) for k, _ in cases]
+    h = [float(x) for _, x in cases]
+    return tuple(lyapunov_ensemble(THESIS_TWO_DOF, h, duration, method, K2=k2))

@@ -3,12 +3,13 @@ Jacobian (:func:`~bouncing.orbits.touchdown.touchdown_map`) and Newton's
 method on its iterates (:func:`~bouncing.orbits.periodic.periodic_orbit`)."""
 
 from .periodic import PeriodicOrbit, drop_energy, periodic_orbit, stability_of
-from .touchdown import TouchdownStep, section_coordinates, touchdown_map
+from .touchdown import TouchdownStep, difference_jacobian, section_coordinates, touchdown_map
 
 __all__ = [
     "touchdown_map",
     "TouchdownStep",
     "section_coordinates",
+    "difference_jacobian",
     "periodic_orbit",
     "PeriodicOrbit",
     "drop_energy",

@@ -150,8 +150,8 @@ class Branch(NamedTuple):
     ends: tuple
 
 
-def _walk(template, h, grid, start, seed):
-    """Newton from each neighbour's solution, from index ``start`` along ``grid``."""
+def _walk(template, h, grid, seed):
+    """Newton along ``grid``, each solve from the previous point's solution."""
     out, guess, reason = [], seed, "end of the range"
     for k in grid:
         try:
@@ -190,8 +190,8 @@ def continue_branch(K2, h: float, start: float, template=THESIS_TWO_DOF) -> Bran
     i0 = int(np.argmin(np.abs(K2 - start)))
     first = periodic_orbit(dataclasses.replace(template, K2=float(K2[i0])), h)
     seed = np.concatenate([first.x, first.v])
-    up, why_up = _walk(template, h, K2[i0:], i0, seed)
-    down, why_down = _walk(template, h, K2[i0::-1], i0, seed)
+    up, why_up = _walk(template, h, K2[i0:], seed)
+    down, why_down = _walk(template, h, K2[i0::-1], seed)
     points = down[::-1] + up[1:]
     ks = np.array([k for k, _ in points])
     orbits = [o for _, o in points]

@@ -31,7 +31,14 @@ from ..models import check_system, mode_matrix
 from ..solvers.modes import ModeFlow
 from ..solvers.switches import contact_parts, next_switch, scan_spacing
 
-__all__ = ["TouchdownStep", "touchdown_map", "section_coordinates", "interior_extrema", "HORIZON"]
+__all__ = [
+    "difference_jacobian",
+    "TouchdownStep",
+    "touchdown_map",
+    "section_coordinates",
+    "interior_extrema",
+    "HORIZON",
+]
 
 #: Longest ground or flight phase searched, in s (far longer than any bounce).
 HORIZON = 60.0
@@ -198,3 +205,32 @@ def interior_extrema(system, y, samples: int = 200) -> tuple:
             out.append(float(inner[dip].min()) if dip.any() else np.inf)
         y = end
     return tuple(out)
+
+
+def difference_jacobian(system, y, eps: float = 1e-7) -> np.ndarray:
+    """Central differences of the touchdown map in the section's coordinates,
+    the independent check of :func:`touchdown_map`'s exact Jacobian.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The bouncing system.
+    y : array_like
+        A state at touchdown.
+    eps : float, optional
+        Relative step (absolute for entries below 1).
+
+    Returns
+    -------
+    ndarray
+        Square, rows and columns :func:`section_coordinates`.
+    """
+    y = np.asarray(y, dtype=float)
+    free = section_coordinates(system)
+    cols = []
+    for i in free:
+        d = np.zeros_like(y)
+        d[i] = eps * max(1.0, abs(y[i]))
+        plus, minus = touchdown_map(system, y + d).state, touchdown_map(system, y - d).state
+        cols.append((plus - minus) / (2 * d[i]))
+    return np.column_stack(cols)[free, :]
