@@ -14,6 +14,7 @@ scores the book's answers against the thesis's answers for *other* cases.
 
 from __future__ import annotations
 
+from functools import cache
 from typing import NamedTuple
 
 import numpy as np
@@ -98,8 +99,10 @@ def _case_of(table):
     return CASES.index((table["K2"], table["h"]))
 
 
+@cache
 def fft_setting_folds() -> FoldResult:
-    """Choose the spectrum setting six times, each time without one case.
+    """Choose the spectrum setting six times, each time without one case
+    (computed once per process).
 
     The rule is the scoreboard's (:func:`bouncing.dominant.scoreboard`):
     starred values within a bin, then listed ones, then exact matches, then

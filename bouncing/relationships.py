@@ -122,9 +122,11 @@ def _evaluate(text: str, values: dict) -> float:
     return float(eval(compile(tree, "<relationship>", "eval"), {"__builtins__": {}}, values))
 
 
+@cache
 def relationships() -> list[dict]:
     """Each case's stated frequency relationships, evaluated with the
-    thesis's numbers and with this book's.
+    thesis's numbers and with this book's (computed once per process; do not
+    modify the rows).
 
     Returns
     -------
