@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import csv
 import math
+import os
 import sys
 
 import numpy as np
@@ -16,6 +17,8 @@ from . import (
 )
 from .comparisons.evidence import headline
 from .lyapunov import classify, lyapunov_exponents
+from .maps import compute_map
+from .maps import parse_range as parse_values
 from .models import THESIS_TWO_DOF, TwoDOF
 from .orbits import periodic_orbit
 from .sweep import sweep
@@ -177,6 +180,57 @@ def _orbit(args) -> int:
     return 0
 
 
+#: The map's grid options and the parameter each sets.
+MAP_OPTIONS = {"k2": "K2", "h": "h", "m1": "M1", "m2": "M2", "k1": "K1", "c2": "C2"}
+
+
+def _map(args) -> int:
+    try:
+        values = {
+            name: parse_values(name, getattr(args, option))
+            for option, name in MAP_OPTIONS.items()
+            if getattr(args, option) is not None
+        }
+        show = sys.stderr.isatty() and not args.quiet
+        run = compute_map(
+            args.quantity, args.out, method=args.method, duration=args.duration, dt=args.dt,
+            per_chunk=args.chunk, scheduler=args.scheduler or None, workers=args.workers,
+            threads=args.threads, overwrite=args.overwrite,
+            progress=text_progress(sys.stderr) if show else None, **values,
+        )  # fmt: skip
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    print(run.summary())
+    return 0
+
+
+def _map_arguments(parser) -> None:
+    parser.add_argument(
+        "--quantity", required=True, help="lyapunov, sum_std, area, bounces or orbit"
+    )
+    parser.add_argument("--out", required=True, help="Zarr store to write (or resume)")
+    for option, name in MAP_OPTIONS.items():
+        parser.add_argument(
+            f"--{option.replace('_', '-')}",
+            help=f"{name}: one value or start:stop:step (stop included)",
+        )
+    parser.add_argument("--method", help="the quantity's solver (exact or rk4)")
+    parser.add_argument("--duration", type=float, help="simulated time per drop in s")
+    parser.add_argument("--dt", type=float, help="RK4 time step in s (method rk4)")
+    parser.add_argument("--chunk", type=int, help="drops per task (default: about 1 s of work)")
+    parser.add_argument(
+        "--scheduler",
+        default=os.environ.get("DASK_SCHEDULER_ADDRESS"),
+        help="address of a dask.distributed scheduler (default: $DASK_SCHEDULER_ADDRESS, "
+        "else a local cluster)",
+    )
+    parser.add_argument("--workers", type=int, help="local cluster workers (default: cores)")
+    parser.add_argument("--threads", type=int, default=1, help="kernel threads per task")
+    parser.add_argument("--overwrite", action="store_true", help="replace a store of another map")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
 def _range_arguments(parser, duration):
     """The options shared by the commands that run one drop per K2."""
     parser.add_argument("--h", type=float, required=True, help="dropping height in m")
@@ -246,5 +300,29 @@ def main(argv=None) -> int:
     orb.add_argument("--c2", type=float, default=0.0, help="foot damping in N s/m")
     orb.add_argument("--guess", help="x1,x2,v1,v2 at a touchdown to start Newton from")
     orb.set_defaults(func=_orbit)
-    args = parser.parse_args(argv)
+    mp = sub.add_parser(
+        "map", help="a quantity over a grid of K2, h, M1, M2, K1, C2 into a Zarr store (Dask)"
+    )
+    _map_arguments(mp)
+    mp.set_defaults(func=_map)
+    args = parser.parse_args(_join_negative(sys.argv[1:] if argv is None else list(argv)))
     return args.func(args)
+
+
+def _join_negative(argv: list) -> list:
+    """``--k2 -5:100:5`` as ``--k2=-5:100:5``, so a negative range reaches the range check."""
+    options = {f"--{o}" for o in MAP_OPTIONS}
+    out, i = [], 0
+    while i < len(argv):
+        if (
+            argv[i] in options
+            and i + 1 < len(argv)
+            and argv[i + 1][:2].lstrip("-")[:1] in set("0123456789.")
+            and argv[i + 1].startswith("-")
+        ):
+            out.append(f"{argv[i]}={argv[i + 1]}")
+            i += 2
+        else:
+            out.append(argv[i])
+            i += 1
+    return out

@@ -18,7 +18,7 @@ LAYERS = [
     {"trajectory"},
     {"solvers", "events"},
     {"analytic", "spectrum", "measures", "sweep", "damping", "lyapunov", "criteria", "orbits"},
-    {"dominant", "relationships", "peak_checks", "held_out"},
+    {"dominant", "relationships", "peak_checks", "held_out", "maps"},
     {"comparisons", "plotting"},
     {"chapters"},
     {"cli", "explorer", "__init__", "__main__"},

@@ -1,0 +1,350 @@
+"""What a map computes at each point: the quantities and their settings.
+
+Each quantity names the variables it stores (with units and a definition for
+the store's attributes), the methods and defaults it accepts, an estimate of
+its cost per drop (to size the tasks) and the function that computes one chunk
+of points with the package's compiled batch kernels. Every point's value comes
+from the same scalar code whatever else is in its batch, so a map does not
+depend on how it is cut into chunks.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._validation import check_positive
+from ..damping import count_bounces
+from ..lyapunov import LABELS, labels, lyapunov_exponents
+from ..measures import scaled_band
+from ..models import TwoDOF
+from ..orbits import periodic_orbit
+from ..solvers import simulate
+from ..sweep import sweep
+
+__all__ = ["Variable", "Quantity", "QUANTITIES", "MapSettings", "map_settings", "compute_points"]
+
+#: The names of a period-1 orbit's stability codes (-1 is "not computed").
+STABILITY = ("none found", "elliptic", "hyperbolic", "flip")
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One stored variable of a quantity.
+
+    Attributes
+    ----------
+    name, units, long_name : str
+        Its name in the Dataset, units and description.
+    dtype : str
+        Its dtype in the store.
+    fill : float
+        The store's fill value.
+    flags : tuple of str
+        The names of the codes of a categorical variable.
+    """
+
+    name: str  # its name in the Dataset
+    units: str  # CF-style units ("1" for a pure number)
+    long_name: str  # what it is, in the thesis's vocabulary
+    dtype: str  # numpy dtype of the store
+    fill: float  # the store's fill value (never read back as data)
+    flags: tuple = ()  # names of the codes 0, 1, ... of a categorical variable
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A quantity a map can compute.
+
+    Attributes
+    ----------
+    name, definition : str
+        Its name and what it is.
+    variables : tuple of Variable
+        What it stores.
+    methods : tuple of str
+        The solvers it accepts, the default first.
+    duration, dt : float
+        Default run length and RK4 step in s.
+    undamped_only : bool
+        Whether it refuses C2 > 0.
+    """
+
+    name: str  # the --quantity name
+    definition: str  # stored in the Dataset's attributes
+    variables: tuple  # the Variables it stores
+    methods: tuple  # solvers it accepts; the first is the default
+    duration: float  # default simulated time per drop in s (0: not a run)
+    dt: float  # default RK4 step in s (used by method "rk4")
+    undamped_only: bool  # refuses a grid with C2 > 0
+
+
+_SUM_STD = (
+    "Sum over the velocity grid points of the band +-0.5 sqrt(2 g h) (rounded to 0.05 m/s, "
+    "one rule for every height) of the standard deviation of the body displacement x1 at "
+    "the crossings of each grid point, flight and ground mode apart (thesis Section 3.2); "
+    "grid_points is the number of grid points of the band, for the value per point."
+)
+
+QUANTITIES = {
+    "lyapunov": Quantity(
+        "lyapunov",
+        "Largest Lyapunov exponent of the drop over the run (exponent) and over its first "
+        "half (exponent_half); label: chaotic above 0.05 1/s, regular below 0.02 1/s and "
+        "within 20 % of its T/2 value or falling, undecided otherwise "
+        "(bouncing.lyapunov.classify). Exact: one tangent vector on the exact mode flows; "
+        "rk4: two trajectories 1e-8 apart with the thesis's RK4, renormalised every 0.5 s.",
+        (
+            Variable("exponent", "1/s", "largest Lyapunov exponent over T", "f8", math.nan),
+            Variable("exponent_half", "1/s", "largest Lyapunov exponent over T/2", "f8", math.nan),
+            Variable("label", "1", "Lyapunov label", "i1", -1, LABELS),
+            Variable("contact_fraction", "1", "fraction of the run in ground mode", "f8", math.nan),
+            Variable("switches", "1", "mode switches in the run", "f8", math.nan),
+        ),  # fmt: skip
+        ("exact", "rk4"),
+        1000.0,
+        1e-3,
+        False,
+    ),
+    "sum_std": Quantity(
+        "sum_std",
+        _SUM_STD + " Thesis RK4 run from the drop.",
+        (
+            Variable("sum_std", "m", "sum of standard deviations", "f8", math.nan),
+            Variable("grid_points", "1", "velocity grid points of the band", "i4", -1),
+        ),
+        ("rk4",),
+        14.0,
+        1e-3,
+        True,
+    ),
+    "area": Quantity(
+        "area",
+        "Phase-plane area of the body (x1, v1) over the same band and grid as sum_std "
+        "(bouncing.measures), thesis RK4 run from the drop.",
+        (
+            Variable("area", "m^2/s", "phase-plane area", "f8", math.nan),
+            Variable("grid_points", "1", "velocity grid points of the band", "i4", -1),
+        ),
+        ("rk4",),
+        14.0,
+        1e-3,
+        True,
+    ),
+    "bounces": Quantity(
+        "bounces",
+        "Number of lift-offs after the first touchdown within the run "
+        "(bouncing.damping.count_bounces; the thesis's Section 4.3 count).",
+        (Variable("bounces", "1", "bounce count", "i4", -1),),
+        ("rk4", "exact"),
+        14.0,
+        1e-3,
+        False,
+    ),
+    "orbit": Quantity(
+        "orbit",
+        "The period-1 orbit of the touchdown map at the energy of the drop, found by Newton "
+        "from the drop's first touchdown (bouncing.orbits.periodic_orbit, exact flow): its "
+        "stability (elliptic: |trace| < 2), the trace of its Jacobian, its period and its "
+        "lowest foot point; 'none found' where Newton does not converge.",
+        (
+            Variable("stability", "1", "period-1 orbit stability", "i1", -1, STABILITY),
+            Variable("trace", "1", "trace of the period-1 Jacobian", "f8", math.nan),
+            Variable("period", "s", "period of the period-1 orbit", "f8", math.nan),
+            Variable("lowest", "m", "lowest foot point of the orbit", "f8", math.nan),
+        ),
+        ("exact",),
+        0.0,
+        0.0,
+        True,
+    ),
+}
+
+
+@dataclass(frozen=True)
+class MapSettings:
+    """How every point of a map is computed.
+
+    Attributes
+    ----------
+    quantity, method : str
+        The quantity and its solver.
+    duration, dt : float
+        Run length and RK4 step in s (0 where not used).
+    """
+
+    quantity: str  # a key of QUANTITIES
+    method: str  # the solver
+    duration: float  # simulated time per drop in s (0 for "orbit")
+    dt: float  # RK4 step in s (0 where the method has none)
+
+    def to_json(self) -> dict:
+        """The settings as plain JSON values.
+
+        Returns
+        -------
+        dict
+        """
+        return {"quantity": self.quantity, "method": self.method,
+                "duration": self.duration, "dt": self.dt}  # fmt: skip
+
+    def seconds_per_drop(self, damped: bool = False) -> float:
+        """Estimated cost of one drop on one core (measured on this machine).
+
+        Parameters
+        ----------
+        damped : bool, optional
+            Whether the grid has damping (the exact Lyapunov estimate then takes QR).
+
+        Returns
+        -------
+        float
+            Seconds.
+        """
+        name, t = self.quantity, self.duration
+        if name == "lyapunov" and self.method == "exact":
+            return (4e-4 if damped else 4.4e-6) * t  # the QR path with damping
+        if name == "lyapunov":
+            return 7.4e-8 * t / self.dt
+        if name in ("sum_std", "area"):
+            return 4.1e-8 * t / self.dt
+        if name == "bounces":
+            return 1e-3 + (1.3e-4 if self.method == "rk4" else 2.7e-4) * t
+        return 3e-3  # one Newton solve of the touchdown map
+
+
+def map_settings(quantity: str, method=None, duration=None, dt=None) -> MapSettings:
+    """Check a quantity's settings and fill in its defaults.
+
+    Parameters
+    ----------
+    quantity : str
+        A key of :data:`QUANTITIES`.
+    method : str, optional
+        One of the quantity's methods (default its first).
+    duration : float, optional
+        Simulated time per drop in s (default the quantity's).
+    dt : float, optional
+        RK4 step in s (``method="rk4"`` only; default 1 ms).
+
+    Returns
+    -------
+    MapSettings
+
+    Raises
+    ------
+    ValueError
+        Naming the setting, its value and what is allowed.
+    """
+    if quantity not in QUANTITIES:
+        raise ValueError(f"quantity must be one of {', '.join(QUANTITIES)}; got {quantity!r}")
+    q = QUANTITIES[quantity]
+    method = q.methods[0] if method is None else method
+    if method not in q.methods:
+        raise ValueError(
+            f"method must be one of {', '.join(q.methods)} for quantity {quantity!r}, "
+            f"got {method!r}"
+        )
+    if q.duration == 0.0:
+        if duration is not None:
+            raise ValueError(f"duration does not apply to quantity {quantity!r} (no run)")
+        duration = 0.0
+    else:
+        duration = check_positive("duration", q.duration if duration is None else duration)
+    if method != "rk4":
+        if dt is not None:
+            raise ValueError(f"dt applies to method 'rk4' only, got dt={dt!r} with {method!r}")
+        dt = 0.0
+    else:
+        dt = check_positive("dt", q.dt if dt is None else dt)
+        if duration / dt > 1e9:
+            raise ValueError(f"duration / dt = {duration / dt:.3g} steps is more than 1e9")
+    return MapSettings(quantity, method, float(duration), float(dt))
+
+
+def _groups(points: dict, keys: tuple) -> list:
+    """Indices of the points sharing the values of ``keys``, in first-seen order."""
+    table = np.stack([points[k] for k in keys], axis=1)
+    _, first, inverse = np.unique(table, axis=0, return_index=True, return_inverse=True)
+    return [np.flatnonzero(inverse.ravel() == g) for g in np.argsort(first, kind="stable")]
+
+
+def _system(points: dict, i: int) -> TwoDOF:
+    return TwoDOF(K2=float(points["K2"][i]), M1=float(points["M1"][i]),
+                  M2=float(points["M2"][i]), K1=float(points["K1"][i]),
+                  C2=float(points["C2"][i]))  # fmt: skip
+
+
+def _lyapunov(points, settings, out):
+    for idx in _groups(points, ("M1", "M2", "K1", "C2")):
+        result = lyapunov_exponents(
+            _system(points, idx[0]), points["h"][idx], settings.duration, settings.method,
+            K2=points["K2"][idx], dt=settings.dt if settings.method == "rk4" else None,
+        )  # fmt: skip
+        out["exponent"][idx] = result.exponent
+        out["exponent_half"][idx] = result.exponent_half
+        named = labels(result.exponent, result.exponent_half)
+        out["label"][idx] = [LABELS.index(str(x)) for x in np.atleast_1d(named)]
+        out["contact_fraction"][idx] = result.contact_fraction
+        out["switches"][idx] = result.switches
+
+
+def _measures(points, settings, out):
+    for idx in _groups(points, ("M1", "M2", "K1", "h")):
+        h = float(points["h"][idx[0]])
+        result = sweep(points["K2"][idx], h, duration=settings.duration, dt=settings.dt,
+                       band=scaled_band(h), system=_system(points, idx[0]))  # fmt: skip
+        if settings.quantity == "sum_std":
+            out["sum_std"][idx] = result.sum_std
+        else:
+            out["area"][idx] = result.area
+        out["grid_points"][idx] = round((result.band[1] - result.band[0]) / result.spacing)
+
+
+def _bounces(points, settings, out):
+    dt = settings.dt if settings.method == "rk4" else 1e-3  # the exact run's sample spacing
+    for i in range(points["h"].size):
+        run = simulate(_system(points, i), float(points["h"][i]), settings.duration, dt=dt,
+                       method=settings.method)  # fmt: skip
+        out["bounces"][i] = count_bounces(run)
+
+
+def _orbit(points, settings, out):
+    for i in range(points["h"].size):
+        try:
+            orbit = periodic_orbit(_system(points, i), float(points["h"][i]), 1)
+        except ValueError:  # Newton did not converge from the drop's touchdown
+            out["stability"][i] = 0
+            continue
+        out["stability"][i] = STABILITY.index(orbit.stability)
+        out["trace"][i] = float(np.sum(orbit.multipliers).real)
+        out["period"][i] = orbit.period
+        out["lowest"][i] = orbit.lowest
+
+
+_COMPUTE = {"lyapunov": _lyapunov, "sum_std": _measures, "area": _measures,
+            "bounces": _bounces, "orbit": _orbit}  # fmt: skip
+
+
+def compute_points(points: dict, settings: MapSettings) -> dict:
+    """Compute a quantity at a set of points.
+
+    Parameters
+    ----------
+    points : dict
+        Each of C2, K1, M2, M1, h and K2 as a 1-D array, one entry per point.
+    settings : MapSettings
+        The quantity and how to compute it.
+
+    Returns
+    -------
+    dict
+        One 1-D array per variable of the quantity, in the store's dtypes.
+    """
+    q = QUANTITIES[settings.quantity]
+    n = points["h"].size
+    out = {v.name: np.full(n, v.fill, dtype=v.dtype) for v in q.variables}
+    _COMPUTE[settings.quantity](points, settings, out)
+    return out

@@ -1,0 +1,292 @@
+"""Tests of bouncing.maps: the grid, the quantities, the Zarr store and the Dask engine."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from bouncing import THESIS_TWO_DOF, TwoDOF, lyapunov_exponents, periodic_orbit, simulate, sweep
+from bouncing.cli import main
+from bouncing.damping import count_bounces
+from bouncing.maps import QUANTITIES, compute_map, map_grid, open_map, parse_range
+from bouncing.maps.store import DIGEST
+from bouncing.measures import scaled_band
+
+K2 = np.arange(500.0, 2000.0, 100.0)  # 15 springs, chaotic and regular drops among them
+H = [0.2, 0.5]
+
+
+@contextlib.contextmanager
+def time_limit(seconds: int):
+    """Fail the test instead of hanging when a cluster does not answer."""
+
+    def stop(signum, frame):
+        raise TimeoutError(f"test took longer than {seconds} s")
+
+    old = signal.signal(signal.SIGALRM, stop)
+    signal.alarm(seconds)
+    try:
+        yield
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)
+
+
+def _run(tmp_path, name="m.zarr", **kw):
+    args = {"K2": K2, "h": H, "duration": 200.0, "per_chunk": 6, "workers": 1} | kw
+    return compute_map("lyapunov", tmp_path / name, **args)
+
+
+def _same(a, b):
+    """Every variable of two maps equal bit for bit (NaN where NaN)."""
+    assert list(a.data_vars) == list(b.data_vars)
+    for v in a.data_vars:
+        x, y = a[v].values, b[v].values
+        assert x.dtype == y.dtype and x.tobytes() == y.tobytes(), v
+
+
+# the grid -----------------------------------------------------------------
+
+
+def test_parse_range_includes_stop_and_rounds_to_written_digits():
+    """start:stop:step includes stop and gives the values as written (0.1:1.0:0.3 ends at 1.0)."""
+    assert parse_range("h", "0.1:1.0:0.3").tolist() == [0.1, 0.4, 0.7, 1.0]
+    assert parse_range("K2", "100:4000:5").size == 781
+    assert parse_range("h", "0.1:1.5:0.01").size == 141
+    assert parse_range("C2", "25").tolist() == [25.0]
+
+
+@pytest.mark.parametrize(
+    "text, match",
+    [("100:50:5", "K2 range '100:50:5' is empty"), ("100:4000:-5", "K2 step must be > 0"),
+     ("1:2", "K2 must be a number or start:stop:step"), ("a:b:c", "K2 must contain numbers"),
+     ("nan", "K2 values must be finite")],
+)  # fmt: skip
+def test_parse_range_names_the_parameter(text, match):
+    """A malformed range is refused with the parameter's name."""
+    with pytest.raises(ValueError, match=match):
+        parse_range("K2", text)
+
+
+def test_chunks_take_whole_trailing_dimensions_then_split_evenly():
+    """Chunks cover whole K2 rows while they fit, then equal pieces, never a small remainder."""
+    g = map_grid(500, K2=np.arange(100.0, 4000.1, 5.0), h=np.arange(10) / 10 + 0.1)
+    assert g.dims == ("h", "K2") and g.shape == (10, 781)
+    assert g.chunks == (1, 391) and g.chunk_grid == (10, 2)
+    g = map_grid(2000, K2=np.arange(100.0, 4000.1, 5.0), h=np.arange(10) / 10 + 0.1)
+    assert g.chunks == (2, 781)
+    g = map_grid(3, K2=[1.0, 2.0], h=[0.1, 0.2], C2=[0.0, 1.0, 2.0])
+    assert g.dims == ("C2", "h", "K2") and g.chunks == (1, 1, 2)
+
+
+def test_chunk_points_cover_the_grid_once_in_c_order():
+    """The chunks' points, put together, are every grid point exactly once."""
+    g = map_grid(4, K2=[1.0, 2.0, 3.0], h=[0.1, 0.2, 0.3], M1=12.0)
+    seen = []
+    for c in g.chunk_ids():
+        p = g.points(c)
+        assert np.all(p["M1"] == 12.0) and np.all(p["M2"] == 1.0)
+        seen += list(zip(p["h"], p["K2"], strict=True))
+    assert sorted(seen) == sorted((h, k) for h in (0.1, 0.2, 0.3) for k in (1.0, 2.0, 3.0))
+
+
+# the quantities: each equals the package's own function ---------------------
+
+
+def test_lyapunov_map_equals_the_direct_batch(tmp_path):
+    """The lyapunov map is bit-identical to lyapunov_exponents over the same points."""
+    ds = _run(tmp_path).dataset
+    k2, h = np.meshgrid(K2, H)
+    direct = lyapunov_exponents(THESIS_TWO_DOF, h, 200.0, K2=k2)
+    assert ds.exponent.values.tobytes() == direct.exponent.tobytes()
+    assert ds.exponent_half.values.tobytes() == direct.exponent_half.tobytes()
+    assert set(np.unique(ds.label.values)) <= {0, 1, 2}
+
+
+def test_measure_maps_equal_sweep_with_the_scaled_band(tmp_path):
+    """sum_std and area equal sweep() with one band rule, scaled_band(h), at every height."""
+    for q in ("sum_std", "area"):
+        ds = compute_map(q, tmp_path / f"{q}.zarr", K2=K2, h=H, workers=1).dataset
+        for i, h in enumerate(H):
+            direct = sweep(K2, h, band=scaled_band(h))
+            assert ds[q].values[i].tobytes() == getattr(direct, q).tobytes()
+            points = round((direct.band[1] - direct.band[0]) / direct.spacing)
+            assert np.all(ds.grid_points.values[i] == points)
+
+
+def test_bounce_and_orbit_maps_equal_their_functions(tmp_path):
+    """bounces equals count_bounces(simulate(...)), orbit equals periodic_orbit, point by point."""
+    b = compute_map("bounces", tmp_path / "b.zarr", K2=[800.0, 1860.0], C2=[0.0, 25.0], workers=1)
+    for i, c2 in enumerate([0.0, 25.0]):
+        for j, k2 in enumerate([800.0, 1860.0]):
+            run = simulate(TwoDOF(K2=k2, C2=c2), 0.5, 14.0)
+            assert b.dataset.bounces.values[i, j] == count_bounces(run)
+    o = compute_map("orbit", tmp_path / "o.zarr", K2=[570.0, 1500.0], h=0.2, workers=1).dataset
+    names = o.stability.attrs["flag_meanings"].split()
+    assert o.stability.values[0] == 0 and np.isnan(o.period.values[0])  # Newton fails: none found
+    with pytest.raises(ValueError):
+        periodic_orbit(TwoDOF(K2=570.0), 0.2)
+    orbit = periodic_orbit(TwoDOF(K2=1500.0), 0.2)
+    assert o.period.values[1] == orbit.period and names[o.stability.values[1]] == orbit.stability
+
+
+def test_dataset_carries_units_definition_and_provenance(tmp_path):
+    """Every variable and coordinate has units; the attributes say what, how and by which code."""
+    ds = _run(tmp_path).dataset
+    for name in [*ds.data_vars, *ds.coords]:
+        assert ds[name].attrs["units"], name
+    assert ds.M1.values == 10.0 and ds.M1.attrs["units"] == "kg"
+    for key in ("quantity", "definition", "method", "duration_s", "dt_s", "bouncing_version",
+                "git_commit", "code_fingerprint"):  # fmt: skip
+        assert key in ds.attrs, key
+    assert ds.attrs["method"] == "exact" and ds.attrs["duration_s"] == 200.0
+    assert DIGEST not in ds
+
+
+# determinism ------------------------------------------------------------------
+
+
+def test_chunk_size_and_threads_do_not_change_a_bit(tmp_path):
+    """Other chunk sizes and kernel threads give the same map, bit for bit."""
+    a = _run(tmp_path, "a.zarr").dataset
+    b = _run(tmp_path, "b.zarr", per_chunk=11, threads=2).dataset
+    c = _run(tmp_path, "c.zarr", per_chunk=30).dataset
+    _same(a, b)
+    _same(a, c)
+
+
+def test_two_worker_cluster_equals_serial(tmp_path):
+    """A LocalCluster of 2 worker processes on 127.0.0.1, by its address, gives the serial map."""
+    from distributed import LocalCluster
+
+    serial = _run(tmp_path, "serial.zarr").dataset
+    with time_limit(180):
+        with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                          dashboard_address=None) as cluster:  # fmt: skip
+            run = _run(tmp_path, "cluster.zarr", workers=None,
+                       scheduler=cluster.scheduler_address)  # fmt: skip
+    assert run.workers == 2 and run.computed == 6
+    _same(serial, run.dataset)
+
+
+# the store ----------------------------------------------------------------
+
+
+def test_a_store_of_another_map_is_refused_unless_overwrite(tmp_path):
+    """Another grid, quantity or duration is refused naming what differs; overwrite replaces it."""
+    _run(tmp_path)
+    with pytest.raises(ValueError, match="another coords"):
+        _run(tmp_path, K2=K2[:5])
+    with pytest.raises(ValueError, match="another duration"):
+        _run(tmp_path, duration=100.0)
+    with pytest.raises(ValueError, match="another quantity"):
+        compute_map("sum_std", tmp_path / "m.zarr", K2=K2, h=H, per_chunk=6, workers=1)
+    with pytest.raises(ValueError, match="another chunks"):
+        _run(tmp_path, per_chunk=15)
+    run = _run(tmp_path, K2=K2[:5], overwrite=True)
+    assert run.computed == 2 and run.dataset.sizes["K2"] == 5
+    (tmp_path / "plain").mkdir()
+    with pytest.raises(ValueError, match="not a bouncing map store"):
+        _run(tmp_path, "plain")
+
+
+def test_a_resumed_store_computes_nothing_again(tmp_path):
+    """The same map asked for twice is read back, with no chunk computed."""
+    first = _run(tmp_path)
+    again = _run(tmp_path)
+    assert (first.computed, first.reused) == (6, 0) and (again.computed, again.reused) == (0, 6)
+    _same(first.dataset, again.dataset)
+
+
+@pytest.mark.parametrize("damage", ["delete", "truncate"])
+def test_a_damaged_chunk_is_recomputed_never_read(tmp_path, damage):
+    """A deleted or truncated chunk file makes its chunk missing: refused, then recomputed alone."""
+    good = _run(tmp_path).dataset
+    chunk = tmp_path / "m.zarr" / "exponent" / "c" / "1" / "0"
+    if damage == "delete":
+        chunk.unlink()
+    else:
+        chunk.write_bytes(chunk.read_bytes()[:10])
+    with pytest.raises(ValueError, match="incomplete"):
+        open_map(tmp_path / "m.zarr")
+    masked = open_map(tmp_path / "m.zarr", allow_incomplete=True)
+    assert masked.attrs["chunks_missing"] == 1 and np.isnan(masked.exponent.values[1, :5]).all()
+    assert not np.isnan(masked.exponent.values[1, 5:]).any()
+    run = _run(tmp_path)
+    assert (run.computed, run.reused) == (1, 5)
+    _same(good, run.dataset)
+
+
+def test_kill_and_resume_is_bit_identical(tmp_path):
+    """A CLI run killed (SIGKILL) mid-map, started again, ends equal to an uninterrupted run."""
+    args = ["--k2", "100:4000:10", "--h", "0.2:0.5:0.3", "--quantity", "lyapunov",
+            "--duration", "1000", "--chunk", "20", "--workers", "1", "--quiet",
+            "--out", str(tmp_path / "k.zarr")]  # fmt: skip
+    command = [sys.executable, "-m", "bouncing", "map", *args]
+    digests = tmp_path / "k.zarr" / DIGEST / "c"
+    with time_limit(240):
+        proc = subprocess.Popen(command, start_new_session=True, stdout=subprocess.PIPE)
+        while len([p for p in digests.rglob("*") if p.is_file()]) < 3:
+            assert proc.poll() is None, "the map finished before it could be killed"
+            time.sleep(0.02)
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+        with pytest.raises(ValueError, match="incomplete"):
+            open_map(tmp_path / "k.zarr")
+        resumed = subprocess.run(command, capture_output=True, text=True, check=True)
+    computed, reused = (int(s) for s in _counts(resumed.stdout))
+    assert reused >= 3 and computed + reused == 40 and computed < 40
+    whole = compute_map("lyapunov", tmp_path / "whole.zarr", K2=parse_range("K2", "100:4000:10"),
+                        h=[0.2, 0.5], duration=1000.0, per_chunk=20, workers=1)  # fmt: skip
+    _same(whole.dataset, open_map(tmp_path / "k.zarr"))
+
+
+def _counts(summary: str):
+    import re
+
+    m = re.search(r"(\d+) chunks computed, (\d+) reused", summary)
+    assert m, summary
+    return m.groups()
+
+
+# bad input ------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "extra, match",
+    [
+        (["--k2", "100:50:5"], "K2 range '100:50:5' is empty"),
+        (["--k2", "100:4000:-5"], "K2 step must be > 0"),
+        (["--k2", "-5:100:5"], "K2 (foot stiffness) must be > 0 N/m, got -5"),
+        (["--m1", "0"], "M1 (body mass) must be > 0 kg"),
+        (["--c2", "-1"], "C2 (foot damping) must be >= 0 N s/m"),
+        (["--quantity", "speed"], "quantity must be one of lyapunov"),
+        (["--method", "rk5"], "method must be one of exact, rk4"),
+        (["--duration", "-1"], "duration must be > 0"),
+        (["--workers", "0"], "workers must be > 0"),
+        (["--out", "/proc/map.zarr"], "out: cannot write /proc/map.zarr"),
+        (["--quantity", "orbit", "--c2", "5"], "C2 must be 0 for quantity 'orbit'"),
+    ],
+)
+def test_bad_map_input_exits_nonzero_naming_the_parameter(tmp_path, capsys, extra, match):
+    """Bad grids and settings exit 2 with one line naming the parameter, before any work."""
+    out = tmp_path / "bad.zarr"
+    base = ["map", "--k2", "100:200:50", "--h", "0.5", "--quantity", "lyapunov", "--out", str(out)]
+    assert main(base + extra) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and err.startswith("error: ") and match in err, err
+    assert not out.exists()
+
+
+def test_every_quantity_has_units_and_a_definition():
+    """Each quantity's variables name their units and its definition says what is computed."""
+    for q in QUANTITIES.values():
+        assert len(q.definition) > 60
+        assert all(v.units and v.long_name for v in q.variables)
