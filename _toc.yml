@@ -29,6 +29,7 @@ parts:
           - file: book/api/measures
           - file: book/api/lyapunov
           - file: book/api/orbits
+          - file: book/api/maps
           - file: book/api/comparisons
           - file: book/api/plotting
           - file: book/api/chapters

@@ -39,8 +39,10 @@ __all__ = [
 DURATION = 14.0
 #: The grid of the design maps over foot stiffness (N/m) and dropping height
 #: (m): Section 4.2's range of K2, heights around the thesis's three.
+#: (Rounded to the digits written, as ``python -m bouncing map --h 0.05:1.0:0.025``
+#: makes them, so the book's maps and the command line's are the same drops.)
 MAP_K2 = np.arange(100.0, 4500.1, 20.0)
-MAP_HEIGHTS = np.arange(0.05, 1.0001, 0.025)
+MAP_HEIGHTS = np.round(np.arange(0.05, 1.0001, 0.025), 3)
 
 
 @dataclass(frozen=True, eq=False)

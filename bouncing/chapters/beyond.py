@@ -25,6 +25,7 @@ from ..lyapunov import (
     lyapunov_exponents,
 )
 from ..lyapunov import DURATION as LYAPUNOV_DURATION
+from ..maps import cached_map
 from ..models import THESIS_TWO_DOF, TwoDOF
 from ..relationships import frequency_criteria
 from ..solvers import simulate, touchdown_section
@@ -183,15 +184,16 @@ def sections(cases) -> dict:
 
 @cache
 def exponent_map():
-    """Exact-flow largest exponent over MAP_HEIGHTS x MAP_K2, computed once per process.
+    """Exact-flow largest exponent over MAP_HEIGHTS x MAP_K2, through :mod:`bouncing.maps`.
 
     Returns
     -------
-    LyapunovResult
-        Arrays of shape (heights, K2) at LYAPUNOV_DURATION and its first half.
+    xarray.Dataset
+        The "lyapunov" map over (h, K2) at LYAPUNOV_DURATION, from its Zarr store.
     """
-    k2, h = np.meshgrid(MAP_K2, MAP_HEIGHTS)
-    return lyapunov_exponents(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, K2=k2)
+    run = cached_map("beyond_exponent_map", "lyapunov", K2=MAP_K2, h=MAP_HEIGHTS,
+                     duration=LYAPUNOV_DURATION)  # fmt: skip
+    return run.dataset
 
 
 #: The thesis's criteria tested over the sweeps, the two measures of
@@ -300,7 +302,7 @@ def map_summary() -> dict:
         and the ``labels`` array.
     """
     m = exponent_map()
-    lam, half = m.exponent.ravel(), m.exponent_half.ravel()
+    lam, half = m.exponent.values.ravel(), m.exponent_half.values.ravel()
     lab = labels(lam, half)
     chaotic = lab == "chaotic"
     rel = np.abs(lam - half) / lam
@@ -309,7 +311,7 @@ def map_summary() -> dict:
         "counts": {name: int(np.count_nonzero(lab == name)) for name in LABELS},
         "chaotic_within_20pct": int(np.count_nonzero(chaotic & (rel < 0.2))),
         "chaotic_median_change": float(np.median(rel[chaotic])) if chaotic.any() else np.nan,
-        "labels": lab.reshape(m.exponent.shape),
+        "labels": lab.reshape(m.exponent.shape),  # the stored codes, as names
     }
 
 

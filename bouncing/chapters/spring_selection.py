@@ -10,8 +10,8 @@ from scipy.stats import spearmanr
 from .. import thesis
 from ..comparisons import Comparison, Inference, register, register_inference
 from ..held_out import interval_fit
-from ..measures import scaled_band
-from ..sweep import DURATION, sweep, thesis_sweep, thesis_sweep_settings
+from ..maps import cached_map
+from ..sweep import DURATION, thesis_sweep, thesis_sweep_settings
 
 __all__ = [
     "DURATION",
@@ -216,7 +216,8 @@ def robustness() -> list[dict]:
 
 
 def height_map(heights, K2, duration=DURATION):
-    """Sum of standard deviations per velocity grid point over heights and stiffnesses.
+    """Sum of standard deviations per velocity grid point over heights and stiffnesses,
+    through :mod:`bouncing.maps` (quantity "sum_std", a Zarr store in the maps cache).
 
     One band rule for every row, the thesis's heights included
     (:func:`bouncing.measures.scaled_band`); dividing by the number of grid
@@ -233,17 +234,14 @@ def height_map(heights, K2, duration=DURATION):
 
     Returns
     -------
-    ndarray
-        Shape (heights, K2), in m.
+    xarray.DataArray
+        Over (h, K2), in m.
     """
-    heights = np.asarray(heights, dtype=float)
-    K2 = np.asarray(K2, dtype=float)
-    grid = np.empty((heights.size, K2.size))
-    for i, h in enumerate(heights):
-        result = sweep(K2, float(h), duration=duration, band=scaled_band(float(h)))
-        n_points = round((result.band[1] - result.band[0]) / result.spacing)
-        grid[i] = result.sum_std / n_points
-    return grid
+    ds = cached_map("spring_selection_height_map", "sum_std", K2=K2, h=heights,
+                    duration=duration).dataset  # fmt: skip
+    grid = ds.sum_std / ds.grid_points
+    grid.attrs = {"units": "m", "long_name": "sum of standard deviations per grid point"}
+    return grid.rename("sum_std_per_point")
 
 
 def _key(row, figure_part, key_k, measure):

@@ -9,13 +9,14 @@ computed as Dask tasks and written chunk by chunk to a Zarr store.
 workers, threads or the chunk size: every drop runs the same scalar code.
 """
 
-from .engine import TASK_SECONDS, MapRun, code_fingerprint, compute_map, provenance
+from .engine import TASK_SECONDS, MapRun, cached_map, code_fingerprint, compute_map, provenance
 from .grid import PARAMETERS, UNITS, MapGrid, map_grid, parse_range
 from .quantities import QUANTITIES, MapSettings, Quantity, Variable, map_settings
 from .store import MapStore, open_map
 
 __all__ = [
     "compute_map",
+    "cached_map",
     "open_map",
     "MapRun",
     "MapGrid",

@@ -31,7 +31,7 @@ from .grid import MapGrid, map_grid
 from .quantities import QUANTITIES, MapSettings, compute_points, map_settings
 from .store import FORMAT, MapStore, open_map
 
-__all__ = ["TASK_SECONDS", "MapRun", "compute_map", "code_fingerprint", "provenance"]
+__all__ = ["TASK_SECONDS", "MapRun", "compute_map", "cached_map", "code_fingerprint", "provenance"]
 
 #: Work per task the chunks are sized for, in s on one core of this machine.
 TASK_SECONDS = 1.0
@@ -287,6 +287,30 @@ def compute_map(
         seconds=seconds, task_seconds=task_seconds, workers=used,
         trajectory_seconds=settings.duration * sum(sizes[c] for c in todo),
     )  # fmt: skip
+
+
+def cached_map(name: str, quantity: str, **kwargs) -> MapRun:
+    """A map in the maps cache: computed once per version of the code, resumed if cut short.
+
+    The store is ``$BOUNCING_MAP_CACHE/<code fingerprint>/<name>.zarr`` (default
+    cache: ``bouncing-maps`` in the temporary directory), so the book's pages and a
+    re-run of them share one computation, and a code change starts a new store.
+
+    Parameters
+    ----------
+    name : str
+        The store's name.
+    quantity : str
+        As for :func:`compute_map`.
+    **kwargs
+        As for :func:`compute_map` (grid and settings).
+
+    Returns
+    -------
+    MapRun
+    """
+    root = os.environ.get("BOUNCING_MAP_CACHE") or Path(tempfile.gettempdir()) / "bouncing-maps"
+    return compute_map(quantity, Path(root) / code_fingerprint() / f"{name}.zarr", **kwargs)
 
 
 def _gather(client, spec, todo, threads, store, sizes, finished, progress, total) -> float:

@@ -1,6 +1,7 @@
-"""Figures of the Lyapunov exponents: maps, convergence, sweeps. They take
-:class:`~bouncing.lyapunov.result.LyapunovResult` objects (and a
-:class:`~bouncing.sweep.SweepResult`)."""
+"""Figures of the Lyapunov exponents: maps, convergence, sweeps. The map and its
+convergence are drawn from a map's xarray Dataset (:mod:`bouncing.maps`, quantity
+"lyapunov"); the sweeps from :class:`~bouncing.lyapunov.result.LyapunovResult`
+objects and a :class:`~bouncing.sweep.SweepResult`."""
 
 from __future__ import annotations
 
@@ -22,14 +23,14 @@ def _case_marks(ax, chaotic, repeated):
             ax.plot(k, h, marker, color="w", mec="k", ms=6, ls="none", label=f"thesis: {word}")
 
 
-def exponent_map_figure(result, chaotic=(), repeated=()):
+def exponent_map_figure(ds, chaotic=(), repeated=()):
     """(a) Largest Lyapunov exponent over foot stiffness and dropping height;
     (b) its label (chaotic / regular / undecided); thesis cases marked.
 
     Parameters
     ----------
-    result : LyapunovResult
-        Exponents on a grid: rows of one height, columns of one K2.
+    ds : xarray.Dataset
+        A "lyapunov" map over h and K2 (:func:`bouncing.maps.compute_map`).
     chaotic, repeated : sequence of (float, float), optional
         (K2, h) of the cases the thesis calls chaotic and repeated bouncing.
 
@@ -37,23 +38,27 @@ def exponent_map_figure(result, chaotic=(), repeated=()):
     -------
     matplotlib.figure.Figure
     """
-    K2, heights, exponent = result.K2[0], result.h[:, 0], result.exponent
     fig, axes = plt.subplots(2, 1, figsize=(6.8, 7.2), sharex=True)
-    mesh = axes[0].pcolormesh(
-        K2, heights, exponent, cmap="viridis", vmin=0.0, vmax=float(np.max(exponent)),
-        shading="nearest",
+    ds.exponent.plot.pcolormesh(
+        ax=axes[0], x="K2", y="h", cmap="viridis", vmin=0.0, vmax=float(ds.exponent.max()),
+        cbar_kwargs={"label": "largest Lyapunov exponent [1/s]"},
     )  # fmt: skip
-    fig.colorbar(mesh, ax=axes[0], label="largest Lyapunov exponent [1/s]")
+    # the stored codes follow the label meanings; recolour them in LABEL_COLORS order
     names = list(LABEL_COLORS)
-    codes = np.vectorize(names.index)(result.label)
+    stored = ds.label.attrs["flag_meanings"].split()
+    codes = ds.label.copy(data=np.array([names.index(stored[c]) for c in range(len(stored))])[
+        ds.label.values])  # fmt: skip
     cmap = ListedColormap([LABEL_COLORS[n] for n in names])
-    mesh = axes[1].pcolormesh(K2, heights, codes, cmap=cmap, vmin=-0.5, vmax=2.5, shading="nearest")
+    mesh = codes.plot.pcolormesh(ax=axes[1], x="K2", y="h", cmap=cmap, vmin=-0.5, vmax=2.5,
+                                 add_colorbar=False)  # fmt: skip
     bar = fig.colorbar(mesh, ax=axes[1], ticks=[0, 1, 2])
     bar.ax.set_yticklabels(names)
     for ax, title in zip(axes, ("(a) exponent over T", "(b) label"), strict=True):
         _case_marks(ax, chaotic, repeated)
         ax.set_ylabel("dropping height h [m]")
+        ax.set_title("")  # xarray's title names the fixed parameters; the caption does
         ax.set_title(title, fontsize=10, loc="left")
+    axes[0].set_xlabel("")
     axes[1].set_xlabel("foot stiffness $K_2$ [N/m]")
     if len(chaotic) or len(repeated):
         # above the maps: inside, the legend would hide part of them
@@ -63,21 +68,21 @@ def exponent_map_figure(result, chaotic=(), repeated=()):
     return fig
 
 
-def convergence_figure(result):
-    """Exponent over T/2 against exponent over T for every drop of ``result``,
+def convergence_figure(ds):
+    """Exponent over T/2 against exponent over T for every drop of a map,
     with the label thresholds and the ln(t)/t size of a zero exponent.
 
     Parameters
     ----------
-    result : LyapunovResult
-        A batch of exponents.
+    ds : xarray.Dataset
+        A "lyapunov" map (:func:`bouncing.maps.compute_map`).
 
     Returns
     -------
     matplotlib.figure.Figure
     """
-    exponent, exponent_half = np.ravel(result.exponent), np.ravel(result.exponent_half)
-    duration = result.duration
+    exponent, exponent_half = ds.exponent.values.ravel(), ds.exponent_half.values.ravel()
+    duration = float(ds.attrs["duration_s"])
     fig, ax = plt.subplots(figsize=(6.0, 4.8))
     ax.loglog(exponent, exponent_half, ".", ms=2, color="k", alpha=0.4)
     lo = max(float(np.min(exponent[exponent > 0])), 1e-4)

@@ -51,16 +51,14 @@ def measure_figure(result, high=(), low=()):
     return fig
 
 
-def height_map_figure(heights, K2, grid, high=(), low=(), thesis_heights=(0.2, 0.5, 1.0)):
+def height_map_figure(grid, high=(), low=(), thesis_heights=(0.2, 0.5, 1.0)):
     """Map of the sum of standard deviations over dropping height and foot
     stiffness (log colour scale), with the thesis's heights and choices.
 
     Parameters
     ----------
-    heights, K2 : ndarray
-        The grid's dropping heights (m, rows) and foot stiffnesses (N/m).
-    grid : ndarray
-        The measure, shape (heights, K2).
+    grid : xarray.DataArray
+        The measure over h and K2 (from a "sum_std" map of :mod:`bouncing.maps`).
     high, low : sequence of (float, float), optional
         (K2, h) of the thesis's chaotic and repeated-bouncing choices.
     thesis_heights : sequence of float, optional
@@ -71,16 +69,12 @@ def height_map_figure(heights, K2, grid, high=(), low=(), thesis_heights=(0.2, 0
     matplotlib.figure.Figure
     """
     fig, ax = plt.subplots(figsize=(6.8, 4.4))
-    floor = max(float(np.min(grid[grid > 0])), 1e-4)
-    mesh = ax.pcolormesh(
-        K2,
-        heights,
-        np.maximum(grid, floor),
-        norm=LogNorm(vmin=floor, vmax=grid.max()),
-        cmap="magma",
-        shading="nearest",
-    )
-    fig.colorbar(mesh, ax=ax, label="sum of standard deviations per grid point [m]")
+    floor = max(float(grid.where(grid > 0).min()), 1e-4)
+    grid.clip(min=floor).plot.pcolormesh(
+        ax=ax, x="K2", y="h", norm=LogNorm(vmin=floor, vmax=float(grid.max())), cmap="magma",
+        cbar_kwargs={"label": "sum of standard deviations per grid point [m]"},
+    )  # fmt: skip
+    ax.set_title("")
     for h in thesis_heights:
         ax.axhline(h, color="w", lw=0.6, ls="--")
     for kind, pts, marker, color in (("high", high, "v", "#00e5ff"), ("low", low, "o", "#7CFC00")):
