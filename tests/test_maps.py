@@ -233,7 +233,7 @@ def test_kill_and_resume_is_bit_identical(tmp_path):
     digests = tmp_path / "k.zarr" / DIGEST / "c"
     with time_limit(240):
         proc = subprocess.Popen(command, start_new_session=True, stdout=subprocess.PIPE)
-        while len([p for p in digests.rglob("*") if p.is_file()]) < 3:
+        while len([p for p in digests.rglob("*") if p.is_file() and p.suffix != ".partial"]) < 3:
             assert proc.poll() is None, "the map finished before it could be killed"
             time.sleep(0.02)
         os.killpg(proc.pid, signal.SIGKILL)
