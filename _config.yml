@@ -66,7 +66,7 @@ sphinx:
     # None", {"rk4", "exact"}), not references; every py: reference in prose
     # must still resolve.
     nitpick_ignore_regex:
-      - ["py:class", "([a-z_][a-z0-9_ ]*|None|matplotlib\\..*|\\{.*|.*\\}|\".*|.*\"|\\(.*|.*\\))"]
+      - ["py:class", "([a-z_][a-z0-9_ ]*|None|Path|matplotlib\\..*|xarray\\..*|\\{.*|.*\\}|\".*|.*\"|\\(.*|.*\\))"]
     # text/markdown outputs (the comparison tables) are parsed as MyST, so they
     # can be numbered {list-table}s
     nb_render_markdown_format: myst

@@ -18,7 +18,7 @@ import numpy as np
 from .._validation import check_positive
 from ..models import THESIS_TWO_DOF
 
-__all__ = ["PARAMETERS", "UNITS", "NAMES", "MapGrid", "map_grid", "parse_range"]
+__all__ = ["PARAMETERS", "UNITS", "NAMES", "DEFAULTS", "MapGrid", "map_grid", "parse_range"]
 
 #: The parameters a map can vary, in the order of the result's dimensions.
 PARAMETERS = ("C2", "K1", "M2", "M1", "h", "K2")

@@ -88,6 +88,7 @@ _SUM_STD = (
     "grid_points is the number of grid points of the band, for the value per point."
 )
 
+#: The quantities a map can compute, by name.
 QUANTITIES = {
     "lyapunov": Quantity(
         "lyapunov",

@@ -30,7 +30,7 @@ def exponent_map_figure(ds, chaotic=(), repeated=()):
     Parameters
     ----------
     ds : xarray.Dataset
-        A "lyapunov" map over h and K2 (:func:`bouncing.maps.compute_map`).
+        A "lyapunov" map over h and K2 (:func:`bouncing.maps.engine.compute_map`).
     chaotic, repeated : sequence of (float, float), optional
         (K2, h) of the cases the thesis calls chaotic and repeated bouncing.
 
@@ -75,7 +75,7 @@ def convergence_figure(ds):
     Parameters
     ----------
     ds : xarray.Dataset
-        A "lyapunov" map (:func:`bouncing.maps.compute_map`).
+        A "lyapunov" map (:func:`bouncing.maps.engine.compute_map`).
 
     Returns
     -------
