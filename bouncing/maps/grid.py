@@ -33,7 +33,7 @@ NAMES = {
     "h": "dropping height",
     "K2": "foot stiffness",
 }
-#: Values of the parameters a map does not vary: the thesis's system, dropped from 0.5 m.
+#: Values of the parameters a map does not vary (the thesis's system, dropped from 0.5 m).
 DEFAULTS = {
     "C2": THESIS_TWO_DOF.C2,
     "K1": THESIS_TWO_DOF.K1,
