@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import math
 import os
 import sys
 
@@ -27,7 +26,7 @@ __all__ = ["main", "parse_range", "text_progress"]
 
 
 def parse_range(text: str) -> np.ndarray:
-    """Parse ``start:stop:step`` (stop included) into an array of values.
+    """Parse the ``--k2`` range ``start:stop:step`` (stop included) of ``sweep`` and ``lyapunov``.
 
     Parameters
     ----------
@@ -37,30 +36,15 @@ def parse_range(text: str) -> np.ndarray:
     Returns
     -------
     ndarray
-        ``start, start + step, ...`` up to and including ``stop``.
+        ``start, start + step, ...`` up to and including ``stop``
+        (:func:`bouncing.maps.grid.parse_range`, the one parser).
 
     Raises
     ------
     ValueError
         For malformed, non-finite or empty ranges and steps <= 0.
     """
-    parts = str(text).split(":")
-    if len(parts) != 3:
-        raise ValueError(f"range must be start:stop:step (e.g. 100:4000:5), got {text!r}")
-    try:
-        start, stop, step = (float(p) for p in parts)
-    except ValueError:
-        raise ValueError(
-            f"range must contain three numbers start:stop:step, got {text!r}"
-        ) from None
-    if not all(math.isfinite(x) for x in (start, stop, step)):
-        raise ValueError(f"range values must be finite, got {text!r}")
-    if step <= 0:
-        raise ValueError(f"range step must be > 0, got {step!r} in {text!r}")
-    if stop < start:
-        raise ValueError(f"range stop must be >= start, got {text!r} (an empty range)")
-    n = int(math.floor((stop - start) / step + 1e-9)) + 1
-    return start + step * np.arange(n)
+    return parse_values("range", text, single=False)
 
 
 def text_progress(stream=sys.stderr):
@@ -312,17 +296,11 @@ def main(argv=None) -> int:
 def _join_negative(argv: list) -> list:
     """``--k2 -5:100:5`` as ``--k2=-5:100:5``, so a negative range reaches the range check."""
     options = {f"--{o}" for o in MAP_OPTIONS}
-    out, i = [], 0
-    while i < len(argv):
-        if (
-            argv[i] in options
-            and i + 1 < len(argv)
-            and argv[i + 1][:2].lstrip("-")[:1] in set("0123456789.")
-            and argv[i + 1].startswith("-")
-        ):
-            out.append(f"{argv[i]}={argv[i + 1]}")
-            i += 2
+    out = []
+    for arg in argv:
+        negative = len(arg) > 1 and arg[0] == "-" and arg[1] in "0123456789."
+        if negative and out and out[-1] in options:
+            out[-1] = f"{out[-1]}={arg}"
         else:
-            out.append(argv[i])
-            i += 1
+            out.append(arg)
     return out

@@ -303,7 +303,7 @@ def map_summary() -> dict:
     """
     m = exponent_map()
     lam, half = m.exponent.values.ravel(), m.exponent_half.values.ravel()
-    lab = labels(lam, half)
+    lab = np.array(m.label.attrs["flag_meanings"].split())[m.label.values.ravel()]  # stored
     chaotic = lab == "chaotic"
     rel = np.abs(lam - half) / lam
     return {
@@ -311,7 +311,7 @@ def map_summary() -> dict:
         "counts": {name: int(np.count_nonzero(lab == name)) for name in LABELS},
         "chaotic_within_20pct": int(np.count_nonzero(chaotic & (rel < 0.2))),
         "chaotic_median_change": float(np.median(rel[chaotic])) if chaotic.any() else np.nan,
-        "labels": lab.reshape(m.exponent.shape),  # the stored codes, as names
+        "labels": lab.reshape(m.exponent.shape),
     }
 
 

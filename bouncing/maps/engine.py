@@ -123,7 +123,8 @@ class MapRun:
         q = ds.attrs["quantity"]
         rate = self.trajectory_seconds / self.seconds if self.seconds > 0 else 0.0
         text = (
-            f"{q}: {_count(ds)} drops ({ds.attrs['grid']}) in {self.path}; "
+            f"{q}: {ds[QUANTITIES[q].variables[0].name].size} drops ({ds.attrs['grid']}) "
+            f"in {self.path}; "
             f"{self.computed} chunks computed, {self.reused} reused, in {self.seconds:.1f} s "
             f"on {self.workers} worker{'s' if self.workers != 1 else ''}"
         )
@@ -137,10 +138,6 @@ class MapRun:
                       for i, name in enumerate(coded.flags)]  # fmt: skip
             text += "; " + ", ".join(shares)
         return text
-
-
-def _count(ds) -> int:
-    return int(np.prod([ds.sizes[d] for d in ds.attrs["dims"]])) if ds.attrs["dims"] else 1
 
 
 def _check_out(out, overwrite: bool) -> Path:
@@ -165,16 +162,10 @@ def _task(spec: dict, chunk_id: tuple, threads: int):
     import numba  # noqa: PLC0415  (the worker's own thread count, per task thread)
 
     numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
-    grid = _grid(spec)
+    grid = MapGrid.from_json(spec["grid"])
     start = time.perf_counter()
     values = compute_points(grid.points(chunk_id), MapSettings(**spec["settings"]))
     return chunk_id, values, code_fingerprint(), time.perf_counter() - start
-
-
-def _grid(spec: dict) -> MapGrid:
-    g = spec["grid"]
-    coords = {d: np.asarray(g["coords"][d], dtype=float) for d in g["dims"]}
-    return MapGrid(tuple(g["dims"]), coords, dict(g["fixed"]), tuple(g["chunks"]))
 
 
 def _client(scheduler, workers):

@@ -44,8 +44,11 @@ DEFAULTS = {
 }
 
 
-def parse_range(name: str, text: str) -> np.ndarray:
+def parse_range(name: str, text: str, single: bool = True) -> np.ndarray:
     """Parse one value or ``start:stop:step`` (stop included) for parameter ``name``.
+
+    The one range parser of the command line (the ``map``, ``sweep`` and
+    ``lyapunov`` commands).
 
     Parameters
     ----------
@@ -53,6 +56,8 @@ def parse_range(name: str, text: str) -> np.ndarray:
         The parameter, named in every error.
     text : str
         ``"0.5"`` or ``"100:4000:5"``.
+    single : bool, optional
+        Whether one value is allowed (the map's fixed parameters) or only a range.
 
     Returns
     -------
@@ -65,12 +70,14 @@ def parse_range(name: str, text: str) -> np.ndarray:
         For malformed or non-finite text, a step that is not > 0 and an empty range.
     """
     parts = str(text).split(":")
-    if len(parts) not in (1, 3):
-        raise ValueError(f"{name} must be a number or start:stop:step, got {text!r}")
+    if len(parts) not in ((1, 3) if single else (3,)):
+        form = "a number or start:stop:step" if single else "start:stop:step (e.g. 100:4000:5)"
+        raise ValueError(f"{name} must be {form}, got {text!r}")
     try:
         numbers = [float(p) for p in parts]
     except ValueError:
-        raise ValueError(f"{name} must contain numbers (start:stop:step), got {text!r}") from None
+        count = "numbers" if single else "three numbers"
+        raise ValueError(f"{name} must contain {count} (start:stop:step), got {text!r}") from None
     if not all(math.isfinite(x) for x in numbers):
         raise ValueError(f"{name} values must be finite, got {text!r}")
     if len(numbers) == 1:
@@ -79,7 +86,9 @@ def parse_range(name: str, text: str) -> np.ndarray:
     if step <= 0:
         raise ValueError(f"{name} step must be > 0, got {step:g} in {text!r}")
     if stop < start:
-        raise ValueError(f"{name} range {text!r} is empty: stop {stop:g} < start {start:g}")
+        raise ValueError(
+            f"{name} range {text!r} is empty: stop must be >= start (stop {stop:g} < {start:g})"
+        )
     n = int(math.floor((stop - start) / step + 1e-9)) + 1
     # start + step * i, then rounded to the digits written, so 0.1:1.0:0.3 ends at 1.0
     # exactly (not 0.9999999999999999) and a coordinate can be selected by its value
@@ -207,6 +216,22 @@ class MapGrid:
             E.g. ``141 h x 781 K2``.
         """
         return " x ".join(f"{self.coords[d].size} {d}" for d in self.dims) or "1 point"
+
+    @classmethod
+    def from_json(cls, g: dict) -> MapGrid:
+        """The grid a store's attributes describe (the inverse of :meth:`to_json`).
+
+        Parameters
+        ----------
+        g : dict
+            As written by :meth:`to_json`.
+
+        Returns
+        -------
+        MapGrid
+        """
+        coords = {d: np.asarray(g["coords"][d], dtype=float) for d in g["dims"]}
+        return cls(tuple(g["dims"]), coords, dict(g["fixed"]), tuple(g["chunks"]))
 
     def to_json(self) -> dict:
         """The grid as plain JSON values (for the store's attributes).

@@ -261,9 +261,7 @@ def open_map(path, allow_incomplete: bool = False) -> xr.Dataset:
         spec = zarr.open_group(str(path), mode="r").attrs["bouncing_map"]
     except Exception:  # noqa: BLE001
         raise ValueError(f"path: {path} is not a bouncing map store") from None
-    g = spec["grid"]
-    coords = {d: np.asarray(g["coords"][d], dtype=float) for d in g["dims"]}
-    grid = MapGrid(tuple(g["dims"]), coords, dict(g["fixed"]), tuple(g["chunks"]))
+    grid = MapGrid.from_json(spec["grid"])
     store = MapStore(path, spec, grid)
     done = store.done()
     missing = [c for c in grid.chunk_ids() if c not in done]
