@@ -8,6 +8,8 @@ criteria); the comparisons with the thesis (:mod:`.comparisons`), filled by
 the book's pages (``chapters``); and the figures (:mod:`.plotting`).
 """
 
+from importlib import metadata as _metadata
+
 from . import (
     analytic,
     chapters,  # noqa: F401  (last: importing the pages fills the registry)
@@ -93,4 +95,7 @@ __all__ = [
     "thesis",
 ]
 
-__version__ = "0.1.0"
+try:  # the installed distribution's version (pyproject.toml), not a second copy of it
+    __version__ = _metadata.version("bouncing")
+except _metadata.PackageNotFoundError:  # running from a source tree that is not installed
+    __version__ = "0+unknown"
