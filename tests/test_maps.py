@@ -8,6 +8,7 @@ import signal
 import subprocess
 import sys
 import time
+import warnings
 
 import numpy as np
 import pytest
@@ -222,6 +223,25 @@ def test_a_damaged_chunk_is_recomputed_never_read(tmp_path, damage):
     run = _run(tmp_path)
     assert (run.computed, run.reused) == (1, 5)
     _same(good, run.dataset)
+
+
+def test_xarray_opens_a_finished_store_without_warning(tmp_path):
+    """Consolidated metadata: xr.open_zarr with its defaults warns of nothing, resumed too."""
+    import xarray as xr
+
+    def opened_quietly(run):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            ds = xr.open_zarr(tmp_path / "m.zarr")
+            values = ds.exponent.values
+        assert [str(w.message) for w in caught] == []
+        assert values.tobytes() == run.dataset.exponent.values.tobytes()
+
+    opened_quietly(_run(tmp_path))
+    (tmp_path / "m.zarr" / "exponent" / "c" / "1" / "0").unlink()
+    resumed = _run(tmp_path)  # a resume that computes the lost chunk again
+    assert (resumed.computed, resumed.reused) == (1, 5)
+    opened_quietly(resumed)
 
 
 def test_kill_and_resume_is_bit_identical(tmp_path):

@@ -7,7 +7,10 @@ chunk of the grid, written after the chunk's data. A chunk counts as done only
 when its digest is set and equals the digest of the data read back, so a chunk
 cut short by a kill, or deleted or truncated later, is computed again and never
 read as data. The store's attributes hold the map's specification; a store made
-with another grid, quantity, settings or code is refused.
+with another grid, quantity, settings or code is refused. The metadata is
+consolidated into the root's ``zarr.json`` when the store is made; nothing
+changes it afterwards (chunks write data only), so ``xr.open_zarr(path)`` reads
+it in one go, finished or resumed.
 """
 
 from __future__ import annotations
@@ -17,6 +20,7 @@ import json
 import os
 import shutil
 import tempfile
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -139,6 +143,7 @@ class MapStore:
                 fill_value=0, dimension_names=[f"chunk_{d}" for d in g.dims],
                 attributes={"long_name": "digest of each complete chunk"},
             )  # fmt: skip
+            _consolidate(tmp / "s")
             os.replace(tmp / "s", self.path)  # the store appears whole or not at all
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
@@ -211,6 +216,13 @@ class MapStore:
 _PARTS = (("format", None), ("settings", "quantity"), ("settings", "method"),
           ("settings", "duration"), ("settings", "dt"), ("grid", "dims"), ("grid", "coords"),
           ("grid", "fixed"), ("grid", "chunks"), ("code", None))  # fmt: skip
+
+
+def _consolidate(path: Path) -> None:
+    """Consolidate the metadata of every array into the root group's ``zarr.json``."""
+    with warnings.catch_warnings():  # zarr's note that format 3 has no spec for it yet
+        warnings.filterwarnings("ignore", "Consolidated metadata is currently not part")
+        zarr.consolidate_metadata(str(path))
 
 
 def _variable_attrs(v, grid: MapGrid) -> dict:
