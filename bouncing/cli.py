@@ -6,6 +6,7 @@ import argparse
 import csv
 import os
 import sys
+from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
@@ -73,14 +74,42 @@ def text_progress(stream=sys.stderr):
     return report
 
 
+def _check_writable(option: str, path: str) -> None:
+    """Refuse, before any work, an output file that cannot be written (ValueError naming it)."""
+    target = Path(path)
+    parent = target.parent  # Path("x.csv").parent is Path(".")
+    if target.is_dir():
+        problem = "it is a directory"
+    elif not parent.exists():
+        problem = f"no directory {parent}"
+    elif not parent.is_dir():
+        problem = f"{parent} is not a directory"
+    elif not os.access(parent, os.W_OK) or (target.exists() and not os.access(target, os.W_OK)):
+        problem = "permission denied"
+    else:
+        return
+    raise ValueError(f"{option}: cannot write {path} ({problem})")
+
+
+def _write_failed(option: str, path: str, exc: OSError) -> int:
+    """The one-line error and status 2 for an output file that could not be written after all."""
+    print(f"error: {option}: cannot write {path} ({exc.strerror or exc})", file=sys.stderr)
+    return 2
+
+
 def _reproduce(args) -> int:
     try:
+        if args.json:
+            _check_writable("json", args.json)
         table = comparisons.table(args.section)
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     if args.json:
-        n, k = comparisons.write_json(args.json, args.section)
+        try:
+            n, k = comparisons.write_json(args.json, args.section)
+        except OSError as exc:
+            return _write_failed("json", args.json, exc)
         print(f"wrote {n} records and {k} inference items to {args.json}")
     else:
         print(table)
@@ -104,15 +133,17 @@ def _inference_line(item) -> str:
 def _sweep(args) -> int:
     try:
         k2 = parse_range(args.k2)
+        _check_writable("out", args.out)
         result = sweep(k2, args.h, duration=args.duration, dt=args.dt, **_batching(k2, args))
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    with open(args.out, "w", newline="", encoding="utf-8") as fh:
-        writer = csv.writer(fh)
-        writer.writerow(["K2_N_per_m", "sum_std_m", "area_m2_per_s"])
-        for row in zip(result.K2, result.sum_std, result.area, strict=True):
-            writer.writerow([f"{row[0]:.10g}", f"{row[1]:.10g}", f"{row[2]:.10g}"])
+    rows = [[f"{k:.10g}", f"{s:.10g}", f"{a:.10g}"]
+            for k, s, a in zip(result.K2, result.sum_std, result.area, strict=True)]  # fmt: skip
+    try:
+        _write_csv(args.out, ["K2_N_per_m", "sum_std_m", "area_m2_per_s"], rows)
+    except OSError as exc:
+        return _write_failed("out", args.out, exc)
     print(
         f"wrote {result.K2.size} drops (h = {result.h} m, band {result.band} m/s, "
         f"{result.duration} s each) to {args.out}"
@@ -123,22 +154,32 @@ def _sweep(args) -> int:
 def _lyapunov(args) -> int:
     try:
         k2 = parse_range(args.k2)
+        _check_writable("out", args.out)
         result = lyapunov_exponents(
             THESIS_TWO_DOF, args.h, args.duration, args.method, K2=k2, **_batching(k2, args)
         )
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    with open(args.out, "w", newline="", encoding="utf-8") as fh:
-        writer = csv.writer(fh)
-        writer.writerow(["K2_N_per_m", "exponent_per_s", "exponent_half_per_s", "label"])
-        for k, lam, half in zip(result.K2, result.exponent, result.exponent_half, strict=True):
-            writer.writerow([f"{k:.10g}", f"{lam:.10g}", f"{half:.10g}", classify(lam, half)])
+    rows = [[f"{k:.10g}", f"{lam:.10g}", f"{half:.10g}", classify(lam, half)]
+            for k, lam, half in zip(result.K2, result.exponent, result.exponent_half,
+                                    strict=True)]  # fmt: skip
+    try:
+        _write_csv(args.out, ["K2_N_per_m", "exponent_per_s", "exponent_half_per_s", "label"], rows)
+    except OSError as exc:
+        return _write_failed("out", args.out, exc)
     print(
         f"wrote {result.K2.size} exponents (h = {args.h} m, {result.duration} s each, "
         f"method {result.method}) to {args.out}"
     )
     return 0
+
+
+def _write_csv(path: str, header: list, rows: list) -> None:
+    with open(path, "w", newline="", encoding="utf-8") as fh:
+        writer = csv.writer(fh)
+        writer.writerow(header)
+        writer.writerows(rows)
 
 
 def _orbit(args) -> int:

@@ -92,3 +92,71 @@ def test_orbit_rejects_bad_input(args, name):
     assert proc.returncode != 0
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and name in lines[0]
+
+
+# output paths that cannot be written: one line naming the path, status 2, before any work
+
+
+def _out_option(command, path):
+    """The command line of ``command`` with its output at ``path``."""
+    drops = ["--h", "0.5", "--k2", "100:200:50", "--duration", "2", "--quiet"]
+    return {
+        "sweep": ["sweep", *drops, "--out", path],
+        "lyapunov": ["lyapunov", *drops, "--out", path],
+        "reproduce": ["reproduce", "--section", "appendix_b", "--json", path],
+        "map": ["map", "--k2", "100:200:50", "--h", "0.5", "--quantity", "orbit",
+                "--workers", "1", "--quiet", "--out", path],
+    }[command]  # fmt: skip
+
+
+def _refused(capsys, argv, path):
+    """``main(argv)`` exits 2 with one ``error:`` line on stderr that names ``path``."""
+    from bouncing.cli import main
+
+    assert main(argv) == 2
+    captured = capsys.readouterr()
+    err = captured.err.strip()
+    assert err.count("\n") == 0 and err.startswith("error: ") and f"cannot write {path}" in err
+    return err
+
+
+@pytest.mark.parametrize("command", ["sweep", "lyapunov", "reproduce"])
+def test_output_in_a_missing_directory_is_refused(tmp_path, capsys, command):
+    """sweep, lyapunov and reproduce --json refuse a file in a missing directory, making none."""
+    path = str(tmp_path / "missing" / "out.csv")
+    err = _refused(capsys, _out_option(command, path), path)
+    assert f"no directory {tmp_path / 'missing'}" in err
+    assert not (tmp_path / "missing").exists()
+
+
+@pytest.mark.parametrize("command", ["sweep", "lyapunov", "reproduce", "map"])
+def test_output_under_a_file_is_refused(tmp_path, capsys, command):
+    """Every command that writes refuses an output whose directory is a file."""
+    (tmp_path / "file").write_text("not a directory\n")
+    path = str(tmp_path / "file" / "out")
+    err = _refused(capsys, _out_option(command, path), path)
+    assert "is not a directory" in err
+    assert (tmp_path / "file").read_text() == "not a directory\n"
+
+
+@pytest.mark.parametrize("command", ["sweep", "lyapunov", "reproduce", "map"])
+def test_output_that_cannot_be_created_is_refused(capsys, command):
+    """A place where no file can be made (/proc, even for root) ends in the same one line."""
+    path = "/proc/missing/out" if command == "map" else "/proc/bouncing-out.csv"
+    _refused(capsys, _out_option(command, path), path)
+
+
+def test_output_that_is_a_directory_is_refused(tmp_path, capsys):
+    """A CSV output that names an existing directory is refused by name."""
+    err = _refused(capsys, _out_option("sweep", str(tmp_path)), str(tmp_path))
+    assert "it is a directory" in err
+
+
+def test_unwritable_output_exits_2_from_the_command_line(tmp_path):
+    """python -m bouncing itself: status 2 and one line on stderr, no traceback."""
+    path = str(tmp_path / "missing" / "sweep.csv")
+    proc = _run(*_out_option("sweep", path))
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.strip().splitlines() == [
+        f"error: out: cannot write {path} (no directory {tmp_path / 'missing'})"
+    ]
