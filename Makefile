@@ -2,6 +2,9 @@
 # Both create the virtual environment first, so each works on a fresh clone.
 
 PYTHON ?= python3.11
+# The comparison registry is computed once per version of the code and kept
+# here (bouncing.comparisons.cache_path), so a fresh clone computes it once.
+export BOUNCING_CACHE ?= $(CURDIR)/_build/.bouncing-cache
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed

@@ -115,7 +115,7 @@ def _reproduce(args) -> int:
         print(table)
         for item in comparisons.inference(args.section):
             print(_inference_line(item))
-    print("\n".join(headline(table.comparisons).lines()))
+    print("\n".join(headline(table.comparisons, comparisons.in_sample()).lines()))
     return 0
 
 

@@ -10,8 +10,9 @@ from bouncing import comparisons
 from bouncing.comparisons import Comparison
 
 FIELDS = {"key", "where", "quantity", "unit", "thesis", "book", "tolerance", "status", "note",
-          "status_printed", "evidence", "derived_from", "cause"}  # fmt: skip
-INFERENCE_FIELDS = {"name", "chosen", "in_sample", "held_out", "chance", "consistent_range"}
+          "status_printed", "evidence", "derived_from", "cause", "depends_on"}  # fmt: skip
+INFERENCE_FIELDS = {"name", "chosen", "in_sample", "held_out", "chance", "consistent_range",
+                    "fitted_on"}  # fmt: skip
 
 
 def _c(thesis, book, tol):
@@ -58,7 +59,7 @@ def test_tables_render_as_text_html_and_myst():
     assert "table_3_1.K2_570.omega_a1" in str(t) and "24 comparisons" in str(t)
     assert t._repr_html_().startswith('<table class="comparison">')
     md = t.numbered("tab-x", "Caption")._repr_markdown_()
-    assert md.startswith("```{list-table} Caption\n:name: tab-x")
+    assert md.startswith("(tab-x)=\n\n```{list-table} Caption")
 
 
 def test_cli_writes_json(tmp_path):
@@ -111,11 +112,26 @@ def test_readme_counts_are_current():
     ]
     from bouncing.comparisons.evidence import headline
 
-    ind = headline(comparisons.collect()).independent()
+    head = headline(comparisons.collect(), comparisons.in_sample())
+    ind, oos = head.independent(), head.out_of_sample
     m = re.search(
-        r"(\d+)\s+of\s+the\s+\d+\s+comparisons\s+are\s+independent\s+evidence;\s+(\d+)\s+of"
-        r"\s+them\s+are\s+reproduced\s+at\s+the\s+thesis's\s+printed\s+precision\s+\(labels"
-        r"\s+exactly\),\s+(\d+)\s+within\s+the\s+analysis\s+tolerance,\s+and\s+(\d+)\s+differ",
+        r"(\d+)\s+of\s+the\s+\d+\s+comparisons\s+are\s+independent\s+evidence,\s+and\s+(\d+)"
+        r"\s+of\s+those\s+are\s+out\s+of\s+sample[^:]*:\s+(\d+)\s+are\s+reproduced\s+at\s+the"
+        r"\s+thesis's\s+printed\s+precision\s+\(labels\s+exactly\),\s+(\d+)\s+within\s+the"
+        r"\s+analysis\s+tolerance,\s+and\s+(\d+)\s+differ",
+        readme,
+    )
+    assert m, "README must give the out-of-sample headline at both levels"
+    assert [int(g) for g in m.groups()] == [
+        sum(ind.values()),
+        sum(oos.values()),
+        oos["as printed"],
+        oos["as printed"] + oos["within tolerance"],
+        oos["differs"],
+    ]
+    m = re.search(
+        r"all\s+(\d+)\s+independent\s+comparisons,\s+(\d+)\s+are\s+reproduced\s+as\s+printed,"
+        r"\s+(\d+)\s+within\s+the\s+tolerance\s+and\s+(\d+)\s+differ",
         readme,
     )
     assert m, "README must give the independent headline at both levels"
@@ -137,7 +153,6 @@ def test_sections_in_book_order():
         "chapter3_relationships",
         "damping_study",
         "beyond",
-        "beyond_orbits",
         "appendix_a",
         "appendix_b",
     ]
@@ -202,7 +217,7 @@ def test_every_record_is_classified():
             assert r["cause"] in comparisons.CAUSES, r["key"]
         else:
             assert r["cause"] is None, r["key"]
-        if r["evidence"] == "derived":
+        if r["evidence"] in ("derived", "alternative"):
             assert r["derived_from"] in keys, (r["key"], r["derived_from"])
         if r["tolerance"] is None:
             assert r["status_printed"] is None
@@ -233,7 +248,7 @@ def test_inference_items():
     for i in items:
         assert INFERENCE_FIELDS <= set(i)
         for k in ("in_sample", "held_out", "chance"):
-            assert 0.0 <= i[k] <= 1.0, (i["name"], k)
+            assert i[k] is None and k == "held_out" or 0.0 <= i[k] <= 1.0, (i["name"], k)
     fft = next(i for i in items if i["name"] == "fft_setting")
     # the held-out score cannot beat the in-sample one, and chance lies far below both
     assert fft["chance"] < 0.5 * fft["held_out"] <= 0.5 * fft["in_sample"]
@@ -250,4 +265,62 @@ def test_headline_counts_independent_evidence():
     assert sum(sum(v.values()) for v in h.by_evidence.values()) == h.total
     ind = h.independent()
     assert ind["as printed"] > ind["within tolerance"] > 0
-    assert sum(h.causes.values()) == comparisons.table().counts()["differs"]
+    counted = [c for c in comparisons.collect() if c.evidence != "alternative"]
+    assert sum(h.causes.values()) == sum(c.status == "differs" for c in counted)
+
+
+def test_each_result_is_counted_once():
+    """A number another record implies is derived from it: the starred rows, system b's
+    K2-independent frequency, and flight periods (Eq. B.3 depends on h only)."""
+    recs = {c.key: c for c in comparisons.collect()}
+    starred = [c for c in recs.values() if c.key.endswith(".most_dominant")]
+    assert len(starred) == 30
+    for c in starred:
+        src = recs[c.derived_from]
+        assert c.evidence == "derived" and src.thesis == c.thesis and src.where == c.where
+    omega_b = [c for c in recs.values() if c.key.endswith(".omega_b")]
+    assert sum(c.evidence == "independent" for c in omega_b) == 1
+    flights = [c for c in recs.values() if c.key.endswith(".flight.period")]
+    heights = {c.quantity.rsplit("h = ", 1)[1] for c in flights}
+    assert sum(c.evidence == "independent" for c in flights) == len(heights) == 3
+    # no two independent records of one thesis table carry the same thesis and book values
+    seen = {}
+    for c in recs.values():
+        if c.evidence == "independent" and c.numeric:
+            key = (c.where, c.thesis, c.book, c.quantity.split(" (")[0].rstrip("0123456789"))
+            assert key not in seen, (c.key, seen.get(key))
+            seen[key] = c.key
+
+
+def test_every_value_off_at_the_printed_digit_has_a_note():
+    """A record reproduced only within the tolerance, or not at all, explains itself."""
+    for c in comparisons.collect():
+        if c.numeric and c.status_printed == "differs":
+            assert c.note, c.key
+
+
+def test_in_sample_records_exist_and_out_of_sample_lead_the_headline():
+    """Every record a choice was fitted on exists; the headline counts the others first."""
+    from bouncing.comparisons.evidence import headline
+
+    keys = {c.key for c in comparisons.collect()}
+    fitted = comparisons.in_sample()
+    assert fitted and fitted <= keys, sorted(fitted - keys)[:5]
+    h = headline(comparisons.collect(), fitted)
+    assert 0 < sum(h.out_of_sample.values()) < sum(h.independent().values())
+    assert h.lines()[0].startswith("independent and out of sample")
+
+
+def test_every_choice_is_an_inference_item():
+    """g, the contact law, the exponent cut-offs, the range rule, the corrections and the
+    fitted settings each report their scores."""
+    names = {i.name for i in comparisons.inference()}
+    assert {"g", "contact_law", "exponent_chaotic_above", "exponent_regular_below",
+            "spring_selection_range_rule", "correction_FFT-02"} <= names  # fmt: skip
+
+
+def test_records_that_rest_on_a_correction_say_so():
+    """A thesis value corrected from its printed form names the correction it rests on."""
+    for c in comparisons.collect():
+        if c.thesis_printed:
+            assert any(d.startswith(("FFT-", "OCR-")) for d in c.depends_on), c.key

@@ -33,31 +33,60 @@ def test_symbols_become_math():
     assert text == r"$\Omega_{dg2}$ ≈ $\omega_{c}$ ($K_2$ = 570 N/m), $C_{cr}$"
 
 
-def test_numbered_table_shows_printed_digits_and_numbered_notes():
-    """A comparison table writes values at the thesis's digits and numbers its notes."""
+def test_numbered_table_shows_printed_digits_and_notes_in_their_rows():
+    """Values at the thesis's digits; each note in the row it explains; the label first."""
     rows = [_c(2.832, 2.8320001, decimals=4, note="a note"), _c(14, 15, tol=0.0, unit="")]
     md = (
         comparisons.ComparisonTable(rows).numbered("tab-x", "Thesis Table 9.9: x")._repr_markdown_()
     )
-    assert ":name: tab-x" in md and "2.8320 Hz" in md and "\n  - 15\n" in md
-    assert "q [1]" in md and "1. a note" in md and "exact" in md
+    assert md.startswith("(tab-x)=\n") and "2.8320 Hz" in md and "\n  - 15\n" in md
+    row = md[md.index("* - q\n") :]
+    assert "  - a note\n" in row.split("* - q", 2)[1]
+    assert "{dropdown}" not in md and "[1]" not in md
 
 
-def test_long_tables_are_grouped_and_collapsed():
-    """More than LONG_TABLE rows: a labelled count per group, each group in a dropdown."""
-    rows = [_c(1.0, 1.0, where=f"Table {i % 3}") for i in range(30)]
-    md = comparisons.ComparisonTable(rows).numbered("tab-y", "caption")._repr_markdown_()
-    assert md.count("{dropdown}") == 3 and ":name: tab-y" in md
+def test_a_shared_tolerance_goes_into_the_caption():
+    """A tolerance that every row shares is stated once, not repeated in a column."""
+    same = [_c(1.0, 1.0, quantity=f"q{i}") for i in range(3)]
+    md = comparisons.ComparisonTable(same).numbered("tab-y", "cap")._repr_markdown_()
+    assert "(tolerance: ± 0.05 Hz)" in md and "  - tolerance\n" not in md
+    mixed = same + [_c(1.0, 1.0, tol=0.2, quantity="q9")]
+    md = comparisons.ComparisonTable(mixed).numbered("tab-y", "cap")._repr_markdown_()
+    assert "  - tolerance\n" in md
 
 
-def test_pivot_makes_a_grid():
-    """A pivot writes one cell per (row, column)."""
-    rows = [
-        _c(1.0, 1.0, key=f"a.{k}", quantity=f"q ({r})") for r in ("r1", "r2") for k in ("x", "y")
-    ]
-    pivot = (lambda c: c.quantity, lambda c: c.key.split(".")[1])
-    md = comparisons.ComparisonTable(rows).numbered("tab-z", "c", pivot=pivot)._repr_markdown_()
-    assert md.count("1.0 / 1.0 ✓") == 0 and md.count("1 / 1 ✓") == 4
+def test_groups_are_open_tables():
+    """With a group function, one open table per group, no count table."""
+    rows = [_c(1.0, 1.0, where=f"Table {i % 3}", quantity=f"q{i}") for i in range(30)]
+    md = comparisons.ComparisonTable(rows).numbered("tab-y", "cap", group=lambda c: c.where)
+    md = md._repr_markdown_()
+    assert md.count("```{list-table}") == 3 and "{dropdown}" not in md
+    assert md.count("(tab-y)=") == 1
+
+
+def test_counts_line_speaks_plainly():
+    """Counts are written in words with the right number: "1 comparison", "1 differs"."""
+    one = comparisons.ComparisonTable([_c(1.0, 2.0, cause="OCR")]).summary()
+    assert one == "1 comparison: 1 differs"
+    two = comparisons.ComparisonTable(
+        [_c(1.0, 1.0, decimals=2), _c(1.0, 1.04, decimals=2)]
+    ).summary()
+    assert two.startswith("2 comparisons: 1 as printed, 1 within the tolerance only")
+
+
+def test_thesis_table_keeps_the_thesis_layout():
+    """A ThesisTable has the thesis's rows and columns, each value beside the book's, an
+    anchor named after the table, the starred row marked, and no empty note column."""
+    from bouncing.comparisons.thesis_tables import ThesisTable, anchor
+
+    a, b = _c(2.832, 2.8320001, decimals=4, key="a"), _c(1.1719, 1.2, decimals=4, key="b")
+    t = ThesisTable("3.12", "case", ["i"], ["flight [Hz]", "ground [Hz]"],
+                    [(["1"], {"flight [Hz]": a, "ground [Hz]": b})], starred={"a"})  # fmt: skip
+    md = t.markdown()
+    assert anchor("Table 3.12") == "table-3-12" and ":name: table-3-12" in md
+    assert md.startswith("```{list-table} Thesis Table 3.12: case")
+    assert "2.8320*" in md and "  - 2.8320 ✓\n" in md and "  - 1.2000 ≈\n" in md
+    assert "note" not in md and t.summary() == "2 values: 1 as printed, 1 within tolerance"
 
 
 def test_table_and_tabs_render_text_and_myst():

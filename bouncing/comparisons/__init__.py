@@ -12,6 +12,7 @@ from .record import CAUSES, EVIDENCE, STATUSES, Comparison, Inference
 from .registry import (
     Section,
     collect,
+    in_sample,
     inference,
     records,
     register,
@@ -21,7 +22,7 @@ from .registry import (
     write_json,
 )
 from .summary import SummaryPage, inference_table, summary, table
-from .tables import ComparisonTable, NumberedTable, Table, TabSet
+from .tables import ComparisonTable, NumberedTable, Stack, Table, TabSet
 
 __all__ = [
     "Comparison",
@@ -31,6 +32,7 @@ __all__ = [
     "CAUSES",
     "register_inference",
     "inference",
+    "in_sample",
     "Section",
     "register",
     "sections",
@@ -42,6 +44,7 @@ __all__ = [
     "NumberedTable",
     "Table",
     "TabSet",
+    "Stack",
     "SummaryPage",
     "inference_table",
     "summary",

@@ -74,12 +74,17 @@ class Headline:
     by_evidence : dict
         Evidence kind to a dict of level to count.
     causes : dict
-        Cause to the number of differing records (independent and derived).
+        Cause to the number of differing records (independent and derived;
+        alternative readings are not counted).
+    out_of_sample : dict
+        Level to count, over the independent records that no choice of the
+        book was fitted on.
     """
 
     total: int
     by_evidence: dict
     causes: dict
+    out_of_sample: dict
 
     def independent(self) -> dict:
         """Level to count, independent records only.
@@ -91,58 +96,68 @@ class Headline:
         return self.by_evidence["independent"]
 
     def lines(self) -> list[str]:
-        """The headline in words, independent evidence first.
+        """The headline in words, independent out-of-sample evidence first.
 
         Returns
         -------
         list of str
         """
-        ind = self.independent()
-        n_ind = sum(ind.values())
-        printed = ind["as printed"]
-        within = printed + ind["within tolerance"]
-        out = [
-            f"independent evidence: {n_ind} of {self.total} comparisons; "
-            f"{printed} reproduced at the thesis's printed precision (labels exactly), "
-            f"{within} within the analysis tolerance, {ind['differs']} differ"
-        ]
-        for kind in ("derived", "trivial"):
-            n = self.by_evidence[kind]
-            what = "follow from another record" if kind == "derived" else "are the 0 Hz term"
-            out.append(
-                f"{kind}: {sum(n.values())} more {what}; {n['as printed']} reproduced as "
-                f"printed, {n['as printed'] + n['within tolerance']} within tolerance, "
+        ind, oos = self.independent(), self.out_of_sample
+
+        def levels(n):
+            return (
+                f"{n['as printed']} reproduced as printed (labels exactly), "
+                f"{n['as printed'] + n['within tolerance']} within the analysis tolerance, "
                 f"{n['differs']} differ"
             )
+
+        out = [
+            f"independent and out of sample (no choice fitted on them): "
+            f"{sum(oos.values())}; {levels(oos)}",
+            f"independent in all: {sum(ind.values())} of {self.total} comparisons; {levels(ind)}",
+        ]
+        what = {"derived": "follow from another record", "trivial": "are the 0 Hz term",
+                "alternative": "are readings under a choice the book did not make"}  # fmt: skip
+        for kind, text in what.items():
+            n = self.by_evidence[kind]
+            if sum(n.values()):
+                out.append(f"{kind}: {sum(n.values())} more {text}; {levels(n)}")
         causes = ", ".join(f"{k} {v}" for k, v in self.causes.items() if v)
         out.append(f"differences by cause: {causes}")
         return out
 
 
-def headline(comparisons) -> Headline:
+def headline(comparisons, in_sample=()) -> Headline:
     """Count comparisons by evidence, level and cause.
 
     Parameters
     ----------
     comparisons : iterable of Comparison
         The records.
+    in_sample : iterable of str, optional
+        Keys of the records a choice was fitted on (the ``fitted_on`` of the
+        inference items).
 
     Returns
     -------
     Headline
     """
     comparisons = list(comparisons)
+    in_sample = set(in_sample)
     by = {kind: dict.fromkeys(LEVELS, 0) for kind in EVIDENCE}
+    oos = dict.fromkeys(LEVELS, 0)
     causes = Counter()
     for c in comparisons:
         lev = level(c)
         if lev is not None:
             by[c.evidence][lev] += 1
-        if c.status == "differs":
+            if c.evidence == "independent" and c.key not in in_sample:
+                oos[lev] += 1
+        if c.status == "differs" and c.evidence != "alternative":
             if c.cause is None:
                 raise ValueError(f"{c.key} differs but names no cause")
             causes[c.cause] += 1
-    return Headline(len(comparisons), by, {k: causes[k] for k in CAUSES})
+    return Headline(len(comparisons), by, {k: causes[k] for k in CAUSES}, oos)
 
 
 def picture(comparisons) -> dict:

@@ -10,10 +10,11 @@ from .format import printed_decimals, printed_unit, round_to
 __all__ = ["Comparison", "Inference", "STATUSES", "EVIDENCE", "CAUSES"]
 
 STATUSES = ("reproduced", "differs", "not-attempted")
-#: What a record adds, a check of its own ("independent"), one that follows
-#: from another record ("derived", see ``derived_from``), or the 0 Hz term
-#: that matches almost by itself ("trivial").
-EVIDENCE = ("independent", "derived", "trivial")
+#: What a record adds: a check of its own ("independent"), one that follows
+#: from another record ("derived", see ``derived_from``), the 0 Hz term
+#: that matches almost by itself ("trivial"), or the reading under a choice
+#: the book did not make, shown for contrast and counted nowhere ("alternative").
+EVIDENCE = ("independent", "derived", "trivial", "alternative")
 #: Why a value differs (every "differs" record names one).
 CAUSES = (
     "OCR",
@@ -22,6 +23,8 @@ CAUSES = (
     "chaos sensitivity",
     "discretisation",
     "this book's shortfall",
+    "this book's choice",
+    "indicators disagree",
 )
 
 
@@ -55,12 +58,17 @@ class Comparison:
     decimals : int or None
         Decimals the thesis prints this quantity with, where its transcribed
         value does not show them (a printed 2.8320 is stored as 2.832).
-    evidence : {"independent", "derived", "trivial"}
+    evidence : {"independent", "derived", "trivial", "alternative"}
         What the record adds to the count (:data:`EVIDENCE`).
     derived_from : str or None
-        For ``evidence="derived"``, the key of the record it follows from.
+        For ``evidence="derived"`` or ``"alternative"``, the key of the record
+        it follows from or stands beside.
     cause : str or None
         For a difference, one of :data:`CAUSES`; the note gives the measurement.
+    depends_on : tuple of str
+        The choices of the book (names of :class:`Inference` items) and the
+        corrections of the thesis's values (ids such as ``FFT-02``) that this
+        book's value or the thesis's value rests on.
     """
 
     key: str
@@ -77,14 +85,17 @@ class Comparison:
     evidence: str = "independent"
     derived_from: str | None = None
     cause: str | None = None
+    depends_on: tuple = ()
 
     def __post_init__(self):
         if self.evidence not in EVIDENCE:
             raise ValueError(f"evidence must be one of {EVIDENCE}, got {self.evidence!r}")
-        if (self.evidence == "derived") != (self.derived_from is not None):
+        if (self.evidence in ("derived", "alternative")) != (self.derived_from is not None):
             raise ValueError(
-                f"{self.key}: derived_from is required with evidence='derived' and only then"
+                f"{self.key}: derived_from is required with evidence='derived' or "
+                "'alternative' and only then"
             )
+        object.__setattr__(self, "depends_on", tuple(self.depends_on))
         if self.cause is not None and self.cause not in CAUSES:
             raise ValueError(f"cause must be one of {CAUSES}, got {self.cause!r}")
 
@@ -174,6 +185,7 @@ class Comparison:
             Every field, ``status`` and ``status_printed``.
         """
         out = asdict(self)
+        out["depends_on"] = list(self.depends_on)
         out["status"] = self.status
         out["status_printed"] = self.status_printed
         return out
@@ -193,11 +205,13 @@ class Inference:
         The book's choice (a setting label, a cut-off).
     in_sample : float
         Agreement with the thesis on the answers the choice was fitted to (0-1).
-    held_out : float
-        Agreement on answers left out of the fit (0-1).
+    held_out : float or None
+        Agreement on answers left out of the fit (0-1); None where no answer
+        can be left out.
     chance : float
-        Agreement of the book's answers with the thesis's answers for other
-        cases (0-1): what a choice with no information would score.
+        What a choice with no information would score (0-1), e.g. the
+        agreement of the book's answers with the thesis's answers for other
+        cases.
     n : int
         Number of answers scored.
     consistent_range : tuple or None
@@ -205,17 +219,26 @@ class Inference:
         the choice is a cut-off.
     detail : str
         How it was computed, and what else it showed.
+    fitted_on : tuple of str
+        Keys of the records whose thesis values the choice was fitted to (or
+        may have been: a choice whose history is not known counts as fitted on
+        every record it decides). Those records are in sample; the headline
+        counts the others first.
     """
 
     name: str
     question: str
     chosen: object
     in_sample: float
-    held_out: float
+    held_out: float | None
     chance: float
     n: int
     consistent_range: tuple | None = None
     detail: str = ""
+    fitted_on: tuple = ()
+
+    def __post_init__(self):
+        object.__setattr__(self, "fitted_on", tuple(self.fitted_on))
 
     def record(self) -> dict:
         """The item as a JSON-ready dict (an infinite bound written as None).
@@ -225,6 +248,7 @@ class Inference:
         dict
         """
         out = asdict(self)
+        out["fitted_on"] = list(self.fitted_on)
         if self.consistent_range is not None:
             out["consistent_range"] = [
                 x if math.isfinite(x) else None for x in self.consistent_range

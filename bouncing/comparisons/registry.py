@@ -10,7 +10,11 @@ nothing of the chapters: importing ``bouncing.chapters`` (which
 from __future__ import annotations
 
 import json
+import os
+import pickle
+import tempfile
 from dataclasses import dataclass
+from pathlib import Path
 
 from .record import Comparison, Inference
 
@@ -21,8 +25,10 @@ __all__ = [
     "section",
     "collect",
     "records",
+    "cache_path",
     "register_inference",
     "inference",
+    "in_sample",
     "write_json",
 ]
 
@@ -111,8 +117,61 @@ def section(name: str) -> Section:
     return _SECTIONS[name]
 
 
+def cache_path() -> Path:
+    """Where the whole registry is kept once computed, per version of the code.
+
+    ``$BOUNCING_CACHE/<code fingerprint>/registry.pkl`` (default cache:
+    ``bouncing-cache`` in the temporary directory). Every notebook of a build,
+    and the tests after it, read the registry from there instead of computing
+    it again; a change to the package's source starts a new file.
+
+    Returns
+    -------
+    Path
+    """
+    from ..maps.engine import code_fingerprint  # noqa: PLC0415  (imported when used)
+
+    root = os.environ.get("BOUNCING_CACHE") or Path(tempfile.gettempdir()) / "bouncing-cache"
+    return Path(root) / code_fingerprint() / "registry.pkl"
+
+
+_MEMORY: dict = {}
+
+
+def _cached() -> dict | None:
+    """The whole registry from this process or the cache file (None if not there)."""
+    if "all" in _MEMORY:
+        return _MEMORY["all"]
+    path = cache_path()
+    if path.exists():
+        with open(path, "rb") as fh:
+            _MEMORY["all"] = pickle.load(fh)
+        return _MEMORY["all"]
+    return None
+
+
+def _compute_all() -> dict:
+    """Every section's records and inference items, computed and written to the cache."""
+    data = {
+        "records": {n: list(s.provider()) for n, s in _SECTIONS.items()},
+        "inference": {n: [i for f in fs for i in f()] for n, fs in _INFERENCE.items()},
+    }
+    path = cache_path()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(f".{os.getpid()}.tmp")
+    with open(tmp, "wb") as fh:
+        pickle.dump(data, fh)
+    os.replace(tmp, path)  # whole or not at all: a reader never sees half a file
+    _MEMORY["all"] = data
+    return data
+
+
 def collect(name: str | None = None) -> list[Comparison]:
     """All comparisons, or those of one section.
+
+    The whole registry is computed once per version of the code and kept
+    (:func:`cache_path`); one section is taken from it when it is there, and
+    computed on its own otherwise.
 
     Parameters
     ----------
@@ -123,9 +182,14 @@ def collect(name: str | None = None) -> list[Comparison]:
     -------
     list of Comparison
     """
+    data = _cached()
     if name is None:
-        return [c for s in _SECTIONS.values() for c in s.provider()]
-    return list(section(name).provider())
+        data = data or _compute_all()
+        return [c for n in _SECTIONS for c in data["records"][n]]
+    sec = section(name)
+    if data is not None:
+        return list(data["records"][sec.name])
+    return list(sec.provider())
 
 
 def records(name: str | None = None) -> list[dict]:
@@ -180,7 +244,28 @@ def inference(name: str | None = None) -> list[Inference]:
     list of Inference
     """
     names = list(_INFERENCE) if name is None else [section(name).name]
+    data = _cached()
+    if data is None and name is None:
+        data = _compute_all()
+    if data is not None:
+        return [item for n in names for item in data["inference"].get(n, [])]
     return [item for n in names for f in _INFERENCE.get(n, []) for item in f()]
+
+
+def in_sample(name: str | None = None) -> frozenset:
+    """Keys of the records some choice of the book was fitted on.
+
+    Parameters
+    ----------
+    name : str, optional
+        A section name; all sections when None.
+
+    Returns
+    -------
+    frozenset of str
+        The union of the inference items' ``fitted_on``.
+    """
+    return frozenset(k for item in inference(name) for k in item.fitted_on)
 
 
 def write_json(path, name: str | None = None) -> tuple:

@@ -6,8 +6,8 @@ from __future__ import annotations
 from .evidence import headline, level, picture
 from .format import math_text
 from .record import CAUSES, STATUSES
-from .registry import collect, inference, section, sections
-from .tables import ComparisonTable, NumberedTable, Table, display_value, md_cell
+from .registry import collect, in_sample, inference, section, sections
+from .tables import ComparisonTable, Table, display_value, md_cell
 
 __all__ = ["SummaryPage", "summary", "table", "inference_table"]
 
@@ -26,22 +26,36 @@ def inference_table(items=None) -> Table:
     """
     items = inference() if items is None else items
     rows = []
-    for k, i in enumerate(items, start=1):
+    for i in items:
         rng = "—"
         if i.consistent_range is not None:
             lo, hi = i.consistent_range
-            rng = f"{lo:.3g} to {hi:.3g}".replace("inf", "∞") if lo <= hi else "none"
+            rng = f"{_bound(lo)} to {_bound(hi)}" if lo <= hi else "none"
+        held = "—" if i.held_out is None else f"{i.held_out:.0%}"
         rows.append([
-            f"{math_text(i.question)} [{k}]", str(i.chosen), f"{i.in_sample:.0%}",
-            f"{i.held_out:.0%}", f"{i.chance:.0%}", i.n, rng,
+            math_text(i.question), _chosen(i.chosen), f"{i.in_sample:.0%}", held,
+            f"{i.chance:.0%}", i.n, rng, math_text(i.detail),
         ])  # fmt: skip
     return Table(
-        ["choice", "chosen", "in sample", "held out", "chance", "n", "every verdict holds for"],
+        ["choice", "chosen", "in sample", "held out", "chance", "n", "consistent with the thesis",
+         "how it was scored"],
         rows,
-        "Choices fitted to the thesis's own answers, scored on answers left out of the fit",
+        "Choices fitted to the thesis's own answers or made for it, scored on answers left out "
+        "of the fit where there are any",
         "summary-inference",
-        notes=[i.detail for i in items],
     )  # fmt: skip
+
+
+def _bound(x) -> str:
+    if x == float("inf"):
+        return "∞"
+    if x == float("-inf"):
+        return "−∞"
+    return f"{x:.3g}"
+
+
+def _chosen(value) -> str:
+    return f"{value:g}" if isinstance(value, float) else str(value)
 
 
 class SummaryPage:
@@ -55,6 +69,7 @@ class SummaryPage:
     """
 
     def __init__(self, digits: int = 4):
+        collect()  # the whole registry once (kept), then each section from it
         self.groups = [(name, ComparisonTable(collect(name), digits)) for name in sections()]
 
     @property
@@ -87,7 +102,7 @@ class SummaryPage:
         -------
         Headline
         """
-        return headline(self.comparisons)
+        return headline(self.comparisons, in_sample())
 
     def picture(self) -> dict:
         """Arguments of :func:`bouncing.plotting.evidence.evidence_figure`.
@@ -116,18 +131,24 @@ class SummaryPage:
         -------
         str
             MyST: per cause a bold heading with the count, then one item per
-            difference.
+            difference (alternative readings are left out: they are no claim).
         """
+        by_key = {c.key: c for c in self.comparisons}
         out = []
         for cause in CAUSES:
-            items = [c for c in self.comparisons if c.status == "differs" and c.cause == cause]
+            items = [c for c in self.comparisons if c.status == "differs" and c.cause == cause
+                     and c.evidence != "alternative"]  # fmt: skip
             if not items:
                 continue
             out.append(f"**{cause.capitalize()}** ({len(items)})\n")
             for c in items:
                 unit = f" {c.unit}" if c.unit and not isinstance(c.thesis, str) else ""
-                kind = {"derived": f"; derived from `{c.derived_from}`",
-                        "trivial": "; the 0 Hz term"}.get(c.evidence, "")  # fmt: skip
+                kind = ""
+                if c.evidence == "derived":
+                    src = by_key.get(c.derived_from)
+                    kind = f"; follows from {src.where}" if src else ""
+                elif c.evidence == "trivial":
+                    kind = "; the 0 Hz term"
                 out.append(
                     f"- {md_cell(math_text(c.quantity))}, {c.where}: thesis "
                     f"{display_value(c, c.thesis)}{unit}, this book "
@@ -139,27 +160,25 @@ class SummaryPage:
     def _repr_markdown_(self):
         head = ["section (linked to its table)", "comparisons", "independent: as printed",
                 "within tolerance only", "differ", "derived", "0 Hz terms"]  # fmt: skip
-        rows, details = [], []
+        rows = []
         for name, t in self.groups:
             sec = section(name)
-            ind = [c for c in t.comparisons if c.evidence == "independent"]
+            main = [c for c in t.comparisons if c.evidence != "alternative"]
+            ind = [c for c in main if c.evidence == "independent"]
             rows.append([
-                f"{{ref}}`{sec.title} <{sec.label}>`", len(t.comparisons),
+                f"{{ref}}`{sec.title} <{sec.label}>`", len(main),
                 *(sum(level(c) == lev for c in ind) for lev in
                   ("as printed", "within tolerance", "differs")),
-                sum(c.evidence == "derived" for c in t.comparisons),
-                sum(c.evidence == "trivial" for c in t.comparisons),
+                sum(c.evidence == "derived" for c in main),
+                sum(c.evidence == "trivial" for c in main),
             ])  # fmt: skip
-            detail = NumberedTable(t, f"summary-{name.replace('_', '-')}", f"{sec.title}")
-            details.append(
-                f":::::{{dropdown}} {sec.title}: every comparison\n{detail._repr_markdown_()}:::::"
-            )
         out = [
             "## Every difference, with its cause",
             self.differences(),
             "## Every comparison, by section",
+            "Each section's rows are shown once, on the page that computes them; the first "
+            "column links there.",
             Table(head, rows, "Comparisons per section", "summary-counts").markdown(),
-            *details,
         ]
         return "\n\n".join(out) + "\n"
 

@@ -14,12 +14,11 @@ __all__ = [
     "NumberedTable",
     "Table",
     "TabSet",
+    "Stack",
+    "counts_line",
     "md_cell",
     "display_value",
 ]
-
-#: Comparisons beyond this many rows are shown per group, each group collapsed.
-LONG_TABLE = 24
 
 
 def _fmt(value, digits):
@@ -90,17 +89,13 @@ class ComparisonTable:
         return out
 
     def summary(self) -> str:
-        """One line of counts per status.
+        """One line of counts by level (:func:`counts_line`).
 
         Returns
         -------
         str
         """
-        n = self.counts()
-        return (
-            f"{len(self.comparisons)} comparisons: {n['reproduced']} reproduced, "
-            f"{n['differs']} differ, {n['not-attempted']} not attempted"
-        )
+        return counts_line(self.comparisons)
 
     def __str__(self):
         rows = [self.columns] + self.rows()
@@ -132,27 +127,23 @@ class ComparisonTable:
             f"<p>{html.escape(self.summary())}</p>" + (f"<ul>{notes}</ul>" if notes else "")
         )
 
-    def numbered(self, name: str, caption: str, group=None, pivot=None) -> NumberedTable:
-        """The table as a labelled MyST table for the book.
+    def numbered(self, name: str, caption: str, group=None) -> NumberedTable:
+        """The table as labelled MyST tables for the book.
 
         Parameters
         ----------
         name : str
-            The table's label.
+            The tables' label.
         caption : str
-            Its caption; it leads with the thesis tables it rebuilds.
+            Their caption.
         group : callable, optional
-            ``group(comparison) -> str``: long tables are shown one group per
-            collapsed block (default: by ``where``).
-        pivot : tuple of callable, optional
-            ``(row, column)`` functions of a comparison: show the comparisons as
-            a grid, one cell per (row, column), instead of one row each.
+            ``group(comparison) -> str``: one table per group (default: one table).
 
         Returns
         -------
         NumberedTable
         """
-        return NumberedTable(self, name, caption, group=group, pivot=pivot)
+        return NumberedTable(self, name, caption, group=group)
 
 
 class Table:
@@ -219,6 +210,27 @@ class Table:
         return self.markdown()
 
 
+class Stack:
+    """Several tables (or other parts) shown one after another.
+
+    Parameters
+    ----------
+    parts : sequence
+        Objects with ``_repr_markdown_`` (and ``__str__`` for the text form).
+    """
+
+    def __init__(self, parts):
+        self.parts = list(parts)
+
+    def __str__(self):
+        return "\n\n".join(str(p) for p in self.parts)
+
+    __repr__ = __str__
+
+    def _repr_markdown_(self):
+        return "\n\n".join(p._repr_markdown_().strip() for p in self.parts) + "\n"
+
+
 class TabSet:
     """Parts of a page shown one at a time, as tabs (sphinx-design).
 
@@ -247,119 +259,125 @@ class TabSet:
 
 _LEVEL_MARK = {"as printed": "✓ as printed", "within tolerance": "≈ within tolerance",
                "differs": "**✗ differs**"}  # fmt: skip
-_EVIDENCE_MARK = {"derived": " (derived)", "trivial": " (0 Hz term)", "independent": ""}
+_EVIDENCE_MARK = {"derived": " (derived)", "trivial": " (0 Hz term)", "independent": "",
+                  "alternative": " (alternative reading)"}  # fmt: skip
 
 
 def _status(c) -> str:
     lev = level(c)
     mark = _LEVEL_MARK[lev] if lev else c.status
-    if c.status == "differs" and c.cause:
+    if c.evidence == "alternative":
+        mark = mark.replace("**", "")
+    elif c.status == "differs" and c.cause:
         mark += f": {c.cause}"
     return mark + _EVIDENCE_MARK[c.evidence]
 
 
 def _tolerance(c) -> str:
     if c.tolerance is None:
-        return "same label"
+        return "labels compared exactly"
     unit = f" {c.unit}" if c.unit else ""
     if c.tolerance == 0:
         return "exact"
     return f"± {c.tolerance:.2g}{unit}"
 
 
-class NumberedTable:
-    """A :class:`ComparisonTable` rendered compactly for the book.
+def counts_line(comparisons) -> str:
+    """The counts of a set of comparisons by level, in words.
 
-    One row per comparison (thesis, this book, tolerance, status) with values
-    at the thesis's printed digits and symbols as math; a long table is shown
-    as a labelled count per group followed by each group's rows in a closed
-    dropdown; ``pivot`` shows a grid instead. Notes are numbered below the
-    table. A notebook cell that ends with this object gives a
-    ``text/markdown`` output, which myst-nb parses as MyST.
+    Parameters
+    ----------
+    comparisons : iterable of Comparison
+        The records.
+
+    Returns
+    -------
+    str
+        E.g. "12 comparisons: 10 as printed, 1 within the tolerance only, 1 differs;
+        2 of them derived".
+    """
+    comps = list(comparisons)
+    main = [c for c in comps if c.evidence != "alternative"]
+    n = {lev: sum(level(c) == lev for c in main) for lev in _LEVEL_MARK}
+    words = {"as printed": "as printed", "within tolerance": "within the tolerance only",
+             "differs": "differ" if n["differs"] != 1 else "differs"}  # fmt: skip
+    parts = [f"{k} {words[lev]}" for lev, k in n.items() if k]
+    noun = "comparison" if len(main) == 1 else "comparisons"
+    out = f"{len(main)} {noun}: " + ", ".join(parts)
+    derived = sum(c.evidence == "derived" for c in main)
+    if derived:
+        out += f"; {derived} of them derived from another"
+    alt = len(comps) - len(main)
+    if alt:
+        out += f"; {alt} alternative reading{'s' if alt != 1 else ''} beside them, not counted"
+    return out
+
+
+class NumberedTable:
+    """A :class:`ComparisonTable` rendered for the book.
+
+    One open table per group (by default one for all), one row per comparison:
+    the thesis location (when it varies), the quantity, the thesis's value,
+    this book's at the thesis's printed digits, the status and its note in the
+    same row. A
+    tolerance shared by every row of a group is given in its caption instead
+    of a column. The label ``name`` stands before the first table. A
+    notebook cell that ends with this object gives a ``text/markdown``
+    output, which myst-nb parses as MyST.
 
     Parameters
     ----------
     table : ComparisonTable
         The rows.
     name : str
-        The table's label.
+        The label of the tables.
     caption : str
-        Its caption.
+        Their caption (a single group) or the heading the groups follow.
     group : callable, optional
-        ``group(comparison) -> str`` for long tables (default: ``where``).
-    pivot : tuple of callable, optional
-        ``(row, column)`` functions for a grid.
+        ``group(comparison) -> str`` (default: one table for all).
     """
 
-    def __init__(self, table: ComparisonTable, name: str, caption: str, group=None, pivot=None):
+    def __init__(self, table: ComparisonTable, name: str, caption: str, group=None):
         self.table = table
         self.name = name
         self.caption = caption
-        self.group = group or (lambda c: c.where)
-        self.pivot = pivot
+        self.group = group or (lambda c: "")
 
     def __str__(self):
         return str(self.table)
 
     __repr__ = __str__
 
-    def _notes(self):
-        notes = [c for c in self.table.comparisons if c.note]
-        return {id(c): i for i, c in enumerate(notes, start=1)}, notes
-
-    def _rows(self, comparisons, marks):
+    def _rows(self, comparisons, tolerance: bool, where: bool):
         rows = []
         for c in comparisons:
             unit = f" {c.unit}" if c.unit and not isinstance(c.thesis, str) else ""
             thesis = display_value(c, c.thesis) + unit
             if c.thesis_printed:
                 thesis += f" (printed {c.thesis_printed})"
-            mark = f" [{marks[id(c)]}]" if id(c) in marks else ""
-            rows.append([math_text(c.quantity) + mark, thesis,
-                         display_value(c, c.book) + (unit if c.book is not None else ""),
-                         _tolerance(c), _status(c)])  # fmt: skip
+            book = display_value(c, c.book) + (unit if c.book is not None else "")
+            row = ([c.where] if where else []) + [math_text(c.quantity), thesis, book]
+            row += [_tolerance(c)] if tolerance else []
+            rows.append(row + [_status(c), math_text(c.note)])
         return rows
 
-    def _grid(self, marks):
-        row_of, col_of = self.pivot
-        rows, cols, cells = [], [], {}
-        for c in self.table.comparisons:
-            r, k = row_of(c), col_of(c)
-            rows += [r] if r not in rows else []
-            cols += [k] if k not in cols else []
-            ok = _LEVEL_MARK[level(c)].strip("*")[0] if level(c) else "—"
-            mark = f" [{marks[id(c)]}]" if id(c) in marks else ""
-            cells[(r, k)] = f"{display_value(c, c.thesis)} / {display_value(c, c.book)} {ok}{mark}"
-        header = [""] + [math_text(k) for k in cols]
-        body = [[math_text(r)] + [cells.get((r, k), "") for k in cols] for r in rows]
-        return Table(header, body, self.caption, self.name).markdown()
-
     def _repr_markdown_(self):
-        marks, notes = self._notes()
-        comps = self.table.comparisons
-        header = ["quantity", "thesis", "this book", "tolerance", "status"]
-        if self.pivot:
-            out = [self._grid(marks), "Each cell: thesis / this book; ✓ as printed, ≈ within "
-                   "the tolerance only, ✗ differs."]  # fmt: skip
-        elif len(comps) <= LONG_TABLE:
-            out = [Table(header, self._rows(comps, marks), self.caption, self.name).markdown()]
-        else:
-            groups = {}
-            for c in comps:
-                groups.setdefault(self.group(c), []).append(c)
-            counts = [
-                [g, len(cs), sum(c.status == "reproduced" for c in cs),
-                 sum(c.status == "differs" for c in cs)]
-                for g, cs in groups.items()
-            ]  # fmt: skip
-            out = [Table(["group", "comparisons", "reproduced", "differ"], counts,
-                         self.caption, self.name).markdown()]  # fmt: skip
-            for g, cs in groups.items():
-                n_bad = sum(c.status == "differs" for c in cs)
-                title = f"{g}: {len(cs)} comparisons" + (f", {n_bad} differ" if n_bad else "")
-                out.append(Table(header, self._rows(cs, marks), collapse=title).markdown())
-        out.append(self.table.summary() + ".")
-        if notes:
-            out.append("\n".join(f"{i}. {md_cell(math_text(c.note))}"
-                                  for i, c in enumerate(notes, start=1)))  # fmt: skip
+        groups = {}
+        for c in self.table.comparisons:
+            groups.setdefault(self.group(c), []).append(c)
+        out = [f"({self.name})="]
+        for g, cs in groups.items():
+            tolerances = {_tolerance(c) for c in cs}
+            several = len(tolerances) > 1
+            where = len({c.where for c in cs}) > 1
+            header = (["in the thesis"] if where else []) + ["quantity", "thesis", "this book"]
+            header += (["tolerance"] if several else []) + ["status", "note"]
+            rows = self._rows(cs, several, where)
+            if not any(r[-1] for r in rows):
+                header, rows = header[:-1], [r[:-1] for r in rows]
+            caption = self.caption if len(groups) == 1 else f"{self.caption}: {g}"
+            if not several:
+                caption += f" (tolerance: {tolerances.pop()})"
+            out.append(Table(header, rows, md_cell(caption)).markdown())
+        out.append(counts_line(self.table.comparisons) + ".")
         return "\n\n".join(out) + "\n"
