@@ -21,6 +21,9 @@ import numpy as np
 from .lyapunov.verdict import LABELS
 
 __all__ = [
+    "HIGH_PERCENTILE",
+    "LOW_PERCENTILE",
+    "rank_label",
     "LABELS",
     "PREDICTIONS",
     "halves",
@@ -33,6 +36,35 @@ __all__ = [
 
 #: Predictions, in the column order of a confusion matrix.
 PREDICTIONS = ("chaotic", "regular")
+
+
+#: A K2 counts as "high" when its measure is at or above this percentile of
+#: its height's sweep, and as "low" at or below LOW_PERCENTILE.
+HIGH_PERCENTILE = 90.0
+LOW_PERCENTILE = 25.0
+
+
+def rank_label(values: np.ndarray, value: float) -> tuple:
+    """Percentile of ``value`` among ``values`` and its label.
+
+    Parameters
+    ----------
+    values : ndarray
+        A sweep's measure.
+    value : float
+        One value of it.
+
+    Returns
+    -------
+    tuple
+        ``(percentile, label)`` with label "high", "low" or "middle".
+    """
+    pct = 100.0 * float(np.mean(values < value))
+    if pct >= HIGH_PERCENTILE:
+        return pct, "high"
+    if pct <= LOW_PERCENTILE:
+        return pct, "low"
+    return pct, "middle"
 
 
 def halves(n: int):

@@ -19,7 +19,7 @@ LAYERS = [
     {"solvers", "events"},
     {"analytic", "spectrum", "measures", "sweep", "damping", "lyapunov", "criteria", "orbits"},
     {"dominant", "relationships", "peak_checks", "held_out", "maps"},
-    {"comparisons", "plotting"},
+    {"comparisons", "plotting", "verdicts"},
     {"chapters"},
     {"cli", "explorer", "__init__", "__main__"},
 ]

@@ -14,23 +14,21 @@ from .. import thesis
 from ..comparisons import Comparison, register
 from ..criteria import balanced_accuracy, score_criterion
 from ..dominant import best_setting
+from ..lyapunov import DURATION as LYAPUNOV_DURATION
 from ..lyapunov import (
-    CHAOTIC_ABOVE,
     LABELS,
-    REGULAR_BELOW,
-    THESIS_WORDS,
     case_ensembles,
     classify,
     labels,
     lyapunov_exponents,
 )
-from ..lyapunov import DURATION as LYAPUNOV_DURATION
 from ..maps import cached_map
 from ..models import THESIS_TWO_DOF, TwoDOF
 from ..relationships import frequency_criteria
 from ..solvers import simulate, touchdown_section
 from ..solvers.reference import solve_ivp_drop
 from ..sweep import MAP_HEIGHTS, MAP_K2, thesis_sweep, thesis_sweep_settings
+from ..verdicts import RULE, case_verdicts
 
 __all__ = [
     "LYAPUNOV_DURATION",
@@ -360,40 +358,32 @@ def _chapter2_claim(source: str) -> dict:
 
 @register(
     "beyond",
-    title="Beyond the thesis: exact-flow verdicts",
+    title="Beyond the thesis: the book's verdicts",
     page="beyond",
-    label="tab-beyond",
+    label="tab-beyond-cases",
 )
 def comparisons() -> list[Comparison]:
-    """Each thesis verdict against the exact-flow Lyapunov verdict.
+    """Each thesis verdict against the book's one verdict (:mod:`bouncing.verdicts`).
 
     Returns
     -------
     list of Comparison
     """
     items = []
-    for row in exponents():
+    for v in case_verdicts():
         items.append(
             Comparison(
-                key=f"beyond.K2_{row['K2']:g}.h_{row['h']}.verdict",
-                where=row["source"],
-                quantity=f"behaviour, exact flow (K2 = {row['K2']:g} N/m, h = {row['h']} m)",
+                key=f"beyond.K2_{v.K2:g}.h_{v.h}.verdict",
+                where=v.source,
+                quantity=f"behaviour (K2 = {v.K2:g} N/m, h = {v.h:g} m)",
                 unit="",
-                thesis=row["thesis"],
-                book=THESIS_WORDS[row["exact_verdict"]],
+                thesis=v.thesis,
+                book=v.words,
                 tolerance=None,
-                tolerance_reason=(
-                    f"median tangent-vector exponent over {LYAPUNOV_DURATION:g} s of the drop "
-                    f"and 8 nudged by 1e-9 to 1e-6 m: chaotic above {CHAOTIC_ABOVE} 1/s at T "
-                    f"and T/2, regular below {REGULAR_BELOW} 1/s"
-                ),
-                note=(
-                    f"exact {row['exact_ensemble'].text()}, T/2 median "
-                    f"{row['exact_half']:.3f}, {row['exact_ensemble'].agree} "
-                    f"{row['exact_verdict']}; RK4 two-trajectory {row['rk4_ensemble'].text()} "
-                    f"({row['rk4_verdict']})"
-                ),
-                **_chapter2_claim(row["source"]),
-            ).explained("thesis unclear")  # the thesis judged chaos by eye
+                tolerance_reason=RULE,
+                note=v.summary(),
+                cause=v.cause(),
+                **_chapter2_claim(v.source),
+            )
         )
     return items

@@ -10,15 +10,16 @@ from functools import cache
 import numpy as np
 
 from .. import thesis
-from ..comparisons import Comparison, register
+from ..comparisons import Table
 from ..criteria import confusion
 from ..lyapunov import DURATION as LYAPUNOV_DURATION
-from ..lyapunov import THESIS_WORDS, case_ensembles, labels, lyapunov_exponents
+from ..lyapunov import labels, lyapunov_exponents
 from ..models import THESIS_TWO_DOF, TwoDOF
 from ..orbits import periodic_orbit, touchdown_map
 from ..orbits.diagram import continue_branch, orbit_diagram, touchdown_sequence
-from ..orbits.search import circles, find_orbits
+from ..orbits.search import circles
 from ..orbits.zero_one import zero_one_k, zero_one_label
+from ..verdicts import SECTION_TOUCHDOWNS, ZERO_ONE_TOUCHDOWNS, case_verdicts
 
 __all__ = [
     "DIAGRAM_K2",
@@ -33,14 +34,12 @@ __all__ = [
     "circling",
     "damped_bounces",
     "checks",
-    "comparisons",
+    "case_table",
 ]
 
-#: The orbit diagrams' stiffness grid (N/m) and touchdowns per drop.
+#: The orbit diagrams' stiffness grid (N/m) and touchdowns per drop (as the cases').
 DIAGRAM_K2 = np.arange(100.0, 4000.0 + 2.5, 5.0)
-DIAGRAM_TOUCHDOWNS = 300
-#: Touchdowns the 0-1 test uses per drop (it needs longer sequences).
-ZERO_ONE_TOUCHDOWNS = 1000
+DIAGRAM_TOUCHDOWNS = SECTION_TOUCHDOWNS
 #: The heights of the thesis's sweeps (Figures 3.2-3.4).
 HEIGHTS = tuple(s["h_m"] for s in thesis.values()["section_3_2_sweep"]["settings"])
 
@@ -63,37 +62,15 @@ def branch_start(h: float) -> float:
     return float(next(f["K2_N_per_m"] for f in figs if f["h_m"] == h))
 
 
-@cache
-def case_orbits() -> list[dict]:
-    """For every two-DOF case the thesis judges: its period-1 to period-6
-    orbits, whether the drop circles an elliptic one, and the other indicators.
+def case_orbits() -> tuple:
+    """For every two-DOF case the thesis judges: its period-1 to period-6 orbits and
+    every indicator, with the book's one verdict (:func:`bouncing.verdicts.case_verdicts`).
 
     Returns
     -------
-    list of dict
-        :func:`bouncing.thesis.verdict_cases` with ``orbits`` (PeriodicOrbit
-        list), ``circles`` (bool), ``verdict`` (the thesis's words for it),
-        ``lyapunov`` (the exact-flow Ensemble) and ``zero_one`` (K).
+    tuple of CaseVerdict
     """
-    cases = thesis.verdict_cases()
-    ens = case_ensembles(tuple((c["K2"], c["h"]) for c in cases), "exact", LYAPUNOV_DURATION)
-    rows = []
-    for case, e in zip(cases, ens, strict=True):
-        system = TwoDOF(K2=case["K2"])
-        orbits = find_orbits(system, case["h"])
-        seq = touchdown_sequence(system, case["h"], ZERO_ONE_TOUCHDOWNS)
-        section = seq[:DIAGRAM_TOUCHDOWNS][:, [0, 2]]
-        around = any(
-            circles(section, (o.x[0], o.v[0]))
-            for o in orbits
-            if o.stability == "elliptic" and o.touchdowns == 1
-        )
-        rows.append({
-            **case, "orbits": orbits, "circles": around,
-            "verdict": "repeated bouncing" if around else "chaotic",
-            "lyapunov": e, "zero_one": zero_one_k(seq[:, 0]),
-        })  # fmt: skip
-    return rows
+    return case_verdicts()
 
 
 @cache
@@ -254,7 +231,7 @@ def checks() -> dict:
         worst = max(worst, float(np.max(np.abs(exact - fd)) / np.max(np.abs(exact))))
     products = [
         abs(complex(np.prod(o.multipliers)) - 1.0)
-        for r in case_orbits() if r["thesis"] != "chaotic" for o in r["orbits"][:1]
+        for r in case_orbits() if r.thesis != "chaotic" for o in r.orbits[:1]
     ]  # fmt: skip
     one = OneDOF(M=11.0, K=570.0)
     gap = abs(periodic_orbit(one, 0.2).period - ground_period(one, 0.2) - flight_period(0.2))
@@ -265,42 +242,27 @@ def checks() -> dict:
             "damped": damped}  # fmt: skip
 
 
-@register(
-    "beyond_orbits",
-    title="Beyond the thesis, part 2: periodic orbits",
-    page="orbits",
-    label="tab-orbits",
-)
-def comparisons() -> list[Comparison]:
-    """Each thesis verdict against "the drop circles an elliptic period-1 orbit".
+def case_table():
+    """The periodic orbits of every case the thesis judges, with the book's verdict.
 
     Returns
     -------
-    list of Comparison
+    Table
+        Per case: the thesis's verdict, the orbits found (period: stability),
+        the one its drop circles, the exact-flow exponent and the book's verdict.
     """
-    items = []
-    for r in case_orbits():
-        beyond_key = f"beyond.K2_{r['K2']:g}.h_{r['h']}.verdict"
-        orbits = ", ".join(f"{o.touchdowns}:{o.stability}" for o in r["orbits"]) or "none"
-        agree = THESIS_WORDS[r["lyapunov"].label]
-        items.append(
-            Comparison(
-                key=f"orbits.K2_{r['K2']:g}.h_{r['h']}.verdict",
-                where=r["source"],
-                quantity=f"behaviour from the periodic orbits (K2 = {r['K2']:g} N/m, "
-                f"h = {r['h']} m)",
-                unit="",
-                thesis=r["thesis"],
-                book=r["verdict"],
-                tolerance=None,
-                tolerance_reason="repeated bouncing when the drop's touchdown section is a "
-                "closed curve around an elliptic period-1 orbit",
-                note=(
-                    f"orbits found (period:stability): {orbits}; Lyapunov "
-                    f"{r['lyapunov'].text()} ({agree}); 0-1 test K = {r['zero_one']:.2f}"
-                ),
-                evidence="derived",  # the same thesis verdict as Beyond's Lyapunov rows
-                derived_from=beyond_key,
-            ).explained("this book's shortfall" if agree == r["thesis"] else "thesis unclear")
-        )
-    return items
+    rows = []
+    for v in case_orbits():
+        found = ", ".join(f"{o.touchdowns}: {o.stability}" for o in v.orbits) or "none found"
+        circled = v.readings["orbit"].removeprefix("circles ")
+        mark = "✓" if v.agrees else f"✗ {v.cause()}"
+        rows.append([v.case(), v.thesis, found, circled, f"{v.exact.median:.3f} ({v.exact.label})",
+                     f"{v.words} {mark}"])  # fmt: skip
+    return Table(
+        ["case", "thesis", "orbits found (period: stability)", "the drop circles",
+         "exponent, exact flow [1/s]", "book's verdict"],
+        rows,
+        caption="The periodic orbits of every case the thesis judges, beside the exponent and "
+        "the book's one verdict",
+        name="tab-orbit-cases",
+    )  # fmt: skip

@@ -1,42 +1,44 @@
 """Tables of the Beyond-the-thesis page: the verdicts of every thesis case,
 the criterion scores with their confusion matrices, and the label flips
-between the exact flow and RK4."""
+between the exact flow and RK4; and the held-out check of the verdict rule's
+cut-offs."""
 
 from __future__ import annotations
 
-from ..comparisons import Table
+import numpy as np
+
+from ..comparisons import Inference, Table, register_inference
 from ..criteria import PREDICTIONS
-from ..lyapunov import LABELS
+from ..held_out import interval_fit
+from ..lyapunov import CHAOTIC_ABOVE, LABELS, REGULAR_BELOW
+from ..verdicts import case_verdicts
+from ..verdicts import verdict_table as shared_verdict_table
 
-__all__ = ["verdict_table", "score_table", "flip_table"]
+__all__ = ["verdict_table", "score_table", "flip_table", "cutoff_inference"]
 
 
-def verdict_table(rows) -> Table:
-    """Each thesis case with its exact-flow and RK4 exponents and verdicts.
+def verdict_table(verdicts=None, name="tab-beyond-cases") -> Table:
+    """Every thesis case with each indicator and the book's one verdict.
 
     Parameters
     ----------
-    rows : list of dict
-        :func:`bouncing.chapters.beyond.exponents`.
+    verdicts : list of CaseVerdict, optional
+        Default: :func:`bouncing.verdicts.case_verdicts`, every case the thesis judges.
+    name : str, optional
+        The table's label.
 
     Returns
     -------
     Table
     """
-    return Table(
-        ["case", "source", "thesis", "exact: median λ(T) (range) / λ(T/2) [1/s]", "exact",
-         "RK4: median λ(T) (range) [1/s]", "RK4"],
-        [[f"K2 = {r['K2']:g} N/m, h = {r['h']} m", r["source"], r["thesis"],
-          f"{_spread(r['exact_ensemble'])} / {r['exact_half']:.3f}", r["exact_verdict"],
-          _spread(r["rk4_ensemble"]), r["rk4_verdict"]] for r in rows],
-        caption="Every two-DOF case the thesis gives a verdict on, on the exact flow and with "
-        "RK4: the median over nine nearby drops, and their range",
-        name="tab-beyond-cases",
-    )  # fmt: skip
+    verdicts = case_verdicts() if verdicts is None else verdicts
+    caption = ("Every case the thesis judges: its verdict beside each indicator of this book "
+               "and the book's one verdict (the same on every page)")  # fmt: skip
+    return shared_verdict_table(verdicts, caption, name)
 
 
-def _spread(e) -> str:
-    return f"{e.median:.3f} ({e.low:.3f}-{e.high:.3f})"
+#: Units of the criteria's thresholds (the relationships are yes or no).
+_UNITS = {"sum of standard deviations": "m", "area": "m²/s"}
 
 
 def score_table(scores, reference: str) -> Table:
@@ -61,8 +63,10 @@ def score_table(scores, reference: str) -> Table:
     rows = []
     for r in scores:
         m = r["matrix"]
+        unit = _UNITS.get(r["criterion"], "")
         th = " / ".join("—" if s.threshold is None else f"{s.threshold:.3g}"
                         for s in r["per_sweep"].values())  # fmt: skip
+        th = th + f" {unit}" if unit and th.strip("— /") else th
         rows.append([r["criterion"]] + [f"{m[i, 0]} / {m[i, 1]}" for i in range(len(LABELS))]
                     + [f"{r['balanced_accuracy']:.3f}", th])  # fmt: skip
     return Table(
@@ -92,3 +96,57 @@ def flip_table(matrix) -> Table:
         caption="Verdicts over the sweeps of Figures 3.2-3.4: exact flow against RK4 at 1 ms",
         name="tab-beyond-flips",
     )
+
+
+@register_inference("beyond")
+def cutoff_inference() -> list[Inference]:
+    """The exponent cut-offs of the book's verdict rule, against the thesis's verdicts.
+
+    Returns
+    -------
+    list of Inference
+    """
+    cases = case_verdicts()
+    chaotic = np.array([v.thesis == "chaotic" for v in cases])
+    low = np.array([min(v.exact.median, v.exact.median_half) for v in cases])
+    keys = [f"beyond.K2_{v.K2:g}.h_{v.h}.verdict" for v in cases]
+    keys += [
+        f"figure_{v.source.split()[1].replace('.', '_')}.behaviour"
+        for v in cases
+        if v.source.startswith("Figure 2.")
+    ]  # the Chapter 2 cases' own records
+    items = []
+    # chaotic: both medians above the cut; "accepted" when -low <= -cut
+    fit = interval_fit(-low, chaotic, -CHAOTIC_ABOVE)
+    items.append(
+        (
+            "chaotic_above",
+            "above which (over T and T/2) a case is chaotic",
+            CHAOTIC_ABOVE,
+            (-fit.consistent_range[1], -fit.consistent_range[0]),
+            fit,
+        )
+    )
+    fit = interval_fit(np.array([v.exact.median for v in cases]), ~chaotic, REGULAR_BELOW)
+    items.append(("regular_below", "below which a case is regular", REGULAR_BELOW,
+                  fit.consistent_range, fit))  # fmt: skip
+    return [
+        Inference(
+            name=f"exponent_{name}",
+            question=f"The exponent (1/s, exact flow, ensemble median) {what}",
+            chosen=chosen,
+            in_sample=fit.in_sample,
+            held_out=fit.held_out,
+            chance=fit.chance,
+            n=fit.n,
+            consistent_range=rng,
+            detail=(
+                f"{fit.n} thesis verdicts ({int(chaotic.sum())} chaotic); the thesis judged by "
+                "eye, so a cut-off that fits all of them need not exist; held out: each verdict "
+                "left out of the fit in turn; the cut-offs' history is not recorded, so every "
+                "verdict counts as in sample"
+            ),
+            fitted_on=keys,
+        )
+        for name, what, chosen, rng, fit in items
+    ]

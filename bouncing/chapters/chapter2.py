@@ -3,13 +3,15 @@
 
 from __future__ import annotations
 
+import re
+
 from .. import thesis
-from ..comparisons import Comparison, register
+from ..comparisons import Comparison, ComparisonTable, register
 from ..events import mode_intervals
 from ..lyapunov import DURATION as LYAPUNOV_DURATION
-from ..lyapunov import THESIS_WORDS, case_ensembles
 from ..models import OneDOF, TwoDOF
 from ..solvers import simulate
+from ..verdicts import RULE, case_verdicts
 
 __all__ = [
     "PHASE_PLANE_DURATION",
@@ -20,6 +22,7 @@ __all__ = [
     "one_dof_regularity",
     "two_dof_verdicts",
     "comparisons",
+    "one_dof_table",
 ]
 
 #: Length of the phase-plane runs in s (the thesis's time axes span ~14 s).
@@ -94,11 +97,11 @@ def one_dof_regularity(traj) -> float:
     return max(spreads)
 
 
-def two_dof_verdicts(extra=((570, 0.2),)) -> list[dict]:
-    """Thesis verdict and measured Lyapunov verdict of each two-DOF case.
+def two_dof_verdicts(extra=((570, 0.2),)) -> list:
+    """The book's verdict on each two-DOF case of Chapter 2, with every indicator.
 
-    The verdict is the RK4 two-trajectory ensemble's (median of the drop and
-    8 nudged drops); the exact-flow ensemble is given beside it.
+    The verdicts are :func:`bouncing.verdicts.case_verdicts`', the same on
+    every page.
 
     Parameters
     ----------
@@ -108,60 +111,11 @@ def two_dof_verdicts(extra=((570, 0.2),)) -> list[dict]:
 
     Returns
     -------
-    list of dict
-        The thesis's case with ``exponent`` and ``exponent_half`` (ensemble
-        medians), ``ensemble`` and ``exact`` (the two
-        :class:`~bouncing.lyapunov.ensemble.Ensemble`), ``verdict`` and
-        ``book_behaviour`` (the verdict in the thesis's words).
+    list of CaseVerdict
+        Figures 2.6-2.11 in order, then ``extra``.
     """
-    cases = thesis.two_dof_cases() + [
-        {"figure": None, "h": h, "K2": k2, "behaviour": None} for k2, h in extra
-    ]
-    key = tuple((float(c["K2"]), float(c["h"])) for c in cases)
-    rows = []
-    rk4, exact = case_ensembles(key, "rk4"), case_ensembles(key, "exact")
-    for case, est, ex in zip(cases, rk4, exact, strict=True):
-        rows.append(
-            {
-                **case,
-                "exponent": est.median,
-                "exponent_half": est.median_half,
-                "ensemble": est,
-                "exact": ex,
-                "verdict": est.label,
-                "book_behaviour": THESIS_WORDS[est.label],
-            }
-        )
-    return rows
-
-
-def _measured(row) -> str:
-    e, x = row["ensemble"], row["exact"]
-    return (
-        f"RK4 two-trajectory {e.text()}, {e.agree} {row['verdict']}; exact flow {x.text()}, "
-        f"{x.agree} {x.label}"
-    )
-
-
-def _note(row, rows) -> dict:
-    """Note and cause: where the thesis and the measured verdict differ, what was
-    measured and what it hinges on."""
-    note = _measured(row)
-    if row["book_behaviour"] == row["behaviour"]:
-        return {"note": note}
-    if (
-        row["exact"].label != row["verdict"]
-        and THESIS_WORDS[row["exact"].label] == row["behaviour"]
-    ):
-        # the exact flow agrees with the thesis: RK4's 1 ms step decides the verdict
-        return {"note": note, "cause": "discretisation"}
-    if row["K2"] == 575:
-        alt = next(r for r in rows if r["K2"] == 570 and r["h"] == row["h"])
-        note += (
-            f"; at K2 = 570 N/m, the value of Chapters 3-4 for this drop, {_measured(alt)}; "
-            "the thesis judged its verdicts by eye from the phase planes"
-        )
-    return {"note": note, "cause": "thesis unclear"}
+    cases = [(c["K2"], c["h"]) for c in thesis.two_dof_cases()] + list(extra)
+    return list(case_verdicts(tuple((float(k2), float(h)) for k2, h in cases)))
 
 
 @register(
@@ -196,6 +150,7 @@ def comparisons() -> list[Comparison]:
                 tolerance=None,
                 tolerance_reason="label: repeated when the ground and flight intervals "
                 "of a 14 s run agree to 0.1 % of their length",
+                depends_on=tuple(sorted(set(re.findall(r"OCR-\d+", " ".join(case["ocr_notes"]))))),
                 note=(
                     f"parameters as corrected in the transcription; the caption prints "
                     f"'{case['printed_caption']}' ({'; '.join(case['ocr_notes'])})"
@@ -204,24 +159,34 @@ def comparisons() -> list[Comparison]:
                 ),
             )
         )
-    rows = two_dof_verdicts()
-    for row in rows:
-        if row["figure"] is None:
-            continue  # not a thesis case
-        fig = row["figure"].replace(".", "_")
+    for case, v in zip(thesis.two_dof_cases(), two_dof_verdicts(), strict=False):
+        fig = case["figure"].replace(".", "_")
         items.append(
             Comparison(
                 key=f"figure_{fig}.behaviour",
-                where=f"Figure {row['figure']}, Section 2.5",
-                quantity=f"two-DOF behaviour (K2 = {row['K2']} N/m, h = {row['h']} m)",
+                where=f"Figure {case['figure']}, Section 2.5",
+                quantity=f"two-DOF behaviour (K2 = {v.K2:g} N/m, h = {v.h:g} m)",
                 unit="",
-                thesis=row["behaviour"],
-                book=row["book_behaviour"],
+                thesis=v.thesis,
+                book=v.words,
                 tolerance=None,
-                tolerance_reason="label from the median finite-time Lyapunov exponent "
-                "over 1000 s of the drop and 8 drops nudged by 1e-9 to 1e-6 m (chaotic "
-                "above 0.05 1/s at T and T/2, regular below 0.025 1/s)",
-                **_note(row, rows),
+                tolerance_reason=RULE,
+                note=v.summary(),
+                cause=v.cause(),
             )
         )
     return items
+
+
+def one_dof_table():
+    """The one-DOF comparisons of Figures 2.2-2.4 (the two-DOF cases are compared in
+    the verdict table, with every indicator).
+
+    Returns
+    -------
+    NumberedTable
+    """
+    rows = [c for c in comparisons() if c.quantity.startswith("one-DOF")]
+    return ComparisonTable(rows).numbered(
+        "tab-ch2-verdicts", "Thesis Figures 2.2-2.4: the verdicts on the one-DOF cases"
+    )
