@@ -15,6 +15,8 @@ from .solvers import simulate
 from .trajectory import Trajectory
 
 __all__ = [
+    "bounce_summary",
+    "tradeoff",
     "count_bounces",
     "settling_time",
     "with_damping",
@@ -248,3 +250,77 @@ def step_error(dts, K2=1860.0, C2=25.0, h=0.5, duration=3.0, reference=1e-6) -> 
                 errs.append(float(np.max(np.abs(run.x - ref.x))))
             out[(law, sel)] = np.array(errs)
     return out
+
+
+def bounce_summary(system, h, duration=30.0, visible_hop=1e-3) -> dict:
+    """Bounces and time to rest of one damped drop.
+
+    Parameters
+    ----------
+    system : TwoDOF
+        The damped system.
+    h : float
+        Dropping height in m.
+    duration : float, optional
+        Length of the run in s.
+    visible_hop : float, optional
+        Foot clearance (m) a lift-off needs to count as ``visible``.
+
+    Returns
+    -------
+    dict
+        ``bounces`` (every lift-off), ``visible`` (those whose foot clears
+        ``visible_hop``), ``clearances`` (m), ``settling`` (s; energy within 1 % of
+        equilibrium, NaN when not reached) and the ``trajectory``.
+    """
+    traj = simulate(system, h, duration)
+    x2 = traj.x[:, 1]
+    c = traj.contact
+    lift = np.flatnonzero(c[:-1] & ~c[1:]) + 1
+    land = np.flatnonzero(~c[:-1] & c[1:]) + 1
+    heights = []
+    for start in lift:
+        after = land[land > start]
+        stop = after[0] if after.size else traj.n
+        heights.append(float(x2[start:stop].max()))
+    heights = np.array(heights)
+    return {
+        "bounces": count_bounces(traj),
+        "visible": int(np.count_nonzero(heights >= visible_hop)),
+        "clearances": heights,
+        "settling": settling_time(traj),
+        "trajectory": traj,
+    }
+
+
+def tradeoff(C2_values, K2=1860.0, h=0.5, law="linear", duration=30.0) -> dict:
+    """Bounce count and settling time against foot damping.
+
+    Parameters
+    ----------
+    C2_values : sequence of float
+        Foot damping values in N s/m.
+    K2, h : float, optional
+        Foot stiffness (N/m) and dropping height (m).
+    law : {"linear", "no-tension"}, optional
+        The contact law.
+    duration : float, optional
+        Length of each run in s.
+
+    Returns
+    -------
+    dict
+        Arrays ``C2``, ``bounces``, ``visible`` and ``settling``.
+    """
+    bounces, visible, settle = [], [], []
+    for c in C2_values:
+        s = bounce_summary(TwoDOF(K2=K2, C2=float(c), contact_law=law), h, duration)
+        bounces.append(s["bounces"])
+        visible.append(s["visible"])
+        settle.append(s["settling"])
+    return {
+        "C2": np.asarray(C2_values, dtype=float),
+        "bounces": np.array(bounces),
+        "visible": np.array(visible),
+        "settling": np.array(settle),
+    }

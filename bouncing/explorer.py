@@ -6,6 +6,7 @@ its largest Lyapunov exponent. :func:`update` is what the sliders call.
 
 from __future__ import annotations
 
+import io
 from dataclasses import dataclass
 
 import matplotlib.pyplot as plt
@@ -116,6 +117,7 @@ def controls():
         The sliders and the figure they redraw.
     """
     import ipywidgets as widgets  # only a live notebook needs it
+    from IPython.display import Image
 
     out = widgets.Output()
     fig = plt.figure(figsize=(6.8, 5.2))
@@ -123,9 +125,13 @@ def controls():
 
     def redraw(K2, h, C2, method):
         view = update(K2, h, C2, method, figure=fig)
+        png = io.BytesIO()
+        view.figure.savefig(png, format="png")
         with out:
             out.clear_output(wait=True)
-            display(view.figure)  # noqa: F821  (IPython's display in a notebook)
+            # a PNG, not the figure: the figure's own display hangs in an Output
+            # widget once the notebook's figures are set to retina
+            display(Image(png.getvalue()))  # noqa: F821  (IPython's display in a notebook)
 
     start = example()
     sliders = widgets.interactive(

@@ -54,14 +54,10 @@ class PeakCheck(NamedTuple):
         str
         """
         moved = [name for name, ok in self.found.items() if ok]
-        stays = (
-            "matched with " + ", ".join(moved) if moved
-            else "not matched under " + ", ".join(self.found)
-        )  # fmt: skip
+        # short and specific: the re-checks are named once in the page's prose
         return (
-            f"nearest local maximum {self.frequency:.4f} Hz ranks {self.rank} "
-            f"(the thesis lists {self.n_listed}) at {self.relative:.0%} of the dominant "
-            f"peak; {stays}"
+            f"nearest local maximum {self.frequency:.4f} Hz, rank {self.rank} "
+            f"({self.relative:.0%} of the dominant peak); found by: {', '.join(moved) or 'none'}"
         )
 
 

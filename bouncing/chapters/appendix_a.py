@@ -2,8 +2,9 @@
 
 The thesis shows the body phase plane at a coarse step (0.02 s in the text,
 0.05 s in the caption of Figure A.1) and at 1 ms (Figure A.2), and states that
-responses at 1 ms and 10 us are identical. Here the runs are compared on a
-common 1 ms grid with a 1 us reference."""
+responses at 1 ms and 10 µs are identical. Here the runs are compared on a
+common 1 ms grid with a 1 µs reference, with the mode rule of the book's FFT
+setting and, beside it, the other rule."""
 
 from __future__ import annotations
 
@@ -13,12 +14,13 @@ from functools import cache
 import numpy as np
 
 from .. import thesis
-from ..comparisons import Comparison, register
+from ..comparisons import Comparison, Table, register
 from ..damping import count_bounces
+from ..dominant import best_setting
 from ..events import mode_intervals
 from ..measures import phase_plane_measures
 from ..models import TwoDOF
-from ..solvers import simulate
+from ..solvers import MODE_SELECTIONS, simulate
 from ..spectrum import amplitude_spectrum, peaks, separate
 
 __all__ = [
@@ -28,7 +30,10 @@ __all__ = [
     "COARSE_STEPS",
     "STUDY_STEPS",
     "REFERENCE_STEP",
+    "book_rule",
     "runs",
+    "parting",
+    "rule_table",
     "separation_times",
     "statistics",
     "comparisons",
@@ -50,9 +55,25 @@ REFERENCE_STEP = 1e-6
 GRID = 1e-3  # s, the common sampling grid
 
 
+def book_rule() -> str:
+    """The mode rule of the book's FFT setting (Chapter 3), used here too.
+
+    Returns
+    -------
+    str
+        One of :data:`bouncing.solvers.MODE_SELECTIONS`.
+    """
+    return best_setting().mode_selection
+
+
 @cache
-def runs():
+def runs(mode_selection: str | None = None):
     """Trajectories at every step of the study.
+
+    Parameters
+    ----------
+    mode_selection : {"stage", "step"}, optional
+        How RK4 picks the mode (default :func:`book_rule`).
 
     Returns
     -------
@@ -60,11 +81,13 @@ def runs():
         Time step (s) to :class:`~bouncing.trajectory.Trajectory`; the fine runs are
         sampled on the common 1 ms grid.
     """
+    rule = book_rule() if mode_selection is None else mode_selection
     out = {}
     for dt in COARSE_STEPS:
-        out[dt] = simulate(SYSTEM, H, DURATION, dt=dt)
+        out[dt] = simulate(SYSTEM, H, DURATION, dt=dt, mode_selection=rule)
     for dt in (*STUDY_STEPS, REFERENCE_STEP):
-        out[dt] = simulate(SYSTEM, H, DURATION, dt=dt, save_every=int(round(GRID / dt)))
+        out[dt] = simulate(SYSTEM, H, DURATION, dt=dt, save_every=int(round(GRID / dt)),
+                           mode_selection=rule)  # fmt: skip
     return out
 
 
@@ -84,24 +107,27 @@ def separation(a, b) -> np.ndarray:
     return np.max(np.abs(a.x - b.x), axis=1)
 
 
-def separation_times(thresholds=(1e-6, 1e-3)) -> list[dict]:
+def separation_times(thresholds=(1e-6, 1e-3), mode_selection=None) -> list[dict]:
     """How long pairs of runs stay within each threshold of each other.
 
     Parameters
     ----------
     thresholds : sequence of float, optional
         Displacement differences in m.
+    mode_selection : {"stage", "step"}, optional
+        The runs' mode rule (default :func:`book_rule`).
 
     Returns
     -------
     list of dict
-        Per pair of time steps, the first time (s) each threshold is exceeded.
+        Per pair of time steps, the first time (s) each threshold is exceeded
+        (infinite when never within the run).
     """
-    r = runs()
+    r = runs(mode_selection)
     pairs = [
-        ("1 ms vs 10 us", r[1e-3], r[1e-5]),
-        ("1 ms vs 1 us", r[1e-3], r[REFERENCE_STEP]),
-        ("10 us vs 1 us", r[1e-5], r[REFERENCE_STEP]),
+        ("1 ms vs 10 µs", r[1e-3], r[1e-5]),
+        ("1 ms vs 1 µs", r[1e-3], r[REFERENCE_STEP]),
+        ("10 µs vs 1 µs", r[1e-5], r[REFERENCE_STEP]),
     ]
     rows = []
     for name, a, b in pairs:
@@ -120,8 +146,13 @@ def _dominant(traj, mode):
     return float(freqs[peaks(amp, 1, include_dc=False)[0]])
 
 
-def statistics() -> list[dict]:
+def statistics(mode_selection=None) -> list[dict]:
     """The chapter's measures for each time step.
+
+    Parameters
+    ----------
+    mode_selection : {"stage", "step"}, optional
+        The runs' mode rule (default :func:`book_rule`).
 
     Returns
     -------
@@ -131,7 +162,7 @@ def statistics() -> list[dict]:
         sampling, 1024-point FFT, mean removed).
     """
     rows = []
-    for dt, full in runs().items():
+    for dt, full in runs(mode_selection).items():
         keep = full.t <= STATISTICS_DURATION + 1e-9
         traj = dataclasses.replace(
             full, t=full.t[keep], x=full.x[keep], v=full.v[keep], contact=full.contact[keep]
@@ -153,6 +184,32 @@ def statistics() -> list[dict]:
     return rows
 
 
+def parting(mode_selection=None) -> dict:
+    """When the 1 ms and 10 µs runs part by 1 mm, and whether they stay together over
+    the thesis's 14 s and over the whole run.
+
+    Parameters
+    ----------
+    mode_selection : {"stage", "step"}, optional
+        The runs' mode rule (default :func:`book_rule`).
+
+    Returns
+    -------
+    dict
+        ``rule``, ``t6`` and ``t3`` (s within 1 µm and 1 mm), ``short`` and
+        ``long`` ("identical" or "part after ... s" over 14 s and DURATION).
+    """
+    rule = book_rule() if mode_selection is None else mode_selection
+    row = separation_times(mode_selection=rule)[0]
+    t6, t3 = row[1e-6], row[1e-3]
+
+    def verdict(window):
+        return "identical" if t3 > window else f"part after {t3:.1f} s"
+
+    return {"rule": rule, "t6": t6, "t3": t3, "short": verdict(STATISTICS_DURATION),
+            "long": verdict(DURATION)}  # fmt: skip
+
+
 @register(
     "appendix_a",
     title="Appendix A: time step",
@@ -160,32 +217,60 @@ def statistics() -> list[dict]:
     label="tab-a",
 )
 def comparisons() -> list[Comparison]:
-    """The thesis's claim that 1 ms and 10 us give identical responses.
+    """The thesis's claim that 1 ms and 10 µs give identical responses, over its 14 s,
+    with the book's mode rule and (as the alternative) the other.
 
     Returns
     -------
     list of Comparison
     """
-    row = separation_times()[0]
-    t6, t3 = row[1e-6], row[1e-3]
-    book = "identical" if np.isinf(t3) else f"part after {t3:.1f} s"
-    stats = {r["dt"]: r for r in statistics()}
-    rel = abs(stats[1e-3]["sum_std"] / stats[1e-5]["sum_std"] - 1.0)
-    return [
-        Comparison(
-            key="appendix_a.dt_1ms_vs_10us.response",
-            where="Appendix A",
-            quantity=f"RK4 responses at 1 ms and 10 us (K2 = {SYSTEM.K2:g} N/m, h = {H} m, "
-            f"{DURATION:g} s)",
-            unit="",
-            thesis="identical",
-            book=book,
-            tolerance=None,
-            tolerance_reason=f"identical: displacements within 1 mm over the whole {DURATION:g} s",
-            note=(
-                f"the runs stay within 1e-6 m for {t6:.2f} s and within 1e-3 m for {t3:.2f} s; "
-                f"over the first {STATISTICS_DURATION:g} s their sums of standard deviations "
-                f"differ by {100 * rel:.1f} %"
-            ),
-        ).explained("chaos sensitivity")  # the drop is chaotic: trajectories part, statistics agree
-    ]
+    items = []
+    for rule in (book_rule(), *(r for r in MODE_SELECTIONS if r != book_rule())):
+        p = parting(rule)
+        stats = {r["dt"]: r for r in statistics(rule)}
+        rel = abs(stats[1e-3]["sum_std"] / stats[1e-5]["sum_std"] - 1.0)
+        alt = rule != book_rule()
+        items.append(
+            Comparison(
+                key="appendix_a.dt_1ms_vs_10us.response" + (f".{rule}" if alt else ""),
+                where="Appendix A",
+                quantity=f"RK4 responses at 1 ms and 10 µs, mode per {rule} (K2 = {SYSTEM.K2:g} "
+                f"N/m, h = {H} m, {STATISTICS_DURATION:g} s)",
+                unit="",
+                thesis="identical",
+                book=p["short"],
+                tolerance=None,
+                tolerance_reason=f"identical: displacements within 1 mm over the thesis's "
+                f"{STATISTICS_DURATION:g} s",
+                note=(
+                    f"within 1 µm for {p['t6']:.2f} s and within 1 mm for {p['t3']:.2f} s; "
+                    f"over {DURATION:g} s: {p['long']}; over the first {STATISTICS_DURATION:g} s "
+                    f"their sums of standard deviations differ by {100 * rel:.1f} %"
+                ),
+                depends_on=("fft_setting",),
+                **({"evidence": "alternative",
+                    "derived_from": "appendix_a.dt_1ms_vs_10us.response"} if alt else {}),
+            ).explained("chaos sensitivity")  # chaotic: trajectories part, statistics agree
+        )  # fmt: skip
+    return items
+
+
+def rule_table() -> Table:
+    """When 1 ms and 10 µs part, under each mode rule, over 14 s and over the whole run.
+
+    Returns
+    -------
+    Table
+    """
+    rows = []
+    for rule in MODE_SELECTIONS:
+        p = parting(rule)
+        name = f"mode per {rule}" + (" (the FFT setting's)" if rule == book_rule() else "")
+        rows.append([name, f"{p['t6']:.2f}", f"{p['t3']:.2f}", p["short"], p["long"]])
+    return Table(
+        ["RK4 mode rule", "within 1 µm for [s]", "within 1 mm for [s]",
+         f"over {STATISTICS_DURATION:g} s", f"over {DURATION:g} s"],
+        rows,
+        caption="The 1 ms and 10 µs runs under both mode rules",
+        name="tab-a-rules",
+    )  # fmt: skip

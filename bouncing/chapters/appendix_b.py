@@ -103,20 +103,44 @@ def _note(row, mode, what) -> str:
                 f"{row['closed_flight']:.4f} s for the flight mode"
             )
         return "follows from the assumed ground period (see the period row)"
+    period, closed = row[f"{mode}_period"], row[f"closed_{mode}"]
     if not row[f"{mode}_consistent"] and what == "frequency":
         return (
-            f"the thesis prints {row[f'{mode}_f']} Hz for a {row[f'{mode}_period']} s period, "
-            f"but 1/{row[f'{mode}_period']} s = {1.0 / row[f'{mode}_period']:.4f} Hz: an "
+            f"the thesis prints {row[f'{mode}_f']} Hz for a {period} s period, "
+            f"but 1/{period} s = {1.0 / period:.4f} Hz: an "
             "inconsistency within the thesis (TH-01), not a failure of the simulation"
         )
+    sim = row[f"sim_{mode}"]
+    if what == "period" and round(sim, 3) != period:
+        return (
+            f"Eq. B.{2 if mode == 'ground' else 3} gives {closed:.4f} s and the simulation "
+            f"{sim:.4f} s; the thesis's {period} s lies {1e3 * (closed - period):.1f} ms below "
+            "the closed form: read off a period diagram sampled every 1 ms (TH-08)"
+        )
+    if what == "frequency" and round(1.0 / sim, 4) != row[f"{mode}_f"]:
+        return (
+            f"1 / {sim:.4f} s (this book's period) = {1.0 / sim:.4f} Hz; the thesis's "
+            f"{row[f'{mode}_f']} Hz is 1 / its own {period} s period"
+        )
     return ""
+
+
+def _repeat(first: dict, mode: str, row: dict, key: str) -> dict:
+    """The flight period depends on the height alone (Eq. B.3): a second table at
+    the same height repeats the first one's number, and is derived from it."""
+    if mode != "flight":
+        return {}
+    if row["h"] in first:
+        return {"evidence": "derived", "derived_from": first[row["h"]]}
+    first[row["h"]] = key
+    return {}
 
 
 @register(
     "appendix_b",
     title="Appendix B: periods",
     page="appendix_b",
-    label="tab-b-periods",
+    label="tab-b-closed",
 )
 def comparisons() -> list[Comparison]:
     """Period-diagram periods and frequencies against the simulated periods.
@@ -126,7 +150,7 @@ def comparisons() -> list[Comparison]:
     list of Comparison
     """
     dt = DT
-    items = []
+    items, flights = [], {}
     for row in _period_table():
         tab = row["table"].replace(".", "_")
         case = f"M = {row['M']} kg, K = {row['K']} N/m, h = {row['h']} m"
@@ -143,6 +167,8 @@ def comparisons() -> list[Comparison]:
                     tolerance=dt,
                     tolerance_reason="the thesis read periods off diagrams sampled every 1 ms",
                     note=_note(row, mode, "period"),
+                    depends_on=("g",),
+                    **_repeat(flights, mode, row, f"table_{tab}.{mode}.period"),
                 ).explained("thesis inconsistent")  # its note prints Eqs. B.2 and B.3
             )
             freq = 1.0 / period
@@ -159,6 +185,7 @@ def comparisons() -> list[Comparison]:
                     note=_note(row, mode, "frequency"),
                     evidence="derived",  # 1 / period
                     derived_from=f"table_{tab}.{mode}.period",
+                    depends_on=("g",),
                 ).explained("thesis inconsistent")  # its note prints 1 / period
             )
     return items

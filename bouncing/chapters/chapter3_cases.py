@@ -6,20 +6,12 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 
-from ..comparisons import Table
-from ..comparisons.format import math_text
-from ..dominant import (
-    BIN_TOLERANCE,
-    SYMBOL,
-    best_setting,
-    book_frequencies,
-    run_for,
-    table_spectra,
-    within,
-)
+from ..comparisons import collect
+from ..comparisons.thesis_tables import ThesisTable
+from ..dominant import SYMBOL, best_setting, run_for, table_spectra
 from ..plotting import period_diagram_figure, spectra_figure, waveform_figure
 
-__all__ = ["case_title", "case_figures", "case_tab"]
+__all__ = ["case_title", "case_figures", "frequency_tables", "period_table", "case_tab"]
 
 #: Per figure kind, the function that draws it and the one that computes its data.
 _DRAWN = {
@@ -113,18 +105,80 @@ def case_figures(case: dict) -> dict:
     return out
 
 
-def _frequency_table(case: dict) -> Table:
-    rows = []
+_MODE_COLUMN = {"flight": "flight mode [Hz]", "ground": "ground mode [Hz]",
+                "total": "without separation [Hz]"}  # fmt: skip
+
+
+def _system(table) -> str:
+    if table["system"] == "2dof":
+        return "two-DOF system"
+    return "one-DOF system (M = 11 kg, K = K2)"
+
+
+def frequency_tables(case: dict) -> list:
+    """The case's dominant-frequency tables, each in the thesis's layout.
+
+    Parameters
+    ----------
+    case : dict
+        One of :func:`bouncing.dominant.cases`.
+
+    Returns
+    -------
+    list of ThesisTable
+        One per thesis table of the case: the index i, per mode the thesis's
+        frequency (its most dominant starred), this book's and the status.
+    """
+    records = {c.key: c for c in collect("chapter3_spectra")}
+    out = []
     for table in (case["two_dof"], case["total"], case["separated"]):
-        ours = book_frequencies(table)
-        for mode, data in table["modes"].items():
-            sym = SYMBOL[(table["system"], mode)]
-            for row, mine in zip(data["rows"], ours[mode]["nearest"], strict=True):
-                star = " (most dominant)" if row.get("most_dominant") else ""
-                ok = "✓" if within(mine, row["f_hz"], BIN_TOLERANCE) else "✗"
-                rows.append([f"Table {table['table']}", math_text(f"{sym}{row['i']}") + star,
-                             f"{row['f_hz']:.4f}", f"{mine:.4f}", ok])  # fmt: skip
-    return Table(["table", "symbol", "thesis [Hz]", "this book [Hz]", ""], rows)
+        tab = table["table"].replace(".", "_")
+        modes = list(table["modes"])
+        n = max(len(d["rows"]) for d in table["modes"].values())
+        rows, starred = [], set()
+        for i in range(1, n + 1):
+            cells = {}
+            for mode, data in table["modes"].items():
+                sym = SYMBOL[(table["system"], mode)]
+                row = next((r for r in data["rows"] if r["i"] == i), None)
+                key = f"table_{tab}.{mode}.{sym}{i}"
+                cells[_MODE_COLUMN[mode]] = records[key] if row else None
+                if row and row.get("most_dominant"):
+                    starred.add(key)
+            rows.append(([str(i)], cells))
+        what = " and ".join(m for m in modes) + (" modes" if len(modes) > 1 else "")
+        if modes == ["total"]:
+            what = "total data, without separation"
+        caption = (f"dominant frequencies, {_system(table)}, {what}, K2 = {table['K2']:g} N/m, "
+                   f"h = {table['h']} m (* the most dominant)")  # fmt: skip
+        out.append(ThesisTable(table["table"], caption, ["i"],
+                               [_MODE_COLUMN[m] for m in modes], rows, starred))  # fmt: skip
+    return out
+
+
+def period_table(case: dict) -> ThesisTable:
+    """The case's one-DOF period-diagram table, in the thesis's layout.
+
+    Parameters
+    ----------
+    case : dict
+        One of :func:`bouncing.dominant.cases`.
+
+    Returns
+    -------
+    ThesisTable
+        Per mode the period (s) and the frequency (Hz) beside this book's
+        (compared in Appendix B).
+    """
+    records = {c.key: c for c in collect("appendix_b")}
+    p = case["period"]
+    tab = p["table"].replace(".", "_")
+    rows = [([mode], {"period [s]": records[f"table_{tab}.{mode}.period"],
+                      "frequency [Hz]": records[f"table_{tab}.{mode}.frequency"]})
+            for mode in ("ground", "flight")]  # fmt: skip
+    caption = (f"frequencies from the period diagram, one-DOF system (M = 11 kg, K = K2), "
+               f"K2 = {case['K2']:g} N/m, h = {case['h']} m")  # fmt: skip
+    return ThesisTable(p["table"], caption, ["mode"], ["period [s]", "frequency [Hz]"], rows)
 
 
 def case_tab(case: dict, figures: dict) -> str:
@@ -141,14 +195,14 @@ def case_tab(case: dict, figures: dict) -> str:
     Returns
     -------
     str
-        The six figures (``{glue:figure}``) and the frequency table, collapsed.
+        The six figures (``{glue:figure}``), then the case's thesis tables, open:
+        its three dominant-frequency tables and its period-diagram table.
     """
     parts = []
     for number, (_, caption) in figures.items():
         key = "fig-" + number.replace(".", "-")
         parts.append(f"```{{glue:figure}} {key}\n:name: {key}\n\n{caption}\n```")
-    tables = ", ".join(t["table"] for t in (case["two_dof"], case["total"], case["separated"]))
-    table = _frequency_table(case)
-    table.collapse = f"Thesis Tables {tables}: every listed frequency beside this book's"
-    parts.append(table.markdown())
+    for table in [*frequency_tables(case), period_table(case)]:
+        parts.append(table.markdown())
+        parts.append(f"Table {table.number}: {table.summary()}.")
     return "\n\n".join(parts)

@@ -5,10 +5,12 @@ from __future__ import annotations
 
 from .. import thesis
 from ..comparisons import Comparison, register
+from ..comparisons.format import math_text
+from ..comparisons.thesis_tables import ThesisTable
 from ..modal import natural_frequencies
 from ..models import TwoDOF
 
-__all__ = ["natural_frequency_table", "comparisons", "TOLERANCE_HZ", "PIVOT"]
+__all__ = ["natural_frequency_table", "natural_tables", "comparisons", "TOLERANCE_HZ"]
 
 _SYMBOLS = {"a1": "omega_a1", "a2": "omega_a2", "b": "omega_b", "c": "omega_c"}
 _NAMES = {
@@ -36,7 +38,7 @@ def natural_frequency_table() -> list[dict]:
     return out
 
 
-@register("chapter3", title="Chapter 3: natural frequencies", page="chapter3", label="tab-natural")
+@register("chapter3", title="Chapter 3: natural frequencies", page="chapter3", label="table-3-1")
 def comparisons() -> list[Comparison]:
     """Natural frequencies of systems a, b, c for the six chaotic cases.
 
@@ -44,12 +46,18 @@ def comparisons() -> list[Comparison]:
     -------
     list of Comparison
     """
-    items = []
+    items, first = [], {}
     for row in natural_frequency_table():
         for name, symbol in _SYMBOLS.items():
+            key = f"table_{row['table'].replace('.', '_')}.K2_{row['K2']}.{symbol}"
+            # system b (the body on the leg spring) does not depend on K2, and the
+            # others repeat where two tables share a K2: the same number is counted once
+            same = (symbol, None if name == "b" else row["K2"])
+            derived = {"evidence": "derived", "derived_from": first[same]} if same in first else {}
+            first.setdefault(same, key)
             items.append(
                 Comparison(
-                    key=f"table_{row['table'].replace('.', '_')}.K2_{row['K2']}.{symbol}",
+                    key=key,
                     where=f"Table {row['table']}",
                     quantity=f"{_NAMES[name]} (K2 = {row['K2']} N/m, h = {row['h']} m)",
                     unit="Hz",
@@ -58,19 +66,36 @@ def comparisons() -> list[Comparison]:
                     tolerance=TOLERANCE_HZ,
                     decimals=4,
                     tolerance_reason="printed to 4 decimals: half a unit of the last digit",
+                    **derived,
                 )
             )
     return items
 
 
-def _pivot_row(c) -> str:
-    case = c.quantity[c.quantity.index("(") + 1 : c.quantity.rindex(")")]
-    return f"{c.where}, {case}"
+_COLUMNS = {"a1": "ω_a1 [Hz]", "a2": "ω_a2 [Hz]", "b": "ω_b [Hz]", "c": "ω_c [Hz]"}
 
 
-def _pivot_column(c) -> str:
-    return c.key.rsplit(".", 1)[1]
+def natural_tables() -> list:
+    """Tables 3.1, 3.10 and 3.19 in the thesis's layout, this book's values beside.
 
-
-#: Grid of the natural-frequency comparisons, one row per case, one column per frequency.
-PIVOT = (_pivot_row, _pivot_column)
+    Returns
+    -------
+    list of ThesisTable
+        One per table: a row per K2, a column per natural frequency.
+    """
+    records = {c.key: c for c in comparisons()}
+    out = {}
+    for row in thesis.natural_frequency_rows():
+        tab = row["table"]
+        cells = {
+            math_text(_COLUMNS[n].replace("ω", "omega")): records[
+                f"table_{tab.replace('.', '_')}.K2_{row['K2']}.{sym}"
+            ]
+            for n, sym in _SYMBOLS.items()
+        }
+        out.setdefault(tab, (row["h"], []))[1].append(([f"{row['K2']}"], cells))
+    return [
+        ThesisTable(tab, f"natural frequencies of systems a, b and c, h = {h} m", ["K2 [N/m]"],
+                    list(rows[0][1]), rows)
+        for tab, (h, rows) in out.items()
+    ]  # fmt: skip

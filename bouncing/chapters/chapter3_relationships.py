@@ -4,12 +4,16 @@ thesis states for each case, and its two verification cases, as comparisons."""
 from __future__ import annotations
 
 import re
+from functools import cache
 
-from .. import thesis
+import numpy as np
+
+from .. import analytic, thesis
 from ..comparisons import Comparison, Inference, register, register_inference
 from ..comparisons.format import as_printed
 from ..dominant import SYMBOL, dominant_tables
 from ..held_out import interval_fit
+from ..models import G
 from ..relationships import (
     APPROX_BINS,
     CASE_KEYS,
@@ -120,6 +124,7 @@ def relationship_comparisons() -> list[Comparison]:
                 book=round(sc[name], 6),
                 tolerance=5e-5,
                 tolerance_reason="printed to 4 decimals: half a unit of the last digit",
+                depends_on=("g",),
             )
         )  # fmt: skip
     for (K2, h), key in CASE_KEYS.items():
@@ -160,6 +165,7 @@ def relationship_comparisons() -> list[Comparison]:
                     f"{row['thesis_lhs']:.4f} vs {row['thesis_rhs']:.4f} Hz"
                     + ("" if row["thesis_holds"] else " (outside the band even with its numbers)")
                 ),
+                depends_on=(f"section_3_6_band_{'approx' if row['op'] == '~=' else 'equal'}",),
                 **_derived_from(row["expr"], _symbol_keys(row["K2"], row["h"])),
             )
         )
@@ -206,9 +212,18 @@ def relationship_comparisons() -> list[Comparison]:
                 note=_verification_note(row),
                 evidence="derived",  # from the three frequencies above
                 derived_from=f"{prefix}.Omega_dg",
-            ).explained("thesis unclear")  # it states no band for '~='
+                depends_on=("section_3_6_band_approx",),
+            ).explained(_band_cause())
         )
     return items
+
+
+def _band_cause() -> str:
+    """Why a verification verdict differs: the thesis states no band for '~=', but
+    when its own numbers fit every band of a range that excludes the book's, the
+    difference is the book's choice of band."""
+    lo, hi = interval_fit(*_band_verdicts("~=", "thesis"), APPROX_BINS).consistent_range
+    return "thesis unclear" if lo <= APPROX_BINS < hi else "this book's choice"
 
 
 def _band_verdicts(op: str, numbers: str) -> tuple:
@@ -234,6 +249,16 @@ def _band_verdicts(op: str, numbers: str) -> tuple:
     return gaps, verdicts
 
 
+def _band_keys(op: str) -> list:
+    """Keys of the verdicts the band was chosen on."""
+    keys = [f"section_3_6.K2_{row['K2']:g}.relationship_{row['k']}" for row in relationships()
+            if row["op"] == op]  # fmt: skip
+    if op == "~=":
+        keys += [f"section_3_6.verification.K2_{row['K2']:g}.relationship_1"
+                 for row in verification()]  # fmt: skip
+    return keys
+
+
 def _band_item(op: str, chosen: int) -> Inference:
     gaps, verdicts = _band_verdicts(op, "book")
     fit = interval_fit(gaps, verdicts, chosen)
@@ -250,8 +275,10 @@ def _band_item(op: str, chosen: int) -> Inference:
         detail=(
             f"{fit.n} thesis verdicts ({sum(verdicts)} 'holds'); gaps measured on this book's "
             f"frequencies; on the thesis's own numbers the consistent bands are "
-            f"[{lo:.2f}, {hi:.2f}) bins"
+            + (f"{lo:.2f} to {hi:.2f} bins" if np.isfinite(hi) else f"{lo:.2f} bins and wider")
+            + ("; it scores no better than chance" if fit.in_sample <= fit.chance else "")
         ),
+        fitted_on=_band_keys(op),
     )
 
 
@@ -264,3 +291,77 @@ def band_inference() -> list[Inference]:
     list of Inference
     """
     return [_band_item("~=", APPROX_BINS), _band_item("=", EQUAL_BINS)]
+
+
+#: Values of g a reader might assume, for the chance level of the choice g = 9.81.
+G_CANDIDATES = (9.8, 9.80665, 9.81)
+
+
+@cache
+def _g_inputs() -> tuple:
+    """The printed g-sensitive closed-form numbers: (key, printed, decimals, kind, h)."""
+    values = thesis.values()["section_3_6_summary"]["cases"]["K2_570_h_0.2"]["values"]
+    out = [
+        ("section_3_6.K2_570.delta_st", values["delta_st_m"], 4, "delta", 0.2),
+        ("section_3_6.K2_570.t_st", values["t_st_s"], 4, "travel", 0.2),
+    ]
+    for row in thesis.period_diagram_rows():
+        key = f"table_{row['table'].replace('.', '_')}.flight.period"
+        out.append((key, row["flight_period"], 3, "flight", row["h"]))
+    return tuple(out)  # fmt: skip
+
+
+def _g_values(g: float) -> list:
+    """(key, printed, computed with ``g``, decimals) for every g-sensitive closed-form number."""
+    delta = analytic.static_displacement(11.0, 570.0, g)
+    computed = {"delta": lambda h: delta, "travel": lambda h: analytic.travel_time(delta, h, g),
+                "flight": lambda h: analytic.flight_period(h, g)}  # fmt: skip
+    return [(k, p, computed[kind](h), d) for k, p, d, kind, h in _g_inputs()]
+
+
+def _g_score(g: float, keys=None) -> float:
+    """Share of the printed values (of ``keys``) that ``g`` reproduces, rounded half up."""
+    values = [(p, v, d) for k, p, v, d in _g_values(g) if keys is None or k in keys]
+    hits = [float(as_printed(v, d)) == p for p, v, d in values]
+    return float(np.mean(hits))
+
+
+def _g_range(g_lo=9.78, g_hi=9.84, n=6001) -> tuple:
+    """The g (m/s^2) that give every printed value, on a fine grid."""
+    grid = np.linspace(g_lo, g_hi, n)
+    ok = [g for g in grid if _g_score(g) == 1.0]
+    return (float(min(ok)), float(max(ok))) if ok else (np.inf, -np.inf)
+
+
+@register_inference("chapter3_relationships")
+def gravity_inference() -> list[Inference]:
+    """g = 9.81 m/s^2, which the thesis does not state, against its printed numbers.
+
+    Returns
+    -------
+    list of Inference
+    """
+    fit_key = "section_3_6.K2_570.delta_st"
+    rest = [k for k, *_ in _g_values(G)[1:]]
+    lo, hi = _g_range()
+    chance = float(np.mean([_g_score(g) for g in G_CANDIDATES]))
+    return [
+        Inference(
+            name="g",
+            question="The gravitational acceleration, which the thesis does not state",
+            chosen=G,
+            in_sample=_g_score(G, {fit_key}),
+            held_out=_g_score(G, set(rest)),
+            chance=chance,
+            n=len(rest) + 1,
+            consistent_range=(lo, hi),
+            detail=(
+                f"fitted on the printed static displacement 0.1893 m (Eq. 3.4; g = 9.8 gives "
+                f"{analytic.static_displacement(11.0, 570.0, 9.8):.4f} m); held out: the "
+                f"travel time of Eq. 3.5 and the {len(rest) - 1} flight periods of Eq. B.3, as "
+                f"printed; chance: the mean score of g = "
+                + ", ".join(f"{g:g}" for g in G_CANDIDATES)
+            ),
+            fitted_on=(fit_key,),
+        )
+    ]

@@ -3,6 +3,9 @@ through the one analysis setting of :mod:`bouncing.dominant`."""
 
 from __future__ import annotations
 
+import numpy as np
+
+from .. import thesis
 from ..comparisons import Comparison, Inference, register, register_inference
 from ..dominant import (
     BIN_TOLERANCE,
@@ -29,23 +32,34 @@ def _listed(table, mode, row, mine) -> dict:
         notes.append(
             f"thesis value corrected from the printed {row['printed']} ({row['correction_id']})"
         )
+    if within(mine, row["f_hz"], BIN_TOLERANCE) and not within(mine, row["f_hz"], 0):
+        ours, theirs = round(mine / BIN_HZ), round(row["f_hz"] / BIN_HZ)
+        notes.append(
+            f"this book's nearest peak is bin {ours} ({mine:.4f} Hz), the thesis's bin "
+            f"{theirs}: one bin ({BIN_HZ:.4f} Hz) {'above' if ours > theirs else 'below'}"
+        )
     if not within(mine, row["f_hz"], BIN_TOLERANCE):
         check = peak_check(table, mode, row["f_hz"])
         notes.append(f"not among this book's {check.n_listed} strongest peaks; {check.text()}")
         if any(check.found.values()):
             cause = "chaos sensitivity"
         else:
-            # a local maximum of ours, ranked lower: the thesis states no rule for its list
-            notes.append("the thesis does not say how it chose the peaks it lists")
+            # a local maximum of ours, ranked lower: the thesis states no rule for its
+            # list (said once on the page, not on every row)
             cause = "thesis unclear"
     return {"note": "; ".join(notes), "cause": cause}
+
+
+def _correction(row) -> tuple:
+    """The transcription's correction a thesis value rests on, if any."""
+    return (row["correction_id"],) if row.get("corrected") else ()
 
 
 @register(
     "chapter3_spectra",
     title="Chapter 3: dominant frequencies",
     page="chapter3",
-    label="tab-ch3-spectra",
+    label="table-3-2",
 )
 def spectra_comparisons() -> list[Comparison]:
     """Every frequency of the dominant-frequency tables, and each starred one.
@@ -79,10 +93,13 @@ def spectra_comparisons() -> list[Comparison]:
                         tolerance_reason=reason,
                         thesis_printed=row["printed"] if row.get("corrected") else None,
                         **_listed(table, mode, row, mine),
+                        depends_on=("fft_setting",) + _correction(row),
                         # the 0 Hz term: the mean of the data, a peak of every spectrum
                         evidence="trivial" if row["f_hz"] == 0.0 else "independent",
                     )
                 )  # fmt: skip
+            star = next(f"table_{tab}.{mode}.{sym}{row['i']}" for row in data["rows"]
+                        if row.get("most_dominant"))  # fmt: skip
             items.append(
                 Comparison(
                     key=f"table_{tab}.{mode}.most_dominant",
@@ -94,6 +111,10 @@ def spectra_comparisons() -> list[Comparison]:
                     tolerance=tol,
                     decimals=4,
                     tolerance_reason=reason,
+                    # the starred row of the same table: the same thesis number
+                    evidence="derived",
+                    derived_from=star,
+                    depends_on=("fft_setting",),
                 )
             )
     return items
@@ -180,6 +201,13 @@ def setting_inference() -> list[Inference]:
     """
     folds = fft_setting_folds()
     n = folds.total
+    fitted_on = [
+        f"table_{t['table'].replace('.', '_')}.{mode}.{key}"
+        for t in dominant_tables()
+        for mode, data in t["modes"].items()
+        for key in [f"{SYMBOL[(t['system'], mode)]}{r['i']}" for r in data["rows"]
+                    if r["f_hz"] != 0.0] + ["most_dominant"]
+    ]  # fmt: skip
     return [
         Inference(
             name="fft_setting",
@@ -199,5 +227,52 @@ def setting_inference() -> list[Inference]:
                     else "folds chose: " + "; ".join(sorted(set(folds.chosen)))
                 )
             ),
+            fitted_on=fitted_on,
         )
     ]
+
+
+def _candidates(correction: dict) -> list:
+    """The FFT bins the transcription's reason leaves possible for a corrected value."""
+    k = correction["k"]
+    if correction["id"] == "FFT-02":  # "k=91, 92, 94 cannot be excluded"
+        return [91, 92, 93, 94]
+    return [k]
+
+
+@register_inference("chapter3_spectra")
+def correction_inference() -> list[Inference]:
+    """The transcription's corrections of misprinted frequencies, against this book's peaks.
+
+    Returns
+    -------
+    list of Inference
+    """
+    records = [c for c in spectra_comparisons() if c.thesis_printed]
+    items = []
+    for cid in sorted({d for c in records for d in c.depends_on if d.startswith("FFT-")}):
+        corr = thesis.correction(cid)
+        recs = [c for c in records if cid in c.depends_on]
+        ks = _candidates(corr)
+
+        def score(k, recs=recs):
+            return float(np.mean([round(c.book / BIN_HZ) == k for c in recs]))
+
+        items.append(Inference(
+            name=f"correction_{cid}",
+            question=f"Chapter 3: the printed {corr['printed']} Hz read as {corr['corrected_hz']} "
+            f"Hz ({cid})",
+            chosen=corr["corrected_hz"],
+            in_sample=score(corr["k"]),
+            held_out=None,
+            chance=float(np.mean([score(k) for k in ks])),
+            n=len(recs),
+            consistent_range=(ks[0] * BIN_HZ, ks[-1] * BIN_HZ),
+            detail=(
+                f"{corr['reason']}; scored in the same bin as this book's value, as printed; "
+                f"chance: the mean over the bins the digits leave possible "
+                f"({', '.join(str(k) for k in ks)})"
+            ),
+            fitted_on=[c.key for c in recs] if len(ks) > 1 else [],
+        ))  # fmt: skip
+    return items

@@ -9,10 +9,10 @@ from functools import cache
 import numpy as np
 
 from .. import thesis
-from ..comparisons import Comparison, register
-from ..damping import count_bounces, critical_damping, settling_time, step_error
+from ..comparisons import Comparison, ComparisonTable, Inference, register, register_inference
+from ..comparisons.thesis_tables import ThesisTable
+from ..damping import bounce_summary, critical_damping, step_error
 from ..models import CONTACT_LAWS, TwoDOF
-from ..solvers import simulate
 
 __all__ = [
     "DURATION",
@@ -23,8 +23,6 @@ __all__ = [
     "critical_example",
     "critical_checks",
     "sweep_cases",
-    "bounce_summary",
-    "tradeoff",
     "step_error",
     "comparisons",
 ]
@@ -141,128 +139,63 @@ def sweep_cases() -> list[dict]:
     ]
 
 
-def bounce_summary(system, h, duration=DURATION) -> dict:
-    """Bounces and time to rest of one damped drop.
-
-    Parameters
-    ----------
-    system : TwoDOF
-        The damped system.
-    h : float
-        Dropping height in m.
-    duration : float, optional
-        Length of the run in s.
-
-    Returns
-    -------
-    dict
-        ``bounces`` (every lift-off), ``visible`` (those whose foot clears
-        VISIBLE_HOP), ``clearances`` (m), ``settling`` (s; energy within 1 % of
-        equilibrium, NaN when not reached) and the ``trajectory``.
-    """
-    traj = simulate(system, h, duration)
-    x2 = traj.x[:, 1]
-    c = traj.contact
-    lift = np.flatnonzero(c[:-1] & ~c[1:]) + 1
-    land = np.flatnonzero(~c[:-1] & c[1:]) + 1
-    heights = []
-    for start in lift:
-        after = land[land > start]
-        stop = after[0] if after.size else traj.n
-        heights.append(float(x2[start:stop].max()))
-    heights = np.array(heights)
-    return {
-        "bounces": count_bounces(traj),
-        "visible": int(np.count_nonzero(heights >= VISIBLE_HOP)),
-        "clearances": heights,
-        "settling": settling_time(traj),
-        "trajectory": traj,
-    }
-
-
-def tradeoff(C2_values, K2=1860.0, h=0.5, law="linear", duration=DURATION) -> dict:
-    """Bounce count and settling time against foot damping.
-
-    Parameters
-    ----------
-    C2_values : sequence of float
-        Foot damping values in N s/m.
-    K2, h : float, optional
-        Foot stiffness (N/m) and dropping height (m).
-    law : {"linear", "no-tension"}, optional
-        The contact law.
-    duration : float, optional
-        Length of each run in s.
-
-    Returns
-    -------
-    dict
-        Arrays ``C2``, ``bounces``, ``visible`` and ``settling``.
-    """
-    bounces, visible, settle = [], [], []
-    for c in C2_values:
-        s = bounce_summary(TwoDOF(K2=K2, C2=float(c), contact_law=law), h, duration)
-        bounces.append(s["bounces"])
-        visible.append(s["visible"])
-        settle.append(s["settling"])
-    return {
-        "C2": np.asarray(C2_values, dtype=float),
-        "bounces": np.array(bounces),
-        "visible": np.array(visible),
-        "settling": np.array(settle),
-    }
-
-
 def _reading(law, key) -> dict:
-    """The no-tension law is a second reading of the same thesis number."""
+    """The book's reading is the linear law's (the inference item ``contact_law``); the
+    no-tension law's reading of the same thesis number is shown beside it, counted nowhere."""
     if law == "linear":
-        return {}
-    return {"evidence": "derived", "derived_from": f"{key}.linear"}
+        return {"depends_on": ("contact_law",)}
+    return {"evidence": "alternative", "derived_from": f"{key}.linear"}
 
 
 def _ccr_note(row, law) -> str:
-    monotone = (
-        "bracket checked monotone"
-        if row[f"{law} monotone"]
-        else ("bounce count not monotone in C2 over the bracket")
-    )
-    book = row[law]
-    note = f"bisection to {TOLERANCE:g} N s/m, {monotone}"
-    if book is not None and abs(book - row["thesis"]) > RELATIVE_TOLERANCE * row["thesis"]:
+    """What was measured for one critical damping; the method is in the caption."""
+    book, thesis_value = row[law], row["thesis"]
+    notes = [] if row[f"{law} monotone"] else ["the bounce count is not monotone in C2"]
+    if book is not None and round(book) != thesis_value:
+        notes.append(f"{book:.2f} N s/m before rounding, {100 * (book / thesis_value - 1):+.1f} %")
+    if book is not None and abs(book - thesis_value) > RELATIVE_TOLERANCE * thesis_value:
         # measured here, for this case: does the threshold move with the arithmetic?
         checks = critical_checks(float(row["K2"]), float(row["h"]), law)
-        note += (
-            f"; with a 0.1 ms step it is {checks['fine_step']:.2f}, over a 28 s run "
-            f"{checks['long_run']:.2f} N s/m; "
-            "the thesis states neither its search resolution nor its contact law, so the "
-            "gap may be its resolution or a difference between the models"
+        notes.append(
+            f"with a 0.1 ms step {checks['fine_step']:.2f}, over a 28 s run "
+            f"{checks['long_run']:.2f} N s/m"
         )
-    return note
+    return "; ".join(notes)
 
 
 def _count_note(summary, case) -> str:
-    note = (
-        f"{summary['visible']} of them lift the foot by {VISIBLE_HOP * 1e3:g} mm or more; "
-        "the thesis does not define a bouncing cycle"
-    )
+    note = f"{summary['visible']} clear the ground by {VISIBLE_HOP * 1e3:g} mm or more"
     if summary["bounces"] != case["cycles"] and summary["visible"] == case["cycles"]:
-        note += ", and counting only those gives its number"
+        note += ": the thesis's count"
     return note
+
+
+@cache
+def _records() -> tuple:
+    """The section's records, computed once per process."""
+    return tuple(_comparisons())
 
 
 @register(
     "damping_study",
     title="Section 4.3: foot damping",
     page="damping_study",
-    label="tab-damping",
+    label="table-4-1",
 )
 def comparisons() -> list[Comparison]:
     """Table 4.1 and the bounce counts of Section 4.3, under both contact laws.
+
+    The linear law's records are the book's reading (:func:`contact_law_inference`);
+    the no-tension law's stand beside them as alternatives.
 
     Returns
     -------
     list of Comparison
     """
+    return list(_records())
+
+
+def _comparisons() -> list[Comparison]:
     items = []
     for row in table_4_1():
         for law in CONTACT_LAWS:
@@ -295,7 +228,8 @@ def comparisons() -> list[Comparison]:
         if case["cycles"] is None:
             continue
         for law in CONTACT_LAWS:
-            s = bounce_summary(TwoDOF(K2=case["K2"], C2=case["C2"], contact_law=law), case["h"])
+            system = TwoDOF(K2=case["K2"], C2=case["C2"], contact_law=law)
+            s = bounce_summary(system, case["h"], DURATION, VISIBLE_HOP)
             items.append(
                 Comparison(
                     key=f"section_4_3.C2_{case['C2']:g}.bounces.{law}",
@@ -342,3 +276,80 @@ def comparisons() -> list[Comparison]:
         ).explained("thesis unclear")
     )
     return items
+
+
+@register_inference("damping_study")
+def contact_law_inference() -> list[Inference]:
+    """The contact law, which the thesis does not state, against its Section 4.3 numbers.
+
+    Returns
+    -------
+    list of Inference
+    """
+    recs = [c for c in _records() if c.key.startswith(("table_4_1.", "section_4_3.C2_"))]
+    score = {law: [c.status == "reproduced" for c in recs if c.key.endswith("." + law)]
+             for law in CONTACT_LAWS}  # fmt: skip
+    printed = {law: sum(c.status_printed == "reproduced" for c in recs if c.key.endswith("." + law))
+               for law in CONTACT_LAWS}  # fmt: skip
+    mean = {law: float(np.mean(v)) for law, v in score.items()}
+    n = len(score["linear"])
+    return [
+        Inference(
+            name="contact_law",
+            question="Section 4.3: the foot's contact law (linear spring-damper or no tension)",
+            chosen="linear",
+            in_sample=mean["linear"],
+            held_out=None,
+            chance=float(np.mean(list(mean.values()))),
+            n=n,
+            detail=(
+                f"{n} numbers of Table 4.1 and Section 4.3 within the tolerance: linear "
+                f"{sum(score['linear'])}, no tension {sum(score['no-tension'])} (as printed: "
+                f"{printed['linear']} and {printed['no-tension']}); chance: the mean of the two "
+                "laws, a choice made without looking; every number was used to choose, so none "
+                "is held out"
+            ),
+            fitted_on=[c.key for c in recs if c.key.endswith(".linear")],
+        )
+    ]
+
+
+def table_4_1_view() -> ThesisTable:
+    """Table 4.1 in the thesis's layout: the linear law's critical damping beside the
+    thesis's, and the no-tension law's reading as an alternative column.
+
+    Returns
+    -------
+    ThesisTable
+    """
+    recs = {c.key: c for c in _records()}
+    rows, alt = [], {}
+    for row in table_4_1():
+        key = f"table_4_1.K2_{row['K2']}.C_cr"
+        other = recs[f"{key}.no-tension"]
+        none = f"no critical damping up to {BRACKET[1]:g} N s/m"
+        alt[f"{key}.linear"] = none if isinstance(other.book, str) else f"{other.book:.1f}"
+        rows.append(([f"{row['K2']}", f"{row['h']}"], {"C_cr [N s/m]": recs[f"{key}.linear"]}))
+    rule = "every bracket checked monotone" if all(r["linear monotone"] for r in table_4_1()) \
+        else "brackets checked for monotony"  # fmt: skip
+    caption = (f"critical system damping coefficients, linear contact, by bisection to "
+               f"{TOLERANCE:g} N s/m ({rule})")  # fmt: skip
+    if len(set(alt.values())) == 1:  # one reading for every row: said once, not as a column
+        caption += f"; under the no-tension law: {next(iter(alt.values()))} for every case"
+        alt = None
+    return ThesisTable("4.1", caption, ["K2 [N/m]", "h [m]"], ["C_cr [N s/m]"], rows,
+                       extra={"no tension": alt} if alt else None)  # fmt: skip
+
+
+def section_table():
+    """The Section 4.3 comparisons that Table 4.1 does not show: the bounce counts and
+    the threshold of the thesis's example.
+
+    Returns
+    -------
+    NumberedTable
+    """
+    rows = [c for c in _records() if not c.key.startswith("table_4_1.")]
+    return ComparisonTable(rows).numbered(
+        "tab-damping", "Section 4.3: bounce counts and the example's damping threshold"
+    )

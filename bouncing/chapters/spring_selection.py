@@ -9,6 +9,7 @@ from scipy.stats import spearmanr
 
 from .. import thesis
 from ..comparisons import Comparison, Inference, register, register_inference
+from ..criteria import HIGH_PERCENTILE, LOW_PERCENTILE, rank_label
 from ..held_out import interval_fit
 from ..maps import cached_map
 from ..sweep import DURATION, thesis_sweep, thesis_sweep_settings
@@ -27,33 +28,8 @@ __all__ = [
     "comparisons",
 ]
 
-#: A K2 counts as "high" when its measure is at or above this percentile of
-#: its height's sweep, and as "low" at or below LOW_PERCENTILE.
-HIGH_PERCENTILE = 90.0
-LOW_PERCENTILE = 25.0
-
-
-def rank_label(values: np.ndarray, value: float) -> tuple:
-    """Percentile of ``value`` among ``values`` and its label.
-
-    Parameters
-    ----------
-    values : ndarray
-        A sweep's measure.
-    value : float
-        One value of it.
-
-    Returns
-    -------
-    tuple
-        ``(percentile, label)`` with label "high", "low" or "middle".
-    """
-    pct = 100.0 * float(np.mean(values < value))
-    if pct >= HIGH_PERCENTILE:
-        return pct, "high"
-    if pct <= LOW_PERCENTILE:
-        return pct, "low"
-    return pct, "middle"
+#: Share of a K2 range that must be "low" for the range to read as low.
+RANGE_SHARE = 0.75
 
 
 def selections() -> list[dict]:
@@ -163,7 +139,7 @@ def _evaluate(row, result, measure):
         low_cut = np.percentile(values, LOW_PERCENTILE)
         frac = float(np.mean(values[inside] <= low_cut))
         # a range is "low" when at least three quarters of it is low
-        return frac, ("low" if frac >= 0.75 else "mixed")
+        return frac, ("low" if frac >= RANGE_SHARE else "mixed")
     i = int(np.flatnonzero(np.isclose(result.K2, row["K2"]))[0])
     return rank_label(values, values[i])
 
@@ -255,6 +231,21 @@ def _derived(derived, key_k, row, measure):
     return {"evidence": "derived", "derived_from": _key(row, "a", key_k, measure)}
 
 
+def _choices(row) -> tuple:
+    """The inference items a reading rests on."""
+    if "K2_range" in row:
+        return ("spring_selection_low_percentile", "spring_selection_range_rule")
+    if row["expected"] == "high":
+        return ("spring_selection_high_percentile",)
+    return ("spring_selection_low_percentile",)
+
+
+def _single_keys() -> list:
+    """Keys of the records of the thesis's single choices (the percentiles' fit)."""
+    return [_key(row, part, f"K2_{row['K2']:g}", measure) for row in selections()
+            if "K2" in row for measure, part in (("sum_std", "a"), ("area", "b"))]  # fmt: skip
+
+
 def _quantity(row):
     if "K2_range" in row:
         lo, hi = row["K2_range"]
@@ -284,7 +275,7 @@ def comparisons() -> list[Comparison]:
             if "K2_range" in row:
                 key_k = f"K2_{row['K2_range'][0]:g}_{row['K2_range'][1]:g}"
                 criterion = (
-                    f"low when >= 75 % of the range lies at or below the "
+                    f"low when >= {RANGE_SHARE:.0%} of the range lies at or below the "
                     f"{LOW_PERCENTILE:g}th percentile of the sweep"
                 )
                 note = f"{100 * value:.0f} % of the range is low"
@@ -307,6 +298,7 @@ def comparisons() -> list[Comparison]:
                     tolerance=None,
                     tolerance_reason=criterion,
                     note=note,
+                    depends_on=_choices(row),
                     # the area ranks the sweeps as the sum does (Spearman 0.99)
                     **_derived(measure == "area", key_k, row, "sum_std"),
                 )
@@ -350,6 +342,41 @@ def percentile_inference() -> list[Inference]:
                 f"{int((~high).sum())} repeated), sum of standard deviations; the cut-off "
                 f"must lie in the range given"
             ),
+            fitted_on=_single_keys(),
         )
         for fit, label, chosen, rng, where in items
-    ]
+    ] + [_range_inference()]
+
+
+def _range_inference() -> Inference:
+    """The rule that reads a range of springs as "low" (one thesis range: 1000-2000 N/m)."""
+    row = next(r for r in selections() if "K2_range" in r)
+    result = thesis_sweep(row["figure"])
+    frac, label = _evaluate(row, result, "sum_std")
+    lo, hi = row["K2_range"]
+    inside = (result.K2 >= lo) & (result.K2 <= hi)
+    # chance: the share of equally wide windows of the same sweep that the rule calls low
+    width = int(inside.sum())
+    values = result.sum_std
+    cut = np.percentile(values, LOW_PERCENTILE)
+    low = values <= cut
+    windows = [np.mean(low[i : i + width]) >= RANGE_SHARE for i in range(values.size - width + 1)]
+    key_k = f"K2_{lo:g}_{hi:g}"
+    return Inference(
+        name="spring_selection_range_rule",
+        question=f"Section 4.2: a K2 range is low when at least {RANGE_SHARE:.0%} of it lies "
+        f"at or below the {LOW_PERCENTILE:g}th percentile",
+        chosen=RANGE_SHARE,
+        in_sample=float(label == row["expected"]),
+        held_out=None,
+        chance=float(np.mean(windows)),
+        n=1,
+        consistent_range=(0.0, frac),
+        detail=(
+            f"one range in the thesis ({lo:g}-{hi:g} N/m at h = {row['h']} m); "
+            f"{100 * frac:.0f} % of it is low, so any share up to {100 * frac:.0f} % reads it "
+            f"as low; chance: the share of the sweep's {len(windows)} windows of the same width "
+            "that the rule calls low; no answer is left to hold out"
+        ),
+        fitted_on=[_key(row, part, key_k, m) for m, part in (("sum_std", "a"), ("area", "b"))],
+    )

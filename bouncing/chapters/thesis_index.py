@@ -15,6 +15,7 @@ from pathlib import Path
 
 from .. import thesis
 from ..comparisons import Table, collect
+from ..comparisons.tables import counts_line
 from ..dominant import cases
 
 __all__ = ["rebuilt", "index_table"]
@@ -87,9 +88,30 @@ def _status(kind: str, number: str, records) -> str:
     where = f"{kind} {number}"
     mine = [c for c in records if re.search(rf"\b{re.escape(where)}\b", c.where)]
     if not mine:
-        return "rebuilt (no published number to compare)" if kind == "Figure" else "rebuilt"
-    ok = sum(c.status == "reproduced" for c in mine)
-    return f"{ok} of {len(mine)} comparisons reproduced"
+        return "rebuilt"
+    return counts_line(mine).replace(" comparisons", " values").replace(" comparison", " value")
+
+
+def _case(kind: str, item: dict) -> str:
+    """The case a thesis figure or table shows, in words (K2, h, system, mode)."""
+    if kind == "Table":
+        case = item.get("case") or {}
+        if not case:
+            return f"h = {item['h_m']} m" if "h_m" in item else "every case"
+        system = "two-DOF" if case.get("system") == "2dof" else "one-DOF (M = 11 kg)"
+        modes = [m for m in ("flight", "ground", "total") if m in item]
+        what = "total data" if modes == ["total"] else " and ".join(modes)
+        return f"K2 = {case['K2_N_per_m']:g} N/m, h = {case['h_m']:g} m, {system}, {what}"
+    p = item.get("parameters") or {}
+    parts = []
+    for key, name, unit in (("K2_N_per_m", "K2", "N/m"), ("K_N_per_m", "K", "N/m"),
+                            ("C2_N_s_per_m", "C2", "N s/m"), ("h_m", "h", "m")):  # fmt: skip
+        v = p.get(key)
+        if isinstance(v, dict):
+            parts.append(f"{name} = " + ", ".join(f"{x:g}" for x in v.values()) + f" {unit}")
+        elif isinstance(v, int | float):
+            parts.append(f"{name} = {v:g} {unit}")
+    return ", ".join(parts)
 
 
 def index_table(book_dir, kind: str) -> Table:
@@ -105,24 +127,30 @@ def index_table(book_dir, kind: str) -> Table:
     Returns
     -------
     Table
+        Per item: its number, the thesis's title with the case it shows, a link
+        to the figure or table itself (its text names the case), the page and
+        the counts of its comparisons by level.
     """
     where = rebuilt(book_dir)["figures" if kind == "Figure" else "tables"]
     records = collect()
     data = thesis.values()
     if kind == "Figure":
-        items = [(f["figure"], f["title"]) for f in data["figures"]]
+        items = [(f["figure"], f["title"], f) for f in data["figures"]]
     else:
-        items = [(v["table"], v["caption"]) for k, v in data.items() if k.startswith("table_")]
+        items = [(v["table"], v["caption"], v) for k, v in data.items() if k.startswith("table_")]
     rows = []
-    for number, title in items:
+    for number, title, item in items:
+        case = _case(kind, item)
+        shown = f"{title} ({case})" if case and case not in title else title
         if number in where:
             page, label = where[number]
-            link, status = f"{{ref}}`{page} <{label}>`", _status(kind, number, records)
+            text = f"{kind} {number}" + (f", {case}" if case else "")
+            link, status = f"{{ref}}`{text} <{label}>`", _status(kind, number, records)
         else:
-            link, status = "\u2014", "not rebuilt"
-        rows.append([f"{kind} {number}", title, link, status])
+            page, link, status = "\u2014", "\u2014", "not rebuilt"
+        rows.append([f"{kind} {number}", shown, link, page, status])
     return Table(
-        [kind.lower(), "thesis title", "rebuilt in", "status"],
+        [kind.lower(), "in the thesis", "rebuilt here", "page", "status"],
         rows,
         caption=f"Every {kind.lower()} of the thesis",
         name=f"tab-index-{kind.lower()}s",

@@ -40,14 +40,16 @@ _PACKAGE = Path(__file__).resolve().parents[1]
 
 @cache
 def code_fingerprint() -> str:
-    """SHA-256 (16 hex digits) of the package's source: what a store's values depend on.
+    """SHA-256 (16 hex digits) of the package's source and data: what a store's values
+    depend on.
 
     Returns
     -------
     str
     """
     h = hashlib.sha256()
-    for path in sorted(_PACKAGE.rglob("*.py")):
+    # the sources and the package's data (the thesis's values)
+    for path in sorted([*_PACKAGE.rglob("*.py"), *(_PACKAGE / "data").glob("*.json")]):
         h.update(str(path.relative_to(_PACKAGE)).encode())
         h.update(path.read_bytes())
     return h.hexdigest()[:16]
