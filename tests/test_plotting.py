@@ -40,3 +40,46 @@ def test_evidence_figure_draws_every_numeric_record():
     drawn = sum(len(ln.get_xdata()) for ln in points.get_lines() if ln.get_linestyle() == "None")
     assert drawn == len(data["gaps"])
     plt.close(fig)
+
+
+def test_figures_are_checked_for_width_and_text_size():
+    """A figure wider than the column or with text under 9 pt is refused, naming it."""
+    from bouncing.plotting.style import MAX_WIDTH, check_figure
+
+    fig, ax = plt.subplots(figsize=(MAX_WIDTH + 1.0, 3.0))
+    with pytest.raises(ValueError, match="figure width must be at most 6.8 in"):
+        check_figure(fig)
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(MAX_WIDTH, 3.0))
+    ax.text(0.5, 0.5, "tiny", fontsize=7)
+    with pytest.raises(ValueError, match=r"at least 9.0 pt, got 'tiny' \(7.0 pt\)"):
+        check_figure(fig)
+    plt.close(fig)
+
+
+def test_every_figure_function_checks_its_figure():
+    """Every public function of bouncing.plotting that makes a figure runs the check, so
+    each figure the notebooks draw is checked as they execute."""
+    import inspect
+
+    makers = [
+        name
+        for name in plotting.__all__
+        if callable(getattr(plotting, name))
+        and "matplotlib.figure.Figure" in (inspect.getdoc(getattr(plotting, name)) or "")
+        and "Returns\n-------\nmatplotlib.figure.Figure" in inspect.getdoc(getattr(plotting, name))
+        or name.endswith("_figure")
+    ]
+    assert len(makers) >= 15
+    missing = [n for n in makers if not getattr(getattr(plotting, n), "checks_figure", False)]
+    assert missing == [], missing
+
+
+def test_the_wide_figures_fit_the_column():
+    """The summary's evidence picture, drawn from the registry, fits and is legible."""
+    from bouncing import comparisons
+    from bouncing.comparisons.evidence import picture
+
+    fig = plotting.evidence_figure(**picture(comparisons.collect("chapter3")))
+    assert fig.get_figwidth() <= 6.8
+    plt.close(fig)

@@ -10,7 +10,7 @@ import numpy as np
 from matplotlib.colors import ListedColormap
 
 from ..lyapunov import CHAOTIC_ABOVE, REGULAR_BELOW
-from .style import LABEL_COLORS
+from .style import LABEL_COLORS, drawn
 
 __all__ = ["exponent_map_figure", "convergence_figure", "sweep_exponent_figure"]
 
@@ -23,6 +23,7 @@ def _case_marks(ax, chaotic, repeated):
             ax.plot(k, h, marker, color="w", mec="k", ms=6, ls="none", label=f"thesis: {word}")
 
 
+@drawn
 def exponent_map_figure(ds, chaotic=(), repeated=()):
     """(a) Largest Lyapunov exponent over foot stiffness and dropping height;
     (b) its label (chaotic / regular / undecided); thesis cases marked.
@@ -68,6 +69,7 @@ def exponent_map_figure(ds, chaotic=(), repeated=()):
     return fig
 
 
+@drawn
 def convergence_figure(ds):
     """Exponent over T/2 against exponent over T for every drop of a map,
     with the label thresholds and the ln(t)/t size of a zero exponent.
@@ -83,7 +85,7 @@ def convergence_figure(ds):
     """
     exponent, exponent_half = ds.exponent.values.ravel(), ds.exponent_half.values.ravel()
     duration = float(ds.attrs["duration_s"])
-    fig, ax = plt.subplots(figsize=(6.0, 4.8))
+    fig, ax = plt.subplots(figsize=(6.8, 5.2))
     ax.loglog(exponent, exponent_half, ".", ms=2, color="k", alpha=0.4)
     lo = max(float(np.min(exponent[exponent > 0])), 1e-4)
     hi = float(np.max(exponent_half)) * 1.2
@@ -95,11 +97,14 @@ def convergence_figure(ds):
     ax.axhline(np.log(duration / 2) / (duration / 2), color="#2ca02c", ls=":", lw=1.0)
     ax.set_xlabel(f"exponent over T = {duration:g} s [1/s]")
     ax.set_ylabel(f"exponent over T/2 = {duration / 2:g} s [1/s]")
-    ax.legend(fontsize=10, loc="upper left")
-    fig.tight_layout()
+    # below the axes: inside, the legend would sit on the points
+    fig.legend(*ax.get_legend_handles_labels(), loc="lower center", ncols=4, frameon=False,
+               fontsize=9.5)  # fmt: skip
+    fig.tight_layout(rect=(0.0, 0.07, 1.0, 1.0))
     return fig
 
 
+@drawn
 def sweep_exponent_figure(exact, rk4, measures, titles):
     """Per sweep: the exact-flow and RK4 exponents against foot stiffness, and
     the sum of standard deviations coloured by the exact-flow label.
@@ -128,15 +133,18 @@ def sweep_exponent_figure(exact, rk4, measures, titles):
         ax.axhline(REGULAR_BELOW, color="#1f77b4", ls="--", lw=0.8)
         ax.set_ylabel("exponent [1/s]")
         ax.set_title(title, fontsize=10, loc="left")
-        ax.legend(fontsize=10, loc="lower right")
         ax = row[1]
         labels = ex.label
         for name, color in LABEL_COLORS.items():
             keep = labels == name
             ax.plot(ms.K2[keep], ms.sum_std[keep], ".", ms=2.5, color=color, label=name)
         ax.set_ylabel("sum of std. dev. [m]")
-        ax.legend(fontsize=10, loc="upper left", markerscale=3)
     for ax in axes[-1]:
         ax.set_xlabel("foot stiffness $K_2$ [N/m]")
-    fig.tight_layout()
+    # one legend above both columns: inside the panels it would sit on the curves
+    handles = [h for ax in axes[0] for h in ax.get_legend_handles_labels()[0]]
+    names = [n for ax in axes[0] for n in ax.get_legend_handles_labels()[1]]
+    fig.legend(handles, names, loc="upper center", ncols=5, frameon=False, fontsize=9.5,
+               markerscale=3)  # fmt: skip
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, 1.0 - 0.35 / fig.get_figheight()))
     return fig

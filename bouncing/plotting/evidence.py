@@ -5,6 +5,8 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .style import drawn
+
 __all__ = ["LEVEL_COLORS", "evidence_figure"]
 
 #: Colours of the three levels of a comparison, strongest first.
@@ -17,6 +19,7 @@ def _name(chapter: str) -> str:
     return f"Ch. {chapter}" if chapter.isdigit() else f"App. {chapter}"
 
 
+@drawn
 def evidence_figure(chapters, counts, gaps, gap_levels, gap_chapters):
     """(a) Independent comparisons per thesis chapter by level, stacked; (b)
     ``(book - thesis) / tolerance`` of every numeric comparison.
@@ -38,7 +41,7 @@ def evidence_figure(chapters, counts, gaps, gap_levels, gap_chapters):
     -------
     matplotlib.figure.Figure
     """
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10.5, 4.0), gridspec_kw={"width_ratios": [1, 2.2]})
+    fig, (ax, bx) = plt.subplots(2, 1, figsize=(6.8, 7.4), gridspec_kw={"height_ratios": [1, 1.1]})
     x = np.arange(len(chapters))
     totals = np.sum([np.asarray(counts[lev], dtype=float) for lev in LEVEL_COLORS], axis=0)
     bottom = np.zeros(len(chapters))
@@ -83,7 +86,7 @@ def evidence_figure(chapters, counts, gaps, gap_levels, gap_chapters):
     bx.set_xticks(ticks, names)
     bx.grid(axis="x", visible=False)
     bx.set_ylabel("(book − thesis) / tolerance")
-    bx.set_title("(b) every numeric comparison (grey: within tolerance; ▲ beyond ±4)")
+    bx.set_title("(b) every numeric comparison (grey band: within tolerance; ▲ beyond ±4)")
     fig.legend(*ax.get_legend_handles_labels(), loc="lower center", ncols=3, frameon=False)
-    fig.tight_layout(rect=(0.0, 0.07, 1.0, 1.0))
+    fig.tight_layout(rect=(0.0, 0.05, 1.0, 1.0))
     return fig

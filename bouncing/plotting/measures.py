@@ -8,9 +8,12 @@ import numpy as np
 from matplotlib.colors import LogNorm
 from matplotlib.ticker import FixedLocator, NullFormatter, ScalarFormatter
 
+from .style import drawn
+
 __all__ = ["measure_figure", "height_map_figure", "tradeoff_figure"]
 
 
+@drawn
 def measure_figure(result, high=(), low=()):
     """Thesis Figures 3.2-3.4: (a) sum of standard deviations and (b) area
     against foot stiffness, with the thesis's chosen K2 marked.
@@ -51,6 +54,7 @@ def measure_figure(result, high=(), low=()):
     return fig
 
 
+@drawn
 def height_map_figure(grid, high=(), low=(), thesis_heights=(0.2, 0.5, 1.0)):
     """Map of the sum of standard deviations over dropping height and foot
     stiffness (log colour scale), with the thesis's heights and choices.
@@ -97,6 +101,7 @@ def height_map_figure(grid, high=(), low=(), thesis_heights=(0.2, 0.5, 1.0)):
     return fig
 
 
+@drawn
 def tradeoff_figure(results):
     """Bounce count and time to rest against foot damping, for each contact law.
 

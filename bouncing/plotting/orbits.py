@@ -6,11 +6,12 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .style import LABEL_COLORS
+from .style import LABEL_COLORS, drawn
 
 __all__ = ["orbit_diagram_figure"]
 
 
+@drawn
 def orbit_diagram_figure(diagram, labels, branch, chaotic=(), repeated=()):
     """Body displacement at every touchdown against foot stiffness, coloured by
     the Lyapunov label, with the period-1 branch over it.
@@ -31,7 +32,7 @@ def orbit_diagram_figure(diagram, labels, branch, chaotic=(), repeated=()):
     -------
     matplotlib.figure.Figure
     """
-    fig, ax = plt.subplots(figsize=(10.0, 4.6))
+    fig, ax = plt.subplots(figsize=(6.8, 5.4))
     labels = np.asarray(labels)
     n = diagram.x1.shape[1]
     for lab, color in LABEL_COLORS.items():
@@ -59,7 +60,7 @@ def orbit_diagram_figure(diagram, labels, branch, chaotic=(), repeated=()):
     ax.set_xlabel("foot stiffness $K_2$ [N/m]")
     ax.set_ylabel("$x_1$ at touchdown [m]")
     ax.set_xlim(diagram.K2[0], diagram.K2[-1])
-    fig.legend(*ax.get_legend_handles_labels(), loc="upper center", ncols=4, frameon=False,
+    fig.legend(*ax.get_legend_handles_labels(), loc="upper center", ncols=3, frameon=False,
                fontsize=9, markerscale=1.0)  # fmt: skip
-    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.86))
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.8))
     return fig

@@ -6,7 +6,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .style import FLIGHT_COLOR, GROUND_COLOR
+from .style import FLIGHT_COLOR, GROUND_COLOR, MAX_WIDTH, drawn
 
 __all__ = [
     "phase_plane",
@@ -101,6 +101,7 @@ def modes_legend(fig, ax):
     return 1.0 - 0.3 / fig.get_figheight()
 
 
+@drawn
 def one_dof_figure(trajectories):
     """Thesis-style figure of two one-DOF runs.
 
@@ -117,7 +118,7 @@ def one_dof_figure(trajectories):
     matplotlib.figure.Figure
     """
     n = len(trajectories)
-    fig, axes = plt.subplots(2, n, figsize=(3.4 * n, 6.4), squeeze=False)
+    fig, axes = plt.subplots(2, n, figsize=(MAX_WIDTH, 6.4), squeeze=False)
     for col, traj in enumerate(trajectories):
         letter = "abcdefgh"[col]
         s = traj.system
@@ -128,6 +129,7 @@ def one_dof_figure(trajectories):
     return fig
 
 
+@drawn
 def two_dof_figure(traj):
     """Thesis-style figure of a two-DOF run: (a) body and (b) foot phase planes.
 
@@ -147,6 +149,7 @@ def two_dof_figure(traj):
     return fig
 
 
+@drawn
 def equilibrium_circle_figure(traj):
     """The one-DOF phase plane in Appendix B's axes (x against v / omega_n).
 
@@ -165,15 +168,18 @@ def equilibrium_circle_figure(traj):
     """
     s = traj.system
     fig, ax = plt.subplots(figsize=(5.0, 5.0))
-    phase_plane(ax, traj, velocity_scale=s.omega_n)
+    phase_plane(ax, traj, velocity_scale=s.omega_n, legend=False)
+    ax.legend(loc="upper left", fontsize=9.5, framealpha=0.85)  # a corner the orbit leaves free
     delta = s.M * s.g / s.K
     ax.axhline(0.0, color="0.4", lw=0.8, ls="--")
     ax.plot([0.0], [-delta], "k+", ms=10)
+    # inside the arc, on two short lines: a one-line label beside the point crosses it
     ax.annotate(
-        "static equilibrium $-Mg/K$",
+        "static equilibrium\n$x = -Mg/K$",
         (0.0, -delta),
-        xytext=(8, -14),
+        xytext=(8, -6),
         textcoords="offset points",
+        va="top",
         fontsize=10,
     )
     ax.annotate(
@@ -184,6 +190,7 @@ def equilibrium_circle_figure(traj):
     return fig
 
 
+@drawn
 def body_phase_planes(runs, titles):
     """Body phase planes of several runs side by side (Appendix A).
 
@@ -198,13 +205,15 @@ def body_phase_planes(runs, titles):
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = plt.subplots(1, len(runs), figsize=(2.3 * len(runs), 2.9), squeeze=False)
+    # the column's width shared out: wider would be shown shrunk, text and all
+    fig, axes = plt.subplots(1, len(runs), figsize=(MAX_WIDTH, 3.1), squeeze=False)
     for ax, traj, title in zip(axes[0], runs, titles, strict=True):
         phase_plane(ax, traj, mass=0, title=title, legend=False)
     fig.tight_layout(rect=(0.0, 0.0, 1.0, modes_legend(fig, axes[0, 0])))
     return fig
 
 
+@drawn
 def sections_figure(sections, titles):
     """Touchdown Poincare sections (body x1 against v1), one panel per case.
 
@@ -240,6 +249,7 @@ def sections_figure(sections, titles):
     return fig
 
 
+@drawn
 def separation_figure(pairs, thresholds=(1e-6, 1e-3)):
     """Largest displacement difference between pairs of runs against time.
 
@@ -270,6 +280,7 @@ def separation_figure(pairs, thresholds=(1e-6, 1e-3)):
     return fig
 
 
+@drawn
 def energy_error_figure(runs):
     """Relative energy error of undamped runs against time, one line per time step.
 

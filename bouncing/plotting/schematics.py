@@ -7,6 +7,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import FancyArrowPatch, Rectangle
 
+from .style import drawn
+
 __all__ = ["one_dof_schematic", "two_dof_schematic", "systems_figure"]
 
 _MASS = "#dce6f2"
@@ -122,6 +124,7 @@ def two_dof_schematic(ax, damper=True, title="two-DOF system (thesis Fig. 2.5)")
     return ax
 
 
+@drawn
 def systems_figure():
     """The thesis's three linear subsystems (thesis Figure 3.1).
 
@@ -139,17 +142,17 @@ def systems_figure():
     _mass(ax, 0.0, 0.62, 0.45, 0.22, "$M_2$")
     _spring(ax, 0.0, 0.84, 1.44, "$K_1$")
     _mass(ax, 0.0, 1.44, 0.6, 0.38, "$M_1$")
-    _frame(ax, (-0.8, 0.8), (-0.3, 2.1), "(a) system a: ground mode")
+    _frame(ax, (-0.8, 0.8), (-0.3, 2.1), "(a) system a:\nground mode")
     ax = axes[1]
     _mass(ax, 0.0, 0.62, 0.45, 0.22, "$M_2$")
     _spring(ax, 0.0, 0.84, 1.44, "$K_1$")
     _mass(ax, 0.0, 1.44, 0.6, 0.38, "$M_1$")
     ax.text(0.0, 0.2, "no ground contact", ha="center", fontsize=10)
-    _frame(ax, (-0.8, 0.8), (-0.3, 2.1), "(b) system b: flight mode")
+    _frame(ax, (-0.8, 0.8), (-0.3, 2.1), "(b) system b:\nflight mode")
     ax = axes[2]
     _ground(ax, -0.55, 0.55, 0.0)
     _spring(ax, 0.0, 0.0, 0.9, "$K_2$")
     _mass(ax, 0.0, 0.9, 0.65, 0.5, "$M_1 + M_2$")
-    _frame(ax, (-0.8, 0.8), (-0.3, 2.1), "(c) system c: rigid body on K2")
+    _frame(ax, (-0.8, 0.8), (-0.3, 2.1), "(c) system c:\nrigid body on $K_2$")
     fig.tight_layout()
     return fig

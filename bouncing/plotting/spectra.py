@@ -8,7 +8,7 @@ import numpy as np
 from matplotlib.ticker import NullFormatter
 
 from ..spectrum import period_diagram, separate
-from .style import FLIGHT_COLOR, GROUND_COLOR
+from .style import FLIGHT_COLOR, GROUND_COLOR, drawn
 
 __all__ = [
     "waveform_figure",
@@ -19,6 +19,7 @@ __all__ = [
 ]
 
 
+@drawn
 def waveform_figure(traj, setting, seconds=10.24):
     """The separated flight-mode and ground-mode records against record time.
 
@@ -50,6 +51,7 @@ def waveform_figure(traj, setting, seconds=10.24):
     return fig
 
 
+@drawn
 def spectra_figure(spectra, thesis=None, fmax=15.0, title=None):
     """Amplitude spectra of several modes, with the thesis's peaks beside this book's.
 
@@ -100,6 +102,7 @@ def spectra_figure(spectra, thesis=None, fmax=15.0, title=None):
     return fig
 
 
+@drawn
 def period_diagram_figure(traj, seconds=14.0):
     """The period diagram: flight (1) or ground (0) mode against time.
 
@@ -161,6 +164,7 @@ def loglog_convergence(ax, dts, errors, label, order_ref=None):
     return slope
 
 
+@drawn
 def convergence_lines_figure(dts, errors, ylabel, order_ref=None):
     """Errors against the time step on log-log axes, one line per case.
 

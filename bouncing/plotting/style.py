@@ -2,9 +2,27 @@
 
 from __future__ import annotations
 
-import matplotlib as mpl
+import functools
 
-__all__ = ["style", "FLIGHT_COLOR", "GROUND_COLOR", "LABEL_COLORS"]
+import matplotlib as mpl
+from matplotlib.text import Text
+
+__all__ = [
+    "style",
+    "check_figure",
+    "drawn",
+    "MAX_WIDTH",
+    "MIN_TEXT",
+    "FLIGHT_COLOR",
+    "GROUND_COLOR",
+    "LABEL_COLORS",
+]
+
+#: Widest figure in inches: the book's text column (680 px) at 100 dpi, so a
+#: figure is shown at the size it is drawn and its text keeps its point size.
+MAX_WIDTH = 6.8
+#: Smallest text on a figure, in points.
+MIN_TEXT = 9.0
 
 FLIGHT_COLOR = "#1f77b4"
 GROUND_COLOR = "#d62728"
@@ -36,3 +54,66 @@ def style():
             "lines.linewidth": 0.8,
         }
     )
+    try:  # in a notebook: PNGs at twice the resolution, shown at their drawn size
+        from matplotlib_inline.backend_inline import set_matplotlib_formats
+
+        set_matplotlib_formats("retina")
+    except ImportError:  # outside IPython there is nothing to set
+        pass
+
+
+def check_figure(fig):
+    """Check that a figure fits the book's column and that its text is legible.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        ``fig``, unchanged.
+
+    Raises
+    ------
+    ValueError
+        When it is wider than :data:`MAX_WIDTH` or a visible text is smaller than
+        :data:`MIN_TEXT` points; the message names the figure and the text.
+    """
+    width = fig.get_figwidth()
+    if width > MAX_WIDTH + 1e-9:
+        raise ValueError(f"figure width must be at most {MAX_WIDTH} in, got {width:.2f} in")
+    small = [
+        f"{t.get_text()[:30]!r} ({t.get_fontsize():.1f} pt)"
+        for t in fig.findobj(Text)
+        if t.get_visible() and t.get_text().strip() and t.get_fontsize() < MIN_TEXT - 1e-9
+    ]
+    if small:
+        raise ValueError(f"figure text must be at least {MIN_TEXT} pt, got " + ", ".join(small))
+    return fig
+
+
+def drawn(func):
+    """Decorate a function that returns a figure (or a tuple led by one) so the
+    figure is checked by :func:`check_figure` before it is returned.
+
+    Parameters
+    ----------
+    func : callable
+        The figure function.
+
+    Returns
+    -------
+    callable
+        The same function, checking its result.
+    """
+
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        out = func(*args, **kwargs)
+        check_figure(out[0] if isinstance(out, tuple) else out)
+        return out
+
+    wrapper.checks_figure = True
+    return wrapper
