@@ -42,6 +42,9 @@ sphinx:
   local_extensions:
     unique_scripts: book/_ext
     thesis_numbers: book/_ext
+    reveal_anchor: book/_ext
+    thesis_search: book/_ext
+    status_words: book/_ext
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon   # renders the package's numpydoc docstrings

@@ -9,7 +9,7 @@ case reads the same everywhere. The indicators, each a label "chaotic",
   its rank in the sweep at the case's height (high: chaotic, low: regular,
   between: undecided; :func:`bouncing.criteria.rank_label`);
 - ``exact``: the largest Lyapunov exponent on the exact flow, median of the
-  drop and 8 nudged drops (:func:`bouncing.lyapunov.classify`);
+  drop and 8 nudged drops (``bouncing.lyapunov.classify``);
 - ``rk4``: the same exponent from two RK4 trajectories at the thesis's 1 ms;
 - ``orbit``: regular when the drop's touchdowns circle an elliptic periodic
   orbit of period 1 to 6 (:func:`bouncing.orbits.search.circles`), chaotic
@@ -77,8 +77,10 @@ class CaseVerdict:
 
     Attributes
     ----------
-    K2, h : float
-        Foot stiffness (N/m) and dropping height (m).
+    K2 : float
+        Foot stiffness (N/m).
+    h : float
+        Dropping height (m).
     source : str
         Where the thesis gives its verdict (a figure or section).
     thesis : str
@@ -91,8 +93,10 @@ class CaseVerdict:
         The book's label (:func:`combine`).
     orbits : tuple
         The periodic orbits found (PeriodicOrbit), period 1 to 6.
-    exact, rk4 : Ensemble
-        The two exponent ensembles.
+    exact : Ensemble
+        The exponent ensemble on the exact flow.
+    rk4 : Ensemble
+        The exponent ensemble with RK4 at 1 ms.
     zero_one : float
         The 0-1 test's K.
     percentile : float

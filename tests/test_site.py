@@ -210,3 +210,171 @@ def test_screenshot_of_a_chapter(server, browser):
         assert out.stat().st_size > 10_000
     finally:
         page.close()
+
+
+#: Opens every dropdown and shows every tab's content, as a reader who clicks them all.
+OPEN_ALL = (
+    "document.querySelectorAll('details').forEach(d => d.open = true);"
+    "document.querySelectorAll('.sd-tab-content').forEach(e => e.style.display = 'block');"
+)
+#: The reader's text of the article: code, inputs, outputs of code and typeset math removed.
+READER_TEXT = (
+    "(() => { const a = (document.querySelector('article') || document.body).cloneNode(true);"
+    "a.querySelectorAll('pre, code, .highlight, .cell_input, .cell_output .output.stream,"
+    " mjx-container, script, style, .headerlink').forEach(e => e.remove());"
+    "return a.innerText; })()"
+)
+#: What must not reach a reader outside code: Python reprs, internal keys, raw TeX.
+LEAKS = {
+    "a Python list or tuple": re.compile(r"\[\(['\"]|\[\d+, \d+\]"),
+    "True/False": re.compile(r"\b(True|False)\b"),
+    "nan/inf": re.compile(r"(?<![\w-])(nan|inf|-inf)(?![\w-])"),
+    "a negative zero": re.compile(r"(?<![\w.])-0\.0+(?![\d])"),
+    "a float ordinal": re.compile(r"\d\.0 ?th\b"),
+    "a wrong plural": re.compile(r"\b1 (comparisons|values|drops|cases)\b"),
+    "an internal key": re.compile(
+        r"\b(table|figure|section|beyond|orbits|appendix)_\d[\w]*\.[\w.]*[a-z]\b"
+    ),
+    "an nbval marker": re.compile(r"NBVAL"),
+    "raw TeX": re.compile(r"\\[a-zA-Z]{2,}|\$|\b[Oo]mega_[a-z]"),
+    "a micro-second as 'us'": re.compile(r"\d us\b"),
+}
+
+
+def _sentences(text):
+    parts = re.split(r"(?<=[.;!?])\s+|\n+", text)
+    return [p.strip() for p in parts if len(p.split()) >= 8]
+
+
+@pytest.mark.parametrize("page_path", PAGES)
+def test_reader_text_is_clean_with_everything_open(server, browser, page_path):
+    """With every dropdown and tab opened: no Python repr, internal key, raw TeX or other
+    leak in the text outside code, no sentence of eight or more words more than three
+    times, and nothing wider than its column."""
+    page, _ = _open(browser, server + page_path)
+    try:
+        page.evaluate(OPEN_ALL)
+        text = page.evaluate(READER_TEXT)
+        if not page_path.startswith("book/api/"):  # the API reference shows Python names
+            for what, pattern in LEAKS.items():
+                hits = [text[max(0, m.start() - 30) : m.end() + 30] for m in pattern.finditer(text)]
+                assert hits == [], f"{page_path}: {what}: {hits[:3]}"
+        counts = {}
+        for s in _sentences(text):
+            counts[s] = counts.get(s, 0) + 1
+        repeated = {s: n for s, n in counts.items() if n > 3}
+        if not page_path.startswith("book/api/"):  # a reference repeats its parameters
+            assert repeated == {}, f"{page_path}: {list(repeated.items())[:2]}"
+        # outputs, tables and the code blocks of the text (not the notebooks' own inputs)
+        wide = page.evaluate(
+            "Array.from(document.querySelectorAll('article .cell_output pre, article table,"
+            " article .highlight pre'))"
+            ".filter(e => !e.closest('.cell_input') && e.offsetParent !== null"
+            " && e.scrollWidth > e.clientWidth + 1)"
+            ".map(e => e.textContent.slice(0, 60))"
+        )
+        assert wide == [], f"{page_path}: {wide}"
+    finally:
+        page.close()
+
+
+#: A case named in a table cell: "575 N/m, 0.2 m" or "K2 = 575 N/m, h = 0.2 m".
+CASE = re.compile(r"(\d+) N/m, (?:h = )?(\d(?:\.\d+)?) m")
+VERDICT = re.compile(r"(repeated bouncing|chaotic|undecided)")
+
+
+def _verdict_cell(header, row):
+    """The heading of the column holding the book's verdict on a two-DOF case, if any."""
+    if len(row) != len(header):
+        return None
+    if "book's verdict" in header:
+        return "book's verdict"
+    if "this book" in header and "quantity" in header:
+        quantity = row[header.index("quantity")]
+        if "behaviour" in quantity and "one-DOF" not in quantity:
+            return "this book"
+    return None
+
+
+def test_every_page_gives_a_case_the_same_verdict(server, browser):
+    """Every verdict of the book on a two-DOF case, on every page that shows one (the
+    tables with a "book's verdict" column and the comparison rows of a behaviour), is the
+    same for that case."""
+    found = {}
+    for page_path in PAGES:
+        if page_path.startswith("book/api/"):
+            continue
+        page, _ = _open(browser, server + page_path)
+        try:
+            page.evaluate(OPEN_ALL)
+            tables = page.evaluate(
+                "Array.from(document.querySelectorAll('article table')).map(t => ["
+                "Array.from(t.querySelectorAll('thead th')).map(h => h.innerText.trim()"
+                ".replace(/\u2019/g, \"'\")),"
+                "Array.from(t.querySelectorAll('tbody tr')).map(r =>"
+                " Array.from(r.querySelectorAll('td')).map(d => d.innerText.trim()))])"
+            )
+        finally:
+            page.close()
+        for header, rows in tables:
+            for row in rows:
+                verdict_cell = _verdict_cell(header, row)
+                if verdict_cell is None:
+                    continue
+                case = CASE.search(" ".join(row[: header.index(verdict_cell)]))
+                verdict = VERDICT.search(row[header.index(verdict_cell)])
+                if case and verdict:
+                    key = (float(case[1]), float(case[2]))
+                    found.setdefault(key, set()).add((verdict[1], page_path))
+    assert len(found) >= 10, sorted(found)
+    split = {k: v for k, v in found.items() if len({verdict for verdict, _ in v}) > 1}
+    assert split == {}, split
+
+
+@pytest.mark.parametrize("query, page_name", [("Table 3.12", "chapter3"),
+                                              ("Figure 3.12", "chapter3"),
+                                              ("Table 4.1", "damping_study")])  # fmt: skip
+def test_search_finds_a_thesis_number_first(server, browser, query, page_name):
+    """Searching a thesis figure or table number lists the page that rebuilds it first."""
+    page, _ = _open(browser, server + f"search.html?q={query.replace(' ', '+')}")
+    try:
+        page.wait_for_selector("#search-results ul li", timeout=15000)
+        first = page.evaluate("document.querySelector('#search-results ul li a').href")
+        assert f"/{page_name}.html" in first, first
+    finally:
+        page.close()
+
+
+def test_a_link_into_a_tab_selects_the_tab(server, browser):
+    """Following the Thesis index's link to Table 3.12 shows that table on screen."""
+    page, _ = _open(browser, server + "book/chapter3.html#table-3-12")
+    try:
+        visible = page.evaluate(
+            "(() => { const t = document.getElementById('table-3-12');"
+            "const r = t.getBoundingClientRect(); return t.offsetParent !== null &&"
+            " r.top < window.innerHeight && r.bottom > 0; })()"
+        )
+        assert visible
+    finally:
+        page.close()
+
+
+@pytest.mark.parametrize("page_path", [p for p in PAGES if not p.startswith("book/api/")])
+def test_figures_are_crisp_and_shown_at_their_size(server, browser, page_path):
+    """Every figure is a 2x PNG (or SVG) shown at no more than its drawn width, so its
+    text keeps the point size it was drawn with and stays sharp on a 2x screen."""
+    page, _ = _open(browser, server + page_path)
+    try:
+        page.evaluate(OPEN_ALL)
+        images = page.evaluate(
+            "Array.from(document.querySelectorAll('article img'))"
+            ".filter(i => i.offsetParent !== null && i.naturalWidth > 300)"
+            ".map(i => [i.getAttribute('src'), i.naturalWidth, i.clientWidth])"
+        )
+        for src, natural, shown in images:
+            if src.endswith(".svg"):
+                continue
+            assert natural >= 1.9 * shown, f"{page_path}: {src} is {natural} px shown at {shown}"
+            assert shown >= 0.95 * natural / 2, f"{page_path}: {src} is shown shrunk ({shown} px)"
+    finally:
+        page.close()

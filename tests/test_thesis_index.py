@@ -22,3 +22,17 @@ def test_caption_numbers_expand_ranges():
     got = thesis_index._numbers("Thesis Tables 3.2-3.4, 3.6 and 4.1: x")
     assert got == ["3.2", "3.3", "3.4", "3.6", "4.1"]
     assert thesis_index._numbers("Beyond the thesis: x") == []
+
+
+def test_each_table_links_to_the_table_itself():
+    """The index's link for Table N points at the table anchored table-N, not a summary."""
+    for number, (_, label) in thesis_index.rebuilt(BOOK)["tables"].items():
+        assert label == "table-" + number.replace(".", "-"), (number, label)
+
+
+def test_index_rows_name_the_case():
+    """A dominant-frequency table's row names its K2, h, system and modes."""
+    table = thesis_index.index_table(BOOK, "Table")
+    row = next(r for r in table.rows if r[0] == "Table 3.12")
+    assert "= 445 N/m, h = 0.5 m, one-DOF" in row[1] and "total data" in row[1]
+    assert "K2 = 445 N/m, h = 0.5 m" in row[2] and "<table-3-12>" in row[2]

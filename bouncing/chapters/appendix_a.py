@@ -61,7 +61,7 @@ def book_rule() -> str:
     Returns
     -------
     str
-        One of :data:`bouncing.solvers.MODE_SELECTIONS`.
+        One of ``bouncing.solvers.MODE_SELECTIONS``.
     """
     return best_setting().mode_selection
 

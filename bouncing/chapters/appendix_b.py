@@ -10,9 +10,10 @@ from functools import cache
 import numpy as np
 
 from .. import analytic, thesis
-from ..comparisons import Comparison, register
+from ..comparisons import Comparison, Inference, register, register_inference
+from ..comparisons.format import as_printed
 from ..events import mode_intervals
-from ..models import OneDOF
+from ..models import G, OneDOF
 from ..solvers import simulate
 
 __all__ = [
@@ -223,3 +224,77 @@ def period_error_vs_dt(system: OneDOF, h: float, dts, duration=DURATION) -> dict
     errors["ground"] = np.array(errors["ground"])
     errors["flight"] = np.array(errors["flight"])
     return errors
+
+
+#: Values of g a reader might assume, for the chance level of the choice g = 9.81.
+G_CANDIDATES = (9.8, 9.80665, 9.81)
+
+
+@cache
+def _g_inputs() -> tuple:
+    """The printed g-sensitive closed-form numbers: (key, printed, decimals, kind, h)."""
+    values = thesis.values()["section_3_6_summary"]["cases"]["K2_570_h_0.2"]["values"]
+    out = [
+        ("section_3_6.K2_570.delta_st", values["delta_st_m"], 4, "delta", 0.2),
+        ("section_3_6.K2_570.t_st", values["t_st_s"], 4, "travel", 0.2),
+    ]
+    for row in thesis.period_diagram_rows():
+        key = f"table_{row['table'].replace('.', '_')}.flight.period"
+        out.append((key, row["flight_period"], 3, "flight", row["h"]))
+    return tuple(out)  # fmt: skip
+
+
+def _g_values(g: float) -> list:
+    """(key, printed, computed with ``g``, decimals) for every g-sensitive closed-form number."""
+    delta = analytic.static_displacement(11.0, 570.0, g)
+    computed = {"delta": lambda h: delta, "travel": lambda h: analytic.travel_time(delta, h, g),
+                "flight": lambda h: analytic.flight_period(h, g)}  # fmt: skip
+    return [(k, p, computed[kind](h), d) for k, p, d, kind, h in _g_inputs()]
+
+
+def _g_score(g: float, keys=None) -> float:
+    """Share of the printed values (of ``keys``) that ``g`` reproduces, rounded half up."""
+    values = [(p, v, d) for k, p, v, d in _g_values(g) if keys is None or k in keys]
+    hits = [float(as_printed(v, d)) == p for p, v, d in values]
+    return float(np.mean(hits))
+
+
+def _g_range(g_lo=9.78, g_hi=9.84, n=6001) -> tuple:
+    """The g (m/s^2) that give every printed value, on a fine grid."""
+    grid = np.linspace(g_lo, g_hi, n)
+    ok = [g for g in grid if _g_score(g) == 1.0]
+    return (float(min(ok)), float(max(ok))) if ok else (np.inf, -np.inf)
+
+
+@register_inference("appendix_b")
+def gravity_inference() -> list[Inference]:
+    """g = 9.81 m/s^2, which the thesis does not state, against its printed numbers.
+
+    Returns
+    -------
+    list of Inference
+    """
+    fit_key = "section_3_6.K2_570.delta_st"
+    rest = [k for k, *_ in _g_values(G)[1:]]
+    lo, hi = _g_range()
+    chance = float(np.mean([_g_score(g) for g in G_CANDIDATES]))
+    return [
+        Inference(
+            name="g",
+            question="The gravitational acceleration, which the thesis does not state",
+            chosen=G,
+            in_sample=_g_score(G, {fit_key}),
+            held_out=_g_score(G, set(rest)),
+            chance=chance,
+            n=len(rest) + 1,
+            consistent_range=(lo, hi),
+            detail=(
+                f"fitted on the printed static displacement 0.1893 m (Eq. 3.4; g = 9.8 gives "
+                f"{analytic.static_displacement(11.0, 570.0, 9.8):.4f} m); held out: the "
+                f"travel time of Eq. 3.5 and the {len(rest) - 1} flight periods of Eq. B.3, as "
+                f"printed; chance: the mean score of g = "
+                + ", ".join(f"{g:g}" for g in G_CANDIDATES)
+            ),
+            fitted_on=(fit_key,),
+        )
+    ]

@@ -75,8 +75,8 @@ def case_figures(case: dict) -> dict:
         ),
         "spectrum": (
             spectra_figure(table_spectra(two, setting), _thesis_peaks(two)),
-            f"spectra of the separated two-DOF data, {k2}, {h}; triangles: the frequencies "
-            "the thesis lists, dots: this book's peaks",
+            f"spectra of the separated two-DOF data, {k2}, {h} (triangles: thesis, dots: "
+            "this book)",
         ),
         "period_diagram": (
             period_diagram_figure(run_for(two)),

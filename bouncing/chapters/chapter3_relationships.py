@@ -4,16 +4,22 @@ thesis states for each case, and its two verification cases, as comparisons."""
 from __future__ import annotations
 
 import re
-from functools import cache
 
 import numpy as np
 
-from .. import analytic, thesis
-from ..comparisons import Comparison, Inference, register, register_inference
-from ..comparisons.format import as_printed
+from .. import thesis
+from ..comparisons import (
+    Comparison,
+    ComparisonTable,
+    Inference,
+    Table,
+    collect,
+    register,
+    register_inference,
+)
+from ..comparisons.format import as_printed, math_text
 from ..dominant import SYMBOL, dominant_tables
 from ..held_out import interval_fit
-from ..models import G
 from ..relationships import (
     APPROX_BINS,
     CASE_KEYS,
@@ -26,7 +32,7 @@ from ..relationships import (
 )
 from ..spectrum import BIN_HZ
 
-__all__ = ["relationship_comparisons"]
+__all__ = ["relationship_comparisons", "stated_table", "section_table"]
 
 
 def _verification_note(row) -> str:
@@ -293,75 +299,42 @@ def band_inference() -> list[Inference]:
     return [_band_item("~=", APPROX_BINS), _band_item("=", EQUAL_BINS)]
 
 
-#: Values of g a reader might assume, for the chance level of the choice g = 9.81.
-G_CANDIDATES = (9.8, 9.80665, 9.81)
+def stated_table() -> Table:
+    """Each case's stated relationships: the thesis's numbers, this book's, the status.
 
-
-@cache
-def _g_inputs() -> tuple:
-    """The printed g-sensitive closed-form numbers: (key, printed, decimals, kind, h)."""
-    values = thesis.values()["section_3_6_summary"]["cases"]["K2_570_h_0.2"]["values"]
-    out = [
-        ("section_3_6.K2_570.delta_st", values["delta_st_m"], 4, "delta", 0.2),
-        ("section_3_6.K2_570.t_st", values["t_st_s"], 4, "travel", 0.2),
-    ]
-    for row in thesis.period_diagram_rows():
-        key = f"table_{row['table'].replace('.', '_')}.flight.period"
-        out.append((key, row["flight_period"], 3, "flight", row["h"]))
-    return tuple(out)  # fmt: skip
-
-
-def _g_values(g: float) -> list:
-    """(key, printed, computed with ``g``, decimals) for every g-sensitive closed-form number."""
-    delta = analytic.static_displacement(11.0, 570.0, g)
-    computed = {"delta": lambda h: delta, "travel": lambda h: analytic.travel_time(delta, h, g),
-                "flight": lambda h: analytic.flight_period(h, g)}  # fmt: skip
-    return [(k, p, computed[kind](h), d) for k, p, d, kind, h in _g_inputs()]
-
-
-def _g_score(g: float, keys=None) -> float:
-    """Share of the printed values (of ``keys``) that ``g`` reproduces, rounded half up."""
-    values = [(p, v, d) for k, p, v, d in _g_values(g) if keys is None or k in keys]
-    hits = [float(as_printed(v, d)) == p for p, v, d in values]
-    return float(np.mean(hits))
-
-
-def _g_range(g_lo=9.78, g_hi=9.84, n=6001) -> tuple:
-    """The g (m/s^2) that give every printed value, on a fine grid."""
-    grid = np.linspace(g_lo, g_hi, n)
-    ok = [g for g in grid if _g_score(g) == 1.0]
-    return (float(min(ok)), float(max(ok))) if ok else (np.inf, -np.inf)
-
-
-@register_inference("chapter3_relationships")
-def gravity_inference() -> list[Inference]:
-    """g = 9.81 m/s^2, which the thesis does not state, against its printed numbers.
+    The one view of the relationship records (the rest of the section is in
+    :func:`section_table`).
 
     Returns
     -------
-    list of Inference
+    Table
     """
-    fit_key = "section_3_6.K2_570.delta_st"
-    rest = [k for k, *_ in _g_values(G)[1:]]
-    lo, hi = _g_range()
-    chance = float(np.mean([_g_score(g) for g in G_CANDIDATES]))
-    return [
-        Inference(
-            name="g",
-            question="The gravitational acceleration, which the thesis does not state",
-            chosen=G,
-            in_sample=_g_score(G, {fit_key}),
-            held_out=_g_score(G, set(rest)),
-            chance=chance,
-            n=len(rest) + 1,
-            consistent_range=(lo, hi),
-            detail=(
-                f"fitted on the printed static displacement 0.1893 m (Eq. 3.4; g = 9.8 gives "
-                f"{analytic.static_displacement(11.0, 570.0, 9.8):.4f} m); held out: the "
-                f"travel time of Eq. 3.5 and the {len(rest) - 1} flight periods of Eq. B.3, as "
-                f"printed; chance: the mean score of g = "
-                + ", ".join(f"{g:g}" for g in G_CANDIDATES)
-            ),
-            fitted_on=(fit_key,),
-        )
-    ]
+    records = {c.key: c for c in collect("chapter3_relationships")}
+    rows = []
+    for r in relationships():
+        c = records[f"section_3_6.K2_{r['K2']:g}.relationship_{r['k']}"]
+        mark = {"reproduced": "✓ holds", "differs": f"✗ {c.book}: {c.cause}"}[c.status]
+        rows.append([f"{r['K2']:g} N/m", math_text(r["expr"]),
+                     f"{r['thesis_lhs']:.4f} vs {r['thesis_rhs']:.4f}",
+                     f"{r['book_lhs']:.4f} vs {r['book_rhs']:.4f}", mark])  # fmt: skip
+    return Table(
+        ["case (K2)", "relationship the thesis states", "thesis [Hz]", "this book [Hz]", ""],
+        rows,
+        caption=f"Section 3.6: each case's stated relationships ('≈' within {APPROX_BINS} FFT "
+        f"bins, '=' within {EQUAL_BINS}), with the thesis's numbers and this book's",
+        name="tab-ch3-stated",
+    )
+
+
+def section_table():
+    """Section 3.6's other comparisons: Eqs. 3.4-3.6 and the verification cases.
+
+    Returns
+    -------
+    NumberedTable
+    """
+    rows = [c for c in collect("chapter3_relationships")
+            if not re.fullmatch(r"section_3_6\.K2_[\d.]+\.relationship_\d+", c.key)]  # fmt: skip
+    return ComparisonTable(rows).numbered(
+        "tab-ch3-relationships", "Section 3.6: the static correction and the verification cases"
+    )

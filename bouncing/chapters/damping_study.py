@@ -185,7 +185,7 @@ def _records() -> tuple:
 def comparisons() -> list[Comparison]:
     """Table 4.1 and the bounce counts of Section 4.3, under both contact laws.
 
-    The linear law's records are the book's reading (:func:`contact_law_inference`);
+    The linear law's records are the book's reading (the inference item ``contact_law``);
     the no-tension law's stand beside them as alternatives.
 
     Returns

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from .. import thesis
 from ..comparisons import Table, collect
+from ..comparisons.format import math_text
 from ..comparisons.tables import counts_line
 from ..dominant import cases
 
@@ -141,7 +142,7 @@ def index_table(book_dir, kind: str) -> Table:
     rows = []
     for number, title, item in items:
         case = _case(kind, item)
-        shown = f"{title} ({case})" if case and case not in title else title
+        shown = math_text(f"{title} ({case})" if case and case not in title else title)
         if number in where:
             page, label = where[number]
             text = f"{kind} {number}" + (f", {case}" if case else "")

@@ -10,7 +10,7 @@ from .format import printed_decimals, printed_unit, round_to
 __all__ = ["Comparison", "Inference", "STATUSES", "EVIDENCE", "CAUSES"]
 
 STATUSES = ("reproduced", "differs", "not-attempted")
-#: What a record adds: a check of its own ("independent"), one that follows
+#: The kinds of evidence a record gives. A check of its own ("independent"), one that follows
 #: from another record ("derived", see ``derived_from``), the 0 Hz term
 #: that matches almost by itself ("trivial"), or the reading under a choice
 #: the book did not make, shown for contrast and counted nowhere ("alternative").

@@ -14,9 +14,9 @@ from .tables import Table
 
 __all__ = ["MARKS", "LEGEND", "anchor", "ThesisTable"]
 
-#: The status mark of a value: as printed, within the tolerance only, differs.
+#: The status mark of a value, by level (as printed, within the tolerance only, differs).
 MARKS = {"as printed": "✓", "within tolerance": "≈", "differs": "✗", None: "—"}
-#: The marks in words, for a caption or the text under a table.
+#: The marks in words, for a caption or the text under a table
 LEGEND = "✓ as printed, ≈ within the tolerance only, ✗ differs"
 
 

@@ -18,7 +18,7 @@ __all__ = [
     "LABEL_COLORS",
 ]
 
-#: Widest figure in inches: the book's text column (680 px) at 100 dpi, so a
+#: Widest figure in inches, the book's text column (680 px) at 100 dpi, so a
 #: figure is shown at the size it is drawn and its text keeps its point size.
 MAX_WIDTH = 6.8
 #: Smallest text on a figure, in points.

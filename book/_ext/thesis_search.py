@@ -1,0 +1,51 @@
+"""Let the site's search find a thesis figure or table by its number.
+
+Every figure and table whose caption leads with the thesis number it rebuilds
+("Thesis Figure 3.12: ...", "Thesis Tables 3.1, 3.10 and 3.19: ...") gets a
+search index entry per number ("Figure 3.12"), pointing at the figure or
+table itself. Sphinx's search scores an index entry that matches the query
+above any text match, so searching "Table 3.12" lists that table first.
+"""
+
+import re
+
+from docutils import nodes
+from sphinx import addnodes
+
+_NUMBER = r"[0-9AB]+\.[0-9]+"
+_CAPTION = re.compile(rf"^Thesis (Figure|Table)s? ((?:{_NUMBER}(?:, | and |-)?)+)")
+
+
+def _numbers(text):
+    """The thesis numbers a caption leads with ("3.2-3.4" expands to 3.2, 3.3, 3.4)."""
+    m = _CAPTION.match(text)
+    if not m:
+        return None, []
+    out = []
+    for part in re.split(r", | and ", re.sub(r"(, | and |-)+$", "", m.group(2))):
+        if "-" in part:
+            a, b = part.split("-")
+            head, lo = a.rsplit(".", 1)
+            out += [f"{head}.{k}" for k in range(int(lo), int(b.rsplit(".", 1)[1]) + 1)]
+        elif part:
+            out.append(part)
+    return m.group(1), out
+
+
+def _add_entries(app, doctree):
+    for node in list(doctree.findall(lambda n: isinstance(n, nodes.figure | nodes.table))):
+        caption = next(iter(node.findall(nodes.caption if isinstance(node, nodes.figure)
+                                         else nodes.title)), None)  # fmt: skip
+        if caption is None or not node["ids"]:
+            continue
+        kind, numbers = _numbers(caption.astext())
+        if not numbers:
+            continue
+        target = node["ids"][0]
+        entries = [("single", f"{kind} {n}", target, "main", None) for n in numbers]
+        node.parent.insert(node.parent.index(node), addnodes.index(entries=entries))
+
+
+def setup(app):
+    app.connect("doctree-read", _add_entries)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
