@@ -310,7 +310,7 @@ def test_every_page_gives_a_case_the_same_verdict(server, browser):
             tables = page.evaluate(
                 "Array.from(document.querySelectorAll('article table')).map(t => ["
                 "Array.from(t.querySelectorAll('thead th')).map(h => h.innerText.trim()"
-                ".replace(/\u2019/g, \"'\")),"
+                '.replace(/\u2019/g, "\'")),'
                 "Array.from(t.querySelectorAll('tbody tr')).map(r =>"
                 " Array.from(r.querySelectorAll('td')).map(d => d.innerText.trim()))])"
             )
