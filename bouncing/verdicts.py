@@ -21,6 +21,7 @@ case reads the same everywhere. The indicators, each a label "chaotic",
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from functools import cache
 
@@ -309,7 +310,7 @@ def _two(x: float) -> str:
 
 
 def _exponent_cell(e) -> str:
-    return f"{e.median:.3f} ({e.label})"
+    return f"{e.median:.3f}: {e.label}"
 
 
 def verdict_rows(verdicts) -> list[list[str]]:
@@ -323,19 +324,21 @@ def verdict_rows(verdicts) -> list[list[str]]:
     Returns
     -------
     list of list of str
-        One row per case, in the columns of :data:`VERDICT_HEADER`.
+        One row per case, in the columns of :data:`VERDICT_HEADER`; each
+        indicator's cell is its number and label, short enough for the column.
     """
     rows = []
     for v in verdicts:
-        orbit = v.readings["orbit"].replace("circles the elliptic ", "circles ")
+        circled = re.search(r"period-(\d+)", v.readings["orbit"])
+        orbit = f"period {circled[1]}" if circled else f"none of {len(v.orbits)}"
         status = _MARK[v.agrees] + ("" if v.agrees else f" {v.cause()}")
         if v.agrees and v.disagree:
             status += " (indicators disagree)"
         rows.append([
-            f"{v.K2:g} N/m, {v.h:g} m ({v.source})", v.thesis,
-            f"{v.labels['measure']} (percentile {v.percentile:.0f})",
-            _exponent_cell(v.exact), _exponent_cell(v.rk4), f"{orbit} ({v.labels['orbit']})",
-            f"{_two(v.zero_one)} ({v.labels['zero_one']})", f"**{v.words}** {status}",
+            f"{v.K2:g} N/m, {v.h:g} m ({v.source.replace('Figure', 'Fig.')})", v.thesis,
+            f"{v.percentile:.0f}: {v.labels['measure']}", _exponent_cell(v.exact),
+            _exponent_cell(v.rk4), f"{orbit}: {v.labels['orbit']}",
+            f"{_two(v.zero_one)}: {v.labels['zero_one']}", f"**{v.words}** {status}",
         ])  # fmt: skip
     return rows
 
@@ -344,10 +347,10 @@ def verdict_rows(verdicts) -> list[list[str]]:
 VERDICT_HEADER = (
     "case (K2, h)",
     "thesis",
-    "sum of std (thesis's measure)",
-    "exponent, exact flow [1/s]",
-    "exponent, RK4 1 ms [1/s]",
-    "periodic orbit",
+    "sum of std: percentile",
+    "λ exact [1/s]",
+    "λ RK4 [1/s]",
+    "orbit circled",
     "0-1 test K",
     "book's verdict",
 )

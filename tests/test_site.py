@@ -268,7 +268,7 @@ def test_reader_text_is_clean_with_everything_open(server, browser, page_path):
         # outputs, tables and the code blocks of the text (not the notebooks' own inputs)
         wide = page.evaluate(
             "Array.from(document.querySelectorAll('article .cell_output pre, article table,"
-            " article .highlight pre'))"
+            " article .highlight pre, article .pst-scrollable-table-container'))"
             ".filter(e => !e.closest('.cell_input') && e.offsetParent !== null"
             " && e.scrollWidth > e.clientWidth + 1)"
             ".map(e => e.textContent.slice(0, 60))"

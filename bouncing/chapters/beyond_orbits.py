@@ -256,6 +256,7 @@ def case_table():
         found = ", ".join(f"{o.touchdowns}: {o.stability}" for o in v.orbits) or "none found"
         circled = v.readings["orbit"].removeprefix("circles ")
         mark = "✓" if v.agrees else f"✗ {v.cause()}"
+        mark += " (indicators disagree)" if v.agrees and v.disagree else ""
         rows.append([v.case(), v.thesis, found, circled, f"{v.exact.median:.3f} ({v.exact.label})",
                      f"{v.words} {mark}"])  # fmt: skip
     return Table(

@@ -91,9 +91,9 @@ class ThesisTable:
         -------
         Table
         """
-        header = list(self.row_header)
+        header = [math_text(h) for h in self.row_header]
         for col in self.columns:
-            header += [f"{col}: thesis", "this book"]
+            header += [math_text(f"{col}: thesis"), "this book"]
             header += [f"{name}" for name in self.extra]
         header.append("note")
         body = []
