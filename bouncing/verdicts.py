@@ -325,7 +325,9 @@ def verdict_rows(verdicts) -> list[list[str]]:
     -------
     list of list of str
         One row per case, in the columns of :data:`VERDICT_HEADER`; each
-        indicator's cell is its number and label, short enough for the column.
+        indicator's cell is its number and label, short enough for the column
+        (the RK4 exponent, which the verdict does not use, is in
+        :meth:`CaseVerdict.summary`).
     """
     rows = []
     for v in verdicts:
@@ -337,7 +339,7 @@ def verdict_rows(verdicts) -> list[list[str]]:
         rows.append([
             f"{v.K2:g} N/m, {v.h:g} m ({v.source.replace('Figure', 'Fig.')})", v.thesis,
             f"{v.percentile:.0f}: {v.labels['measure']}", _exponent_cell(v.exact),
-            _exponent_cell(v.rk4), f"{orbit}: {v.labels['orbit']}",
+            f"{orbit}: {v.labels['orbit']}",
             f"{_two(v.zero_one)}: {v.labels['zero_one']}", f"**{v.words}** {status}",
         ])  # fmt: skip
     return rows
@@ -347,9 +349,8 @@ def verdict_rows(verdicts) -> list[list[str]]:
 VERDICT_HEADER = (
     "case (K2, h)",
     "thesis",
-    "sum of std: percentile",
-    "λ exact [1/s]",
-    "λ RK4 [1/s]",
+    "thesis's measure (percentile)",
+    "exponent [1/s]",
     "orbit circled",
     "0-1 test K",
     "book's verdict",

@@ -336,5 +336,7 @@ def section_table():
     rows = [c for c in collect("chapter3_relationships")
             if not re.fullmatch(r"section_3_6\.K2_[\d.]+\.relationship_\d+", c.key)]  # fmt: skip
     return ComparisonTable(rows).numbered(
-        "tab-ch3-relationships", "Section 3.6: the static correction and the verification cases"
+        "tab-ch3-relationships",
+        "Section 3.6: the static correction and the verification cases",
+        group=lambda c: c.where,
     )

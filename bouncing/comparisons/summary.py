@@ -33,11 +33,11 @@ def inference_table(items=None) -> Table:
             rng = f"{_bound(lo)} to {_bound(hi)}" if lo <= hi else "none"
         held = "—" if i.held_out is None else f"{i.held_out:.0%}"
         rows.append([
-            math_text(i.question), _chosen(i.chosen), f"{i.in_sample:.0%}", held,
-            f"{i.chance:.0%}", i.n, rng, math_text(i.detail),
+            math_text(i.question), _chosen(i.chosen), f"{i.in_sample:.0%} of {i.n}", held,
+            f"{i.chance:.0%}", rng, math_text(i.detail),
         ])  # fmt: skip
     return Table(
-        ["choice", "chosen", "in sample", "held out", "chance", "n", "consistent with the thesis",
+        ["choice", "chosen", "in sample", "held out", "chance", "thesis allows",
          "how it was scored"],
         rows,
         "Choices fitted to the thesis's own answers or made for it, scored on answers left out "
@@ -158,8 +158,8 @@ class SummaryPage:
         return "\n".join(out)
 
     def _repr_markdown_(self):
-        head = ["section (linked to its table)", "comparisons", "independent: as printed",
-                "within tolerance only", "differ", "derived", "0 Hz terms"]  # fmt: skip
+        head = ["section (linked to its table)", "rows", "independent, as printed",
+                "within tolerance only", "differ", "derived or 0 Hz"]  # fmt: skip
         rows = []
         for name, t in self.groups:
             sec = section(name)
@@ -169,8 +169,7 @@ class SummaryPage:
                 f"{{ref}}`{sec.title} <{sec.label}>`", len(main),
                 *(sum(level(c) == lev for c in ind) for lev in
                   ("as printed", "within tolerance", "differs")),
-                sum(c.evidence == "derived" for c in main),
-                sum(c.evidence == "trivial" for c in main),
+                sum(c.evidence in ("derived", "trivial") for c in main),
             ])  # fmt: skip
         out = [
             "## Every difference, with its cause",
