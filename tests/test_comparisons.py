@@ -1,6 +1,7 @@
 """Tests of bouncing.comparisons: records, statuses, the registry and the CLI."""
 
 import json
+import re
 import subprocess
 import sys
 
@@ -287,7 +288,8 @@ def test_each_result_is_counted_once():
     seen = {}
     for c in recs.values():
         if c.evidence == "independent" and c.numeric:
-            key = (c.where, c.thesis, c.book, c.quantity.split(" (")[0].rstrip("0123456789"))
+            what = re.sub(r"\s*\([^)]*\)", "", c.quantity).rstrip("0123456789")
+            key = (c.where, c.thesis, c.book, what)
             assert key not in seen, (c.key, seen.get(key))
             seen[key] = c.key
 

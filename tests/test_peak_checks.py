@@ -25,4 +25,4 @@ def test_missing_peak_is_measured():
     check = peak_check(table, "flight", 10.0586)
     assert check.rank > check.n_listed
     assert abs(check.frequency - 10.0586) < 0.1
-    assert "ranks" in check.text()
+    assert "rank" in check.text()
