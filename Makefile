@@ -5,6 +5,9 @@ PYTHON ?= python3.11
 # The comparison registry is computed once per version of the code and kept
 # here (bouncing.comparisons.cache_path), so a fresh clone computes it once.
 export BOUNCING_CACHE ?= $(CURDIR)/_build/.bouncing-cache
+# matplotlib's font cache per checkout: a cache written by another checkout's
+# environment points at its fonts, and every figure then warns on stderr
+export MPLCONFIGDIR ?= $(CURDIR)/_build/.matplotlib
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed

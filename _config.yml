@@ -73,6 +73,8 @@ sphinx:
     # text/markdown outputs (the comparison tables) are parsed as MyST, so they
     # can be numbered {list-table}s
     nb_render_markdown_format: myst
+    # warnings a library prints on stderr are for the build log, not the reader
+    nb_output_stderr: remove
     # the explorer's sliders live only in a running notebook; the static site
     # loads no widget scripts (and nothing from a CDN)
     nb_ipywidgets_js: {}
