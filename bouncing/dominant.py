@@ -12,6 +12,7 @@ from itertools import product
 import numpy as np
 
 from . import thesis
+from .diskcache import persistent
 from .models import TwoDOF
 from .solvers import simulate
 from .spectrum import BIN_HZ, ModeSpectrum, SpectrumSetting, dominant, mode_spectrum
@@ -247,7 +248,7 @@ def score(setting, dt=RUN_DT, dh=0.0) -> dict:
     return counts
 
 
-@cache
+@persistent
 def scoreboard() -> list:
     """Every candidate setting with its score, best first, computed once per process.
 

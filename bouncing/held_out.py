@@ -14,11 +14,11 @@ scores the book's answers against the thesis's answers for *other* cases.
 
 from __future__ import annotations
 
-from functools import cache
 from typing import NamedTuple
 
 import numpy as np
 
+from .diskcache import persistent
 from .dominant import (
     BIN_TOLERANCE,
     CASES,
@@ -99,7 +99,7 @@ def _case_of(table):
     return CASES.index((table["K2"], table["h"]))
 
 
-@cache
+@persistent
 def fft_setting_folds() -> FoldResult:
     """Choose the spectrum setting six times, each time without one case
     (computed once per process).

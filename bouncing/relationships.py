@@ -8,11 +8,11 @@ from __future__ import annotations
 
 import ast
 import re
-from functools import cache
 
 import numpy as np
 
 from . import analytic, thesis
+from .diskcache import persistent
 from .dominant import (
     CASES,
     FIRST_DURATION,
@@ -122,7 +122,7 @@ def _evaluate(text: str, values: dict) -> float:
     return float(eval(compile(tree, "<relationship>", "eval"), {"__builtins__": {}}, values))
 
 
-@cache
+@persistent
 def relationships() -> list[dict]:
     """Each case's stated frequency relationships, evaluated with the
     thesis's numbers and with this book's (computed once per process; do not
@@ -161,7 +161,7 @@ def _most(system, K2, h, mode):
     return dominant(f, a, 3)
 
 
-@cache
+@persistent
 def verification() -> list[dict]:
     """The two verification cases of Section 3.6 through the same pipeline,
     computed once per process (do not modify the rows).

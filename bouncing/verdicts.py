@@ -23,13 +23,13 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from functools import cache
 
 import numpy as np
 
 from . import thesis
 from .comparisons import Table
 from .criteria import rank_label
+from .diskcache import persistent
 from .lyapunov import DURATION as LYAPUNOV_DURATION
 from .lyapunov import THESIS_WORDS, case_ensembles
 from .models import TwoDOF
@@ -227,7 +227,7 @@ def _orbit(system, h, section) -> tuple:
     return orbits, None
 
 
-@cache
+@persistent
 def case_verdicts(cases: tuple | None = None) -> tuple:
     """The thesis's cases with all indicators, computed once per process.
 

@@ -12,7 +12,7 @@ MODULES = sorted(p for p in PACKAGE.rglob("*.py"))
 
 #: Layers from the bottom; a module may import its own layer and those below.
 LAYERS = [
-    {"_validation", "thesis"},
+    {"_validation", "thesis", "diskcache"},
     {"models"},
     {"modal"},
     {"trajectory"},

@@ -9,13 +9,13 @@ setting and, beside it, the other rule."""
 from __future__ import annotations
 
 import dataclasses
-from functools import cache
 
 import numpy as np
 
 from .. import thesis
 from ..comparisons import Comparison, Table, register
 from ..damping import count_bounces
+from ..diskcache import persistent
 from ..dominant import best_setting
 from ..events import mode_intervals
 from ..measures import phase_plane_measures
@@ -66,7 +66,7 @@ def book_rule() -> str:
     return best_setting().mode_selection
 
 
-@cache
+@persistent
 def runs(mode_selection: str | None = None):
     """Trajectories at every step of the study.
 

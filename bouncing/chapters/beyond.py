@@ -13,6 +13,7 @@ import numpy as np
 from .. import thesis
 from ..comparisons import Comparison, register
 from ..criteria import balanced_accuracy, score_criterion
+from ..diskcache import persistent
 from ..dominant import best_setting
 from ..lyapunov import DURATION as LYAPUNOV_DURATION
 from ..lyapunov import (
@@ -76,7 +77,7 @@ def exact_checks() -> dict:
     return {"energy_relative": float(np.max(np.abs(e - e[0])) / e[0]), "gaps": gaps}
 
 
-@cache
+@persistent
 def exponents() -> list[dict]:
     """Largest Lyapunov exponent of each thesis case over LYAPUNOV_DURATION,
     as an ensemble of the drop and 8 drops nudged by 1e-9 to 1e-6 m.
@@ -117,7 +118,7 @@ def exponents() -> list[dict]:
 SPECTRUM_DURATION = 400.0
 
 
-@cache
+@persistent
 def spectrum_checks() -> dict:
     """Checks of the tangent-vector method.
 
@@ -201,7 +202,7 @@ CRITERIA = ("sum of standard deviations", "area", "relationship 1", "relationshi
             "relationship 1 or 2")  # fmt: skip
 
 
-@cache
+@persistent
 def sweep_labels() -> list[dict]:
     """Exponents, labels and criteria over the sweeps of Figures 3.2-3.4.
 

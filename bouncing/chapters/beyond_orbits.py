@@ -5,13 +5,13 @@ them, and the 0-1 test for chaos as a third indicator."""
 from __future__ import annotations
 
 import dataclasses
-from functools import cache
 
 import numpy as np
 
 from .. import thesis
 from ..comparisons import Table
 from ..criteria import confusion
+from ..diskcache import persistent
 from ..lyapunov import DURATION as LYAPUNOV_DURATION
 from ..lyapunov import labels, lyapunov_exponents
 from ..models import THESIS_TWO_DOF, TwoDOF
@@ -73,7 +73,7 @@ def case_orbits() -> tuple:
     return case_verdicts()
 
 
-@cache
+@persistent
 def diagrams() -> list[dict]:
     """The orbit diagram, the continued period-1 branch, the Lyapunov labels and
     the 0-1 test over DIAGRAM_K2 at each thesis height.

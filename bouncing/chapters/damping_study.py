@@ -12,6 +12,7 @@ from .. import thesis
 from ..comparisons import Comparison, ComparisonTable, Inference, register, register_inference
 from ..comparisons.thesis_tables import ThesisTable
 from ..damping import bounce_summary, critical_damping, step_error
+from ..diskcache import persistent
 from ..models import CONTACT_LAWS, TwoDOF
 
 __all__ = [
@@ -170,7 +171,7 @@ def _count_note(summary, case) -> str:
     return note
 
 
-@cache
+@persistent
 def _records() -> tuple:
     """The section's records, computed once per process."""
     return tuple(_comparisons())

@@ -19,7 +19,6 @@ import subprocess
 import tempfile
 import time
 from dataclasses import dataclass
-from functools import cache
 from importlib import metadata
 from pathlib import Path
 
@@ -27,6 +26,7 @@ import numpy as np
 import xarray as xr
 
 from .._validation import check_positive
+from ..diskcache import code_fingerprint
 from .grid import MapGrid, map_grid
 from .quantities import QUANTITIES, MapSettings, compute_points, map_settings
 from .store import FORMAT, MapStore, open_map
@@ -36,23 +36,6 @@ __all__ = ["TASK_SECONDS", "MapRun", "compute_map", "cached_map", "code_fingerpr
 #: Work per task the chunks are sized for, in s on one core of this machine.
 TASK_SECONDS = 1.0
 _PACKAGE = Path(__file__).resolve().parents[1]
-
-
-@cache
-def code_fingerprint() -> str:
-    """SHA-256 (16 hex digits) of the package's source and data: what a store's values
-    depend on.
-
-    Returns
-    -------
-    str
-    """
-    h = hashlib.sha256()
-    # the sources and the package's data (the thesis's values)
-    for path in sorted([*_PACKAGE.rglob("*.py"), *(_PACKAGE / "data").glob("*.json")]):
-        h.update(str(path.relative_to(_PACKAGE)).encode())
-        h.update(path.read_bytes())
-    return h.hexdigest()[:16]
 
 
 def provenance() -> dict:
