@@ -45,6 +45,7 @@ sphinx:
     reveal_anchor: book/_ext
     thesis_search: book/_ext
     status_words: book/_ext
+    pdf_link: book/_ext
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon   # renders the package's numpydoc docstrings

@@ -7,29 +7,10 @@ table itself. Sphinx's search scores an index entry that matches the query
 above any text match, so searching "Table 3.12" lists that table first.
 """
 
-import re
-
 from docutils import nodes
 from sphinx import addnodes
 
-_NUMBER = r"[0-9AB]+\.[0-9]+"
-_CAPTION = re.compile(rf"^Thesis (Figure|Table)s? ((?:{_NUMBER}(?:, | and |-)?)+)")
-
-
-def _numbers(text):
-    """The thesis numbers a caption leads with ("3.2-3.4" expands to 3.2, 3.3, 3.4)."""
-    m = _CAPTION.match(text)
-    if not m:
-        return None, []
-    out = []
-    for part in re.split(r", | and ", re.sub(r"(, | and |-)+$", "", m.group(2))):
-        if "-" in part:
-            a, b = part.split("-")
-            head, lo = a.rsplit(".", 1)
-            out += [f"{head}.{k}" for k in range(int(lo), int(b.rsplit(".", 1)[1]) + 1)]
-        elif part:
-            out.append(part)
-    return m.group(1), out
+from bouncing.chapters.thesis_index import caption_numbers
 
 
 def _add_entries(app, doctree):
@@ -38,7 +19,7 @@ def _add_entries(app, doctree):
                                          else nodes.title)), None)  # fmt: skip
         if caption is None or not node["ids"]:
             continue
-        kind, numbers = _numbers(caption.astext())
+        kind, numbers = caption_numbers(caption.astext())
         if not numbers:
             continue
         target = node["ids"][0]

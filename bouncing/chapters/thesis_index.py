@@ -19,27 +19,44 @@ from ..comparisons.format import math_text
 from ..comparisons.tables import counts_line
 from ..dominant import cases
 
-__all__ = ["rebuilt", "index_table"]
+__all__ = ["caption_numbers", "rebuilt", "index_table"]
 
 _NUMBER = r"[0-9AB]+\.[0-9]+"
-_CAPTION = re.compile(rf"^Thesis (?:Figures?|Tables?) ((?:{_NUMBER}(?:, | and |-)?)+)")
+_CAPTION = re.compile(rf"^Thesis (Figure|Table)s? ((?:{_NUMBER}(?:, | and |-)?)+)")
 _TABLE = re.compile(r"```\{list-table\} (Thesis Tables? [^\n]*)\n:name: (\S+)")
 
 
-def _numbers(text: str) -> list[str]:
-    """Thesis numbers a caption leads with ("3.2-3.4" expands to 3.2, 3.3, 3.4)."""
+def caption_numbers(text: str) -> tuple:
+    """The thesis figure or table numbers a caption leads with.
+
+    Parameters
+    ----------
+    text : str
+        A caption ("Thesis Tables 3.2-3.4 and 3.6: ...").
+
+    Returns
+    -------
+    tuple
+        ``(kind, numbers)``: "Figure" or "Table" and the numbers, a range
+        expanded ("3.2-3.4" gives 3.2, 3.3, 3.4); ``(None, [])`` for a caption
+        that names none.
+    """
     m = _CAPTION.match(text)
     if not m:
-        return []
+        return None, []
     out = []
-    for part in re.split(r", | and ", re.sub(r"(, | and |-)+$", "", m.group(1))):
+    for part in re.split(r", | and ", re.sub(r"(, | and |-)+$", "", m.group(2))):
         if "-" in part:
             a, b = part.split("-")
             head, lo = a.rsplit(".", 1)
             out += [f"{head}.{k}" for k in range(int(lo), int(b.rsplit(".", 1)[1]) + 1)]
         elif part:
             out.append(part)
-    return out
+    return m.group(1), out
+
+
+def _numbers(text: str) -> list[str]:
+    return caption_numbers(text)[1]
 
 
 #: A ``{glue:figure}`` directive: its label and caption.
