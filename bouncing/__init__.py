@@ -4,96 +4,83 @@ A reproducible edition of a thesis on chaotic bouncing spring-mass systems.
 The layers, from the bottom: the systems (:mod:`.models`, :class:`~bouncing.trajectory.Trajectory`);
 the solvers behind one registry (:mod:`.solvers`); the analyses (switch
 events, spectra, phase-plane measures, sweeps, damping, Lyapunov exponents,
-criteria); the comparisons with the thesis (:mod:`.comparisons`), filled by
-the book's pages (``chapters``); and the figures (:mod:`.plotting`).
+criteria, periodic orbits, maps); the figures (:mod:`.plotting`); and, on top,
+the book's layer: the thesis's values (:mod:`.thesis`), the comparisons with
+them (:mod:`.comparisons`) and the pages' analyses (``chapters``).
+
+``import bouncing`` loads none of them: each name below is imported the first
+time it is used, so a script that only simulates never pays for the compiled
+kernels of the maps, for matplotlib, or for the book.
 """
 
+from importlib import import_module as _import_module
 from importlib import metadata as _metadata
 
-from . import (
-    analytic,
-    chapters,  # noqa: F401  (last: importing the pages fills the registry)
-    comparisons,
-    criteria,
-    damping,
-    dominant,
-    events,
-    held_out,
-    lyapunov,
-    measures,
-    orbits,
-    peak_checks,
-    relationships,
-    solvers,
-    spectrum,
-    thesis,
-)
-from .comparisons import Comparison, collect, summary, table
-from .damping import critical_damping
-from .events import ModeIntervals, mode_intervals, switch_times
-from .lyapunov import Ensemble, LyapunovResult, classify, lyapunov_ensemble, lyapunov_exponents
-from .measures import PhasePlaneMeasures, phase_plane_measures
-from .modal import natural_frequencies
-from .models import THESIS_TWO_DOF, OneDOF, TwoDOF, drop_state
-from .orbits import PeriodicOrbit, periodic_orbit, touchdown_map
-from .solvers import METHODS, MODE_SELECTIONS, SOLVERS, integrate, max_stable_dt, simulate
-from .sweep import SweepResult, sweep  # the function: bouncing.sweep(K2, h)
-from .trajectory import Trajectory
-
-__all__ = [
+#: Each public name and the submodule it comes from (imported on first use).
+_NAMES = {
     # systems
-    "OneDOF",
-    "TwoDOF",
-    "THESIS_TWO_DOF",
-    "natural_frequencies",
-    "drop_state",
-    "Trajectory",
+    "OneDOF": "models",
+    "TwoDOF": "models",
+    "THESIS_TWO_DOF": "models",
+    "drop_state": "models",
+    "natural_frequencies": "modal",
+    "Trajectory": "trajectory",
     # solvers
-    "simulate",
-    "integrate",
-    "max_stable_dt",
-    "METHODS",
-    "MODE_SELECTIONS",
-    "SOLVERS",
+    "simulate": "solvers",
+    "integrate": "solvers",
+    "max_stable_dt": "solvers",
+    "METHODS": "solvers",
+    "MODE_SELECTIONS": "solvers",
+    "SOLVERS": "solvers",
     # analyses
-    "ModeIntervals",
-    "mode_intervals",
-    "switch_times",
-    "PhasePlaneMeasures",
-    "phase_plane_measures",
-    "SweepResult",
-    "sweep",
-    "critical_damping",
-    "lyapunov_exponents",
-    "lyapunov_ensemble",
-    "Ensemble",
-    "LyapunovResult",
-    "classify",
-    "periodic_orbit",
-    "PeriodicOrbit",
-    "touchdown_map",
-    # the registry of comparisons with the thesis
-    "Comparison",
-    "collect",
-    "table",
-    "summary",
-    # submodules
-    "analytic",
-    "comparisons",
-    "criteria",
-    "damping",
-    "dominant",
-    "events",
-    "held_out",
-    "measures",
-    "orbits",
-    "peak_checks",
-    "relationships",
-    "solvers",
-    "lyapunov",
-    "spectrum",
-    "thesis",
-]
+    "ModeIntervals": "events",
+    "mode_intervals": "events",
+    "switch_times": "events",
+    "PhasePlaneMeasures": "measures",
+    "phase_plane_measures": "measures",
+    "SweepResult": "sweep",
+    "critical_damping": "damping",
+    "lyapunov_exponents": "lyapunov",
+    "lyapunov_ensemble": "lyapunov",
+    "Ensemble": "lyapunov",
+    "LyapunovResult": "lyapunov",
+    "classify": "lyapunov",
+    "periodic_orbit": "orbits",
+    "PeriodicOrbit": "orbits",
+    "touchdown_map": "orbits",
+    # the registry of comparisons with the thesis (the book's layer)
+    "Comparison": "comparisons",
+    "collect": "comparisons",
+    "table": "comparisons",
+    "summary": "comparisons",
+}
+#: The submodules reachable as attributes (``bouncing.lyapunov``).
+_SUBMODULES = (
+    "analytic", "chapters", "comparisons", "criteria", "damping", "diskcache", "dominant",
+    "events", "held_out", "lyapunov", "maps", "measures", "modal", "models", "orbits",
+    "peak_checks", "plotting", "relationships", "solvers", "spectrum", "thesis", "trajectory",
+    "verdicts",
+)  # fmt: skip
+
+__all__ = [*_NAMES, "sweep", *_SUBMODULES]
+
+
+def __getattr__(name: str):
+    if name == "sweep":  # the function bouncing.sweep(K2, h), not the module
+        value = _import_module(".sweep", __name__).sweep
+    elif name in _NAMES:
+        value = getattr(_import_module(f".{_NAMES[name]}", __name__), name)
+    elif name in _SUBMODULES:
+        value = _import_module(f".{name}", __name__)
+    else:
+        raise AttributeError(f"module 'bouncing' has no attribute {name!r}")
+    globals()[name] = value  # once: later lookups do not come here
+    return value
+
+
+def __dir__():
+    return sorted([*globals(), *__all__])
+
 
 try:  # the installed distribution's version (pyproject.toml), not a second copy of it
     __version__ = _metadata.version("bouncing")

@@ -9,19 +9,10 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
-from . import (
-    chapters,  # noqa: F401  (importing the chapters fills the comparison registry)
-    comparisons,
-)
-from .comparisons.evidence import headline
-from .lyapunov import classify, lyapunov_exponents
-from .maps import compute_map
-from .maps import parse_range as parse_values
-from .models import THESIS_TWO_DOF, TwoDOF
-from .orbits import periodic_orbit
-from .sweep import sweep
+# Each command imports what it uses when it runs (PLC0415 below), so `--help`
+# and a bad argument answer at once, and `sweep` never loads the map engine
+# or the book.
 
 __all__ = ["main", "parse_range", "text_progress"]
 
@@ -45,6 +36,8 @@ def parse_range(text: str) -> np.ndarray:
     ValueError
         For malformed, non-finite or empty ranges and steps <= 0.
     """
+    from .maps.grid import parse_range as parse_values  # noqa: PLC0415
+
     return parse_values("range", text, single=False)
 
 
@@ -66,6 +59,8 @@ def text_progress(stream=sys.stderr):
     def report(done, total):
         nonlocal bar
         if bar is None:
+            from tqdm import tqdm  # noqa: PLC0415
+
             bar = tqdm(total=total, unit="drop", file=stream, dynamic_ncols=True)
         bar.update(done - bar.n)
         if done >= total:
@@ -98,6 +93,9 @@ def _write_failed(option: str, path: str, exc: OSError) -> int:
 
 
 def _reproduce(args) -> int:
+    from . import comparisons  # noqa: PLC0415  (the book's registry, filled by its pages)
+    from .comparisons.evidence import headline  # noqa: PLC0415
+
     try:
         if args.json:
             _check_writable("json", args.json)
@@ -131,6 +129,8 @@ def _inference_line(item) -> str:
 
 
 def _sweep(args) -> int:
+    from .sweep import sweep  # noqa: PLC0415
+
     try:
         k2 = parse_range(args.k2)
         _check_writable("out", args.out)
@@ -152,6 +152,9 @@ def _sweep(args) -> int:
 
 
 def _lyapunov(args) -> int:
+    from .lyapunov import classify, lyapunov_exponents  # noqa: PLC0415
+    from .models import THESIS_TWO_DOF  # noqa: PLC0415
+
     try:
         k2 = parse_range(args.k2)
         _check_writable("out", args.out)
@@ -183,6 +186,9 @@ def _write_csv(path: str, header: list, rows: list) -> None:
 
 
 def _orbit(args) -> int:
+    from .models import TwoDOF  # noqa: PLC0415
+    from .orbits import periodic_orbit  # noqa: PLC0415
+
     try:
         guess = None
         if args.guess is not None:
@@ -210,6 +216,9 @@ MAP_OPTIONS = {"k2": "K2", "h": "h", "m1": "M1", "m2": "M2", "k1": "K1", "c2": "
 
 
 def _map(args) -> int:
+    from .maps import compute_map  # noqa: PLC0415
+    from .maps.grid import parse_range as parse_values  # noqa: PLC0415
+
     try:
         values = {
             name: parse_values(name, getattr(args, option))

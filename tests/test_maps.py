@@ -13,12 +13,13 @@ import warnings
 import numpy as np
 import pytest
 
-from bouncing import THESIS_TWO_DOF, TwoDOF, lyapunov_exponents, periodic_orbit, simulate, sweep
+from bouncing import THESIS_TWO_DOF, TwoDOF, lyapunov_exponents, periodic_orbit, simulate
 from bouncing.cli import main
 from bouncing.damping import count_bounces
 from bouncing.maps import QUANTITIES, compute_map, map_grid, open_map, parse_range
 from bouncing.maps.store import DIGEST
 from bouncing.measures import scaled_band
+from bouncing.sweep import sweep
 
 K2 = np.arange(500.0, 2000.0, 100.0)  # 15 springs, chaotic and regular drops among them
 H = [0.2, 0.5]

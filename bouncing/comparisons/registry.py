@@ -12,10 +12,11 @@ from __future__ import annotations
 import json
 import os
 import pickle
-import tempfile
 from dataclasses import dataclass
+from importlib import import_module
 from pathlib import Path
 
+from ..diskcache import cache_dir
 from .record import Comparison, Inference
 
 __all__ = [
@@ -61,6 +62,16 @@ class Section:
 _SECTIONS: dict = {}
 
 
+def _pages() -> None:
+    """Import the book's pages, which fill the registry as they load (once).
+
+    The registry sits below the pages and knows them only by this name; asking it
+    for sections, records or inference items loads them first, so it is never
+    seen half empty (``import bouncing`` alone loads no page).
+    """
+    import_module("bouncing.chapters")
+
+
 def register(name: str, title: str, page: str, label: str):
     """Decorator registering ``func() -> list[Comparison]`` as a section.
 
@@ -97,6 +108,7 @@ def sections() -> list[str]:
     -------
     list of str
     """
+    _pages()
     return list(_SECTIONS)
 
 
@@ -112,6 +124,7 @@ def section(name: str) -> Section:
     -------
     Section
     """
+    _pages()
     if name not in _SECTIONS:
         raise ValueError(f"section must be one of {', '.join(_SECTIONS)}, got {name!r}")
     return _SECTIONS[name]
@@ -129,10 +142,7 @@ def cache_path() -> Path:
     -------
     Path
     """
-    from ..maps.engine import code_fingerprint  # noqa: PLC0415  (imported when used)
-
-    root = os.environ.get("BOUNCING_CACHE") or Path(tempfile.gettempdir()) / "bouncing-cache"
-    return Path(root) / code_fingerprint() / "registry.pkl"
+    return cache_dir() / "registry.pkl"
 
 
 _MEMORY: dict = {}
@@ -182,6 +192,7 @@ def collect(name: str | None = None) -> list[Comparison]:
     -------
     list of Comparison
     """
+    _pages()
     data = _cached()
     if name is None:
         data = data or _compute_all()
@@ -243,6 +254,7 @@ def inference(name: str | None = None) -> list[Inference]:
     -------
     list of Inference
     """
+    _pages()
     names = list(_INFERENCE) if name is None else [section(name).name]
     data = _cached()
     if data is None and name is None:
@@ -265,6 +277,7 @@ def in_sample(name: str | None = None) -> frozenset:
     frozenset of str
         The union of the inference items' ``fitted_on``.
     """
+    _pages()
     return frozenset(k for item in inference(name) for k in item.fitted_on)
 
 

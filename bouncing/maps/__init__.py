@@ -9,10 +9,31 @@ computed as Dask tasks and written chunk by chunk to a Zarr store.
 workers, threads or the chunk size: every drop runs the same scalar code.
 """
 
-from .engine import TASK_SECONDS, MapRun, cached_map, code_fingerprint, compute_map, provenance
-from .grid import PARAMETERS, UNITS, MapGrid, map_grid, parse_range
-from .quantities import QUANTITIES, MapSettings, Quantity, Variable, map_settings
-from .store import MapStore, open_map
+from importlib import import_module as _import_module
+
+#: Each public name and its module: xarray, zarr and dask load with the engine
+#: and the store, on first use, so the grid's range parser costs nothing.
+_NAMES = {
+    "TASK_SECONDS": "engine", "MapRun": "engine", "cached_map": "engine",
+    "code_fingerprint": "engine", "compute_map": "engine", "provenance": "engine",
+    "PARAMETERS": "grid", "UNITS": "grid", "MapGrid": "grid", "map_grid": "grid",
+    "parse_range": "grid", "QUANTITIES": "quantities", "MapSettings": "quantities",
+    "Quantity": "quantities", "Variable": "quantities", "map_settings": "quantities",
+    "MapStore": "store", "open_map": "store",
+}  # fmt: skip
+
+
+def __getattr__(name: str):
+    if name not in _NAMES:
+        raise AttributeError(f"module 'bouncing.maps' has no attribute {name!r}")
+    value = getattr(_import_module(f".{_NAMES[name]}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted([*globals(), *__all__])
+
 
 __all__ = [
     "compute_map",
