@@ -9,8 +9,9 @@ import numpy as np
 
 from ..comparisons import Inference, Table, register_inference
 from ..criteria import PREDICTIONS
-from ..held_out import interval_fit
+from ..held_out import chance_agreement, interval_fit
 from ..lyapunov import CHAOTIC_ABOVE, LABELS, REGULAR_BELOW
+from ..orbits.zero_one import THRESHOLD as ZERO_ONE_THRESHOLD
 from ..verdicts import case_verdicts
 from ..verdicts import verdict_table as shared_verdict_table
 
@@ -149,4 +150,61 @@ def cutoff_inference() -> list[Inference]:
             fitted_on=keys,
         )
         for name, what, chosen, rng, fit in items
+    ]
+
+
+@register_inference("beyond")
+def indicator_inference() -> list[Inference]:
+    """The 0-1 test's cut and the circling test's thresholds, against the thesis's verdicts.
+
+    Returns
+    -------
+    list of Inference
+    """
+    cases = case_verdicts()
+    repeated = np.array([v.thesis != "chaotic" for v in cases])
+    k = np.array([v.zero_one for v in cases])
+    fit = interval_fit(k, repeated, ZERO_ONE_THRESHOLD)
+    circled = np.array([v.labels["orbit"] == "regular" for v in cases])
+    # the circling test decides the book's verdict only where the exponent is undecided
+    decided = [f"beyond.K2_{v.K2:g}.h_{v.h}.verdict" for v in cases
+               if v.labels["exact"] == "undecided"]  # fmt: skip
+    return [
+        Inference(
+            name="zero_one_threshold",
+            question="The 0-1 test's K above which a drop is chaotic",
+            chosen=ZERO_ONE_THRESHOLD,
+            in_sample=float(np.mean((k <= ZERO_ONE_THRESHOLD) == repeated)),
+            held_out=fit.held_out,
+            chance=fit.chance,
+            n=fit.n,
+            consistent_range=fit.consistent_range,
+            detail=(
+                f"{fit.n} thesis verdicts ({int((~repeated).sum())} chaotic); K tends to 1 for "
+                "chaos and 0 for regular motion (Gottwald and Melbourne), and 0.5 is the "
+                "convention, taken before looking; it decides the 0-1 indicator beside each "
+                "case, never the book's verdict; held out: a cut fitted without each verdict"
+            ),
+            fitted_on=(),
+        ),
+        Inference(
+            name="orbit_circling",
+            question=(
+                "The circling test: at least 0.9 of the steps about an elliptic orbit turn one "
+                "way, one full turn, and a median radius jump of at most 0.05"
+            ),
+            chosen="share 0.9, smooth 0.05",
+            in_sample=float(np.mean(circled == repeated)),
+            held_out=None,
+            chance=chance_agreement(circled, repeated),
+            n=len(cases),
+            detail=(
+                f"circling agrees with {int((circled == repeated).sum())} of {len(cases)} thesis "
+                "verdicts; it decides the book's verdict only where the exponent is undecided "
+                f"({len(decided)} {'case' if len(decided) == 1 else 'cases'}); the thresholds' "
+                "history is not recorded, so those verdicts count as in sample; nothing is "
+                "held out"
+            ),
+            fitted_on=decided,
+        ),
     ]
