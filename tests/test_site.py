@@ -86,6 +86,32 @@ def _open(browser, url):
     return page, errors
 
 
+# The tests of one page share its loads: page_path is a module-scoped fixture,
+# so pytest runs every test of a page together, and each page is loaded twice
+# (as it comes, and with everything opened) instead of once per test.
+@pytest.fixture(scope="module")
+def page_path(request):
+    """One page of the site (the tests parametrize it indirectly)."""
+    return request.param
+
+
+@pytest.fixture(scope="module")
+def loaded(server, browser, page_path):
+    """The page as it loads, its collapsible parts closed, and the errors it logged."""
+    page, errors = _open(browser, server + page_path)
+    yield page, errors
+    page.close()
+
+
+@pytest.fixture(scope="module")
+def opened(server, browser, page_path):
+    """The page with every dropdown opened and every tab shown."""
+    page, _ = _open(browser, server + page_path)
+    page.evaluate(OPEN_ALL)
+    yield page
+    page.close()
+
+
 def _source_has_math(page_path: str) -> bool:
     """Whether the page's source (notebook or Markdown) contains math."""
     stem = ROOT / Path(page_path).with_suffix("")
@@ -102,68 +128,55 @@ def test_the_book_has_its_pages():
     assert expected | {"appendix_a", "appendix_b", "rerun", "references"} <= names
 
 
-@pytest.mark.parametrize("page_path", PAGES)
-def test_page_loads_cleanly(server, browser, page_path):
+@pytest.mark.parametrize("page_path", PAGES, indirect=True)
+def test_page_loads_cleanly(loaded, page_path):
     """A page loads with no console error, its images decode, figures and tables are numbered."""
     from PIL import Image
 
-    page, errors = _open(browser, server + page_path)
-    try:
-        assert errors == [], errors
-        images = page.evaluate(
-            "Array.from(document.images)"
-            ".map(i => [i.getAttribute('src'), i.complete, i.naturalWidth])"
-        )
-        for src, complete, width in images:
-            assert complete and width > 0, f"image {src} did not load"
-            path = SITE / Path(page_path).parent / unquote(src.split("?")[0])
-            if path.suffix == ".png":
-                pixels = np.asarray(Image.open(path).convert("L"), dtype=float)
-                assert pixels.std() > 1.0, f"image {src} is blank"
-        captions = page.evaluate(
-            "Array.from(document.querySelectorAll('figure figcaption')).map(c => "
-            "c.textContent.trim())"
-        )
-        assert all(CAPTION.match(c) for c in captions), [
-            c for c in captions if not CAPTION.match(c)
-        ]
-        numbers = page.evaluate("document.querySelectorAll('.caption-number').length")
-        assert numbers == 0, "the book numbers its own figures or tables again"
-    finally:
-        page.close()
+    page, errors = loaded
+    assert errors == [], errors
+    images = page.evaluate(
+        "Array.from(document.images).map(i => [i.getAttribute('src'), i.complete, i.naturalWidth])"
+    )
+    for src, complete, width in images:
+        assert complete and width > 0, f"image {src} did not load"
+        path = SITE / Path(page_path).parent / unquote(src.split("?")[0])
+        if path.suffix == ".png":
+            pixels = np.asarray(Image.open(path).convert("L"), dtype=float)
+            assert pixels.std() > 1.0, f"image {src} is blank"
+    captions = page.evaluate(
+        "Array.from(document.querySelectorAll('figure figcaption')).map(c => c.textContent.trim())"
+    )
+    assert all(CAPTION.match(c) for c in captions), [c for c in captions if not CAPTION.match(c)]
+    numbers = page.evaluate("document.querySelectorAll('.caption-number').length")
+    assert numbers == 0, "the book numbers its own figures or tables again"
 
 
-@pytest.mark.parametrize("page_path", PAGES)
-def test_math_is_typeset(server, browser, page_path):
+@pytest.mark.parametrize("page_path", PAGES, indirect=True)
+def test_math_is_typeset(loaded, page_path):
     """Pages with math show typeset equations and no raw TeX delimiters."""
-    page, _ = _open(browser, server + page_path)
-    try:
-        text = page.evaluate("(document.querySelector('article') || document.body).innerText")
-        assert "\\(" not in text and "\\[" not in text and "$$" not in text, page_path
-        if _source_has_math(page_path):
-            assert page.evaluate("document.querySelectorAll('mjx-container').length") > 0
-    finally:
-        page.close()
+    page, _ = loaded
+    text = page.evaluate("(document.querySelector('article') || document.body).innerText")
+    assert "\\(" not in text and "\\[" not in text and "$$" not in text, page_path
+    if _source_has_math(page_path):
+        assert page.evaluate("document.querySelectorAll('mjx-container').length") > 0
 
 
-@pytest.mark.parametrize("page_path", PAGES)
-def test_page_fits_and_nothing_overflows(server, browser, page_path):
+@pytest.mark.parametrize("page_path", PAGES, indirect=True)
+def test_page_fits_and_nothing_overflows(loaded, page_path):
     """With collapsible parts closed, a page is at most 20 screens tall (the
     summary 15) and no output or table is wider than its column."""
-    page, _ = _open(browser, server + page_path)
-    try:
-        height = page.evaluate("document.documentElement.scrollHeight")
-        limit = MAX_SCREENS.get(page_path, DEFAULT_MAX_SCREENS)
-        assert height <= limit * SCREEN, f"{page_path}: {height / SCREEN:.1f} screens"
-        wide = page.evaluate(
-            "Array.from(document.querySelectorAll("
-            "'article .cell_output pre, article .cell_output table, article table'))"
-            ".filter(e => e.offsetParent !== null && e.scrollWidth > e.clientWidth + 1)"
-            ".map(e => e.textContent.slice(0, 60))"
-        )
-        assert wide == [], wide
-    finally:
-        page.close()
+    page, _ = loaded
+    height = page.evaluate("document.documentElement.scrollHeight")
+    limit = MAX_SCREENS.get(page_path, DEFAULT_MAX_SCREENS)
+    assert height <= limit * SCREEN, f"{page_path}: {height / SCREEN:.1f} screens"
+    wide = page.evaluate(
+        "Array.from(document.querySelectorAll("
+        "'article .cell_output pre, article .cell_output table, article table'))"
+        ".filter(e => e.offsetParent !== null && e.scrollWidth > e.clientWidth + 1)"
+        ".map(e => e.textContent.slice(0, 60))"
+    )
+    assert wide == [], wide
 
 
 def test_internal_links_resolve(server, browser):
@@ -246,36 +259,32 @@ def _sentences(text):
     return [p.strip() for p in parts if len(p.split()) >= 8]
 
 
-@pytest.mark.parametrize("page_path", PAGES)
-def test_reader_text_is_clean_with_everything_open(server, browser, page_path):
+@pytest.mark.parametrize("page_path", PAGES, indirect=True)
+def test_reader_text_is_clean_with_everything_open(opened, page_path):
     """With every dropdown and tab opened: no Python repr, internal key, raw TeX or other
     leak in the text outside code, no sentence of eight or more words more than three
     times, and nothing wider than its column."""
-    page, _ = _open(browser, server + page_path)
-    try:
-        page.evaluate(OPEN_ALL)
-        text = page.evaluate(READER_TEXT)
-        if not page_path.startswith("book/api/"):  # the API reference shows Python names
-            for what, pattern in LEAKS.items():
-                hits = [text[max(0, m.start() - 30) : m.end() + 30] for m in pattern.finditer(text)]
-                assert hits == [], f"{page_path}: {what}: {hits[:3]}"
-        counts = {}
-        for s in _sentences(text):
-            counts[s] = counts.get(s, 0) + 1
-        repeated = {s: n for s, n in counts.items() if n > 3}
-        if not page_path.startswith("book/api/"):  # a reference repeats its parameters
-            assert repeated == {}, f"{page_path}: {list(repeated.items())[:2]}"
-        # outputs, tables and the code blocks of the text (not the notebooks' own inputs)
-        wide = page.evaluate(
-            "Array.from(document.querySelectorAll('article .cell_output pre, article table,"
-            " article .highlight pre, article .pst-scrollable-table-container'))"
-            ".filter(e => !e.closest('.cell_input') && e.offsetParent !== null"
-            " && e.scrollWidth > e.clientWidth + 1)"
-            ".map(e => e.textContent.slice(0, 60))"
-        )
-        assert wide == [], f"{page_path}: {wide}"
-    finally:
-        page.close()
+    page = opened
+    text = page.evaluate(READER_TEXT)
+    if not page_path.startswith("book/api/"):  # the API reference shows Python names
+        for what, pattern in LEAKS.items():
+            hits = [text[max(0, m.start() - 30) : m.end() + 30] for m in pattern.finditer(text)]
+            assert hits == [], f"{page_path}: {what}: {hits[:3]}"
+    counts = {}
+    for s in _sentences(text):
+        counts[s] = counts.get(s, 0) + 1
+    repeated = {s: n for s, n in counts.items() if n > 3}
+    if not page_path.startswith("book/api/"):  # a reference repeats its parameters
+        assert repeated == {}, f"{page_path}: {list(repeated.items())[:2]}"
+    # outputs, tables and the code blocks of the text (not the notebooks' own inputs)
+    wide = page.evaluate(
+        "Array.from(document.querySelectorAll('article .cell_output pre, article table,"
+        " article .highlight pre, article .pst-scrollable-table-container'))"
+        ".filter(e => !e.closest('.cell_input') && e.offsetParent !== null"
+        " && e.scrollWidth > e.clientWidth + 1)"
+        ".map(e => e.textContent.slice(0, 60))"
+    )
+    assert wide == [], f"{page_path}: {wide}"
 
 
 #: A case named in a table cell: "575 N/m, 0.2 m" or "K2 = 575 N/m, h = 0.2 m".
@@ -359,22 +368,20 @@ def test_a_link_into_a_tab_selects_the_tab(server, browser):
         page.close()
 
 
-@pytest.mark.parametrize("page_path", [p for p in PAGES if not p.startswith("book/api/")])
-def test_figures_are_crisp_and_shown_at_their_size(server, browser, page_path):
+@pytest.mark.parametrize(
+    "page_path", [p for p in PAGES if not p.startswith("book/api/")], indirect=True
+)
+def test_figures_are_crisp_and_shown_at_their_size(opened, page_path):
     """Every figure is a 2x PNG (or SVG) shown at no more than its drawn width, so its
     text keeps the point size it was drawn with and stays sharp on a 2x screen."""
-    page, _ = _open(browser, server + page_path)
-    try:
-        page.evaluate(OPEN_ALL)
-        images = page.evaluate(
-            "Array.from(document.querySelectorAll('article img'))"
-            ".filter(i => i.offsetParent !== null && i.naturalWidth > 300)"
-            ".map(i => [i.getAttribute('src'), i.naturalWidth, i.clientWidth])"
-        )
-        for src, natural, shown in images:
-            if src.endswith(".svg"):
-                continue
-            assert natural >= 1.9 * shown, f"{page_path}: {src} is {natural} px shown at {shown}"
-            assert shown >= 0.95 * natural / 2, f"{page_path}: {src} is shown shrunk ({shown} px)"
-    finally:
-        page.close()
+    page = opened
+    images = page.evaluate(
+        "Array.from(document.querySelectorAll('article img'))"
+        ".filter(i => i.offsetParent !== null && i.naturalWidth > 300)"
+        ".map(i => [i.getAttribute('src'), i.naturalWidth, i.clientWidth])"
+    )
+    for src, natural, shown in images:
+        if src.endswith(".svg"):
+            continue
+        assert natural >= 1.9 * shown, f"{page_path}: {src} is {natural} px shown at {shown}"
+        assert shown >= 0.95 * natural / 2, f"{page_path}: {src} is shown shrunk ({shown} px)"
