@@ -2,22 +2,27 @@
 # Both create the virtual environment first, so each works on a fresh clone.
 
 PYTHON ?= python3.11
-# The comparison registry is computed once per version of the code and kept
-# here (bouncing.comparisons.cache_path), so a fresh clone computes it once.
+# Results are computed once per version of the code and kept here
+# (bouncing.diskcache: the comparison registry, the pages' ensembles, sweeps
+# and orbit diagrams), so the notebooks of a build and the tests after it
+# share one computation and a fresh clone computes everything once.
 export BOUNCING_CACHE ?= $(CURDIR)/_build/.bouncing-cache
 # matplotlib's font cache per checkout: a cache written by another checkout's
 # environment points at its fonts, and every figure then warns on stderr
 export MPLCONFIGDIR ?= $(CURDIR)/_build/.matplotlib
+# the maps' stores, per checkout too (bouncing.maps.cached_map)
+export BOUNCING_MAP_CACHE ?= $(BOUNCING_CACHE)/maps
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 NOTEBOOKS := $(wildcard book/*.ipynb)
 
 # Fingerprint of everything the notebooks' results depend on besides the
-# notebooks themselves; jupyter-cache only watches the notebooks.
+# notebooks themselves; jupyter-cache only watches the notebooks, and Sphinx
+# re-reads (so executes) only the pages it sees change, so both are cleared.
 FINGERPRINT = $(shell cat $(sort $(wildcard bouncing/*.py bouncing/*/*.py bouncing/data/*)) requirements.txt | sha256sum | cut -c1-16)
 
-.PHONY: venv book test lint notebooks lab clean distclean lock
+.PHONY: venv book pdf test lint notebooks lab clean distclean lock
 
 venv: $(STAMP)
 
@@ -43,10 +48,16 @@ $(MATHJAX):
 book: venv $(MATHJAX)
 	@if [ "$$(cat _build/.fingerprint 2>/dev/null)" != "$(FINGERPRINT)" ]; then \
 	  echo "bouncing/ or requirements changed: clearing the execution cache"; \
-	  rm -rf _build/.jupyter_cache; fi
+	  rm -rf _build/.jupyter_cache _build/.doctrees; fi
 	$(BIN)/jupyter-book build . -W -n --keep-going
 	@echo "$(FINGERPRINT)" > _build/.fingerprint
 	@echo "site: _build/html/index.html"
+
+# The PDF edition, printed from the built site by the system's Chromium
+# (book/_pdf/build.py); also copied into the site for its "Download PDF" link.
+pdf: venv
+	@test -f _build/html/index.html || { echo "error: no built site: run make book first"; exit 1; }
+	$(BIN)/python book/_pdf/build.py
 
 # Unit tests and nbval in one run: every notebook is re-executed and each
 # text output compared with the committed one.
@@ -54,8 +65,8 @@ test: venv lint
 	$(BIN)/python -m pytest --nbval --nbval-current-env tests $(NOTEBOOKS)
 
 lint: venv
-	$(BIN)/ruff check bouncing tests benchmarks $(NOTEBOOKS)
-	$(BIN)/ruff format --check bouncing tests benchmarks $(NOTEBOOKS)
+	$(BIN)/ruff check bouncing tests benchmarks book/_ext book/_pdf $(NOTEBOOKS)
+	$(BIN)/ruff format --check bouncing tests benchmarks book/_ext book/_pdf $(NOTEBOOKS)
 
 # Re-execute the notebooks in place (after a change to bouncing/ that is meant
 # to change results), so the committed outputs that nbval compares are current.
