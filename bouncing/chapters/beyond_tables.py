@@ -178,7 +178,8 @@ def indicator_inference() -> list[Inference]:
             held_out=fit.held_out,
             chance=fit.chance,
             n=fit.n,
-            consistent_range=fit.consistent_range,
+            # K lies in [0, 1]: three decimals say all the range does
+            consistent_range=tuple(round(x, 3) for x in fit.consistent_range),
             detail=(
                 f"{fit.n} thesis verdicts ({int((~repeated).sum())} chaotic); K tends to 1 for "
                 "chaos and 0 for regular motion (Gottwald and Melbourne), and 0.5 is the "
@@ -193,7 +194,7 @@ def indicator_inference() -> list[Inference]:
                 "The circling test: at least 0.9 of the steps about an elliptic orbit turn one "
                 "way, one full turn, and a median radius jump of at most 0.05"
             ),
-            chosen="share 0.9, smooth 0.05",
+            chosen="0.9 and 0.05",
             in_sample=float(np.mean(circled == repeated)),
             held_out=None,
             chance=chance_agreement(circled, repeated),
