@@ -26,7 +26,7 @@ from functools import cache
 from importlib import metadata
 from pathlib import Path
 
-__all__ = ["cache_dir", "code_fingerprint", "persistent"]
+__all__ = ["cache_dir", "code_fingerprint", "persistent", "store"]
 
 _PACKAGE = Path(__file__).resolve().parent
 # the libraries whose arithmetic the results' bits depend on
@@ -68,6 +68,27 @@ def cache_dir() -> Path:
     return Path(root) / code_fingerprint()
 
 
+def store(path: Path, value) -> None:
+    """Pickle ``value`` to ``path`` whole or not at all: a reader never sees half a file.
+
+    Parameters
+    ----------
+    path : Path
+        The file (its directory is created).
+    value : object
+        Anything picklable.
+
+    Returns
+    -------
+    None
+    """
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(f".{os.getpid()}.tmp")
+    with open(tmp, "wb") as fh:
+        pickle.dump(value, fh, protocol=pickle.HIGHEST_PROTOCOL)
+    os.replace(tmp, path)
+
+
 def _key(func, arguments: dict) -> str:
     blob = pickle.dumps(sorted(arguments.items()), protocol=4)
     return f"{func.__module__}.{func.__qualname__}-{hashlib.sha256(blob).hexdigest()[:16]}"
@@ -104,11 +125,7 @@ def persistent(func):
                 memory[key] = pickle.load(fh)
             return memory[key]
         result = func(*args, **kwargs)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        with open(tmp, "wb") as fh:
-            pickle.dump(result, fh, protocol=pickle.HIGHEST_PROTOCOL)
-        os.replace(tmp, path)  # whole or not at all: a reader never sees half a file
+        store(path, result)
         memory[key] = result
         return result
 

@@ -10,13 +10,12 @@ nothing of the chapters: importing ``bouncing.chapters`` (which
 from __future__ import annotations
 
 import json
-import os
 import pickle
 from dataclasses import dataclass
 from importlib import import_module
 from pathlib import Path
 
-from ..diskcache import cache_dir
+from ..diskcache import cache_dir, store
 from .record import Comparison, Inference
 
 __all__ = [
@@ -166,12 +165,7 @@ def _compute_all() -> dict:
         "records": {n: list(s.provider()) for n, s in _SECTIONS.items()},
         "inference": {n: [i for f in fs for i in f()] for n, fs in _INFERENCE.items()},
     }
-    path = cache_path()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(f".{os.getpid()}.tmp")
-    with open(tmp, "wb") as fh:
-        pickle.dump(data, fh)
-    os.replace(tmp, path)  # whole or not at all: a reader never sees half a file
+    store(cache_path(), data)
     _MEMORY["all"] = data
     return data
 
