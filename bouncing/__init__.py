@@ -58,17 +58,16 @@ _NAMES = {
 _SUBMODULES = (
     "analytic", "chapters", "comparisons", "criteria", "damping", "diskcache", "dominant",
     "events", "held_out", "lyapunov", "maps", "measures", "modal", "models", "orbits",
-    "peak_checks", "plotting", "relationships", "solvers", "spectrum", "thesis", "trajectory",
-    "verdicts",
+    "peak_checks", "plotting", "relationships", "solvers", "spectrum", "sweep", "thesis",
+    "trajectory", "verdicts",
 )  # fmt: skip
+# (``bouncing.sweep`` is the module and, called, its function: ``bouncing.sweep(K2, h)``)
 
-__all__ = [*_NAMES, "sweep", *_SUBMODULES]
+__all__ = [*_NAMES, *_SUBMODULES]
 
 
 def __getattr__(name: str):
-    if name == "sweep":  # the function bouncing.sweep(K2, h), not the module
-        value = _import_module(".sweep", __name__).sweep
-    elif name in _NAMES:
+    if name in _NAMES:
         value = getattr(_import_module(f".{_NAMES[name]}", __name__), name)
     elif name in _SUBMODULES:
         value = _import_module(f".{name}", __name__)

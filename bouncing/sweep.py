@@ -12,6 +12,8 @@ batch of thousands, on one thread or many.
 from __future__ import annotations
 
 import dataclasses
+import sys
+import types
 from dataclasses import dataclass
 from functools import cache
 
@@ -22,7 +24,7 @@ from . import thesis
 from ._validation import check_choice, check_positive, check_positive_values
 from .measures import SPACING, section_measures, thesis_band, velocity_grid
 from .models import THESIS_TWO_DOF, TwoDOF, release_velocity
-from .solvers import MODE_SELECTIONS, get_solver
+from .solvers import MODE_SELECTIONS, THESIS_DT, get_solver
 from .solvers._rk4_kernels import rk4_two_dof_into
 
 __all__ = [
@@ -110,7 +112,7 @@ def sweep(
     K2,
     h,
     duration=DURATION,
-    dt=1e-3,
+    dt=THESIS_DT,
     band=None,
     spacing=SPACING,
     mode_selection="stage",
@@ -259,3 +261,15 @@ def thesis_sweep(figure: str, duration=DURATION, spacing=SPACING, split_branches
         spacing=spacing,
         split_branches=split_branches,
     )
+
+
+class _SweepModule(types.ModuleType):
+    """This module, callable as its :func:`sweep`: ``bouncing.sweep(K2, h)`` works
+    however the module was imported (importing ``bouncing.sweep`` sets the
+    package's attribute to the module, over the function)."""
+
+    def __call__(self, *args, **kwargs):
+        return sweep(*args, **kwargs)
+
+
+sys.modules[__name__].__class__ = _SweepModule

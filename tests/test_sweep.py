@@ -86,3 +86,21 @@ def test_parse_range_rejects_malformed(text, message):
     """Malformed ranges raise ValueError with a clear message."""
     with pytest.raises(ValueError, match=message):
         parse_range(text)
+
+
+def test_bouncing_sweep_is_callable_however_imported():
+    """``bouncing.sweep(K2, h)`` works after ``import bouncing.sweep`` as well as before."""
+    import subprocess
+    import sys
+
+    code = (
+        "import bouncing.maps.quantities, bouncing\n"
+        "from bouncing import sweep\n"
+        "import bouncing.sweep as mod\n"
+        "assert sweep is mod and callable(sweep)\n"
+        "r = bouncing.sweep([1000.0], 0.2, duration=2.0)\n"
+        "assert r.sum_std.shape == (1,)\n"
+        "print('ok')\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.stdout.strip() == "ok", out.stderr
