@@ -11,7 +11,7 @@ import numpy as np
 from ._validation import check_interval, check_nonnegative, check_positive
 from .modal import static_equilibrium
 from .models import CONTACT_LAWS, OneDOF, TwoDOF
-from .solvers import simulate
+from .solvers import THESIS_DT, simulate
 from .trajectory import Trajectory
 
 __all__ = [
@@ -49,17 +49,8 @@ def count_bounces(traj: Trajectory) -> int:
 
 def _equilibrium_energy(system) -> float:
     """Mechanical energy (same reference as Trajectory.energy) at static equilibrium."""
-    g = system.g
-    if system.dof == 1:
-        (x,) = static_equilibrium(system)
-        return system.M * g * x + 0.5 * system.K * x * x
-    x1, x2 = static_equilibrium(system)
-    return (
-        system.M1 * g * x1
-        + system.M2 * g * x2
-        + 0.5 * system.K1 * (x1 - x2) ** 2
-        + 0.5 * system.K2 * x2 * x2
-    )
+    x = static_equilibrium(system)[None, :]
+    return float(system.energy(x, np.zeros_like(x), True)[0])
 
 
 def settling_time(traj: Trajectory, fraction=0.01) -> float:
@@ -141,7 +132,7 @@ class CriticalDamping:
 
 
 def critical_damping(
-    system, h, bracket=(0.0, 1500.0), tol=0.1, duration=14.0, dt=1e-3, n_check=21
+    system, h, bracket=(0.0, 1500.0), tol=0.1, duration=14.0, dt=THESIS_DT, n_check=21
 ) -> CriticalDamping:
     """Smallest contact damping for which the dropped system never leaves the
     ground after its first touchdown (thesis Section 4.3, "critical system

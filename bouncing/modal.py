@@ -84,11 +84,7 @@ def static_equilibrium(system) -> np.ndarray:
         ``x2 = -(M1 + M2) g / K2`` and ``x1 = x2 - M1 g / K1``, in m.
     """
     check_system(system)
-    g = system.g
-    if system.dof == 1:
-        return np.array([-system.M * g / system.K])
-    x2 = -(system.M1 + system.M2) * g / system.K2
-    return np.array([x2 - system.M1 * g / system.K1, x2])
+    return system.static_equilibrium()
 
 
 def fastest_rate(system) -> float:

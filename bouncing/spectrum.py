@@ -40,12 +40,14 @@ SIGNALS = ("x1", "v1", "x2", "v2", "x", "v")
 
 def _signal(traj, signal):
     check_choice("signal", signal, SIGNALS)
-    if traj.system.dof == 1 and signal not in ("x", "v"):
-        raise ValueError(f"signal must be 'x' or 'v' for a one-DOF trajectory, got {signal!r}")
-    if traj.system.dof == 2 and signal in ("x", "v"):
-        raise ValueError(f"signal must be one of x1, v1, x2, v2 for a two-DOF run, got {signal!r}")
-    col = 0 if signal in ("x", "v") else int(signal[1]) - 1
-    return (traj.x if signal[0] == "x" else traj.v)[:, col]
+    s = traj.system
+    for names, values in ((s.coordinates, traj.x), (s.velocities, traj.v)):
+        if signal in names:
+            return values[:, names.index(signal)]
+    raise ValueError(
+        f"signal must be one of {', '.join(s.coordinates + s.velocities)} for a "
+        f"{s.dof}-DOF run, got {signal!r}"
+    )
 
 
 def separate(traj: Trajectory, mode: str, signal: str = "x1", every: int = 1) -> np.ndarray:
@@ -187,20 +189,23 @@ class SpectrumSetting:
         check_choice("record", self.record, ("first", "padded"))
         check_choice("mode_selection", self.mode_selection, ("stage", "step"))
 
-    def signal_for(self, dof: int) -> str:
+    def signal_for(self, system) -> str:
         """The setting's signal name for a system.
 
         Parameters
         ----------
-        dof : int
-            Degrees of freedom of the system (1 or 2).
+        system : OneDOF or TwoDOF
+            The system of the run.
 
         Returns
         -------
         str
-            E.g. ``"x1"`` for the two-DOF system, ``"x"`` for the one-DOF system.
+            The signal itself where the system has it (``"x1"`` for the
+            two-DOF system), else the body's of the same kind (``"x"`` for the
+            one-DOF system).
         """
-        return self.signal if dof == 2 else self.signal[0]
+        names = system.coordinates if self.signal[0] == "x" else system.velocities
+        return self.signal if self.signal in names else names[0]
 
     def label(self) -> str:
         """Short description for tables.
@@ -245,7 +250,7 @@ def mode_spectrum(traj: Trajectory, mode: str, setting: SpectrumSetting):
             f"sample_dt = {setting.sample_dt!r} s must be a multiple of the run's "
             f"sample interval {traj.dt!r} s"
         )
-    rec = separate(traj, mode, setting.signal_for(traj.system.dof), every=every)
+    rec = separate(traj, mode, setting.signal_for(traj.system), every=every)
     if setting.record == "first" and rec.size < setting.n_fft:
         raise ValueError(
             f"the {mode} record has {rec.size} samples, fewer than n_fft = {setting.n_fft}: "

@@ -70,19 +70,7 @@ class Trajectory:
             Energy in J, relative to the masses at rest at x = 0 with unstretched
             springs.
         """
-        s = self.system
-        g = s.g
-        if s.dof == 1:
-            x = self.x[:, 0]
-            v = self.v[:, 0]
-            spring = np.where(self.contact, 0.5 * s.K * x * x, 0.0)
-            return 0.5 * s.M * v * v + s.M * g * x + spring
-        x1, x2 = self.x[:, 0], self.x[:, 1]
-        v1, v2 = self.v[:, 0], self.v[:, 1]
-        leg = 0.5 * s.K1 * (x1 - x2) ** 2
-        foot = np.where(self.contact, 0.5 * s.K2 * x2 * x2, 0.0)
-        kinetic = 0.5 * s.M1 * v1 * v1 + 0.5 * s.M2 * v2 * v2
-        return kinetic + s.M1 * g * x1 + s.M2 * g * x2 + leg + foot
+        return self.system.energy(self.x, self.v, self.contact)
 
     def __repr__(self) -> str:  # short and free of memory addresses (nbval-safe)
         return (

@@ -35,9 +35,7 @@ def kernel_parameters(system) -> np.ndarray:
     ndarray
         ``(M1, M2, K1, K2, C2, g)`` or ``(M, K, C, g)``.
     """
-    if system.dof == 2:
-        return np.array([system.M1, system.M2, system.K1, system.K2, system.C2, system.g])
-    return np.array([system.M, system.K, system.C, system.g])
+    return system.parameter_vector()
 
 
 def _chunks(duration, tau) -> int:

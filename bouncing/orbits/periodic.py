@@ -85,8 +85,7 @@ def drop_energy(system, h: float) -> float:
     float
         ``(total mass) g h`` in J.
     """
-    mass = system.M if system.dof == 1 else system.M1 + system.M2
-    return mass * system.g * h
+    return system.total_mass * system.g * h
 
 
 def _foot_speed(system, energy, x1, v1):

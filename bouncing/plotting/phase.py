@@ -60,7 +60,7 @@ def phase_plane(ax, traj, mass=0, velocity_scale=None, label_modes=True, title=N
         raise ValueError(f"mass must be in 0..{traj.system.dof - 1}, got {mass!r}")
     x = traj.x[:, mass]
     v = traj.v[:, mass]
-    sub = "" if traj.system.dof == 1 else str(mass + 1)
+    sub = traj.system.coordinates[mass][1:]  # "" for the one-DOF x, "1"/"2" for x1/x2
     if velocity_scale is not None:
         v = v / velocity_scale
         vlabel = f"$v{'_' + sub if sub else ''}/\\omega_n$ [m]"

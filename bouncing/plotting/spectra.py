@@ -39,7 +39,7 @@ def waveform_figure(traj, setting, seconds=10.24):
     matplotlib.figure.Figure
     """
     every = int(round(setting.sample_dt / traj.dt))
-    sig = setting.signal_for(traj.system.dof)
+    sig = setting.signal_for(traj.system)
     fig, axes = plt.subplots(2, 1, figsize=(6.8, 3.8), sharex=True)
     for ax, mode, color in ((axes[0], "flight", FLIGHT_COLOR), (axes[1], "ground", GROUND_COLOR)):
         rec = separate(traj, mode, sig, every=every)

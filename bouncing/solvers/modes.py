@@ -80,17 +80,7 @@ class ModeFlow:
         else:
             # flight: free fall of the centre of mass, plus (two-DOF) the leg
             # oscillation r = x1 - x2 at omega_b; one-DOF has no oscillation
-            if self.dof == 2:
-                x1, x2, v1, v2 = self.y0
-                self.m = s.M1 + s.M2
-                self.xc = (s.M1 * x1 + s.M2 * x2) / self.m
-                self.vc = (s.M1 * v1 + s.M2 * v2) / self.m
-                self.w = math.sqrt(s.K1 * self.m / (s.M1 * s.M2))
-                self.r0, self.u0 = x1 - x2, v1 - v2
-                self.share = (s.M2 / self.m, s.M1 / self.m)  # x1 = xc + a r, x2 = xc - b r
-            else:
-                self.xc, self.vc = float(self.y0[0]), float(self.y0[1])
-                self.w, self.r0, self.u0, self.share = 1.0, 0.0, 0.0, (0.0, 0.0)
+            self.xc, self.vc, self.w, self.r0, self.u0, self.share = s.flight_split(self.y0)
 
     def _flight(self, tau, sin, cos):
         """Centre-of-mass position and velocity and the leg oscillation
@@ -185,10 +175,7 @@ class ModeFlow:
         if self.ground:
             return np.column_stack(self._ground_rows(tau, range(2 * self.dof)))
         xc, vc, r, u = self._flight(tau, np.sin, np.cos)
-        if self.dof == 1:
-            return np.column_stack([xc, vc])
-        a, b = self.share
-        return np.column_stack([xc + a * r, xc - b * r, vc + a * u, vc - b * u])
+        return self.system.flight_state(xc, vc, r, u, self.share)
 
     def curvature_bound(self, T: float, order: int = 2) -> float:
         """Bound on a derivative of the contact coordinate over an interval.

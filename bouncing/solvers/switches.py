@@ -43,10 +43,7 @@ def contact_parts(system):
         ``(stiffness, damping, clip)``: N/m, N s/m, and True for the
         no-tension law with a damper.
     """
-    if system.dof == 1:
-        k, c = system.K, system.C
-    else:
-        k, c = system.K2, system.C2
+    k, c = system.contact_spring
     return k, c, system.contact_law == "no-tension" and c > 0.0
 
 
