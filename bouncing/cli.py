@@ -134,7 +134,8 @@ def _sweep(args) -> int:
     try:
         k2 = parse_range(args.k2)
         _check_writable("out", args.out)
-        result = sweep(k2, args.h, duration=args.duration, dt=args.dt, **_batching(k2, args))
+        step = {} if args.dt is None else {"dt": args.dt}  # None: the thesis's step
+        result = sweep(k2, args.h, duration=args.duration, **step, **_batching(k2, args))
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -314,7 +315,7 @@ def main(argv=None) -> int:
         "sweep", help="sum of standard deviations and area for a range of foot stiffnesses"
     )
     _range_arguments(swp, duration=14.0)
-    swp.add_argument("--dt", type=float, default=1e-3, help="RK4 time step in s")
+    swp.add_argument("--dt", type=float, help="RK4 time step in s (default the thesis's 1 ms)")
     swp.set_defaults(func=_sweep)
     lya = sub.add_parser(
         "lyapunov",

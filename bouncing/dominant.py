@@ -14,7 +14,7 @@ import numpy as np
 from . import thesis
 from .diskcache import persistent
 from .models import TwoDOF
-from .solvers import simulate
+from .solvers import THESIS_DT, simulate
 from .spectrum import BIN_HZ, ModeSpectrum, SpectrumSetting, dominant, mode_spectrum
 
 __all__ = [
@@ -45,7 +45,7 @@ DOMINANT_TABLES = (
     "3.15", "3.16", "3.17", "3.20", "3.21", "3.22", "3.24", "3.25", "3.26",
 )  # fmt: skip
 #: Step of every run (the thesis's), and run lengths for the two record kinds.
-RUN_DT = 1e-3
+RUN_DT = THESIS_DT
 FIRST_DURATION = 60.0  # s: fills 10.24 s of each mode in every case
 PADDED_DURATION = 14.0  # s: the span of the thesis's period diagrams
 #: A published frequency counts as reproduced when ours lies in its FFT bin

@@ -60,6 +60,9 @@ INDICATORS = {
     "orbit": "periodic orbit",
     "zero_one": "0-1 test",
 }
+#: The one indicator computed on the thesis's discretisation (RK4 at 1 ms): when it
+#: alone agrees with the thesis, the difference is the discretisation's.
+DISCRETISED = "rk4"
 #: How the book's one verdict follows from the indicators.
 RULE = (
     "The book's verdict is the exact-flow exponent's (the median over the drop and 8 nudged "
@@ -160,7 +163,7 @@ class CaseVerdict:
         if self.agrees:
             return None
         with_thesis = {k for k, v in self.labels.items() if THESIS_WORDS[v] == self.thesis}
-        if with_thesis == {"rk4"}:
+        if with_thesis == {DISCRETISED}:
             return "discretisation"
         return "indicators disagree" if with_thesis else "thesis unclear"
 

@@ -6,6 +6,7 @@ from pathlib import Path
 import pytest
 
 import bouncing
+import bouncing.solvers
 
 PACKAGE = Path(bouncing.__file__).parent
 MODULES = sorted(p for p in PACKAGE.rglob("*.py"))
@@ -68,6 +69,72 @@ def test_every_unit_has_a_layer():
     units = {_unit(p) for p in MODULES}
     placed = set().union(*LAYERS)
     assert units <= placed, sorted(units - placed)
+
+
+def _method_compares(path: Path) -> list:
+    """Lines where a solver's name is compared with something (``==``, ``!=``, ``in``)."""
+    names = set(bouncing.solvers.SOLVERS)
+    hits = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if not isinstance(node, ast.Compare):
+            continue
+        for side in [node.left, *node.comparators]:
+            consts = [side] if isinstance(side, ast.Constant) else getattr(side, "elts", [])
+            if any(isinstance(c, ast.Constant) and c.value in names for c in consts):
+                hits.append(node.lineno)
+    return hits
+
+
+@pytest.mark.parametrize(
+    "path",
+    [p for p in MODULES if _unit(p) != "solvers"],
+    ids=lambda p: str(p.relative_to(PACKAGE)),
+)
+def test_no_method_name_compared_outside_the_solvers(path):
+    """Outside ``solvers/`` a method is chosen by asking its Solver, never by its name."""
+    assert _method_compares(path) == [], f"{path.name}: lines {_method_compares(path)}"
+
+
+def test_the_method_compare_check_finds_a_compare(tmp_path):
+    """The check above flags ``method == "rk4"`` and ``m in ("exact", "rk4")``."""
+    f = tmp_path / "m.py"
+    f.write_text('a = method == "rk4"\nb = m in ("exact", "rk4")\nc = x == "rk"\n')
+    assert _method_compares(f) == [1, 2]
+
+
+def _dof_compares(path: Path) -> list:
+    """Lines branching on a number of degrees of freedom (``s.dof == 1``, ``dof != 2``)."""
+    hits = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if not isinstance(node, ast.Compare):
+            continue
+        sides = [node.left, *node.comparators]
+        names_dof = any(
+            (isinstance(side, ast.Attribute) and side.attr == "dof")
+            or (isinstance(side, ast.Name) and side.id == "dof")
+            for side in sides
+        )
+        if names_dof and any(isinstance(side, ast.Constant) for side in sides):
+            hits.append(node.lineno)
+    return hits
+
+
+@pytest.mark.parametrize(
+    "path",
+    [p for p in MODULES if not p.name.endswith("_kernels.py")],
+    ids=lambda p: str(p.relative_to(PACKAGE)),
+)
+def test_one_and_two_dof_differ_through_the_system(path):
+    """No ``dof ==`` branch: the systems' methods carry the difference (compiled
+    kernels, which cannot call them, take ``dof`` as a number)."""
+    assert _dof_compares(path) == [], f"{path.name}: lines {_dof_compares(path)}"
+
+
+def test_the_dof_check_finds_a_branch(tmp_path):
+    """The check above flags ``s.dof == 1`` and ``dof != 2``, not a length check."""
+    f = tmp_path / "d.py"
+    f.write_text("a = s.dof == 1\nb = dof != 2\nc = len(x) != dof\n")
+    assert _dof_compares(f) == [1, 2]
 
 
 def test_no_chapter_imports_another():

@@ -120,8 +120,10 @@ def test_batch_keeps_the_shape_of_its_grid():
         ({"K2": 500.0, "h": 0.2, "duration": 0.0}, "duration must be > 0"),
         ({"K2": 500.0, "h": 0.2, "duration": 10.0, "method": "rk4", "dt": 0.5},
          "too coarse"),
-        ({"K2": 500.0, "h": 0.2, "dt": 1e-3}, "dt applies to method='rk4' only"),
-        ({"K2": 500.0, "h": 0.2, "method": "rk4", "spectrum": True}, "spectrum=True needs"),
+        ({"K2": 500.0, "h": 0.2, "dt": 1e-3},
+         r"dt applies to a fixed-step method \('rk4'\) only"),
+        ({"K2": 500.0, "h": 0.2, "method": "rk4", "spectrum": True},
+         r"spectrum=True \(tangent vectors, QR\) needs method 'exact'"),
     ],
 )  # fmt: skip
 def test_rejects_bad_input(kwargs, match):

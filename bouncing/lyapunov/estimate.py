@@ -1,13 +1,14 @@
 """The one entry to the Lyapunov estimates: :func:`lyapunov_exponents`.
 
-``method`` names a solver of the registry (:mod:`bouncing.solvers`):
+``method`` names a solver of the registry (:mod:`bouncing.solvers`); what the
+solver can do chooses the estimate (:data:`ESTIMATES`, the one place):
 
-* ``"exact"``: tangent vectors on the exact flow (``tangent``). The
-  largest exponent of undamped two-DOF drops runs on the compiled flow;
-  damped and one-DOF systems, and ``spectrum=True``, take the QR path, which
-  also gives the full spectrum.
-* ``"rk4"``: the two-trajectory estimate with the thesis's RK4 at ``dt``
-  (``two_trajectory``).
+* a solver with tangent dynamics (``"exact"``): tangent vectors on the exact
+  flow (``tangent``). The largest exponent of undamped two-DOF drops runs on
+  the compiled flow; damped and one-DOF systems, and ``spectrum=True``, take
+  the QR path, which also gives the full spectrum.
+* a solver that runs two trajectories (``"rk4"``): the two-trajectory
+  estimate with that integrator at ``dt`` (``two_trajectory``).
 """
 
 from __future__ import annotations
@@ -18,18 +19,36 @@ import numpy as np
 
 from .._validation import check_choice, check_positive, check_positive_values
 from ..models import TwoDOF, check_system
-from ..solvers import MODE_SELECTIONS, get_solver
+from ..solvers import (
+    MODE_SELECTIONS,
+    SOLVERS,
+    TANGENT,
+    TWO_TRAJECTORY,
+    get_solver,
+    solvers_that,
+)
 from .result import LyapunovResult
 from .tangent import compiled_largest, qr_spectrum
 from .two_trajectory import two_trajectory_exponents
 
-__all__ = ["DURATION", "lyapunov_exponents"]
+__all__ = ["DURATION", "ESTIMATES", "lyapunov_exponents"]
 
 #: Default run length in s, long enough that ln(T)/T = 0.007 1/s lies well
 #: below the chaos threshold.
 DURATION = 1000.0
-#: RK4 step of the two-trajectory estimate when none is given (the thesis's).
-RK4_DT = 1e-3
+#: The estimate each capability gives, in order of preference: a solver's
+#: first capability here is the one it uses.
+ESTIMATES = (TANGENT, TWO_TRAJECTORY)
+
+
+def _estimate(method) -> tuple:
+    """The solver of ``method`` and the estimate it gives (from :data:`ESTIMATES`)."""
+    solver = get_solver(method)
+    for capability in ESTIMATES:
+        if solver.can(capability):
+            return solver, capability
+    able = ", ".join(repr(s.name) for c in ESTIMATES for s in solvers_that(c))
+    raise ValueError(f"a Lyapunov estimate needs method {able}, got method={solver.name!r}")
 
 
 def _grid(system, K2, h):
@@ -85,8 +104,9 @@ def lyapunov_exponents(
     K2 : array_like, optional
         Foot stiffness values in N/m for a batch of two-DOF drops.
     dt : float, optional
-        RK4 step in s (``method="rk4"`` only; default 1 ms). Giving it with
-        ``method="exact"`` is an error, not a silent no-op.
+        Step in s of a fixed-step solver (``method="rk4"`` only; default the
+        solver's, the thesis's 1 ms). Giving it with ``method="exact"`` is an
+        error, not a silent no-op.
     spectrum : bool, optional
         Compute the full spectrum by QR on the exact flow (``"exact"`` only).
     d0 : float, optional
@@ -109,14 +129,18 @@ def lyapunov_exponents(
         ``K2`` otherwise.
     """
     check_system(system)
-    get_solver(method)
+    solver, estimate = _estimate(method)
     duration = check_positive("duration", duration)
     tau = check_positive("renormalize_every", renormalize_every)
     check_choice("mode_selection", mode_selection, MODE_SELECTIONS)
-    if method == "exact" and dt is not None:
-        raise ValueError("dt applies to method='rk4' only (the exact flow has no time step)")
-    if method == "rk4" and spectrum:
-        raise ValueError("spectrum=True needs method='exact' (tangent vectors with QR)")
+    if dt is not None and not solver.fixed_step:
+        fixed = ", ".join(repr(s.name) for s in SOLVERS.values() if s.fixed_step)
+        raise ValueError(
+            f"dt applies to a fixed-step method ({fixed}) only; method={solver.name!r} "
+            "has no time step"
+        )
+    if spectrum:
+        solver.require(TANGENT, "spectrum=True (tangent vectors, QR)")
     systems, heights, shape = _grid(system, K2, h)
     n = heights.size
     chunk = n if chunk is None else int(check_positive("chunk", chunk))
@@ -125,9 +149,9 @@ def lyapunov_exponents(
     compiled = all(isinstance(s, TwoDOF) and s.C2 == 0.0 for s in systems)
     for start in range(0, n, chunk):
         part = slice(start, min(start + chunk, n))
-        if method == "rk4":
+        if estimate == TWO_TRAJECTORY:
             out[part, 0], out[part, 1] = two_trajectory_exponents(
-                systems[part], heights[part], duration, RK4_DT if dt is None else dt,
+                systems[part], heights[part], duration, solver.step(dt),
                 check_positive("d0", d0), tau, mode_selection == "stage",
             )  # fmt: skip
         elif compiled and not spectrum:
@@ -147,7 +171,7 @@ def lyapunov_exponents(
         if progress is not None:
             progress(part.stop, n)
     k2 = np.array([getattr(s, "K2", np.nan) for s in systems])
-    return _result(shape, k2, heights, out, full if spectrum else None, duration, method)
+    return _result(shape, k2, heights, out, full if spectrum else None, duration, solver.name)
 
 
 def _result(shape, k2, heights, out, full, duration, method) -> LyapunovResult:

@@ -11,6 +11,7 @@ depend on how it is cut into chunks.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,7 +22,7 @@ from ..lyapunov import LABELS, labels, lyapunov_exponents
 from ..measures import scaled_band
 from ..models import TwoDOF
 from ..orbits import periodic_orbit
-from ..solvers import simulate
+from ..solvers import TANGENT, get_solver, simulate
 from ..sweep import sweep
 
 __all__ = ["Variable", "Quantity", "QUANTITIES", "MapSettings", "map_settings", "compute_points"]
@@ -56,7 +57,8 @@ class Variable:
 
 @dataclass(frozen=True)
 class Quantity:
-    """A quantity a map can compute.
+    """A quantity a map can compute: one object, so adding one is one entry of
+    :data:`QUANTITIES`.
 
     Attributes
     ----------
@@ -66,10 +68,16 @@ class Quantity:
         What it stores.
     methods : tuple of str
         The solvers it accepts, the default first.
-    duration, dt : float
-        Default run length and RK4 step in s.
+    duration : float
+        Default run length in s (0: not a run).
     undamped_only : bool
         Whether it refuses C2 > 0.
+    compute : callable
+        ``compute(points, settings, out)`` fills ``out`` (one array per
+        variable) at the points.
+    cost : callable
+        ``cost(settings, damped) -> float``: seconds per drop on one core
+        (measured on the 2-core development machine), to size the tasks.
     """
 
     name: str  # the --quantity name
@@ -77,91 +85,9 @@ class Quantity:
     variables: tuple  # the Variables it stores
     methods: tuple  # solvers it accepts; the first is the default
     duration: float  # default simulated time per drop in s (0: not a run)
-    dt: float  # default RK4 step in s (used by method "rk4")
     undamped_only: bool  # refuses a grid with C2 > 0
-
-
-_SUM_STD = (
-    "Sum over the velocity grid points of the band +-0.5 sqrt(2 g h) (rounded to 0.05 m/s, "
-    "one rule for every height) of the standard deviation of the body displacement x1 at "
-    "the crossings of each grid point, flight and ground mode apart (thesis Section 3.2); "
-    "grid_points is the number of grid points of the band, for the value per point."
-)
-
-#: The quantities a map can compute, by name.
-QUANTITIES = {
-    "lyapunov": Quantity(
-        "lyapunov",
-        "Largest Lyapunov exponent of the drop over the run (exponent) and over its first "
-        "half (exponent_half); label: chaotic above 0.05 1/s, regular below 0.02 1/s and "
-        "within 20 % of its T/2 value or falling, undecided otherwise "
-        "(bouncing.lyapunov.classify). Exact: one tangent vector on the exact mode flows; "
-        "rk4: two trajectories 1e-8 apart with the thesis's RK4, renormalised every 0.5 s.",
-        (
-            Variable("exponent", "1/s", "largest Lyapunov exponent over T", "f8", math.nan),
-            Variable("exponent_half", "1/s", "largest Lyapunov exponent over T/2", "f8", math.nan),
-            Variable("label", "1", "Lyapunov label", "i1", -1, LABELS),
-            Variable("contact_fraction", "1", "fraction of the run in ground mode", "f8", math.nan),
-            Variable("switches", "1", "mode switches in the run", "f8", math.nan),
-        ),  # fmt: skip
-        ("exact", "rk4"),
-        1000.0,
-        1e-3,
-        False,
-    ),
-    "sum_std": Quantity(
-        "sum_std",
-        _SUM_STD + " Thesis RK4 run from the drop.",
-        (
-            Variable("sum_std", "m", "sum of standard deviations", "f8", math.nan),
-            Variable("grid_points", "1", "velocity grid points of the band", "i4", -1),
-        ),
-        ("rk4",),
-        14.0,
-        1e-3,
-        True,
-    ),
-    "area": Quantity(
-        "area",
-        "Phase-plane area of the body (x1, v1) over the same band and grid as sum_std "
-        "(bouncing.measures), thesis RK4 run from the drop.",
-        (
-            Variable("area", "m^2/s", "phase-plane area", "f8", math.nan),
-            Variable("grid_points", "1", "velocity grid points of the band", "i4", -1),
-        ),
-        ("rk4",),
-        14.0,
-        1e-3,
-        True,
-    ),
-    "bounces": Quantity(
-        "bounces",
-        "Number of lift-offs after the first touchdown within the run "
-        "(bouncing.damping.count_bounces; the thesis's Section 4.3 count).",
-        (Variable("bounces", "1", "bounce count", "i4", -1),),
-        ("rk4", "exact"),
-        14.0,
-        1e-3,
-        False,
-    ),
-    "orbit": Quantity(
-        "orbit",
-        "The period-1 orbit of the touchdown map at the energy of the drop, found by Newton "
-        "from the drop's first touchdown (bouncing.orbits.periodic_orbit, exact flow): its "
-        "stability (elliptic: |trace| < 2), the trace of its Jacobian, its period and its "
-        "lowest foot point; 'none found' where Newton does not converge.",
-        (
-            Variable("stability", "1", "period-1 orbit stability", "i1", -1, STABILITY),
-            Variable("trace", "1", "trace of the period-1 Jacobian", "f8", math.nan),
-            Variable("period", "s", "period of the period-1 orbit", "f8", math.nan),
-            Variable("lowest", "m", "lowest foot point of the orbit", "f8", math.nan),
-        ),
-        ("exact",),
-        0.0,
-        0.0,
-        True,
-    ),
-}
+    compute: Callable  # fills the variables at a set of points
+    cost: Callable  # seconds per drop, from the settings
 
 
 @dataclass(frozen=True)
@@ -173,13 +99,13 @@ class MapSettings:
     quantity, method : str
         The quantity and its solver.
     duration, dt : float
-        Run length and RK4 step in s (0 where not used).
+        Run length and time step in s (0 where not used).
     """
 
     quantity: str  # a key of QUANTITIES
     method: str  # the solver
     duration: float  # simulated time per drop in s (0 for "orbit")
-    dt: float  # RK4 step in s (0 where the method has none)
+    dt: float  # step of a fixed-step solver in s (0 where the method has none)
 
     def to_json(self) -> dict:
         """The settings as plain JSON values.
@@ -192,7 +118,7 @@ class MapSettings:
                 "duration": self.duration, "dt": self.dt}  # fmt: skip
 
     def seconds_per_drop(self, damped: bool = False) -> float:
-        """Estimated cost of one drop on one core (measured on this machine).
+        """Estimated cost of one drop on one core (the quantity's cost model).
 
         Parameters
         ----------
@@ -204,16 +130,7 @@ class MapSettings:
         float
             Seconds.
         """
-        name, t = self.quantity, self.duration
-        if name == "lyapunov" and self.method == "exact":
-            return (4e-4 if damped else 4.4e-6) * t  # the QR path with damping
-        if name == "lyapunov":
-            return 7.4e-8 * t / self.dt
-        if name in ("sum_std", "area"):
-            return 4.1e-8 * t / self.dt
-        if name == "bounces":
-            return 1e-3 + (1.3e-4 if self.method == "rk4" else 2.7e-4) * t
-        return 3e-3  # one Newton solve of the touchdown map
+        return QUANTITIES[self.quantity].cost(self, damped)
 
 
 def map_settings(quantity: str, method=None, duration=None, dt=None) -> MapSettings:
@@ -228,7 +145,8 @@ def map_settings(quantity: str, method=None, duration=None, dt=None) -> MapSetti
     duration : float, optional
         Simulated time per drop in s (default the quantity's).
     dt : float, optional
-        RK4 step in s (``method="rk4"`` only; default 1 ms).
+        Step of a fixed-step solver in s (``method="rk4"`` only; default the
+        solver's, the thesis's 1 ms).
 
     Returns
     -------
@@ -248,18 +166,22 @@ def map_settings(quantity: str, method=None, duration=None, dt=None) -> MapSetti
             f"method must be one of {', '.join(q.methods)} for quantity {quantity!r}, "
             f"got {method!r}"
         )
+    solver = get_solver(method)
     if q.duration == 0.0:
         if duration is not None:
             raise ValueError(f"duration does not apply to quantity {quantity!r} (no run)")
         duration = 0.0
     else:
         duration = check_positive("duration", q.duration if duration is None else duration)
-    if method != "rk4":
+    if not solver.fixed_step or q.duration == 0.0:
         if dt is not None:
-            raise ValueError(f"dt applies to method 'rk4' only, got dt={dt!r} with {method!r}")
+            raise ValueError(
+                f"dt applies to a fixed-step method of a run only, got dt={dt!r} with "
+                f"{method!r} for quantity {quantity!r}"
+            )
         dt = 0.0
     else:
-        dt = check_positive("dt", q.dt if dt is None else dt)
+        dt = solver.step(dt)
         if duration / dt > 1e9:
             raise ValueError(f"duration / dt = {duration / dt:.3g} steps is more than 1e9")
     return MapSettings(quantity, method, float(duration), float(dt))
@@ -278,11 +200,16 @@ def _system(points: dict, i: int) -> TwoDOF:
                   C2=float(points["C2"][i]))  # fmt: skip
 
 
+def _step(settings):
+    """The settings' step for a call that takes one (None: the method has none)."""
+    return settings.dt if settings.dt > 0.0 else None
+
+
 def _lyapunov(points, settings, out):
     for idx in _groups(points, ("M1", "M2", "K1", "C2")):
         result = lyapunov_exponents(
             _system(points, idx[0]), points["h"][idx], settings.duration, settings.method,
-            K2=points["K2"][idx], dt=settings.dt if settings.method == "rk4" else None,
+            K2=points["K2"][idx], dt=_step(settings),
         )  # fmt: skip
         out["exponent"][idx] = result.exponent
         out["exponent_half"][idx] = result.exponent_half
@@ -292,24 +219,40 @@ def _lyapunov(points, settings, out):
         out["switches"][idx] = result.switches
 
 
-def _measures(points, settings, out):
-    for idx in _groups(points, ("M1", "M2", "K1", "h")):
-        h = float(points["h"][idx[0]])
-        result = sweep(points["K2"][idx], h, duration=settings.duration, dt=settings.dt,
-                       band=scaled_band(h), system=_system(points, idx[0]))  # fmt: skip
-        if settings.quantity == "sum_std":
-            out["sum_std"][idx] = result.sum_std
-        else:
-            out["area"][idx] = result.area
-        out["grid_points"][idx] = round((result.band[1] - result.band[0]) / result.spacing)
+def _lyapunov_cost(settings, damped):
+    if get_solver(settings.method).can(TANGENT):
+        return (4e-4 if damped else 4.4e-6) * settings.duration  # QR path with damping
+    return 7.4e-8 * settings.duration / settings.dt
+
+
+def _measure(name):
+    """The compute function of the measure ``name`` (sum_std or area) of a sweep."""
+
+    def compute(points, settings, out):
+        for idx in _groups(points, ("M1", "M2", "K1", "h")):
+            h = float(points["h"][idx[0]])
+            result = sweep(points["K2"][idx], h, duration=settings.duration, dt=settings.dt,
+                           band=scaled_band(h), system=_system(points, idx[0]))  # fmt: skip
+            out[name][idx] = getattr(result, name)
+            out["grid_points"][idx] = round((result.band[1] - result.band[0]) / result.spacing)
+
+    return compute
+
+
+def _measure_cost(settings, damped):
+    return 4.1e-8 * settings.duration / settings.dt
 
 
 def _bounces(points, settings, out):
-    dt = settings.dt if settings.method == "rk4" else 1e-3  # the exact run's sample spacing
     for i in range(points["h"].size):
-        run = simulate(_system(points, i), float(points["h"][i]), settings.duration, dt=dt,
-                       method=settings.method)  # fmt: skip
+        run = simulate(_system(points, i), float(points["h"][i]), settings.duration,
+                       dt=_step(settings), method=settings.method)  # fmt: skip
         out["bounces"][i] = count_bounces(run)
+
+
+def _bounces_cost(settings, damped):
+    per_second = 2.7e-4 if get_solver(settings.method).can(TANGENT) else 1.3e-4
+    return 1e-3 + per_second * settings.duration
 
 
 def _orbit(points, settings, out):
@@ -325,8 +268,110 @@ def _orbit(points, settings, out):
         out["lowest"][i] = orbit.lowest
 
 
-_COMPUTE = {"lyapunov": _lyapunov, "sum_std": _measures, "area": _measures,
-            "bounces": _bounces, "orbit": _orbit}  # fmt: skip
+def _orbit_cost(settings, damped):
+    return 3e-3  # one Newton solve of the touchdown map
+
+
+_SUM_STD = (
+    "Sum over the velocity grid points of the band +-0.5 sqrt(2 g h) (rounded to 0.05 m/s, "
+    "one rule for every height) of the standard deviation of the body displacement x1 at "
+    "the crossings of each grid point, flight and ground mode apart (thesis Section 3.2); "
+    "grid_points is the number of grid points of the band, for the value per point."
+)
+_GRID_POINTS = Variable("grid_points", "1", "velocity grid points of the band", "i4", -1)
+
+#: The quantities a map can compute, by name.
+QUANTITIES = {
+    q.name: q
+    for q in (
+        Quantity(
+            name="lyapunov",
+            definition=(
+                "Largest Lyapunov exponent of the drop over the run (exponent) and over its "
+                "first half (exponent_half); label: chaotic above 0.05 1/s, regular below "
+                "0.02 1/s and within 20 % of its T/2 value or falling, undecided otherwise "
+                "(bouncing.lyapunov.classify). Exact: one tangent vector on the exact mode "
+                "flows; rk4: two trajectories 1e-8 apart with the thesis's RK4, renormalised "
+                "every 0.5 s."
+            ),
+            variables=(
+                Variable("exponent", "1/s", "largest Lyapunov exponent over T", "f8", math.nan),
+                Variable(
+                    "exponent_half", "1/s", "largest Lyapunov exponent over T/2", "f8", math.nan
+                ),
+                Variable("label", "1", "Lyapunov label", "i1", -1, LABELS),
+                Variable(
+                    "contact_fraction", "1", "fraction of the run in ground mode", "f8", math.nan
+                ),
+                Variable("switches", "1", "mode switches in the run", "f8", math.nan),
+            ),  # fmt: skip
+            methods=("exact", "rk4"),
+            duration=1000.0,
+            undamped_only=False,
+            compute=_lyapunov,
+            cost=_lyapunov_cost,
+        ),
+        Quantity(
+            name="sum_std",
+            definition=_SUM_STD + " Thesis RK4 run from the drop.",
+            variables=(
+                Variable("sum_std", "m", "sum of standard deviations", "f8", math.nan),
+                _GRID_POINTS,
+            ),
+            methods=("rk4",),
+            duration=14.0,
+            undamped_only=True,
+            compute=_measure("sum_std"),
+            cost=_measure_cost,
+        ),
+        Quantity(
+            name="area",
+            definition=(
+                "Phase-plane area of the body (x1, v1) over the same band and grid as "
+                "sum_std (bouncing.measures), thesis RK4 run from the drop."
+            ),
+            variables=(Variable("area", "m^2/s", "phase-plane area", "f8", math.nan), _GRID_POINTS),
+            methods=("rk4",),
+            duration=14.0,
+            undamped_only=True,
+            compute=_measure("area"),
+            cost=_measure_cost,
+        ),
+        Quantity(
+            name="bounces",
+            definition=(
+                "Number of lift-offs after the first touchdown within the run "
+                "(bouncing.damping.count_bounces; the thesis's Section 4.3 count)."
+            ),
+            variables=(Variable("bounces", "1", "bounce count", "i4", -1),),
+            methods=("rk4", "exact"),
+            duration=14.0,
+            undamped_only=False,
+            compute=_bounces,
+            cost=_bounces_cost,
+        ),
+        Quantity(
+            name="orbit",
+            definition=(
+                "The period-1 orbit of the touchdown map at the energy of the drop, found by "
+                "Newton from the drop's first touchdown (bouncing.orbits.periodic_orbit, exact "
+                "flow): its stability (elliptic: |trace| < 2), the trace of its Jacobian, its "
+                "period and its lowest foot point; 'none found' where Newton does not converge."
+            ),
+            variables=(
+                Variable("stability", "1", "period-1 orbit stability", "i1", -1, STABILITY),
+                Variable("trace", "1", "trace of the period-1 Jacobian", "f8", math.nan),
+                Variable("period", "s", "period of the period-1 orbit", "f8", math.nan),
+                Variable("lowest", "m", "lowest foot point of the orbit", "f8", math.nan),
+            ),
+            methods=("exact",),
+            duration=0.0,
+            undamped_only=True,
+            compute=_orbit,
+            cost=_orbit_cost,
+        ),
+    )
+}
 
 
 def compute_points(points: dict, settings: MapSettings) -> dict:
@@ -347,5 +392,5 @@ def compute_points(points: dict, settings: MapSettings) -> dict:
     q = QUANTITIES[settings.quantity]
     n = points["h"].size
     out = {v.name: np.full(n, v.fill, dtype=v.dtype) for v in q.variables}
-    _COMPUTE[settings.quantity](points, settings, out)
+    q.compute(points, settings, out)
     return out

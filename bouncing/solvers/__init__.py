@@ -10,7 +10,19 @@ and benchmarks."""
 from . import exact, rk4  # noqa: F401  (importing them registers the solvers)
 from .drop import integrate, simulate
 from .exact import ExactRun, simulate_exact, touchdown_section
-from .registry import SOLVERS, Solver, get_solver, register_solver
+from .registry import (
+    CAPABILITIES,
+    SOLVERS,
+    TANGENT,
+    THESIS_DT,
+    TOUCHDOWN_MAP,
+    TRAJECTORY,
+    TWO_TRAJECTORY,
+    Solver,
+    get_solver,
+    register_solver,
+    solvers_that,
+)
 from .rk4 import MODE_SELECTIONS, max_stable_dt
 
 #: The registered method names, in registration order.
@@ -21,7 +33,14 @@ __all__ = [
     "integrate",
     "max_stable_dt",
     "MODE_SELECTIONS",
+    "THESIS_DT",
     "METHODS",
+    "CAPABILITIES",
+    "TRAJECTORY",
+    "TANGENT",
+    "TWO_TRAJECTORY",
+    "TOUCHDOWN_MAP",
+    "solvers_that",
     "SOLVERS",
     "Solver",
     "get_solver",

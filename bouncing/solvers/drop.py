@@ -18,7 +18,7 @@ __all__ = ["simulate", "integrate"]
 
 
 def integrate(
-    system, x0, v0, duration, dt=1e-3, method="rk4", mode_selection="stage", save_every=1
+    system, x0, v0, duration, dt=None, method="rk4", mode_selection="stage", save_every=1
 ) -> Trajectory:
     """Integrate ``system`` from the state ``(x0, v0)``.
 
@@ -32,7 +32,8 @@ def integrate(
         Simulated time in s (> 0); the last sample is at
         ``floor(duration / dt) * dt``.
     dt : float, optional
-        Time step in s; must not exceed :func:`~bouncing.solvers.rk4.max_stable_dt` for RK4.
+        Time step in s (default the solver's, the thesis's 1 ms); must not exceed
+        :func:`~bouncing.solvers.rk4.max_stable_dt` for RK4.
     method : {"rk4", "exact"}, optional
         A name of :data:`~bouncing.solvers.registry.SOLVERS`. ``"rk4"``: the classical
         fourth-order Runge-Kutta method with a fixed step, as in the thesis.
@@ -60,13 +61,13 @@ def integrate(
     check_choice("mode_selection", mode_selection, MODE_SELECTIONS)
     x0 = _state_vector("x0", x0, system.dof)
     v0 = _state_vector("v0", v0, system.dof)
-    _, dt, n_steps = solver.steps(system, duration, dt)
+    _, dt, n_steps = solver.steps(system, duration, solver.step(dt))
     save_every = _check_save_every(save_every, n_steps)
     return solver.run(system, np.array(x0 + v0), n_steps, dt, mode_selection, save_every)
 
 
 def simulate(
-    system, h, duration, dt=1e-3, method="rk4", mode_selection="stage", save_every=1
+    system, h, duration, dt=None, method="rk4", mode_selection="stage", save_every=1
 ) -> Trajectory:
     """Drop ``system`` from height ``h`` and integrate for ``duration`` seconds.
 

@@ -9,11 +9,19 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..models import sample_count
+from ..models import TwoDOF, sample_count
 from ..trajectory import Trajectory
 from . import _exact_kernels
 from .modes import ModeFlow
-from .registry import Solver, check_times, register_solver
+from .registry import (
+    TANGENT,
+    THESIS_DT,
+    TOUCHDOWN_MAP,
+    TRAJECTORY,
+    Solver,
+    check_times,
+    register_solver,
+)
 from .switches import contact_parts, next_switch, scan_spacing
 
 __all__ = ["ExactRun", "simulate_exact", "touchdown_section", "EXACT"]
@@ -68,7 +76,7 @@ def simulate_exact(system, y0, duration, dt, compiled=True) -> ExactRun:
     -------
     ExactRun
     """
-    if compiled and system.dof == 2 and system.C2 == 0.0:
+    if compiled and isinstance(system, TwoDOF) and system.C2 == 0.0:  # the kernel's case
         return _simulate_compiled(system, y0, duration, dt)
     dof = system.dof
     k, c, clip = contact_parts(system)
@@ -177,5 +185,9 @@ EXACT = register_solver(
         summary="closed-form modes, switch times to machine precision, sampled every dt",
         steps=lambda system, duration, dt: check_times(duration, dt),
         run=_run,
+        dt=THESIS_DT,  # sampled on the thesis's grid, so its samples line up with RK4's
+        fixed_step=False,
+        mode_selections=(),
+        capabilities=frozenset({TRAJECTORY, TANGENT, TOUCHDOWN_MAP}),
     )
 )

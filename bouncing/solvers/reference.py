@@ -14,6 +14,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from ..models import mode_matrix, release_velocity, sample_count
+from .registry import THESIS_DT
 
 __all__ = ["ReferenceRun", "solve_ivp_drop"]
 
@@ -36,7 +37,7 @@ class ReferenceRun(NamedTuple):
     events: np.ndarray
 
 
-def solve_ivp_drop(system, h, duration, dt=1e-3, method="DOP853", rtol=1e-12, atol=1e-12):
+def solve_ivp_drop(system, h, duration, dt=THESIS_DT, method="DOP853", rtol=1e-12, atol=1e-12):
     """Drop ``system`` from ``h`` (linear contact law) and sample every ``dt``.
 
     Parameters

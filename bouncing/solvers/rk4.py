@@ -12,12 +12,12 @@ import math
 
 import numpy as np
 
-from ..models import check_system, mode_matrix
+from ..models import OneDOF, TwoDOF, check_system, mode_matrix
 from ..trajectory import Trajectory
 from . import _rk4_kernels
-from .registry import Solver, check_times, register_solver
+from .registry import THESIS_DT, TRAJECTORY, TWO_TRAJECTORY, Solver, check_times, register_solver
 
-__all__ = ["MODE_SELECTIONS", "max_stable_dt", "check_step", "propagate", "RK4"]
+__all__ = ["MODE_SELECTIONS", "THESIS_DT", "max_stable_dt", "check_step", "propagate", "RK4"]
 
 #: How an RK4 step picks the mode (see the module docstring).
 MODE_SELECTIONS = ("stage", "step")
@@ -124,31 +124,27 @@ def propagate(system, x0, v0, dt, n_steps, per_stage=True, save_every=1):
     tuple of ndarray
         ``(x, v)``, each of shape (n_steps // save_every + 1, dof).
     """
-    s = system
-    no_tension = s.contact_law == "no-tension"
-    if s.dof == 1:
-        x, v = _rk4_kernels.rk4_one_dof(
-            s.M, s.K, s.C, s.g, x0[0], v0[0], dt, n_steps, per_stage, no_tension, save_every
-        )
-        return x[:, None], v[:, None]
-    out = _rk4_kernels.rk4_two_dof(
-        s.M1,
-        s.M2,
-        s.K1,
-        s.K2,
-        s.C2,
-        s.g,
-        x0[0],
-        x0[1],
-        v0[0],
-        v0[1],
-        dt,
-        n_steps,
-        per_stage,
-        no_tension,
-        save_every,
+    no_tension = system.contact_law == "no-tension"
+    return _KERNELS[type(system)](system, x0, v0, dt, n_steps, per_stage, no_tension, save_every)
+
+
+def _one_dof(s, x0, v0, dt, n_steps, per_stage, no_tension, save_every):
+    x, v = _rk4_kernels.rk4_one_dof(
+        s.M, s.K, s.C, s.g, x0[0], v0[0], dt, n_steps, per_stage, no_tension, save_every
     )
+    return x[:, None], v[:, None]
+
+
+def _two_dof(s, x0, v0, dt, n_steps, per_stage, no_tension, save_every):
+    out = _rk4_kernels.rk4_two_dof(
+        s.M1, s.M2, s.K1, s.K2, s.C2, s.g, x0[0], x0[1], v0[0], v0[1],
+        dt, n_steps, per_stage, no_tension, save_every,
+    )  # fmt: skip
     return np.ascontiguousarray(out[:, :2]), np.ascontiguousarray(out[:, 2:])
+
+
+#: The compiled kernel of each kind of system.
+_KERNELS = {OneDOF: _one_dof, TwoDOF: _two_dof}
 
 
 def _run(system, y0, n_steps, dt, mode_selection, save_every):
@@ -177,5 +173,9 @@ RK4 = register_solver(
         summary="classical fourth-order Runge-Kutta with a fixed step, as in the thesis",
         steps=check_step,
         run=_run,
+        dt=THESIS_DT,
+        fixed_step=True,
+        mode_selections=MODE_SELECTIONS,
+        capabilities=frozenset({TRAJECTORY, TWO_TRAJECTORY}),
     )
 )
