@@ -168,6 +168,27 @@ def test_touchdown_sequence_starts_at_the_drop():
     assert np.all(np.abs(seq[:, 1]) < 1e-12) and np.all(seq[:, 3] < 0)
 
 
+def test_orbit_diagram_on_threads_is_the_serial_loop():
+    """The diagram's drops spread over threads give the bits of the plain loop, in order."""
+    from bouncing.orbits.diagram import orbit_diagram, touchdown_sequence
+
+    k2 = [600.0, 1860.0, 3080.0, 3670.0, 575.0]
+    d = orbit_diagram(k2, 0.5, 40)
+    serial = [touchdown_sequence(TwoDOF(K2=k), 0.5, 40) for k in k2]
+    assert np.array_equal(d.x1, np.array([s[:, 0] for s in serial]))
+    assert np.array_equal(d.v1, np.array([s[:, 2] for s in serial]))
+
+
+def test_ordered_map_keeps_the_order_and_the_single_thread_loop():
+    """ordered_map returns func(x) in the items' order on any number of threads."""
+    from bouncing._parallel import ordered_map
+
+    items = list(range(23))
+    for workers in (None, 1, 2, 5):
+        assert ordered_map(lambda x: x * x, items, workers) == [x * x for x in items]
+    assert ordered_map(abs, [], 2) == []
+
+
 def test_branch_finds_the_period_doubling():
     """Continued over 700-900 N/m at h = 0.5 m, the period-1 orbit turns from elliptic to flip
     once, where its trace passes -2."""

@@ -16,6 +16,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .._parallel import ordered_map
 from ..models import THESIS_TWO_DOF, drop_state
 from ..solvers.exact import simulate_exact
 from .periodic import periodic_orbit
@@ -104,7 +105,9 @@ def orbit_diagram(K2, h: float, n: int = 300, template=THESIS_TWO_DOF) -> OrbitD
     OrbitDiagram
     """
     K2 = np.asarray(K2, dtype=float)
-    seqs = [touchdown_sequence(dataclasses.replace(template, K2=float(k)), h, n) for k in K2]
+    seqs = ordered_map(
+        lambda k: touchdown_sequence(dataclasses.replace(template, K2=float(k)), h, n), K2
+    )
     return OrbitDiagram(
         K2=K2, h=float(h), x1=np.array([s[:, 0] for s in seqs]),
         v1=np.array([s[:, 2] for s in seqs]),
@@ -190,8 +193,10 @@ def continue_branch(K2, h: float, start: float, template=THESIS_TWO_DOF) -> Bran
     i0 = int(np.argmin(np.abs(K2 - start)))
     first = periodic_orbit(dataclasses.replace(template, K2=float(K2[i0])), h)
     seed = np.concatenate([first.x, first.v])
-    up, why_up = _walk(template, h, K2[i0:], seed)
-    down, why_down = _walk(template, h, K2[i0::-1], seed)
+    # the two directions are independent walks
+    (up, why_up), (down, why_down) = ordered_map(
+        lambda grid: _walk(template, h, grid, seed), [K2[i0:], K2[i0::-1]]
+    )
     points = down[::-1] + up[1:]
     ks = np.array([k for k, _ in points])
     orbits = [o for _, o in points]

@@ -172,7 +172,7 @@ def advance(c, wa, wb, t):
     return x1, x2, v1, v2
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)  # nogil: drops run on threads (bouncing._parallel)
 def sample_run(M1, M2, K1, K2, g, y0, dt, states, event_t, event_y):
     """Exact run from ``y0`` sampled every ``dt`` into ``states`` (n + 1, 4);
     switch times and states go to ``event_t`` / ``event_y``. Returns the
