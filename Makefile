@@ -20,7 +20,7 @@ NOTEBOOKS := $(wildcard book/*.ipynb)
 # Fingerprint of everything the notebooks' results depend on besides the
 # notebooks themselves; jupyter-cache only watches the notebooks, and Sphinx
 # re-reads (so executes) only the pages it sees change, so both are cleared.
-FINGERPRINT = $(shell cat $(sort $(wildcard bouncing/*.py bouncing/*/*.py bouncing/data/*)) requirements.txt | sha256sum | cut -c1-16)
+FINGERPRINT = $(shell cat $(sort $(wildcard bouncing/*.py bouncing/*/*.py bouncing/*/*/*.py bouncing/book/data/*)) requirements.txt | sha256sum | cut -c1-16)
 
 .PHONY: venv book pdf test lint notebooks lab clean distclean lock
 

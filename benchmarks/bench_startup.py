@@ -3,7 +3,7 @@
 Medians of five runs, each against the bare interpreter started the same way
 (``python -c pass``) in this process: ``import bouncing``, ``python -m
 bouncing --help``, ``import bouncing.solvers`` (numba and the compiled
-kernels) and the book's registry (``bouncing.comparisons.sections()``, which
+kernels) and the book's registry (``bouncing.book.comparisons.sections()``, which
 loads every page). Targets on the 2-core reference machine: the import at
 most 1.0 s and the help at most 0.8 s.
 
@@ -25,7 +25,10 @@ CASES = {
     "import bouncing": ["-c", "import bouncing"],
     "python -m bouncing --help": ["-m", "bouncing", "--help"],
     "import bouncing.solvers": ["-c", "import bouncing.solvers"],
-    "the book's registry (every page)": ["-c", "import bouncing; bouncing.comparisons.sections()"],
+    "the book's registry (every page)": [
+        "-c",
+        "import bouncing.book.comparisons as c; c.sections()",
+    ],
 }
 
 

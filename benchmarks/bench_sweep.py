@@ -30,8 +30,8 @@ from _timing import REPEAT, median_time  # noqa: E402
 from bench_simulate import solve_ivp_drop  # noqa: E402
 
 from bouncing import TwoDOF  # noqa: E402
+from bouncing.book.sweeps import thesis_sweep_settings as sweep_settings  # noqa: E402
 from bouncing.sweep import sweep  # noqa: E402
-from bouncing.sweep import thesis_sweep_settings as sweep_settings  # noqa: E402
 
 DURATION = 14.0
 SAMPLE = [570.0, 1860.0, 3670.0]  # K2 values for the solve_ivp baseline, at h = 0.5 m

@@ -4,9 +4,9 @@ A reproducible edition of a thesis on chaotic bouncing spring-mass systems.
 The layers, from the bottom: the systems (:mod:`.models`, :class:`~bouncing.trajectory.Trajectory`);
 the solvers behind one registry (:mod:`.solvers`); the analyses (switch
 events, spectra, phase-plane measures, sweeps, damping, Lyapunov exponents,
-criteria, periodic orbits, maps); the figures (:mod:`.plotting`); and, on top,
-the book's layer: the thesis's values (:mod:`.thesis`), the comparisons with
-them (:mod:`.comparisons`) and the pages' analyses (``chapters``).
+criteria, periodic orbits, maps); the figures (:mod:`.plotting`). The book's
+layer sits on top in :mod:`bouncing.book` (the thesis's values, the
+comparisons with them and the pages' analyses); nothing in the library imports it.
 
 ``import bouncing`` loads none of them: each name below is imported the first
 time it is used, so a script that only simulates never pays for the compiled
@@ -48,18 +48,12 @@ _NAMES = {
     "periodic_orbit": "orbits",
     "PeriodicOrbit": "orbits",
     "touchdown_map": "orbits",
-    # the registry of comparisons with the thesis (the book's layer)
-    "Comparison": "comparisons",
-    "collect": "comparisons",
-    "table": "comparisons",
-    "summary": "comparisons",
 }
 #: The submodules reachable as attributes (``bouncing.lyapunov``).
 _SUBMODULES = (
-    "analytic", "chapters", "comparisons", "criteria", "damping", "diskcache", "dominant",
-    "events", "held_out", "lyapunov", "maps", "measures", "modal", "models", "orbits",
-    "peak_checks", "plotting", "relationships", "solvers", "spectrum", "sweep", "thesis",
-    "trajectory", "verdicts",
+    "analytic", "book", "criteria", "damping", "diskcache", "events", "lyapunov", "maps",
+    "measures", "modal", "models", "orbits", "plotting", "solvers", "spectrum", "sweep",
+    "trajectory",
 )  # fmt: skip
 # (``bouncing.sweep`` is the module and, called, its function: ``bouncing.sweep(K2, h)``)
 

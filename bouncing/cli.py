@@ -93,8 +93,8 @@ def _write_failed(option: str, path: str, exc: OSError) -> int:
 
 
 def _reproduce(args) -> int:
-    from . import comparisons  # noqa: PLC0415  (the book's registry, filled by its pages)
-    from .comparisons.evidence import headline  # noqa: PLC0415
+    from .book import comparisons  # noqa: PLC0415  (the book's registry, filled by its pages)
+    from .book.comparisons.evidence import headline  # noqa: PLC0415
 
     try:
         if args.json:

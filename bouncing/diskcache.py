@@ -43,7 +43,7 @@ def code_fingerprint() -> str:
     str
     """
     h = hashlib.sha256()
-    for path in sorted([*_PACKAGE.rglob("*.py"), *(_PACKAGE / "data").glob("*.json")]):
+    for path in sorted([*_PACKAGE.rglob("*.py"), *(_PACKAGE / "book" / "data").glob("*.json")]):
         h.update(str(path.relative_to(_PACKAGE)).encode())
         h.update(path.read_bytes())
     for name in _NUMERIC:

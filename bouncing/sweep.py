@@ -15,12 +15,10 @@ import dataclasses
 import sys
 import types
 from dataclasses import dataclass
-from functools import cache
 
 import numpy as np
 from numba import njit, prange
 
-from . import thesis
 from ._validation import check_choice, check_positive, check_positive_values
 from .measures import SPACING, section_measures, thesis_band, velocity_grid
 from .models import THESIS_TWO_DOF, TwoDOF, release_velocity
@@ -30,8 +28,6 @@ from .solvers._rk4_kernels import rk4_two_dof_into
 __all__ = [
     "SweepResult",
     "sweep",
-    "thesis_sweep_settings",
-    "thesis_sweep",
     "DURATION",
     "MAP_K2",
     "MAP_HEIGHTS",
@@ -206,60 +202,6 @@ def sweep(
         spacing=spacing,
         duration=duration,
         dt=dt,
-    )
-
-
-def thesis_sweep_settings() -> list[dict]:
-    """The three sweeps of thesis Figures 3.2-3.4.
-
-    Returns
-    -------
-    list of dict
-        Per sweep: ``figure``, ``h`` (m), ``K2`` (the array of N/m, stop
-        included) and ``band`` (the v1 band in m/s), from the thesis's values.
-    """
-    return [
-        {
-            "figure": s["figure"],
-            "h": s["h_m"],
-            "K2": np.arange(
-                s["K2_min_N_per_m"],
-                s["K2_max_N_per_m"] + 0.5 * s["K2_step_N_per_m"],
-                s["K2_step_N_per_m"],
-                dtype=float,
-            ),
-            "band": tuple(s["v1_range_m_per_s"]),
-        }
-        for s in thesis.values()["section_3_2_sweep"]["settings"]
-    ]
-
-
-@cache
-def thesis_sweep(figure: str, duration=DURATION, spacing=SPACING, split_branches=True):
-    """The sweep behind thesis Figure ``figure``, computed once per process.
-
-    Parameters
-    ----------
-    figure : {"3.2", "3.3", "3.4"}
-        The thesis figure.
-    duration, spacing, split_branches : optional
-        As for :func:`sweep`.
-
-    Returns
-    -------
-    SweepResult
-    """
-    settings = {s["figure"]: s for s in thesis_sweep_settings()}
-    if figure not in settings:
-        raise ValueError(f"figure must be one of {', '.join(settings)}, got {figure!r}")
-    setting = settings[figure]
-    return sweep(
-        setting["K2"],
-        setting["h"],
-        duration=duration,
-        band=setting["band"],
-        spacing=spacing,
-        split_branches=split_branches,
     )
 
 

@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from bouncing import OneDOF, analytic, thesis
+from bouncing import OneDOF, analytic
+from bouncing.book import thesis
 
 
 def test_static_correction_of_the_570_case():

@@ -10,7 +10,6 @@ from bouncing import (
     OneDOF,
     TwoDOF,
     analytic,
-    comparisons,
     damping,
     integrate,
     lyapunov_exponents,
@@ -22,8 +21,8 @@ from bouncing import (
     spectrum,
     sweep,
     switch_times,
-    thesis,
 )
+from bouncing.book import comparisons, thesis
 from bouncing.cli import parse_range
 
 S = TwoDOF(K2=1000.0)

@@ -1,8 +1,8 @@
-"""Tests of bouncing.chapters: the pipelines behind the notebooks."""
+"""Tests of bouncing.book.chapters: the pipelines behind the notebooks."""
 
 import pytest
 
-from bouncing import dominant, relationships
+from bouncing.book import dominant, relationships
 from bouncing.spectrum import BIN_HZ
 
 

@@ -1,4 +1,4 @@
-"""Tests of bouncing.comparisons: records, statuses, the registry and the CLI."""
+"""Tests of bouncing.book.comparisons: records, statuses, the registry and the CLI."""
 
 import json
 import re
@@ -7,8 +7,8 @@ import sys
 
 import pytest
 
-from bouncing import comparisons
-from bouncing.comparisons import Comparison
+from bouncing.book import comparisons
+from bouncing.book.comparisons import Comparison
 
 FIELDS = {"key", "where", "quantity", "unit", "thesis", "book", "tolerance", "status", "note",
           "status_printed", "evidence", "derived_from", "cause", "depends_on"}  # fmt: skip
@@ -111,7 +111,7 @@ def test_readme_counts_are_current():
         counts["reproduced"],
         counts["differs"],
     ]
-    from bouncing.comparisons.evidence import headline
+    from bouncing.book.comparisons.evidence import headline
 
     head = headline(comparisons.collect(), comparisons.in_sample())
     ind, oos = head.independent(), head.out_of_sample
@@ -161,8 +161,8 @@ def test_sections_in_book_order():
 
 def test_every_chapter_3_table_frequency_is_registered():
     """Each listed frequency of the 18 dominant-frequency tables has a record."""
-    from bouncing import thesis
-    from bouncing.dominant import DOMINANT_TABLES
+    from bouncing.book import thesis
+    from bouncing.book.dominant import DOMINANT_TABLES
 
     keys = {c.key for c in comparisons.collect("chapter3_spectra")}
     expected = 0
@@ -260,7 +260,7 @@ def test_inference_items():
 
 def test_headline_counts_independent_evidence():
     """The headline splits the records into independent, derived and trivial at three levels."""
-    from bouncing.comparisons.evidence import headline
+    from bouncing.book.comparisons.evidence import headline
 
     h = headline(comparisons.collect())
     assert sum(sum(v.values()) for v in h.by_evidence.values()) == h.total
@@ -303,7 +303,7 @@ def test_every_value_off_at_the_printed_digit_has_a_note():
 
 def test_in_sample_records_exist_and_out_of_sample_lead_the_headline():
     """Every record a choice was fitted on exists; the headline counts the others first."""
-    from bouncing.comparisons.evidence import headline
+    from bouncing.book.comparisons.evidence import headline
 
     keys = {c.key for c in comparisons.collect()}
     fitted = comparisons.in_sample()

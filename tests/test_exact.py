@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from bouncing import OneDOF, TwoDOF, analytic, simulate, thesis
+from bouncing import OneDOF, TwoDOF, analytic, simulate
+from bouncing.book import thesis
 from bouncing.solvers.reference import solve_ivp_drop
 
 

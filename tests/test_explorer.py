@@ -1,4 +1,4 @@
-"""Tests of bouncing.explorer: the update function behind the explorer's sliders."""
+"""Tests of bouncing.book.explorer: the update function behind the explorer's sliders."""
 
 import matplotlib
 
@@ -7,7 +7,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pytest  # noqa: E402
 
-from bouncing import TwoDOF, explorer, lyapunov_exponents  # noqa: E402
+from bouncing import TwoDOF, lyapunov_exponents  # noqa: E402
+from bouncing.book import explorer  # noqa: E402
 
 
 def test_update_draws_the_three_panels_and_reports_the_exponent():

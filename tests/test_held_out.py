@@ -1,9 +1,9 @@
-"""Tests of bouncing.held_out: cut-offs fitted to verdicts, and the leave-one-case-out setting."""
+"""Tests of bouncing.book.held_out: cut-offs fitted to verdicts, the leave-one-case-out setting."""
 
 import numpy as np
 import pytest
 
-from bouncing.held_out import chance_agreement, fft_setting_folds, interval_fit
+from bouncing.book.held_out import chance_agreement, fft_setting_folds, interval_fit
 
 
 def test_interval_fit_separable():

@@ -12,17 +12,17 @@ PACKAGE = Path(bouncing.__file__).parent
 MODULES = sorted(p for p in PACKAGE.rglob("*.py"))
 
 #: Layers from the bottom; a module may import its own layer and those below.
+#: The library is every layer below ``book``: none of it imports the book.
 LAYERS = [
-    {"_validation", "thesis", "diskcache"},
+    {"_validation", "_parallel", "diskcache"},
     {"models"},
     {"modal"},
     {"trajectory"},
     {"solvers", "events"},
     {"analytic", "spectrum", "measures", "sweep", "damping", "lyapunov", "criteria", "orbits"},
-    {"dominant", "relationships", "peak_checks", "held_out", "maps"},
-    {"comparisons", "plotting", "verdicts"},
-    {"chapters"},
-    {"cli", "explorer", "__init__", "__main__"},
+    {"maps", "plotting"},
+    {"book"},
+    {"cli", "__init__", "__main__"},
 ]
 
 
@@ -62,6 +62,17 @@ def test_imports_flow_down_the_layers(path):
         return
     for other in _imports(path) - {unit}:
         assert _layer(other) <= _layer(unit), f"{unit} imports {other} from a higher layer"
+
+
+@pytest.mark.parametrize(
+    "path",
+    [p for p in MODULES if _unit(p) not in ("book", "cli", "__init__", "__main__")],
+    ids=lambda p: str(p.relative_to(PACKAGE)),
+)
+def test_no_library_module_imports_the_book(path):
+    """The library (every module outside ``bouncing/book/`` but the command line) never
+    imports the book's layer, not even inside a function."""
+    assert "book" not in _imports(path), f"{path.relative_to(PACKAGE)} imports bouncing.book"
 
 
 def test_every_unit_has_a_layer():
@@ -139,7 +150,7 @@ def test_the_dof_check_finds_a_branch(tmp_path):
 
 def test_no_chapter_imports_another():
     """What two pages share lives below them, not in a chapter."""
-    for path in (PACKAGE / "chapters").glob("*.py"):
+    for path in (PACKAGE / "book" / "chapters").glob("*.py"):
         if path.name == "__init__.py":
             continue
         text = path.read_text()
@@ -192,8 +203,8 @@ def test_public_api_is_exported():
     """The top-level API names the systems, solvers, analyses and the registry."""
     for name in (
         "OneDOF", "TwoDOF", "simulate", "integrate", "Trajectory", "natural_frequencies",
-        "lyapunov_exponents", "LyapunovResult", "sweep", "phase_plane_measures", "collect",
-        "table", "summary", "SOLVERS",
+        "lyapunov_exponents", "LyapunovResult", "sweep", "phase_plane_measures", "SOLVERS",
+        "book",
     ):  # fmt: skip
         assert name in bouncing.__all__ and hasattr(bouncing, name), name
     assert set(bouncing.solvers.SOLVERS) == {"rk4", "exact"}

@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from bouncing import OneDOF, TwoDOF, natural_frequencies, thesis
+from bouncing import OneDOF, TwoDOF, natural_frequencies
+from bouncing.book import thesis
 from bouncing.modal import fastest_rate, ground_mode_shapes, static_equilibrium
 from bouncing.models import mode_matrix
 from bouncing.solvers import _exact_kernels

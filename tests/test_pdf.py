@@ -119,7 +119,7 @@ def test_no_page_is_blank():
 def test_every_thesis_number_is_in_the_text_and_the_outline():
     """Each figure and table number the Thesis index lists appears in the PDF's text, and its
     bookmark points at a page whose text holds its caption's number."""
-    from bouncing.chapters.thesis_index import rebuilt
+    from bouncing.book.chapters.thesis_index import rebuilt
 
     listed = rebuilt(ROOT / "book")
     text = re.sub(r"\s+", " ", " ".join(_texts()))

@@ -1,7 +1,7 @@
-"""Tests of bouncing.peak_checks: where a listed thesis frequency stands in the book's spectrum."""
+"""Tests of bouncing.book.peak_checks: where a listed thesis frequency is in the book's spectrum."""
 
-from bouncing.dominant import dominant_tables
-from bouncing.peak_checks import VARIANTS, peak_check
+from bouncing.book.dominant import dominant_tables
+from bouncing.book.peak_checks import VARIANTS, peak_check
 
 
 def _table(number):

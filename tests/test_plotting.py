@@ -29,8 +29,8 @@ def test_phase_plane_rejects_missing_mass():
 
 def test_evidence_figure_draws_every_numeric_record():
     """The summary picture has a bar per chapter and a point per numeric comparison."""
-    from bouncing import comparisons
-    from bouncing.comparisons.evidence import picture
+    from bouncing.book import comparisons
+    from bouncing.book.comparisons.evidence import picture
     from bouncing.plotting import evidence_figure
 
     data = picture(comparisons.collect())
@@ -77,8 +77,8 @@ def test_every_figure_function_checks_its_figure():
 
 def test_the_wide_figures_fit_the_column():
     """The summary's evidence picture, drawn from the registry, fits and is legible."""
-    from bouncing import comparisons
-    from bouncing.comparisons.evidence import picture
+    from bouncing.book import comparisons
+    from bouncing.book.comparisons.evidence import picture
 
     fig = plotting.evidence_figure(**picture(comparisons.collect("chapter3")))
     assert fig.get_figwidth() <= 6.8

@@ -16,9 +16,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bouncing import THESIS_TWO_DOF, OneDOF, TwoDOF, dominant, lyapunov_exponents, simulate, thesis
+from bouncing import THESIS_TWO_DOF, OneDOF, TwoDOF, lyapunov_exponents, simulate
+from bouncing.book import dominant, thesis
+from bouncing.book.sweeps import thesis_sweep, thesis_sweep_settings
 from bouncing.damping import critical_damping
-from bouncing.sweep import thesis_sweep, thesis_sweep_settings
 
 RECORD = Path(__file__).with_name("checksums.json")
 

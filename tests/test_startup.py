@@ -10,8 +10,8 @@ import pytest
 
 #: Heavy or book-only modules a bare `import bouncing` must not load.
 NOT_ON_IMPORT = ("matplotlib", "xarray", "zarr", "dask", "distributed", "numba", "scipy",
-                 "bouncing.chapters", "bouncing.comparisons", "bouncing.thesis",
-                 "bouncing.maps", "bouncing.plotting", "bouncing.solvers")  # fmt: skip
+                 "bouncing.book", "bouncing.maps", "bouncing.plotting",
+                 "bouncing.solvers")  # fmt: skip
 
 
 def _loaded(code: str) -> set:
@@ -35,8 +35,8 @@ def test_names_load_on_first_use():
     """A public name imports its own module when used, and the book's registry is full."""
     mods = _loaded("import bouncing\nbouncing.TwoDOF(K2=1000.0)")
     assert "bouncing.models" in mods and _hits(mods, ("matplotlib", "xarray", "numba")) == []
-    mods = _loaded("import bouncing\nassert len(bouncing.comparisons.sections()) > 5")
-    assert "bouncing.chapters" in mods  # the registry loaded the pages that fill it
+    mods = _loaded("import bouncing\nassert len(bouncing.book.comparisons.sections()) > 5")
+    assert "bouncing.book.chapters" in mods  # the registry loaded the pages that fill it
 
 
 def test_unknown_attribute_is_an_attribute_error():
@@ -62,4 +62,4 @@ def test_sweep_command_loads_no_map_engine_or_book(tmp_path):
     mods = _loaded(f"from bouncing.cli import main\nmain(['sweep', '--h', '0.5', '--k2', "
                    f"'1000:1010:5', '--out', {str(out)!r}, '--quiet'])")  # fmt: skip
     assert out.read_text().startswith("K2_N_per_m")
-    assert _hits(mods, ("xarray", "zarr", "dask", "bouncing.chapters", "matplotlib")) == []
+    assert _hits(mods, ("xarray", "zarr", "dask", "bouncing.book", "matplotlib")) == []

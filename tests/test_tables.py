@@ -1,10 +1,10 @@
-"""Tests of bouncing.comparisons.tables and .format: how results are written for readers."""
+"""Tests of bouncing.book.comparisons.tables and .format: how results are written for readers."""
 
 import pytest
 
-from bouncing import comparisons
-from bouncing.comparisons import Comparison, Table, TabSet
-from bouncing.comparisons.format import as_printed, math_text, printed_decimals
+from bouncing.book import comparisons
+from bouncing.book.comparisons import Comparison, Table, TabSet
+from bouncing.book.comparisons.format import as_printed, math_text, printed_decimals
 
 
 def _c(thesis, book, tol=0.05, **kw):
@@ -77,7 +77,7 @@ def test_counts_line_speaks_plainly():
 def test_thesis_table_keeps_the_thesis_layout():
     """A ThesisTable has the thesis's rows and columns, each value beside the book's, an
     anchor named after the table, the starred row marked, and no empty note column."""
-    from bouncing.comparisons.thesis_tables import ThesisTable, anchor
+    from bouncing.book.comparisons.thesis_tables import ThesisTable, anchor
 
     a, b = _c(2.832, 2.8320001, decimals=4, key="a"), _c(1.1719, 1.2, decimals=4, key="b")
     t = ThesisTable("3.12", "case", ["i"], ["flight [Hz]", "ground [Hz]"],

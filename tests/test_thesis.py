@@ -1,11 +1,11 @@
-"""Tests of bouncing.thesis: the transcription is read, never re-typed."""
+"""Tests of bouncing.book.thesis: the transcription is read, never re-typed."""
 
 import json
 from pathlib import Path
 
 import pytest
 
-from bouncing import thesis
+from bouncing.book import thesis
 
 SHARED = Path(__file__).resolve().parents[2] / "shared" / "thesis" / "published_values.json"
 

@@ -1,9 +1,9 @@
-"""Tests of bouncing.chapters.thesis_index: every thesis figure and table has a rebuild."""
+"""Tests of bouncing.book.chapters.thesis_index: every thesis figure and table has a rebuild."""
 
 from pathlib import Path
 
-from bouncing import thesis
-from bouncing.chapters import thesis_index
+from bouncing.book import thesis
+from bouncing.book.chapters import thesis_index
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
 

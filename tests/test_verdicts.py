@@ -1,11 +1,11 @@
-"""Tests of bouncing.verdicts: one verdict per case, the same everywhere."""
+"""Tests of bouncing.book.verdicts: one verdict per case, the same everywhere."""
 
 import re
 
 import pytest
 
-from bouncing import comparisons
-from bouncing.verdicts import INDICATORS, CaseVerdict, combine, verdict_for
+from bouncing.book import comparisons
+from bouncing.book.verdicts import INDICATORS, CaseVerdict, combine, verdict_for
 
 
 def _labels(**kw):
@@ -47,7 +47,7 @@ def test_an_unknown_case_is_refused():
 
 def test_no_case_has_two_book_verdicts():
     """Every record that gives a book verdict on a two-DOF case gives the same one, and it
-    is the verdict of bouncing.verdicts; cases where the indicators split say so."""
+    is the verdict of bouncing.book.verdicts; cases where the indicators split say so."""
     pattern = re.compile(r"K2 = ([\d.]+) N/m, h = ([\d.]+) m")
     seen = {}
     for c in comparisons.collect():

@@ -86,13 +86,13 @@ def test_the_wheel_holds_every_subpackage_its_data_and_license(installed):
     packages = sorted(p.parent.relative_to(ROOT).as_posix()
                       for p in (ROOT / "bouncing").rglob("__init__.py")
                       if "__pycache__" not in p.parts)  # fmt: skip
-    assert {"bouncing", "bouncing/solvers", "bouncing/maps", "bouncing/chapters"} <= set(packages)
+    assert {"bouncing", "bouncing/solvers", "bouncing/maps", "bouncing/book/chapters"} <= set(packages)
     missing = [p for p in packages if f"{p}/__init__.py" not in names]
     assert missing == [], f"subpackages left out of the wheel: {missing}"
     src = installed["wheel"].parents[1] / "src"
     modules = sorted(p.relative_to(src).as_posix() for p in (src / "bouncing").rglob("*.py"))
     assert [m for m in modules if m not in names] == []
-    assert "bouncing/data/published_values.json" in names
+    assert "bouncing/book/data/published_values.json" in names
     info = f"bouncing-{VERSION}.dist-info"  # setuptools >= 69 puts it in licenses/
     assert {f"{info}/LICENSE", f"{info}/licenses/LICENSE"} & names
     assert installed["wheel"].name.startswith(f"bouncing-{VERSION}-")

@@ -10,7 +10,7 @@ above any text match, so searching "Table 3.12" lists that table first.
 from docutils import nodes
 from sphinx import addnodes
 
-from bouncing.chapters.thesis_index import caption_numbers
+from bouncing.book.chapters.thesis_index import caption_numbers
 
 
 def _add_entries(app, doctree):

@@ -45,7 +45,7 @@ CHROMIUM_ARGS = [
 PDF_OPTIONS = {"format": "A4", "print_background": True, "prefer_css_page_size": True, "scale": 0.8}
 
 sys.path.insert(0, str(ROOT))
-from bouncing.chapters.thesis_index import caption_numbers  # noqa: E402
+from bouncing.book.chapters.thesis_index import caption_numbers  # noqa: E402
 
 #: Before printing: dropdowns open, each tab's label above its content, and the
 #: captions of the page's figures and tables returned (for the outline).

@@ -257,7 +257,7 @@ def separation_figure(pairs, thresholds=(1e-6, 1e-3)):
     ----------
     pairs : sequence of dict
         Per pair: ``pair`` (its name), ``t`` (s) and ``separation`` (m), as
-        :func:`bouncing.chapters.appendix_a.separation_times` returns them.
+        :func:`bouncing.book.chapters.appendix_a.separation_times` returns them.
     thresholds : sequence of float, optional
         Differences (m) drawn as dotted lines.
 

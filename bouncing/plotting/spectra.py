@@ -59,7 +59,7 @@ def spectra_figure(spectra, thesis=None, fmax=15.0, title=None):
     ----------
     spectra : mapping of str to ModeSpectrum
         Mode name ("flight", "ground" or "total") to its spectrum, e.g. from
-        :func:`bouncing.dominant.table_spectra`.
+        :func:`bouncing.book.dominant.table_spectra`.
     thesis : mapping of str to sequence of float, optional
         Mode name to the frequencies (Hz) the thesis lists: drawn as open
         triangles above the spectrum, this book's nearest peaks as dots.

@@ -1,9 +1,9 @@
 """One module per book page: the analyses its notebook calls and the
-comparisons it registers with :mod:`bouncing.comparisons`.
+comparisons it registers with :mod:`bouncing.book.comparisons`.
 
 Importing this package registers every section, in book order (the order of
 the imports below). No chapter imports another: what two pages share lives
-below them (:mod:`bouncing.dominant`, :mod:`bouncing.relationships`,
+below them (:mod:`bouncing.book.dominant`, :mod:`bouncing.book.relationships`,
 :mod:`bouncing.sweep`, :mod:`bouncing.lyapunov`).
 """
 

@@ -7,11 +7,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...criteria import PREDICTIONS
+from ...lyapunov import CHAOTIC_ABOVE, LABELS, REGULAR_BELOW
+from ...orbits.zero_one import THRESHOLD as ZERO_ONE_THRESHOLD
 from ..comparisons import Inference, Table, register_inference
-from ..criteria import PREDICTIONS
 from ..held_out import chance_agreement, interval_fit
-from ..lyapunov import CHAOTIC_ABOVE, LABELS, REGULAR_BELOW
-from ..orbits.zero_one import THRESHOLD as ZERO_ONE_THRESHOLD
 from ..verdicts import case_verdicts
 from ..verdicts import verdict_table as shared_verdict_table
 
@@ -24,7 +24,7 @@ def verdict_table(verdicts=None, name="tab-beyond-cases") -> Table:
     Parameters
     ----------
     verdicts : list of CaseVerdict, optional
-        Default: :func:`bouncing.verdicts.case_verdicts`, every case the thesis judges.
+        Default: :func:`bouncing.book.verdicts.case_verdicts`, every case the thesis judges.
     name : str, optional
         The table's label.
 
@@ -48,7 +48,7 @@ def score_table(scores, reference: str) -> Table:
     Parameters
     ----------
     scores : list of dict
-        :func:`bouncing.chapters.beyond.criterion_scores`.
+        :func:`bouncing.book.chapters.beyond.criterion_scores`.
     reference : str
         Which labels were the reference ("exact" or "rk4").
 
@@ -85,7 +85,7 @@ def flip_table(matrix) -> Table:
     Parameters
     ----------
     matrix : ndarray
-        :func:`bouncing.chapters.beyond.flips`.
+        :func:`bouncing.book.chapters.beyond.flips`.
 
     Returns
     -------

@@ -1,10 +1,11 @@
 """Chapter 3: the dominant frequencies of the separated modes (Tables 3.2-3.26),
-through the one analysis setting of :mod:`bouncing.dominant`."""
+through the one analysis setting of :mod:`bouncing.book.dominant`."""
 
 from __future__ import annotations
 
 import numpy as np
 
+from ...spectrum import BIN_HZ
 from .. import thesis
 from ..comparisons import Comparison, Inference, register, register_inference
 from ..dominant import (
@@ -19,14 +20,13 @@ from ..dominant import (
 )
 from ..held_out import fft_setting_folds
 from ..peak_checks import peak_check
-from ..spectrum import BIN_HZ
 
 __all__ = ["spectra_comparisons", "compare_lines", "sensitivity", "accurate_score"]
 
 
 def _listed(table, mode, row, mine) -> dict:
     """Note and cause of one listed value (a missing one measured by
-    :mod:`bouncing.peak_checks`)."""
+    :mod:`bouncing.book.peak_checks`)."""
     notes, cause = [], None
     if row.get("corrected"):
         notes.append(
@@ -126,7 +126,7 @@ def compare_lines(table: dict) -> list[str]:
     Parameters
     ----------
     table : dict
-        One of :func:`bouncing.dominant.dominant_tables`.
+        One of :func:`bouncing.book.dominant.dominant_tables`.
 
     Returns
     -------
@@ -186,7 +186,7 @@ def accurate_score() -> dict:
     Returns
     -------
     dict
-        As :func:`~bouncing.dominant.score`.
+        As :func:`~bouncing.book.dominant.score`.
     """
     return score(best_setting(), dt=1e-5)
 

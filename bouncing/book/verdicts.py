@@ -26,17 +26,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..criteria import rank_label
+from ..diskcache import persistent
+from ..lyapunov import DURATION as LYAPUNOV_DURATION
+from ..lyapunov import THESIS_WORDS, case_ensembles
+from ..models import TwoDOF
+from ..orbits.diagram import touchdown_sequence
+from ..orbits.search import circles, find_orbits
+from ..orbits.zero_one import zero_one_k, zero_one_label
 from . import thesis
 from .comparisons import Table
-from .criteria import rank_label
-from .diskcache import persistent
-from .lyapunov import DURATION as LYAPUNOV_DURATION
-from .lyapunov import THESIS_WORDS, case_ensembles
-from .models import TwoDOF
-from .orbits.diagram import touchdown_sequence
-from .orbits.search import circles, find_orbits
-from .orbits.zero_one import zero_one_k, zero_one_label
-from .sweep import thesis_sweep, thesis_sweep_settings
+from .sweeps import thesis_sweep, thesis_sweep_settings
 
 __all__ = [
     "INDICATORS",
@@ -242,7 +242,7 @@ def case_verdicts(cases: tuple | None = None) -> tuple:
     Returns
     -------
     tuple of CaseVerdict
-        In the order of ``cases`` (default: of :func:`bouncing.thesis.verdict_cases`).
+        In the order of ``cases`` (default: of :func:`bouncing.book.thesis.verdict_cases`).
     """
     known = {(c["K2"], c["h"]): c for c in thesis.verdict_cases()}
     key = tuple(known) if cases is None else tuple((float(k), float(h)) for k, h in cases)

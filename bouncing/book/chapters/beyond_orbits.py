@@ -5,20 +5,22 @@ them, and the 0-1 test for chaos as a third indicator."""
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 
+from ..._parallel import ordered_map
+from ...criteria import confusion
+from ...diskcache import persistent
+from ...lyapunov import DURATION as LYAPUNOV_DURATION
+from ...lyapunov import labels, lyapunov_exponents
+from ...models import THESIS_TWO_DOF, TwoDOF
+from ...orbits import periodic_orbit, touchdown_map
+from ...orbits.diagram import continue_branch, orbit_diagram, touchdown_sequence
+from ...orbits.search import circles
+from ...orbits.zero_one import zero_one_k, zero_one_label
 from .. import thesis
 from ..comparisons import Table
-from ..criteria import confusion
-from ..diskcache import persistent
-from ..lyapunov import DURATION as LYAPUNOV_DURATION
-from ..lyapunov import labels, lyapunov_exponents
-from ..models import THESIS_TWO_DOF, TwoDOF
-from ..orbits import periodic_orbit, touchdown_map
-from ..orbits.diagram import continue_branch, orbit_diagram, touchdown_sequence
-from ..orbits.search import circles
-from ..orbits.zero_one import zero_one_k, zero_one_label
 from ..verdicts import SECTION_TOUCHDOWNS, ZERO_ONE_TOUCHDOWNS, case_verdicts
 
 __all__ = [
@@ -64,7 +66,7 @@ def branch_start(h: float) -> float:
 
 def case_orbits() -> tuple:
     """For every two-DOF case the thesis judges: its period-1 to period-6 orbits and
-    every indicator, with the book's one verdict (:func:`bouncing.verdicts.case_verdicts`).
+    every indicator, with the book's one verdict (:func:`bouncing.book.verdicts.case_verdicts`).
 
     Returns
     -------
@@ -90,11 +92,7 @@ def diagrams() -> list[dict]:
         diagram = orbit_diagram(DIAGRAM_K2, h, DIAGRAM_TOUCHDOWNS)
         branch = continue_branch(DIAGRAM_K2, h, branch_start(h))
         lyap = lyapunov_exponents(THESIS_TWO_DOF, h, LYAPUNOV_DURATION, K2=DIAGRAM_K2)
-        k01 = np.array([
-            zero_one_k(touchdown_sequence(dataclasses.replace(THESIS_TWO_DOF, K2=float(k)), h,
-                                          ZERO_ONE_TOUCHDOWNS)[:, 0])
-            for k in DIAGRAM_K2
-        ])  # fmt: skip
+        k01 = np.array(ordered_map(functools.partial(_zero_one, h), DIAGRAM_K2))
         cases = [c for c in thesis.verdict_cases() if c["h"] == h]
         out.append({
             "h": h, "diagram": diagram, "branch": branch,
@@ -103,6 +101,12 @@ def diagrams() -> list[dict]:
             "repeated": [c["K2"] for c in cases if c["thesis"] != "chaotic"],
         })  # fmt: skip
     return out
+
+
+def _zero_one(h, k):
+    """The 0-1 test's K of the drop of the thesis's system with foot stiffness k."""
+    system = dataclasses.replace(THESIS_TWO_DOF, K2=float(k))
+    return zero_one_k(touchdown_sequence(system, h, ZERO_ONE_TOUCHDOWNS)[:, 0])
 
 
 def damped_bounces() -> list[dict]:
@@ -118,8 +122,8 @@ def damped_bounces() -> list[dict]:
         and ``liouville`` (per bounce, det J and its prediction from Liouville's
         formula) and ``speeds`` (the foot's touchdown speeds, m/s).
     """
-    from ..models import drop_state
-    from ..orbits import section_coordinates
+    from ...models import drop_state
+    from ...orbits import section_coordinates
 
     sweep = thesis.values()["chapter_4_damping_study"]["sweep"]
     rows = []
@@ -217,9 +221,9 @@ def checks() -> dict:
         ``damped`` (per bounce of a damped drop: det J and the Liouville
         prediction).
     """
-    from ..analytic import flight_period, ground_period
-    from ..models import OneDOF, drop_state
-    from ..orbits import difference_jacobian, section_coordinates
+    from ...analytic import flight_period, ground_period
+    from ...models import OneDOF, drop_state
+    from ...orbits import difference_jacobian, section_coordinates
 
     worst = 0.0
     for k2, h in ((3080.0, 0.5), (1860.0, 0.5)):

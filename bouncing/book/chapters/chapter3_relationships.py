@@ -7,6 +7,7 @@ import re
 
 import numpy as np
 
+from ...spectrum import BIN_HZ
 from .. import thesis
 from ..comparisons import (
     Comparison,
@@ -30,7 +31,6 @@ from ..relationships import (
     static_correction,
     verification,
 )
-from ..spectrum import BIN_HZ
 
 __all__ = ["relationship_comparisons", "stated_table", "section_table"]
 

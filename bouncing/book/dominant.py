@@ -11,11 +11,11 @@ from itertools import product
 
 import numpy as np
 
+from ..diskcache import persistent
+from ..models import TwoDOF
+from ..solvers import THESIS_DT, simulate
+from ..spectrum import BIN_HZ, ModeSpectrum, SpectrumSetting, dominant, mode_spectrum
 from . import thesis
-from .diskcache import persistent
-from .models import TwoDOF
-from .solvers import THESIS_DT, simulate
-from .spectrum import BIN_HZ, ModeSpectrum, SpectrumSetting, dominant, mode_spectrum
 
 __all__ = [
     "DOMINANT_TABLES",

@@ -1,5 +1,5 @@
 """The reproduction summary: every section's comparisons on one page, led by
-how strong the evidence is (:mod:`bouncing.comparisons.evidence`)."""
+how strong the evidence is (:mod:`bouncing.book.comparisons.evidence`)."""
 
 from __future__ import annotations
 

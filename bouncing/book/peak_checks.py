@@ -9,8 +9,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..spectrum import peaks
 from .dominant import BIN_TOLERANCE, RUN_DT, best_setting, table_spectra, within
-from .spectrum import peaks
 
 __all__ = ["VARIANTS", "PeakCheck", "peak_check"]
 
@@ -71,13 +71,13 @@ def peak_check(table: dict, mode: str, f_thesis: float, setting=None) -> PeakChe
     Parameters
     ----------
     table : dict
-        One of :func:`bouncing.dominant.dominant_tables`.
+        One of :func:`bouncing.book.dominant.dominant_tables`.
     mode : {"flight", "ground", "total"}
         The table's mode.
     f_thesis : float
         The thesis's listed frequency in Hz.
     setting : SpectrumSetting, optional
-        Default :func:`bouncing.dominant.best_setting`.
+        Default :func:`bouncing.book.dominant.best_setting`.
 
     Returns
     -------

@@ -10,25 +10,26 @@ from functools import cache
 
 import numpy as np
 
-from .. import thesis
-from ..comparisons import Comparison, register
-from ..criteria import balanced_accuracy, score_criterion
-from ..diskcache import persistent
-from ..dominant import best_setting
-from ..lyapunov import DURATION as LYAPUNOV_DURATION
-from ..lyapunov import (
+from ...criteria import balanced_accuracy, score_criterion
+from ...diskcache import persistent
+from ...lyapunov import DURATION as LYAPUNOV_DURATION
+from ...lyapunov import (
     LABELS,
     case_ensembles,
     classify,
     labels,
     lyapunov_exponents,
 )
-from ..maps import cached_map
-from ..models import THESIS_TWO_DOF, TwoDOF
+from ...maps import cached_map
+from ...models import THESIS_TWO_DOF, TwoDOF
+from ...solvers import simulate, touchdown_section
+from ...solvers.reference import solve_ivp_drop
+from ...sweep import MAP_HEIGHTS, MAP_K2
+from .. import thesis
+from ..comparisons import Comparison, register
+from ..dominant import best_setting
 from ..relationships import frequency_criteria
-from ..solvers import simulate, touchdown_section
-from ..solvers.reference import solve_ivp_drop
-from ..sweep import MAP_HEIGHTS, MAP_K2, thesis_sweep, thesis_sweep_settings
+from ..sweeps import thesis_sweep, thesis_sweep_settings
 from ..verdicts import RULE, case_verdicts
 
 __all__ = [
@@ -89,7 +90,7 @@ def exponents() -> list[dict]:
     Returns
     -------
     list of dict
-        :func:`bouncing.thesis.verdict_cases` with ``exact``, ``exact_half``, ``rk4``,
+        :func:`bouncing.book.thesis.verdict_cases` with ``exact``, ``exact_half``, ``rk4``,
         ``rk4_half`` (ensemble medians, 1/s), both verdicts, and both
         :class:`~bouncing.lyapunov.ensemble.Ensemble` (``exact_ensemble``,
         ``rk4_ensemble``).
@@ -364,7 +365,7 @@ def _chapter2_claim(source: str) -> dict:
     label="tab-beyond-cases",
 )
 def comparisons() -> list[Comparison]:
-    """Each thesis verdict against the book's one verdict (:mod:`bouncing.verdicts`).
+    """Each thesis verdict against the book's one verdict (:mod:`bouncing.book.verdicts`).
 
     Returns
     -------

@@ -6,10 +6,10 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 
+from ...plotting import period_diagram_figure, spectra_figure, waveform_figure
 from ..comparisons import collect
 from ..comparisons.thesis_tables import ThesisTable
 from ..dominant import SYMBOL, best_setting, run_for, table_spectra
-from ..plotting import period_diagram_figure, spectra_figure, waveform_figure
 
 __all__ = ["case_title", "case_figures", "frequency_tables", "period_table", "case_tab"]
 
@@ -34,7 +34,7 @@ def case_title(case: dict) -> str:
     Parameters
     ----------
     case : dict
-        One of :func:`bouncing.dominant.cases`.
+        One of :func:`bouncing.book.dominant.cases`.
 
     Returns
     -------
@@ -54,7 +54,7 @@ def case_figures(case: dict) -> dict:
     Parameters
     ----------
     case : dict
-        One of :func:`bouncing.dominant.cases`.
+        One of :func:`bouncing.book.dominant.cases`.
 
     Returns
     -------
@@ -121,7 +121,7 @@ def frequency_tables(case: dict) -> list:
     Parameters
     ----------
     case : dict
-        One of :func:`bouncing.dominant.cases`.
+        One of :func:`bouncing.book.dominant.cases`.
 
     Returns
     -------
@@ -162,7 +162,7 @@ def period_table(case: dict) -> ThesisTable:
     Parameters
     ----------
     case : dict
-        One of :func:`bouncing.dominant.cases`.
+        One of :func:`bouncing.book.dominant.cases`.
 
     Returns
     -------
@@ -187,7 +187,7 @@ def case_tab(case: dict, figures: dict) -> str:
     Parameters
     ----------
     case : dict
-        One of :func:`bouncing.dominant.cases`.
+        One of :func:`bouncing.book.dominant.cases`.
     figures : dict
         :func:`case_figures` of the case, glued in the notebook under
         ``fig-<number>`` (e.g. ``fig-3-5``).

@@ -12,16 +12,16 @@ import dataclasses
 
 import numpy as np
 
+from ...damping import count_bounces
+from ...diskcache import persistent
+from ...events import mode_intervals
+from ...measures import phase_plane_measures
+from ...models import TwoDOF
+from ...solvers import MODE_SELECTIONS, simulate
+from ...spectrum import amplitude_spectrum, peaks, separate
 from .. import thesis
 from ..comparisons import Comparison, Table, register
-from ..damping import count_bounces
-from ..diskcache import persistent
 from ..dominant import best_setting
-from ..events import mode_intervals
-from ..measures import phase_plane_measures
-from ..models import TwoDOF
-from ..solvers import MODE_SELECTIONS, simulate
-from ..spectrum import amplitude_spectrum, peaks, separate
 
 __all__ = [
     "SYSTEM",

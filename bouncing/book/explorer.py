@@ -11,12 +11,12 @@ from dataclasses import dataclass
 
 import matplotlib.pyplot as plt
 
+from ..lyapunov import lyapunov_exponents
+from ..models import TwoDOF
+from ..plotting import modes_legend, phase_plane
+from ..solvers import simulate
+from ..spectrum import amplitude_spectrum, dominant, separate
 from . import thesis
-from .lyapunov import lyapunov_exponents
-from .models import TwoDOF
-from .plotting import modes_legend, phase_plane
-from .solvers import simulate
-from .spectrum import amplitude_spectrum, dominant, separate
 
 __all__ = ["ExplorerView", "example", "update", "controls", "DURATION", "LYAPUNOV_DURATION"]
 

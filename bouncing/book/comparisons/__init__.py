@@ -1,11 +1,11 @@
 """Every published number of the thesis beside this book's.
 
-:class:`~bouncing.comparisons.record.Comparison` is one record; chapters register their
-sections with :func:`~bouncing.comparisons.registry.register`;
-:func:`~bouncing.comparisons.registry.collect`,
-:func:`~bouncing.comparisons.registry.records` and
-:func:`~bouncing.comparisons.registry.write_json` read the registry;
-:func:`~bouncing.comparisons.summary.table` and :func:`summary` render it for the book
+:class:`~bouncing.book.comparisons.record.Comparison` is one record; chapters register their
+sections with :func:`~bouncing.book.comparisons.registry.register`;
+:func:`~bouncing.book.comparisons.registry.collect`,
+:func:`~bouncing.book.comparisons.registry.records` and
+:func:`~bouncing.book.comparisons.registry.write_json` read the registry;
+:func:`~bouncing.book.comparisons.summary.table` and :func:`summary` render it for the book
 and the command line. ``python -m bouncing reproduce`` prints or writes it."""
 
 from .record import CAUSES, EVIDENCE, STATUSES, Comparison, Inference

@@ -5,7 +5,7 @@ those numbers as independent evidence. Here each choice is made again without
 one case (or one verdict) and scored on what it did not see; a chance level
 scores the book's answers against the thesis's answers for *other* cases.
 
-- :func:`fft_setting_folds`: the spectrum setting of :mod:`bouncing.dominant`,
+- :func:`fft_setting_folds`: the spectrum setting of :mod:`bouncing.book.dominant`,
   chosen leave-one-case-out over the six chaotic cases;
 - :func:`interval_fit`: any cut-off on a scalar (a band in FFT bins, a
   percentile): the cut-offs consistent with every verdict, and the
@@ -18,7 +18,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .diskcache import persistent
+from ..diskcache import persistent
+from ..spectrum import dominant
 from .dominant import (
     BIN_TOLERANCE,
     CASES,
@@ -28,7 +29,6 @@ from .dominant import (
     table_spectra,
     within,
 )
-from .spectrum import dominant
 
 __all__ = ["FoldResult", "fft_setting_folds", "IntervalFit", "interval_fit", "chance_agreement"]
 
@@ -104,7 +104,7 @@ def fft_setting_folds() -> FoldResult:
     """Choose the spectrum setting six times, each time without one case
     (computed once per process).
 
-    The rule is the scoreboard's (:func:`bouncing.dominant.scoreboard`):
+    The rule is the scoreboard's (:func:`bouncing.book.dominant.scoreboard`):
     starred values within a bin, then listed ones, then exact matches, then
     the label; here on the independent values only.
 

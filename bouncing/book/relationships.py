@@ -11,8 +11,14 @@ import re
 
 import numpy as np
 
-from . import analytic, thesis
-from .diskcache import persistent
+from .. import analytic
+from ..diskcache import persistent
+from ..lyapunov import DURATION, lyapunov_ensemble
+from ..modal import natural_frequencies
+from ..models import TwoDOF
+from ..solvers import simulate
+from ..spectrum import dominant, mode_spectrum
+from . import thesis
 from .dominant import (
     CASES,
     FIRST_DURATION,
@@ -25,11 +31,6 @@ from .dominant import (
     run_for_setting,
     within,
 )
-from .lyapunov import DURATION, lyapunov_ensemble
-from .modal import natural_frequencies
-from .models import TwoDOF
-from .solvers import simulate
-from .spectrum import dominant, mode_spectrum
 
 __all__ = [
     "CASE_KEYS",
@@ -248,7 +249,7 @@ def frequency_criteria(K2: float, h: float, setting=None) -> dict:
     K2, h : float
         Foot stiffness (N/m) and dropping height (m).
     setting : SpectrumSetting, optional
-        The analysis setting (default: :func:`bouncing.dominant.best_setting`).
+        The analysis setting (default: :func:`bouncing.book.dominant.best_setting`).
 
     Returns
     -------

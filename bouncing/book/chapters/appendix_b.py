@@ -9,12 +9,13 @@ from functools import cache
 
 import numpy as np
 
-from .. import analytic, thesis
+from ... import analytic
+from ...events import mode_intervals
+from ...models import G, OneDOF
+from ...solvers import simulate
+from .. import thesis
 from ..comparisons import Comparison, Inference, register, register_inference
 from ..comparisons.format import as_printed
-from ..events import mode_intervals
-from ..models import G, OneDOF
-from ..solvers import simulate
 
 __all__ = [
     "measured_periods",

@@ -1,9 +1,9 @@
 """The registry of comparisons: sections registered by the chapters.
 
 A chapter module registers a provider, a function returning its
-:class:`~bouncing.comparisons.record.Comparison` records, with the section's
+:class:`~bouncing.book.comparisons.record.Comparison` records, with the section's
 title and the page and table where the book shows it. The registry knows
-nothing of the chapters: importing ``bouncing.chapters`` (which
+nothing of the chapters: importing ``bouncing.book.chapters`` (which
 ``import bouncing`` does) fills it, in book order.
 """
 
@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from importlib import import_module
 from pathlib import Path
 
-from ..diskcache import cache_dir, store
+from ...diskcache import cache_dir, store
 from .record import Comparison, Inference
 
 __all__ = [
@@ -68,7 +68,7 @@ def _pages() -> None:
     for sections, records or inference items loads them first, so it is never
     seen half empty (``import bouncing`` alone loads no page).
     """
-    import_module("bouncing.chapters")
+    import_module("bouncing.book.chapters")
 
 
 def register(name: str, title: str, page: str, label: str):

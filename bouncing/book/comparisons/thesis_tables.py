@@ -85,7 +85,7 @@ class ThesisTable:
         return [c for _, cells in self.rows for c in cells.values() if c is not None]
 
     def table(self) -> Table:
-        """The rendered :class:`~bouncing.comparisons.tables.Table`.
+        """The rendered :class:`~bouncing.book.comparisons.tables.Table`.
 
         Returns
         -------

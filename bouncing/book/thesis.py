@@ -1,5 +1,5 @@
 """The thesis's published values, read from the project's copy of the shared
-transcription (``bouncing/data/published_values.json``).
+transcription (``bouncing/book/data/published_values.json``).
 
 Notebooks and comparisons take thesis numbers from here and never re-type
 them. The transcription records OCR corrections: ``f_hz`` is the corrected
@@ -34,8 +34,8 @@ _PERIOD_DIAGRAM_TABLES = ("3.5", "3.9", "3.14", "3.18", "3.23", "3.27")
 
 @lru_cache(maxsize=1)
 def _load() -> dict:
-    text = resources.files("bouncing").joinpath("data/published_values.json").read_text("utf-8")
-    return json.loads(text)
+    data = resources.files("bouncing.book").joinpath("data/published_values.json")
+    return json.loads(data.read_text("utf-8"))
 
 
 def values() -> dict:

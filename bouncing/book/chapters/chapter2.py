@@ -5,12 +5,12 @@ from __future__ import annotations
 
 import re
 
+from ...events import mode_intervals
+from ...lyapunov import DURATION as LYAPUNOV_DURATION
+from ...models import OneDOF, TwoDOF
+from ...solvers import simulate
 from .. import thesis
 from ..comparisons import Comparison, ComparisonTable, register
-from ..events import mode_intervals
-from ..lyapunov import DURATION as LYAPUNOV_DURATION
-from ..models import OneDOF, TwoDOF
-from ..solvers import simulate
 from ..verdicts import RULE, case_verdicts
 
 __all__ = [
@@ -100,7 +100,7 @@ def one_dof_regularity(traj) -> float:
 def two_dof_verdicts(extra=((570, 0.2),)) -> list:
     """The book's verdict on each two-DOF case of Chapter 2, with every indicator.
 
-    The verdicts are :func:`bouncing.verdicts.case_verdicts`', the same on
+    The verdicts are :func:`bouncing.book.verdicts.case_verdicts`', the same on
     every page.
 
     Parameters
