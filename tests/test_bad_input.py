@@ -125,3 +125,78 @@ def test_no_silent_nan_from_a_valid_run():
     """A valid run never contains a NaN."""
     tr = _traj()
     assert np.all(np.isfinite(tr.x)) and np.all(np.isfinite(tr.v))
+
+
+# Property tests (hypothesis: fixed seed, bounded examples; tests/conftest.py)
+from hypothesis import given  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+#: Values outside (0, inf): zero, negatives, NaN, infinities, and non-numbers.
+NOT_POSITIVE = st.one_of(
+    st.floats(max_value=0.0, allow_nan=False, allow_infinity=True),
+    st.sampled_from([NAN, INF, -INF]),
+    st.sampled_from(["1.0", None, True, [1.0]]),
+)
+#: Values outside [0, inf).
+NEGATIVE = st.one_of(
+    st.floats(max_value=-1e-300, allow_nan=False, allow_infinity=True),
+    st.sampled_from([NAN, INF, "0", None, True]),
+)
+
+
+def _raises_naming(call, name):
+    """``call()`` raises ValueError whose message starts with the parameter's name."""
+    with pytest.raises(ValueError) as info:
+        call()
+    assert str(info.value).startswith(name), str(info.value)
+
+
+@given(
+    field=st.sampled_from(["K2", "M1", "M2", "K1", "g"]),
+    value=NOT_POSITIVE,
+)
+def test_two_dof_refuses_any_value_outside_its_range(field, value):
+    """Every positive field of TwoDOF refuses anything but a finite number > 0, by name."""
+    _raises_naming(lambda: TwoDOF(**{"K2": 1000.0, field: value}), field)
+
+
+@given(field=st.sampled_from(["M", "K", "g"]), value=NOT_POSITIVE)
+def test_one_dof_refuses_any_value_outside_its_range(field, value):
+    """Every positive field of OneDOF refuses anything but a finite number > 0, by name."""
+    _raises_naming(lambda: OneDOF(**{"M": 10.0, "K": 500.0, field: value}), field)
+
+
+@given(value=NEGATIVE, which=st.sampled_from(["one", "two"]))
+def test_dampers_refuse_negative_and_non_finite_values(value, which):
+    """C and C2 take any finite value >= 0 and refuse the rest, by name."""
+    if which == "one":
+        _raises_naming(lambda: OneDOF(M=10.0, K=500.0, C=value), "C")
+    else:
+        _raises_naming(lambda: TwoDOF(K2=1000.0, C2=value), "C2")
+
+
+@given(
+    param=st.sampled_from(["h", "duration", "dt"]),
+    value=NOT_POSITIVE,
+    method=st.sampled_from(["rk4", "exact"]),
+)
+def test_simulate_refuses_any_height_duration_or_step_outside_its_range(param, value, method):
+    """simulate's h, duration and dt refuse anything but a finite number > 0, by name."""
+    args = {"h": 0.5, "duration": 1.0, "dt": 1e-3}
+    args[param] = value
+    _raises_naming(lambda: simulate(S, args["h"], args["duration"], dt=args["dt"],
+                                    method=method), param)  # fmt: skip
+
+
+@given(
+    param=st.sampled_from(["h", "duration"]),
+    value=st.one_of(
+        st.floats(max_value=0.0, allow_nan=False, allow_infinity=True),
+        st.sampled_from([NAN, INF, -INF, "1.0", None, True]),  # (a list of heights is valid)
+    ),
+)
+def test_lyapunov_refuses_any_height_or_duration_outside_its_range(param, value):
+    """lyapunov_exponents' h and duration refuse anything but a finite number > 0."""
+    args = {"h": 0.5, "duration": 10.0}
+    args[param] = value
+    _raises_naming(lambda: lyapunov_exponents(S, args["h"], args["duration"]), param)

@@ -119,3 +119,35 @@ def test_compiled_path_catches_contacts_between_coarse_samples():
     slow = simulate_exact(s, y0, 3.0, 0.05, compiled=False)
     assert fast[3].size == slow[3].size > 20
     assert np.max(np.abs(fast[3] - slow[3])) < 1e-9
+
+
+# Property tests (hypothesis: fixed seed, bounded examples; tests/conftest.py)
+from hypothesis import given  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_K2 = st.floats(100.0, 4000.0)
+_H = st.floats(0.05, 1.5)
+
+
+@given(k2=_K2, h=_H)
+def test_undamped_exact_flow_conserves_energy_for_any_spring_and_height(k2, h):
+    """Without damping the exact flow's energy stays at its start to 1e-9 of m g h."""
+    run = simulate(TwoDOF(K2=k2), h, 5.0, method="exact")
+    e = run.energy()
+    assert np.max(np.abs(e - e[0])) <= 1e-9 * 11.0 * 9.81 * max(h, 1.0)
+
+
+@given(k2=_K2, h=_H, c2=st.floats(0.5, 200.0))
+def test_damped_exact_flow_loses_energy_monotonically(k2, h, c2):
+    """With a foot damper the energy never rises from one sample to the next."""
+    run = simulate(TwoDOF(K2=k2, C2=c2), h, 3.0, dt=5e-3, method="exact")
+    e = run.energy()
+    assert np.all(np.diff(e) <= 1e-9 * np.abs(e).max())
+    assert e[-1] < e[0]
+
+
+@given(m=st.floats(0.5, 50.0), k=st.floats(100.0, 5000.0), c=st.floats(0.1, 100.0), h=_H)
+def test_one_dof_damped_energy_is_monotone_too(m, k, c, h):
+    """The one-DOF system with a damper loses energy monotonically as well."""
+    run = simulate(OneDOF(M=m, K=k, C=c), h, 3.0, dt=5e-3, method="exact")
+    assert np.all(np.diff(run.energy()) <= 1e-9 * np.abs(run.energy()).max())

@@ -311,3 +311,59 @@ def test_every_quantity_has_units_and_a_definition():
     for q in QUANTITIES.values():
         assert len(q.definition) > 60
         assert all(v.units and v.long_name for v in q.variables)
+
+
+# Property tests (hypothesis: fixed seed, bounded examples; tests/conftest.py)
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from bouncing.maps.quantities import compute_points, map_settings  # noqa: E402
+
+
+def _points(k2, h):
+    n = len(k2)
+    return {"K2": np.array(k2), "h": np.array(h), "M1": np.full(n, 10.0),
+            "M2": np.full(n, 1.0), "K1": np.full(n, 1000.0), "C2": np.zeros(n)}  # fmt: skip
+
+
+@settings(max_examples=8)
+@given(
+    drops=st.lists(st.tuples(st.floats(100.0, 4000.0), st.floats(0.1, 1.5)), min_size=2,
+                   max_size=6),
+    cut=st.integers(1, 5),
+    quantity=st.sampled_from(["lyapunov", "bounces", "orbit"]),
+)  # fmt: skip
+def test_a_points_values_do_not_depend_on_its_chunk(drops, cut, quantity):
+    """Computed in two chunks or in one, every point gets the same bits."""
+    k2, h = zip(*drops, strict=True)
+    settings_ = map_settings(quantity, duration=None if quantity == "orbit" else 20.0)
+    whole = compute_points(_points(k2, h), settings_)
+    cut = min(cut, len(k2) - 1)
+    parts = [compute_points(_points(k2[s], h[s]), settings_)
+             for s in (slice(0, cut), slice(cut, None))]  # fmt: skip
+    for name, values in whole.items():
+        joined = np.concatenate([p[name] for p in parts])
+        assert np.array_equal(values, joined, equal_nan=True), name
+
+
+@given(
+    start=st.integers(-5000, 5000),
+    step=st.integers(1, 500),
+    count=st.integers(1, 60),
+    digits=st.integers(0, 4),
+)
+def test_parse_range_round_trips(start, step, count, digits):
+    """Writing start:stop:step with d decimals and parsing it gives the values
+    start + i step to d decimals, stop included, and writing those back parses
+    to the same array."""
+    scale = 10.0**-digits
+    a, s = start * scale, step * scale
+    b = (start + step * (count - 1)) * scale
+    text = f"{a:.{digits}f}:{b:.{digits}f}:{s:.{digits}f}"
+    values = parse_range("K2", text)
+    assert values.size == count
+    assert np.allclose(values, a + s * np.arange(count), atol=0.5 * scale)
+    assert values[-1] == round(b, digits)
+    again = f"{values[0]:.{digits}f}:{values[-1]:.{digits}f}:{s:.{digits}f}"
+    assert np.array_equal(parse_range("K2", again), values)
+    assert np.array_equal(parse_range("h", repr(float(values[0]))), values[:1])

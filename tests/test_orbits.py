@@ -230,3 +230,24 @@ def test_map_counts_the_simulated_bounces(c2):
             break
         n += 1
     assert n == count_bounces(simulate(s, 0.5, 30.0))
+
+
+# Property tests (hypothesis: fixed seed, bounded examples; tests/conftest.py)
+from hypothesis import assume, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@settings(max_examples=10)
+@given(k2=st.floats(300.0, 4000.0), h=st.floats(0.1, 1.2))
+def test_period_one_multipliers_are_a_reciprocal_pair_for_any_spring(k2, h):
+    """Wherever Newton finds the period-1 orbit, its two multipliers multiply to 1
+    (the undamped touchdown map preserves area on the energy surface)."""
+    try:
+        orbit = periodic_orbit(TwoDOF(K2=k2), h)
+    except ValueError:  # no period-1 orbit from this drop's touchdown
+        assume(False)
+    m = np.asarray(orbit.multipliers)
+    assert m.shape == (2,)
+    assert abs(m[0] * m[1] - 1.0) < 1e-7
+    if np.all(np.abs(m.imag) > 0):  # elliptic: on the unit circle, conjugate
+        assert np.allclose(np.abs(m), 1.0, atol=1e-7)

@@ -86,7 +86,8 @@ def test_the_wheel_holds_every_subpackage_its_data_and_license(installed):
     packages = sorted(p.parent.relative_to(ROOT).as_posix()
                       for p in (ROOT / "bouncing").rglob("__init__.py")
                       if "__pycache__" not in p.parts)  # fmt: skip
-    assert {"bouncing", "bouncing/solvers", "bouncing/maps", "bouncing/book/chapters"} <= set(packages)
+    expected = {"bouncing", "bouncing/solvers", "bouncing/maps", "bouncing/book/chapters"}
+    assert expected <= set(packages)
     missing = [p for p in packages if f"{p}/__init__.py" not in names]
     assert missing == [], f"subpackages left out of the wheel: {missing}"
     src = installed["wheel"].parents[1] / "src"

@@ -53,6 +53,10 @@ def _estimate(method) -> tuple:
 
 def _grid(system, K2, h):
     """The drops of a call: systems and heights as flat lists, and the shape."""
+    for name, value in (("h", h), ("K2", K2)):
+        kind = np.asarray(value).dtype.kind
+        if value is not None and kind not in "iuf":  # not bools, text or objects
+            raise ValueError(f"{name} must be a number or a sequence of numbers, got {value!r}")
     try:
         hh = np.asarray(h, dtype=float)
         k2 = None if K2 is None else np.asarray(K2, dtype=float)
