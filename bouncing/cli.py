@@ -212,6 +212,40 @@ def _orbit(args) -> int:
     return 0
 
 
+def _branches(args) -> int:
+    import json  # noqa: PLC0415
+
+    from .models import THESIS_TWO_DOF  # noqa: PLC0415
+    from .orbits import branches  # noqa: PLC0415
+
+    try:
+        try:
+            interval = tuple(float(p) for p in args.k2.split(":"))
+        except ValueError:
+            interval = ()
+        if len(interval) != 2:
+            raise ValueError(f"k2 must be low:high in N/m (e.g. 100:4000), got {args.k2!r}")
+        if args.json:
+            _check_writable("json", args.json)
+        found = branches(THESIS_TWO_DOF, args.h, interval, args.period, seeds=args.seeds)
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    for b in found:
+        ends = " and ".join(f"{e.kind} at {e.K2:.3f}" for e in b.ends)
+        bifs = ", ".join(f"{x.kind} {x.K2:.6f}" for x in b.bifurcations) or "none"
+        print(f"period {b.period}: K2 {b.K2.min():.3f}-{b.K2.max():.3f} N/m, ends {ends}; "
+              f"bifurcations: {bifs}")  # fmt: skip
+    if args.json:
+        try:
+            with open(args.json, "w", encoding="utf-8") as fh:
+                json.dump({"branches": [b.to_json() for b in found]}, fh, indent=1)
+        except OSError as exc:
+            return _write_failed("json", args.json, exc)
+        print(f"wrote {len(found)} branches to {args.json}")
+    return 0
+
+
 #: The map's grid options and the parameter each sets.
 MAP_OPTIONS = {"k2": "K2", "h": "h", "m1": "M1", "m2": "M2", "k1": "K1", "c2": "C2"}
 
@@ -335,6 +369,15 @@ def main(argv=None) -> int:
     orb.add_argument("--c2", type=float, default=0.0, help="foot damping in N s/m")
     orb.add_argument("--guess", help="x1,x2,v1,v2 at a touchdown to start Newton from")
     orb.set_defaults(func=_orbit)
+    br = sub.add_parser(
+        "branches", help="every periodic branch over an interval of K2: ends and bifurcations"
+    )
+    br.add_argument("--h", type=float, required=True, help="height whose drop fixes the energy")
+    br.add_argument("--k2", default="100:4000", help="interval low:high in N/m")
+    br.add_argument("--period", type=int, default=1, help="touchdowns per period (1-6)")
+    br.add_argument("--seeds", type=int, default=9, help="stiffnesses where Newton starts")
+    br.add_argument("--json", metavar="FILE", help='write {"branches": [...]} to FILE')
+    br.set_defaults(func=_branches)
     mp = sub.add_parser(
         "map", help="a quantity over a grid of K2, h, M1, M2, K1, C2 into a Zarr store (Dask)"
     )

@@ -160,3 +160,31 @@ def test_unwritable_output_exits_2_from_the_command_line(tmp_path):
     assert proc.stderr.strip().splitlines() == [
         f"error: out: cannot write {path} (no directory {tmp_path / 'missing'})"
     ]
+
+
+def test_branches_writes_every_branch_as_json(tmp_path, capsys):
+    """`branches` prints one line per branch and writes period, K2, trace, stability,
+    ends and bifurcations; the flip near 812 N/m at 0.5 m is among them."""
+    import json
+
+    from bouncing.cli import main
+
+    out = tmp_path / "b.json"
+    assert main(["branches", "--h", "0.5", "--k2", "790:830", "--seeds", "1",
+                 "--json", str(out)]) == 0  # fmt: skip
+    data = json.loads(out.read_text())["branches"]
+    assert data and all({"period", "K2", "trace", "stability", "ends", "bifurcations"}
+                        <= set(b) for b in data)  # fmt: skip
+    flips = [x["K2"] for b in data for x in b["bifurcations"] if x["kind"] == "flip"]
+    assert any(abs(k - 812.046) < 1e-2 for k in flips)
+    assert "period 1: K2" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("k2", ["100", "a:b", "1:2:3", "500:100"])
+def test_branches_rejects_a_bad_interval(k2, tmp_path, capsys):
+    """A malformed or empty --k2 interval exits 2 with one line naming k2 / K2."""
+    from bouncing.cli import main
+
+    assert main(["branches", "--h", "0.5", "--k2", k2]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and err.startswith("error:") and "k2" in err.lower()

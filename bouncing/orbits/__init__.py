@@ -1,7 +1,10 @@
 """Periodic orbits of the bouncing systems: the touchdown map with its exact
-Jacobian (:func:`~bouncing.orbits.touchdown.touchdown_map`) and Newton's
-method on its iterates (:func:`~bouncing.orbits.periodic.periodic_orbit`)."""
+Jacobian (:func:`~bouncing.orbits.touchdown.touchdown_map`), Newton's
+method on its iterates (:func:`~bouncing.orbits.periodic.periodic_orbit`) and
+every branch of them over the foot stiffness, with its ends and bifurcations
+(:func:`~bouncing.orbits.branches.branches`)."""
 
+from .branches import Bifurcation, BranchEnd, OrbitBranch, branches, continue_orbit
 from .periodic import PeriodicOrbit, drop_energy, periodic_orbit, stability_of
 from .touchdown import TouchdownStep, difference_jacobian, section_coordinates, touchdown_map
 
@@ -14,4 +17,9 @@ __all__ = [
     "PeriodicOrbit",
     "drop_energy",
     "stability_of",
+    "branches",
+    "continue_orbit",
+    "OrbitBranch",
+    "BranchEnd",
+    "Bifurcation",
 ]

@@ -172,7 +172,7 @@ def periodic_orbit(
         raise ValueError(f"touchdowns must be an integer >= 1, got {touchdowns!r}")
     if touchdowns < 1:
         raise ValueError(f"touchdowns must be >= 1, got {touchdowns!r}")
-    damping = system.C if isinstance(system, OneDOF) else system.C2
+    damping = system.contact_spring[1]
     if damping > 0.0:
         raise ValueError(
             f"no periodic bouncing orbit with damping (C = {damping:g} N s/m > 0): every drop "
@@ -203,6 +203,16 @@ def _state(system, energy, w):
     return np.array([w[0], 0.0, w[1], v2])
 
 
+def _embedding(system, w, y):
+    """d y / d w: the touchdown state as a function of (x1, v1) on the energy
+    surface (v2 follows from the energy)."""
+    emb = np.zeros((4, 2))
+    emb[0, 0] = emb[2, 1] = 1.0
+    emb[3, 0] = -(system.K1 * w[0] + system.M1 * system.g) / (system.M2 * y[3])
+    emb[3, 1] = -(system.M1 * w[1]) / (system.M2 * y[3])
+    return emb
+
+
 def _newton(system, energy, w, k, max_steps):
     for steps in range(1, max_steps + 1):
         y = _state(system, energy, w)
@@ -210,11 +220,7 @@ def _newton(system, energy, w, k, max_steps):
         resid = np.array([end[0], end[2]]) - w
         rel = float(np.linalg.norm(resid) / max(np.linalg.norm(w), 1e-300))
         # Jacobian on the energy surface: w -> y (v2 from the energy) -> P^k -> w
-        emb = np.zeros((4, 2))
-        emb[0, 0] = emb[2, 1] = 1.0
-        emb[3, 0] = -(system.K1 * w[0] + system.M1 * system.g) / (system.M2 * y[3])
-        emb[3, 1] = -(system.M1 * w[1]) / (system.M2 * y[3])
-        jw = jac[[0, 2], :] @ emb
+        jw = jac[[0, 2], :] @ _embedding(system, w, y)
         if rel <= TOLERANCE:
             mult = np.linalg.eigvals(jw)
             return PeriodicOrbit(

@@ -1,0 +1,310 @@
+"""Every periodic branch of the touchdown map over an interval of foot stiffness.
+
+A period-``k`` orbit at foot stiffness ``K2`` is a zero of
+
+    F(w, K2) = P^k(w; K2) - w,
+
+with ``w = (x1, v1)`` at a foot touchdown on the energy surface of a drop from
+``h`` (``v2 < 0`` follows from the energy, :mod:`.periodic`). :func:`branches`
+finds zeros from many starts (the drops' own touchdowns, a grid over the
+section and, for even ``k``, the flips of the period-``k/2`` branches), keeps
+each orbit once, and follows it in ``K2`` by pseudo-arclength continuation in
+``(x1, v1, K2)``, so a branch that folds back is followed round its fold. Each
+branch records
+
+* its **ends**: "grazing in flight" (the foot comes down to the ground inside
+  a flight: a touchdown is about to appear), "grazing in stance" (the foot
+  nearly lifts off inside a ground phase), "end of the interval", or "lost"
+  (the corrector fails for another reason, e.g. the orbit leaves the energy
+  surface), located to :data:`END_TOL` in ``K2``; a branch of even period
+  born at a flip of the half period ends there: "flip";
+* its **bifurcations**: "flip" (the trace of the Jacobian passes -2: a
+  period-``2k`` branch is born), "fold" (the branch turns back in ``K2``; the
+  trace passes +2 there) and "tangent" (the trace passes +2 without a fold),
+  located by root-finding along the branch to :data:`BIFURCATION_TOL`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from .._validation import check_positive
+from ..models import TwoDOF, check_system
+from ._continuation import (
+    BIFURCATION_TOL,
+    END_TOL,
+    SAME,
+    SCALE,
+    Bifurcation,
+    BranchEnd,
+    bifurcations_between,
+    evaluate,
+    solve_at,
+    tangent,
+    walk,
+)
+from .diagram import touchdown_sequence
+from .periodic import drop_energy, periodic_orbit, stability_of
+
+__all__ = [
+    "BranchEnd",
+    "Bifurcation",
+    "OrbitBranch",
+    "branches",
+    "continue_orbit",
+    "END_TOL",
+    "BIFURCATION_TOL",
+]
+
+
+class OrbitBranch(NamedTuple):
+    """A branch of period-``k`` orbits followed over foot stiffness.
+
+    Attributes
+    ----------
+    period : int
+        Touchdowns per period.
+    h : float
+        Dropping height in m (fixes the energy).
+    K2 : ndarray
+        Foot stiffness at each point, in order along the branch (not monotone
+        where it folds).
+    states : ndarray
+        Shape (n, 4): the touchdown state ``(x1, x2, v1, v2)`` of each point.
+    periods : ndarray
+        Period in s.
+    multipliers : ndarray
+        Shape (n, 2): eigenvalues of the Jacobian of ``P^k`` on the energy surface.
+    trace : ndarray
+        Their sum (elliptic when ``|trace| < 2``).
+    stability : tuple of str
+        "elliptic", "hyperbolic" or "flip" per point.
+    lowest : ndarray
+        The foot's lowest point over the period (m).
+    ends : tuple of BranchEnd
+        At the first and at the last point.
+    bifurcations : tuple of Bifurcation
+        In order along the branch.
+    """
+
+    period: int
+    h: float
+    K2: np.ndarray
+    states: np.ndarray
+    periods: np.ndarray
+    multipliers: np.ndarray
+    trace: np.ndarray
+    stability: tuple
+    lowest: np.ndarray
+    ends: tuple
+    bifurcations: tuple
+
+    def to_json(self) -> dict:
+        """The branch as plain JSON values (the command line's output).
+
+        Returns
+        -------
+        dict
+        """
+        return {
+            "period": self.period,
+            "h": self.h,
+            "K2": self.K2.tolist(),
+            "trace": self.trace.tolist(),
+            "stability": list(self.stability),
+            "ends": [{"K2": e.K2, "kind": e.kind} for e in self.ends],
+            "bifurcations": [{"K2": b.K2, "kind": b.kind} for b in self.bifurcations],
+        }
+
+
+def _assemble(template, h, k, points, ends, bifs) -> OrbitBranch:
+    mult = np.array([np.linalg.eigvals(p.jw) for p in points])
+    trace = np.array([p.trace for p in points])
+    return OrbitBranch(
+        period=k, h=float(h), K2=np.array([p.k2 for p in points]),
+        states=np.array([p.y for p in points]), periods=np.array([p.period for p in points]),
+        multipliers=mult, trace=trace, stability=tuple(stability_of(m) for m in mult),
+        lowest=np.array([p.lowest for p in points]), ends=tuple(ends),
+        bifurcations=tuple(bifs),
+    )  # fmt: skip
+
+
+def continue_orbit(system, h, orbit, K2=(100.0, 4000.0)) -> OrbitBranch:
+    """Follow one periodic orbit over foot stiffness, both ways, to its ends.
+
+    Parameters
+    ----------
+    system : TwoDOF
+        The undamped system at whose ``K2`` the orbit was found.
+    h : float
+        Dropping height in m.
+    orbit : PeriodicOrbit
+        The orbit (:func:`~bouncing.orbits.periodic.periodic_orbit`).
+    K2 : tuple of float, optional
+        The interval of foot stiffness (N/m).
+
+    Returns
+    -------
+    OrbitBranch
+    """
+    template, energy, (lo, hi) = _check(system, h, K2)
+    k = int(orbit.touchdowns)
+    z = np.array([orbit.x[0], orbit.v[0], system.K2]) / SCALE
+    start = evaluate(template, energy, k, z)[1]
+    up, end_up = walk(template, energy, k, start, +1.0, (lo, hi))
+    down, end_down = walk(template, energy, k, start, -1.0, (lo, hi))
+    points = down[::-1] + up[1:]
+    # each tangent points along the branch's order (towards the next point)
+    chords = [b.z - a.z for a, b in zip(points[:-1], points[1:], strict=True)]
+    tangents = [tangent(p, c) for p, c in zip(points, chords + chords[-1:], strict=True)]
+    # at the two ends (where the branch may graze within the difference step) the chord
+    for i, c in ((0, chords[0]), (-1, chords[-1])):
+        tangents[i] = c / np.linalg.norm(c)
+    bifs = [b for _, b, _ in bifurcations_between(template, energy, k, points, tangents)]
+    return _assemble(template, h, k, points, (end_down, end_up), bifs)
+
+
+def _check(system, h, K2):
+    check_system(system)
+    if not isinstance(system, TwoDOF) or system.C2 != 0.0:
+        raise ValueError("system must be an undamped TwoDOF (periodic orbits need C2 = 0)")
+    h = check_positive("h", h)
+    try:
+        lo, hi = (float(x) for x in K2)
+    except (TypeError, ValueError):
+        raise ValueError(f"K2 must be a pair (low, high) in N/m, got {K2!r}") from None
+    check_positive("K2 low", lo)
+    if not (math.isfinite(hi) and hi > lo):
+        raise ValueError(f"K2 must have low < high (finite), got {K2!r}")
+    template = dataclasses.replace(system, K2=lo)
+    return template, drop_energy(template, h), (lo, hi)
+
+
+def _on_branch(template, energy, k, branch: OrbitBranch, k2, states) -> bool:
+    """Whether the orbit with these touchdown ``states`` at ``k2`` lies on ``branch``."""
+    for i in range(1, branch.K2.size):
+        a, b = branch.K2[i - 1], branch.K2[i]
+        if not min(a, b) - 1e-9 <= k2 <= max(a, b) + 1e-9:
+            continue
+        near = i - 1 if abs(k2 - a) <= abs(k2 - b) else i
+        guess = branch.states[near]
+        try:
+            p = solve_at(template, energy, k, guess[[0, 2]], k2)
+        except ValueError:
+            continue
+        if np.min(np.linalg.norm(states - p.y, axis=1)) < 1e3 * SAME:
+            return True
+    return False
+
+
+def _orbit_states(system, orbit):
+    from .search import orbit_states  # noqa: PLC0415
+
+    return orbit_states(system, orbit)
+
+
+def _seeds(template, h, k, lo, hi, n_k2):
+    """Starting states: the drops' first touchdowns and a grid over the section."""
+    energy = drop_energy(template, h)
+    m1, k1, g = template.M1, template.K1, template.g
+    # the section's reach on the energy surface: 0.5 M1 v1^2 + 0.5 K1 x1^2 + M1 g x1 < E
+    disc = math.sqrt((m1 * g) ** 2 + 2.0 * k1 * energy)
+    x_lo, x_hi = (-m1 * g - disc) / k1, (-m1 * g + disc) / k1
+    grid = []
+    for fx in (0.25, 0.5, 0.75):
+        x1 = x_lo + fx * (x_hi - x_lo)
+        room = energy - 0.5 * k1 * x1 * x1 - m1 * g * x1
+        for fv in (-0.5, 0.0, 0.5):
+            grid.append(np.array([x1, 0.0, fv * math.sqrt(2.0 * room / m1), -1.0]))
+    for k2 in np.linspace(lo, hi, n_k2):
+        system = dataclasses.replace(template, K2=float(k2))
+        for y in [*touchdown_sequence(system, h, 4), *grid]:
+            yield system, y
+
+
+def branches(system, h, K2=(100.0, 4000.0), period: int = 1, *, seeds: int = 9,
+             parents=None) -> tuple:  # fmt: skip
+    """Every period-``k`` branch found over an interval of foot stiffness.
+
+    Parameters
+    ----------
+    system : TwoDOF
+        The undamped system (its ``K2`` is replaced).
+    h : float
+        Dropping height in m (fixes the energy).
+    K2 : tuple of float, optional
+        The interval (low, high) in N/m.
+    period : int, optional
+        Touchdowns per period, 1 to 6.
+    seeds : int, optional
+        Stiffnesses of the interval where Newton starts (from the drop's first
+        touchdowns and a 3 x 3 grid over the section).
+    parents : sequence of OrbitBranch, optional
+        For an even period, the period-``k/2`` branches whose flips seed it
+        (computed when not given).
+
+    Returns
+    -------
+    tuple of OrbitBranch
+        Each branch once, in the order found.
+    """
+    template, energy, (lo, hi) = _check(system, h, K2)
+    integer = isinstance(period, (int, np.integer)) and not isinstance(period, bool)
+    if not integer or not 1 <= period <= 6:
+        raise ValueError(f"period must be an integer in 1..6, got {period!r}")
+    k = int(period)
+    found: list[OrbitBranch] = []
+
+    def consider(sys_, orbit):
+        states = _orbit_states(sys_, orbit)
+        if k > 1 and np.min(np.linalg.norm(states[1:] - states[0], axis=1)) < SAME:
+            return  # an orbit of lower period
+        if any(_on_branch(template, energy, k, b, sys_.K2, states) for b in found):
+            return
+        found.append(continue_orbit(sys_, h, orbit, (lo, hi)))
+
+    if k % 2 == 0:
+        for sys_, orbit in _flip_seeds(template, h, k, lo, hi, parents):
+            consider(sys_, orbit)
+    for sys_, y in _seeds(template, h, k, lo, hi, int(seeds)):
+        try:
+            orbit = periodic_orbit(sys_, h, k, y, max_steps=15)
+        except ValueError:
+            continue
+        consider(sys_, orbit)
+    return tuple(found)
+
+
+def _flip_seeds(template, h, k, lo, hi, parents):
+    """Period-k orbits next to each flip of the period-k/2 branches."""
+    if parents is None:
+        parents = branches(template, h, (lo, hi), k // 2)
+    energy = drop_energy(template, h)
+    for parent in parents:
+        for bif in parent.bifurcations:
+            if bif.kind != "flip":
+                continue
+            i = int(np.argmin(np.abs(parent.K2 - bif.K2)))
+            for side in (-1.0, 1.0):
+                k2 = bif.K2 + side * 0.5
+                if not lo <= k2 <= hi:
+                    continue
+                try:
+                    base = solve_at(template, energy, k // 2, parent.states[i][[0, 2]], k2)
+                except ValueError:
+                    continue
+                vals, vecs = np.linalg.eig(base.jw)
+                e = np.real(vecs[:, int(np.argmin(np.abs(vals + 1.0)))])
+                e = e / np.linalg.norm(e / SCALE[:2])
+                system = dataclasses.replace(template, K2=float(k2))
+                for amp in (0.02, -0.02):
+                    w = base.y[[0, 2]] + amp * e
+                    try:
+                        yield system, periodic_orbit(system, h, k, [w[0], 0.0, w[1], -1.0],
+                                                     max_steps=20)  # fmt: skip
+                    except ValueError:
+                        continue

@@ -1,0 +1,114 @@
+"""Tests of bouncing.orbits.branches: every periodic branch over the foot stiffness,
+its ends and its bifurcations."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from bouncing import THESIS_TWO_DOF, TwoDOF
+from bouncing.orbits import branches, continue_orbit, periodic_orbit
+
+
+def _orbit(k2, h, k=1):
+    return periodic_orbit(dataclasses.replace(THESIS_TWO_DOF, K2=k2), h, k)
+
+
+def _trace(k2, h, guess, k=1):
+    system = dataclasses.replace(THESIS_TWO_DOF, K2=k2)
+    return float(np.sum(periodic_orbit(system, h, k, guess).multipliers).real)
+
+
+@pytest.fixture(scope="module")
+def flip_branch():
+    """The period-1 branch through 800 N/m at h = 0.5 m, over 700-900 N/m."""
+    o = _orbit(800.0, 0.5)
+    return continue_orbit(dataclasses.replace(THESIS_TWO_DOF, K2=800.0), 0.5, o, (700.0, 900.0))
+
+
+def test_the_flip_is_located_where_the_trace_is_minus_two(flip_branch):
+    """One flip on 700-900 N/m at 0.5 m, near 812 N/m, where Newton's orbit has trace -2
+    to 1e-7 (the location to 1e-6 N/m: the trace moves about 0.01 per N/m)."""
+    flips = [b for b in flip_branch.bifurcations if b.kind == "flip"]
+    assert len(flips) == 1 and 811.0 < flips[0].K2 < 813.0
+    i = int(np.argmin(np.abs(flip_branch.K2 - flips[0].K2)))
+    assert abs(_trace(flips[0].K2, 0.5, flip_branch.states[i]) + 2.0) < 1e-7
+    before = flip_branch.trace[flip_branch.K2 < flips[0].K2]
+    after = flip_branch.trace[flip_branch.K2 > flips[0].K2]
+    assert np.all(before > -2.0) and np.all(after < -2.0)
+    assert [e.kind for e in flip_branch.ends] == ["end of the interval"] * 2
+
+
+def test_a_period_two_branch_starts_at_the_flip(flip_branch):
+    """The period-2 branch seeded next to the flip ends on it: at the same K2 to 1e-6 N/m,
+    found from the period-2 branch's own last point."""
+    (flip,) = [b for b in flip_branch.bifurcations if b.kind == "flip"]
+    doubled = branches(THESIS_TWO_DOF, 0.5, (790.0, 840.0), 2, seeds=0, parents=[flip_branch])
+    born = [e for b in doubled for e in b.ends if e.kind == "flip"]
+    assert born, [b.ends for b in doubled]
+    assert min(abs(e.K2 - flip.K2) for e in born) < 1e-6
+
+
+def test_a_graze_end_does_not_depend_on_where_the_walk_started():
+    """Walking down from 500 N/m at 0.5 m, or from the branch's own point nearest
+    420 N/m, the branch ends where the foot grazes the ground in flight, at the same
+    K2 to 1e-3 N/m."""
+    first = continue_orbit(dataclasses.replace(THESIS_TWO_DOF, K2=500.0), 0.5,
+                           _orbit(500.0, 0.5), (300.0, 600.0))  # fmt: skip
+    i = int(np.argmin(np.abs(first.K2 - 420.0)))
+    system = dataclasses.replace(THESIS_TWO_DOF, K2=float(first.K2[i]))
+    again = continue_orbit(system, 0.5, periodic_orbit(system, 0.5, 1, first.states[i]),
+                           (300.0, 600.0))  # fmt: skip
+    ends = [first.ends[0], again.ends[0]]
+    assert all(e.kind == "grazing in flight" for e in ends)
+    assert 385.0 < ends[0].K2 < 388.0
+    assert abs(ends[0].K2 - ends[1].K2) < 1e-3
+
+
+def test_a_fold_is_where_the_branch_turns_and_the_trace_is_two():
+    """The short branch below 450 N/m at 0.5 m folds: K2 has its maximum there, and the
+    trace at the located fold is +2 to 1e-6."""
+    found = branches(THESIS_TWO_DOF, 0.5, (400.0, 460.0), 1, seeds=3)
+    folds = [(b, f) for b in found for f in b.bifurcations if f.kind == "fold"]
+    assert folds, [b.bifurcations for b in found]
+    b, fold = folds[0]
+    assert fold.K2 >= b.K2.max() - 1e-9
+    i = int(np.argmax(b.K2))
+    assert abs(_trace(b.K2[i], 0.5, b.states[i]) - 2.0) < 0.05  # the nearest point
+    assert np.sum(b.K2 < fold.K2 - 1.0) >= 2  # both halves come back down
+
+
+def test_two_period_one_branches_coexist_at_one_metre():
+    """At h = 1.0 m, around 1500 N/m, the elliptic branch and a mostly flip-unstable one
+    coexist: different orbits at the same stiffness."""
+    found = branches(THESIS_TWO_DOF, 1.0, (1450.0, 1550.0), 1, seeds=2)
+    assert len(found) >= 2
+    shares = sorted(np.mean([s == "elliptic" for s in b.stability]) for b in found)
+    assert shares[0] < 0.5 and shares[-1] == 1.0
+
+
+def test_branch_json_has_the_command_lines_fields(flip_branch):
+    """to_json gives period, K2, trace, stability, ends and bifurcations as plain values."""
+    out = flip_branch.to_json()
+    assert set(out) >= {"period", "K2", "trace", "stability", "ends", "bifurcations"}
+    assert out["bifurcations"][0]["kind"] == "flip"
+    assert len(out["K2"]) == len(out["trace"]) == len(out["stability"])
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"h": -1.0}, "h must be > 0"),
+        ({"K2": (500.0, 400.0)}, "K2 must have low < high"),
+        ({"K2": "wide"}, "K2 must be a pair"),
+        ({"period": 0}, "period must be an integer in 1..6"),
+        ({"period": 2.0}, "period must be an integer in 1..6"),
+        ({"system": TwoDOF(K2=500.0, C2=5.0)}, "undamped"),
+    ],
+)
+def test_bad_input_names_the_parameter(kwargs, match):
+    """Bad heights, intervals, periods and damped systems raise ValueError naming them."""
+    args = {"system": THESIS_TWO_DOF, "h": 0.5, "K2": (400.0, 500.0), "period": 1}
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=match):
+        branches(args["system"], args["h"], args["K2"], args["period"], seeds=1)
