@@ -12,6 +12,11 @@ export BOUNCING_CACHE ?= $(CURDIR)/_build/.bouncing-cache
 export MPLCONFIGDIR ?= $(CURDIR)/_build/.matplotlib
 # the maps' stores, per checkout too (bouncing.maps.cached_map)
 export BOUNCING_MAP_CACHE ?= $(BOUNCING_CACHE)/maps
+# OpenBLAS on one thread: the package's matrices are 4x4 (expm, eig, solve in the
+# orbit searches), where a second BLAS thread only waits; a 4x4 expm took 2.9 ms
+# with OpenBLAS's default threads on this 2-core machine while a kernel ran, and
+# 0.1 ms on one. (numba's own threads, NUMBA_NUM_THREADS, are not affected.)
+export OPENBLAS_NUM_THREADS ?= 1
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed

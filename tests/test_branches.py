@@ -112,3 +112,28 @@ def test_bad_input_names_the_parameter(kwargs, match):
     args.update(kwargs)
     with pytest.raises(ValueError, match=match):
         branches(args["system"], args["h"], args["K2"], args["period"], seeds=1)
+
+
+def test_elliptic_cover_marks_only_stiffnesses_between_elliptic_points():
+    """The cover is True between consecutive elliptic points of a branch and False across
+    a bifurcation or an unstable stretch."""
+    from bouncing.book.chapters.beyond_orbits import elliptic_cover
+    from bouncing.orbits import Bifurcation, OrbitBranch
+
+    k2 = np.array([100.0, 200.0, 300.0, 400.0, 500.0])
+    stab = ("elliptic", "elliptic", "flip", "elliptic", "elliptic")
+    b = OrbitBranch(1, 0.5, k2, np.zeros((5, 4)), np.ones(5), np.zeros((5, 2)), np.zeros(5),
+                    stab, np.zeros(5), (), (Bifurcation(450.0, "flip"),))  # fmt: skip
+    grid = np.array([150.0, 250.0, 350.0, 420.0, 480.0, 600.0])
+    assert elliptic_cover([b], grid).tolist() == [True, False, False, False, False, False]
+
+
+def test_bifurcation_figure_draws_every_branch(flip_branch):
+    """The figure has one line per branch and stability, and marks the flip."""
+    from bouncing.orbits.diagram import orbit_diagram
+    from bouncing.plotting import bifurcation_figure
+
+    diagram = orbit_diagram(np.arange(700.0, 900.1, 50.0), 0.5, 20)
+    fig = bifurcation_figure(diagram, [flip_branch])
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert "flip (trace -2)" in labels and "period 1: stable" in labels

@@ -36,8 +36,8 @@ __all__ = ["DURATION", "ESTIMATES", "lyapunov_exponents"]
 #: Default run length in s, long enough that ln(T)/T = 0.007 1/s lies well
 #: below the chaos threshold.
 DURATION = 1000.0
-#: The estimate each capability gives, in order of preference: a solver's
-#: first capability here is the one it uses.
+#: The capabilities that give an estimate, in order of preference (a solver
+#: uses the first of them it has).
 ESTIMATES = (TANGENT, TWO_TRAJECTORY)
 
 

@@ -66,7 +66,7 @@ class OneDOF:
 
     @property
     def contact_spring(self) -> tuple:
-        """The spring and damper that act in ground mode: ``(K, C)`` in N/m and N s/m."""
+        """The spring and damper that act in ground mode, ``(K, C)`` in N/m and N s/m."""
         return self.K, self.C
 
     @property

@@ -73,7 +73,7 @@ class TwoDOF:
 
     @property
     def contact_spring(self) -> tuple:
-        """The spring and damper that act in ground mode: ``(K2, C2)`` in N/m and N s/m."""
+        """The spring and damper that act in ground mode, ``(K2, C2)`` in N/m and N s/m."""
         return self.K2, self.C2
 
     @property

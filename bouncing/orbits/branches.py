@@ -16,12 +16,12 @@ branch records
   a flight: a touchdown is about to appear), "grazing in stance" (the foot
   nearly lifts off inside a ground phase), "end of the interval", or "lost"
   (the corrector fails for another reason, e.g. the orbit leaves the energy
-  surface), located to :data:`END_TOL` in ``K2``; a branch of even period
+  surface), located to ``END_TOL`` (1e-3 N/m) in ``K2``; a branch of even period
   born at a flip of the half period ends there: "flip";
 * its **bifurcations**: "flip" (the trace of the Jacobian passes -2: a
   period-``2k`` branch is born), "fold" (the branch turns back in ``K2``; the
   trace passes +2 there) and "tangent" (the trace passes +2 without a fold),
-  located by root-finding along the branch to :data:`BIFURCATION_TOL`.
+  located by root-finding along the branch to ``BIFURCATION_TOL`` (1e-6 N/m).
 """
 
 from __future__ import annotations

@@ -1,5 +1,5 @@
 """Figures of the periodic orbits: orbit diagrams over foot stiffness with the
-continued period-1 branch."""
+continued period-1 branch, and every branch found with its bifurcations."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import numpy as np
 
 from .style import LABEL_COLORS, drawn
 
-__all__ = ["orbit_diagram_figure"]
+__all__ = ["orbit_diagram_figure", "bifurcation_figure"]
 
 
 @drawn
@@ -62,5 +62,67 @@ def orbit_diagram_figure(diagram, labels, branch, chaotic=(), repeated=()):
     ax.set_xlim(diagram.K2[0], diagram.K2[-1])
     fig.legend(*ax.get_legend_handles_labels(), loc="upper center", ncols=3, frameon=False,
                fontsize=9, markerscale=1.0)  # fmt: skip
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.8))
+    return fig
+
+
+#: How each stability is drawn on the bifurcation diagram.
+_STABILITY_STYLE = {"elliptic": ("-", "#1f4e99"), "hyperbolic": ("--", "#c44e52"),
+                    "flip": (":", "#c44e52")}  # fmt: skip
+#: Markers of the branches' bifurcations and ends.
+_MARKS = {"flip": ("v", "#ff7f0e", "flip (trace -2)"), "fold": ("s", "#9467bd", "fold"),
+          "tangent": ("D", "#9467bd", "trace +2"),
+          "grazing in flight": ("x", "#e377c2", "ends: grazes in flight"),
+          "grazing in stance": ("+", "#e377c2", "ends: grazes in stance")}  # fmt: skip
+
+
+@drawn
+def bifurcation_figure(diagram, branches, title=None):
+    """Every periodic branch found at one height, over the orbit diagram of the drops.
+
+    Parameters
+    ----------
+    diagram : OrbitDiagram
+        :func:`bouncing.orbits.diagram.orbit_diagram` at the height.
+    branches : sequence of OrbitBranch
+        :func:`bouncing.orbits.branches.branches` at the same height (any period).
+    title : str, optional
+        The axes' title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, ax = plt.subplots(figsize=(6.8, 5.4))
+    n = diagram.x1.shape[1]
+    ax.plot(np.repeat(diagram.K2, n), diagram.x1.ravel(), ",", color="0.6", alpha=0.5,
+            rasterized=True)  # fmt: skip
+    ax.plot([], [], "s", color="0.6", label="drops: touchdowns")
+    shown = set()
+    for b in branches:
+        stab = np.asarray(b.stability)
+        width = 1.8 if b.period == 1 else 1.0
+        for kind, (ls, color) in _STABILITY_STYLE.items():
+            y = np.where(stab == kind, b.states[:, 0], np.nan)
+            label = f"period {b.period}: {'stable' if kind == 'elliptic' else 'unstable'}"
+            ax.plot(b.K2, y, ls, color=color if b.period == 1 else "#2ca02c" if
+                    kind == "elliptic" else "#8c564b", lw=width,
+                    label=None if label in shown else label)  # fmt: skip
+            shown.add(label)
+        marks = [(x.K2, x.kind) for x in b.bifurcations]
+        marks += [(e.K2, e.kind) for e in b.ends if e.kind.startswith("grazing")]
+        for k2, kind in marks:
+            marker, color, text = _MARKS[kind]
+            i = int(np.argmin(np.abs(b.K2 - k2)))
+            ax.plot(k2, b.states[i, 0], marker, color=color, ms=7, mew=1.6, ls="none",
+                    label=None if text in shown else text)  # fmt: skip
+            shown.add(text)
+    ax.set_xlabel("foot stiffness $K_2$ [N/m]")
+    ax.set_ylabel("$x_1$ at touchdown [m]")
+    ax.set_xlim(diagram.K2[0], diagram.K2[-1])
+    if title:
+        ax.set_title(title)
+    fig.legend(*ax.get_legend_handles_labels(), loc="upper center", ncols=3, frameon=False,
+               fontsize=9)  # fmt: skip
     fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.8))
     return fig

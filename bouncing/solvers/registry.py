@@ -30,7 +30,7 @@ __all__ = [
     "TOUCHDOWN_MAP",
 ]
 
-#: The thesis's time step in s (1 ms, Section 2.3 and Appendix A): the RK4 solver's
+#: The thesis's time step in s (1 ms, Section 2.3 and Appendix A), the RK4 solver's
 #: step and the exact solver's sample spacing unless a caller gives another.
 THESIS_DT = 1e-3
 

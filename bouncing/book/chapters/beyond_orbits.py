@@ -15,7 +15,7 @@ from ...diskcache import persistent
 from ...lyapunov import DURATION as LYAPUNOV_DURATION
 from ...lyapunov import labels, lyapunov_exponents
 from ...models import THESIS_TWO_DOF, TwoDOF
-from ...orbits import periodic_orbit, touchdown_map
+from ...orbits import branches, periodic_orbit, touchdown_map
 from ...orbits.diagram import continue_branch, orbit_diagram, touchdown_sequence
 from ...orbits.search import circles
 from ...orbits.zero_one import zero_one_k, zero_one_label
@@ -37,6 +37,9 @@ __all__ = [
     "damped_bounces",
     "checks",
     "case_table",
+    "every_branch",
+    "elliptic_cover",
+    "branch_table",
 ]
 
 #: The orbit diagrams' stiffness grid (N/m) and touchdowns per drop (as the cases').
@@ -270,4 +273,90 @@ def case_table():
         caption="The periodic orbits of every case the thesis judges, beside the exponent and "
         "the book's one verdict",
         name="tab-orbit-cases",
+    )  # fmt: skip
+
+
+@persistent
+def every_branch() -> list[dict]:
+    """Every period-1 branch found over the diagrams' interval at each thesis height,
+    and the period-2 branches born at their flips (:func:`bouncing.orbits.branches`).
+
+    Returns
+    -------
+    list of dict
+        Per height: ``h``; ``branches`` (period 1 first); ``cover``, per K2 of
+        DIAGRAM_K2, whether some period-1 branch has an elliptic orbit there;
+        ``cover_page``, the same on the one branch of :func:`diagrams`.
+    """
+    lo, hi = float(DIAGRAM_K2[0]), float(DIAGRAM_K2[-1])
+    out = []
+    for d in diagrams():
+        one = branches(THESIS_TWO_DOF, d["h"], (lo, hi), 1)
+        two = branches(THESIS_TWO_DOF, d["h"], (lo, hi), 2, seeds=0, parents=one)
+        page = d["branch"]
+        out.append({
+            "h": d["h"], "branches": one + two, "cover": elliptic_cover(one, DIAGRAM_K2),
+            "cover_page": np.isin(DIAGRAM_K2, page.K2[np.asarray(page.stability) == "elliptic"]),
+        })  # fmt: skip
+    return out
+
+
+def elliptic_cover(found, grid) -> np.ndarray:
+    """Whether some branch has an elliptic orbit at each stiffness of ``grid``.
+
+    Parameters
+    ----------
+    found : sequence of OrbitBranch
+        The branches.
+    grid : ndarray
+        Stiffnesses in N/m.
+
+    Returns
+    -------
+    ndarray of bool
+        True between two consecutive elliptic points of a branch with no
+        bifurcation between them.
+    """
+    out = np.zeros(grid.size, dtype=bool)
+    for b in found:
+        ell = np.asarray(b.stability) == "elliptic"
+        marks = np.array([x.K2 for x in b.bifurcations])
+        for i in range(1, b.K2.size):
+            lo, hi = sorted((b.K2[i - 1], b.K2[i]))
+            if ell[i - 1] and ell[i] and not np.any((marks > lo) & (marks < hi)):
+                out |= (grid >= lo) & (grid <= hi)
+    return out
+
+
+def branch_table(every) -> Table:
+    """Every branch of :func:`every_branch`: its range, its ends and its bifurcations.
+
+    Parameters
+    ----------
+    every : list of dict
+        :func:`every_branch`.
+
+    Returns
+    -------
+    Table
+    """
+    short = {"grazing in flight": "grazes in flight", "grazing in stance": "grazes in stance",
+             "end of the interval": "interval's end", "flip": "born at a flip",
+             "lost": "lost"}  # fmt: skip
+    rows = []
+    for e in every:
+        for b in e["branches"]:
+            low, high = sorted(b.ends, key=lambda end: end.K2)
+            bifs = "; ".join(f"{x.kind} {x.K2:.3f}" for x in b.bifurcations) or "none"
+            share = np.mean(np.asarray(b.stability) == "elliptic")
+            rows.append([f"{e['h']:g}", b.period, f"{b.K2.min():.1f}-{b.K2.max():.1f}",
+                         f"{short[low.kind]}, {low.K2:.3f}", f"{short[high.kind]}, {high.K2:.3f}",
+                         bifs, f"{100 * share:.0f} %"])  # fmt: skip
+    return Table(
+        ["h [m]", "period", "K2 [N/m]", "low end [N/m]", "high end [N/m]",
+         "bifurcations [N/m]", "elliptic points"],
+        rows,
+        caption="Every periodic branch found at the thesis's three heights (period 1 from the "
+        "drops and a grid over the section, period 2 from the flips)",
+        name="tab-every-branch",
     )  # fmt: skip
