@@ -117,8 +117,8 @@ def test_bad_input_names_the_parameter(kwargs, match):
 def test_elliptic_cover_marks_only_stiffnesses_between_elliptic_points():
     """The cover is True between consecutive elliptic points of a branch and False across
     a bifurcation or an unstable stretch."""
-    from bouncing.book.chapters.beyond_orbits import elliptic_cover
     from bouncing.orbits import Bifurcation, OrbitBranch
+    from bouncing.orbits.branches import elliptic_cover
 
     k2 = np.array([100.0, 200.0, 300.0, 400.0, 500.0])
     stab = ("elliptic", "elliptic", "flip", "elliptic", "elliptic")

@@ -4,7 +4,14 @@ method on its iterates (:func:`~bouncing.orbits.periodic.periodic_orbit`) and
 every branch of them over the foot stiffness, with its ends and bifurcations
 (:func:`~bouncing.orbits.branches.branches`)."""
 
-from .branches import Bifurcation, BranchEnd, OrbitBranch, branches, continue_orbit
+from .branches import (
+    Bifurcation,
+    BranchEnd,
+    OrbitBranch,
+    branches,
+    continue_orbit,
+    elliptic_cover,
+)
 from .periodic import PeriodicOrbit, drop_energy, periodic_orbit, stability_of
 from .touchdown import TouchdownStep, difference_jacobian, section_coordinates, touchdown_map
 
@@ -19,6 +26,7 @@ __all__ = [
     "stability_of",
     "branches",
     "continue_orbit",
+    "elliptic_cover",
     "OrbitBranch",
     "BranchEnd",
     "Bifurcation",

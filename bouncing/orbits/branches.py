@@ -56,6 +56,7 @@ __all__ = [
     "OrbitBranch",
     "branches",
     "continue_orbit",
+    "elliptic_cover",
     "END_TOL",
     "BIFURCATION_TOL",
 ]
@@ -308,3 +309,30 @@ def _flip_seeds(template, h, k, lo, hi, parents):
                                                      max_steps=20)  # fmt: skip
                     except ValueError:
                         continue
+
+
+def elliptic_cover(found, grid) -> np.ndarray:
+    """Whether some branch has an elliptic orbit at each stiffness of ``grid``.
+
+    Parameters
+    ----------
+    found : sequence of OrbitBranch
+        The branches.
+    grid : ndarray
+        Stiffnesses in N/m.
+
+    Returns
+    -------
+    ndarray of bool
+        True between two consecutive elliptic points of a branch with no
+        bifurcation between them.
+    """
+    out = np.zeros(grid.size, dtype=bool)
+    for b in found:
+        ell = np.asarray(b.stability) == "elliptic"
+        marks = np.array([x.K2 for x in b.bifurcations])
+        for i in range(1, b.K2.size):
+            lo, hi = sorted((b.K2[i - 1], b.K2[i]))
+            if ell[i - 1] and ell[i] and not np.any((marks > lo) & (marks < hi)):
+                out |= (grid >= lo) & (grid <= hi)
+    return out

@@ -3,13 +3,15 @@ touchdowns, and whether the drop circles an elliptic one."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from .diagram import touchdown_sequence
 from .periodic import periodic_orbit
 from .touchdown import touchdown_map
 
-__all__ = ["orbit_states", "find_orbits", "circles"]
+__all__ = ["orbit_states", "find_orbits", "circles", "circles_branch"]
 
 #: Two touchdown states closer than this (m and m/s) are the same point.
 SAME = 1e-6
@@ -114,3 +116,40 @@ def circles(section, centre, share: float = 0.9, smooth: float = 0.05) -> bool:
     order = np.argsort(np.mod(ang, 2 * np.pi))
     jump = np.median(np.abs(np.diff(radius[order]))) / np.median(radius)
     return bool(same >= share and abs(ang[-1] - ang[0]) >= 2 * np.pi and jump <= smooth)
+
+
+def circles_branch(template, h, k2, section, branch) -> bool:
+    """Whether a drop's touchdowns circle the elliptic orbit of ``branch`` at ``k2``.
+
+    Parameters
+    ----------
+    template : TwoDOF
+        The system whose ``K2`` is replaced.
+    h : float
+        Dropping height in m.
+    k2 : float
+        The drop's foot stiffness in N/m.
+    section : ndarray
+        Shape (n, 2): the drop's ``(x1, v1)`` at successive touchdowns.
+    branch : OrbitBranch
+        A branch with an elliptic orbit near ``k2``
+        (:func:`bouncing.orbits.branches.branches`).
+
+    Returns
+    -------
+    bool
+        True when Newton from the branch's nearest point finds an elliptic orbit
+        at ``k2`` and every ``period``-th touchdown of the drop circles one of its
+        points (:func:`circles`).
+    """
+    near = int(np.argmin(np.abs(branch.K2 - k2)))
+    system = dataclasses.replace(template, K2=float(k2))
+    try:
+        orbit = periodic_orbit(system, h, branch.period, branch.states[near], max_steps=15)
+    except ValueError:
+        return False
+    if orbit.stability != "elliptic":
+        return False
+    centres = orbit_states(system, orbit)[:, [0, 2]]
+    k = branch.period
+    return any(circles(section[j::k], c) for j in range(k) for c in centres)

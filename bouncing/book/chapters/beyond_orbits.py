@@ -16,8 +16,9 @@ from ...lyapunov import DURATION as LYAPUNOV_DURATION
 from ...lyapunov import labels, lyapunov_exponents
 from ...models import THESIS_TWO_DOF, TwoDOF
 from ...orbits import branches, periodic_orbit, touchdown_map
+from ...orbits.branches import elliptic_cover
 from ...orbits.diagram import continue_branch, orbit_diagram, touchdown_sequence
-from ...orbits.search import circles
+from ...orbits.search import circles, circles_branch
 from ...orbits.zero_one import zero_one_k, zero_one_label
 from .. import thesis
 from ..comparisons import Table
@@ -38,8 +39,10 @@ __all__ = [
     "checks",
     "case_table",
     "every_branch",
-    "elliptic_cover",
     "branch_table",
+    "circling_every",
+    "orbit_confusion_every",
+    "named_circling",
 ]
 
 #: The orbit diagrams' stiffness grid (N/m) and touchdowns per drop (as the cases').
@@ -301,33 +304,6 @@ def every_branch() -> list[dict]:
     return out
 
 
-def elliptic_cover(found, grid) -> np.ndarray:
-    """Whether some branch has an elliptic orbit at each stiffness of ``grid``.
-
-    Parameters
-    ----------
-    found : sequence of OrbitBranch
-        The branches.
-    grid : ndarray
-        Stiffnesses in N/m.
-
-    Returns
-    -------
-    ndarray of bool
-        True between two consecutive elliptic points of a branch with no
-        bifurcation between them.
-    """
-    out = np.zeros(grid.size, dtype=bool)
-    for b in found:
-        ell = np.asarray(b.stability) == "elliptic"
-        marks = np.array([x.K2 for x in b.bifurcations])
-        for i in range(1, b.K2.size):
-            lo, hi = sorted((b.K2[i - 1], b.K2[i]))
-            if ell[i - 1] and ell[i] and not np.any((marks > lo) & (marks < hi)):
-                out |= (grid >= lo) & (grid <= hi)
-    return out
-
-
 def branch_table(every) -> Table:
     """Every branch of :func:`every_branch`: its range, its ends and its bifurcations.
 
@@ -360,3 +336,65 @@ def branch_table(every) -> Table:
         "drops and a grid over the section, period 2 from the flips)",
         name="tab-every-branch",
     )  # fmt: skip
+
+
+@persistent
+def circling_every() -> list[dict]:
+    """For every drop of the orbit diagrams: the elliptic orbit of any branch of
+    :func:`every_branch` (period 1 or 2) whose island it circles.
+
+    Returns
+    -------
+    list of dict
+        Per height: ``h``, ``circles`` (bool per K2 of DIAGRAM_K2) and ``period``
+        (the circled orbit's period per K2, 0 where none).
+    """
+    out = []
+    for d, e in zip(diagrams(), every_branch(), strict=True):
+        period = np.zeros(DIAGRAM_K2.size, dtype=int)
+        for b in sorted(e["branches"], key=lambda b: b.period):
+            cover = elliptic_cover([b], DIAGRAM_K2)
+            for i in np.flatnonzero(cover & (period == 0)):
+                sec = np.column_stack([d["diagram"].x1[i], d["diagram"].v1[i]])
+                if circles_branch(THESIS_TWO_DOF, d["h"], float(DIAGRAM_K2[i]), sec, b):
+                    period[i] = b.period
+        out.append({"h": d["h"], "circles": period > 0, "period": period})
+    return out
+
+
+def orbit_confusion_every() -> np.ndarray:
+    """Circling an elliptic orbit of any branch against the Lyapunov labels, all heights.
+
+    Returns
+    -------
+    ndarray
+        Rows: Lyapunov chaotic, regular, undecided; columns: the drop circles no
+        elliptic orbit found, it circles one.
+    """
+    lab = np.concatenate([d["labels"] for d in diagrams()])
+    around = np.concatenate([c["circles"] for c in circling_every()])
+    return confusion(~around, lab)
+
+
+def named_circling() -> dict:
+    """What the full branch set says of the two cases where the indicators disagreed
+    (575 and 3670 N/m at 0.2 m), in words.
+
+    Returns
+    -------
+    dict
+        ``named_575`` and ``named_3670``: the drop's exact-flow label and the
+        elliptic orbit it circles, if any.
+    """
+    i_h = HEIGHTS.index(0.2)
+    d, c = diagrams()[i_h], circling_every()[i_h]
+    out = {}
+    for k2 in (575.0, 3670.0):
+        i = int(np.argmin(np.abs(DIAGRAM_K2 - k2)))
+        period = int(c["period"][i])
+        what = (f"circles an elliptic period-{period} orbit" if period
+                else "circles no elliptic orbit of period 1 or 2")  # fmt: skip
+        page = " (the diagrams' branch's own)" if period == 1 and circling(d)[i] else ""
+        out[f"named_{k2:g}"] = (f"{k2:g} N/m at h = 0.2 m has a {d['labels'][i]} exponent and "
+                                f"{what}{page}")  # fmt: skip
+    return out

@@ -7,9 +7,29 @@ from dataclasses import asdict, dataclass, replace
 
 from .format import printed_decimals, printed_unit, round_to
 
-__all__ = ["Comparison", "Inference", "STATUSES", "EVIDENCE", "CAUSES"]
+__all__ = ["Comparison", "Inference", "STATUSES", "EVIDENCE", "CAUSES", "status_counts"]
 
 STATUSES = ("reproduced", "differs", "not-attempted")
+
+
+def status_counts(comparisons) -> dict:
+    """Number of comparisons per status (every status, zeros included).
+
+    Parameters
+    ----------
+    comparisons : iterable of Comparison
+
+    Returns
+    -------
+    dict
+        Status to count, in the order of STATUSES.
+    """
+    out = {s: 0 for s in STATUSES}
+    for c in comparisons:
+        out[c.status] += 1
+    return out
+
+
 #: The kinds of evidence a record gives. A check of its own ("independent"), one that follows
 #: from another record ("derived", see ``derived_from``), the 0 Hz term
 #: that matches almost by itself ("trivial"), or the reading under a choice

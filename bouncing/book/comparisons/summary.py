@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from .evidence import headline, level, picture
 from .format import math_text
-from .record import CAUSES, STATUSES
+from .record import CAUSES, status_counts
 from .registry import collect, in_sample, inference, section, sections
 from .tables import ComparisonTable, Table, display_value, md_cell
 
@@ -90,10 +90,7 @@ class SummaryPage:
         dict
             Status to count.
         """
-        out = {s: 0 for s in STATUSES}
-        for c in self.comparisons:
-            out[c.status] += 1
-        return out
+        return status_counts(self.comparisons)
 
     def headline(self):
         """Counts by evidence, level and cause.

@@ -7,7 +7,7 @@ import html
 
 from .evidence import level
 from .format import as_printed, display_value, math_text, md_cell
-from .record import STATUSES
+from .record import status_counts
 
 __all__ = [
     "ComparisonTable",
@@ -83,10 +83,7 @@ class ComparisonTable:
         dict
             Status to count.
         """
-        out = {s: 0 for s in STATUSES}
-        for c in self.comparisons:
-            out[c.status] += 1
-        return out
+        return status_counts(self.comparisons)
 
     def summary(self) -> str:
         """One line of counts by level (:func:`counts_line`).
