@@ -1,6 +1,5 @@
-"""Beyond the thesis, part 2: periodic orbits of the touchdown map, their
-stability, orbit diagrams over K2 with the period-1 branch continued across
-them, and the 0-1 test for chaos as a third indicator."""
+"""Beyond the thesis, part 2: periodic orbits of the touchdown map, their stability,
+orbit diagrams over K2 with every branch found, and the 0-1 test for chaos."""
 
 from __future__ import annotations
 
@@ -177,12 +176,9 @@ def circling(d) -> np.ndarray:
     b = d["branch"]
     where = {float(k): (x, v) for k, x, v, s in zip(b.K2, b.x1, b.v1, b.stability,
                                                     strict=True) if s == "elliptic"}  # fmt: skip
-    out = np.zeros(d["diagram"].K2.size, dtype=bool)
-    for i, k in enumerate(d["diagram"].K2):
-        if float(k) in where:
-            sec = np.column_stack([d["diagram"].x1[i], d["diagram"].v1[i]])
-            out[i] = circles(sec, where[float(k)])
-    return out
+    dg = d["diagram"]
+    return np.array([float(k) in where and circles(np.column_stack([dg.x1[i], dg.v1[i]]),
+                     where[float(k)]) for i, k in enumerate(dg.K2)], dtype=bool)  # fmt: skip
 
 
 def orbit_confusion() -> np.ndarray:
@@ -291,8 +287,7 @@ def every_branch() -> list[dict]:
         DIAGRAM_K2, whether some period-1 branch has an elliptic orbit there;
         ``cover_page``, the same on the one branch of :func:`diagrams`.
     """
-    lo, hi = float(DIAGRAM_K2[0]), float(DIAGRAM_K2[-1])
-    out = []
+    lo, hi, out = float(DIAGRAM_K2[0]), float(DIAGRAM_K2[-1]), []
     for d in diagrams():
         one = branches(THESIS_TWO_DOF, d["h"], (lo, hi), 1)
         two = branches(THESIS_TWO_DOF, d["h"], (lo, hi), 2, seeds=0, parents=one)
@@ -340,8 +335,8 @@ def branch_table(every) -> Table:
 
 @persistent
 def circling_every() -> list[dict]:
-    """For every drop of the orbit diagrams: the elliptic orbit of any branch of
-    :func:`every_branch` (period 1 or 2) whose island it circles.
+    """Per drop of the diagrams: the elliptic orbit of any branch of :func:`every_branch`
+    (period 1 or 2) whose island it circles.
 
     Returns
     -------
@@ -351,7 +346,7 @@ def circling_every() -> list[dict]:
     """
     out = []
     for d, e in zip(diagrams(), every_branch(), strict=True):
-        period = np.zeros(DIAGRAM_K2.size, dtype=int)
+        period = np.zeros(DIAGRAM_K2.size, dtype=int)  # 0: circles none
         for b in sorted(e["branches"], key=lambda b: b.period):
             cover = elliptic_cover([b], DIAGRAM_K2)
             for i in np.flatnonzero(cover & (period == 0)):
@@ -377,18 +372,21 @@ def orbit_confusion_every() -> np.ndarray:
 
 
 def named_circling() -> dict:
-    """What the full branch set says of the two cases where the indicators disagreed
-    (575 and 3670 N/m at 0.2 m), in words.
+    """What every branch says of the cases where the indicators disagreed, in words.
 
     Returns
     -------
     dict
         ``named_575`` and ``named_3670``: the drop's exact-flow label and the
-        elliptic orbit it circles, if any.
+        elliptic orbit it circles, if any; ``chaos_circling``: where the chaotic
+        drops that circle one are.
     """
+    where = [f"{int(np.sum(m))} at h = {d['h']:g} m, {d['diagram'].K2[m].min():g}-"
+             f"{d['diagram'].K2[m].max():g} N/m" for d, c in zip(diagrams(), circling_every(),
+             strict=True) if (m := (d["labels"] == "chaotic") & c["circles"]).any()]  # fmt: skip
+    out = {"chaos_circling": "; ".join(where) or "none"}
     i_h = HEIGHTS.index(0.2)
     d, c = diagrams()[i_h], circling_every()[i_h]
-    out = {}
     for k2 in (575.0, 3670.0):
         i = int(np.argmin(np.abs(DIAGRAM_K2 - k2)))
         period = int(c["period"][i])
