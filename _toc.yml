@@ -42,6 +42,7 @@ parts:
           - file: book/api/measures
           - file: book/api/lyapunov
           - file: book/api/orbits
+          - file: book/api/branches
           - file: book/api/maps
           - file: book/api/comparisons
           - file: book/api/verdicts
