@@ -49,6 +49,7 @@ from ._continuation import (
 )
 from .diagram import touchdown_sequence
 from .periodic import drop_energy, periodic_orbit, stability_of
+from .search import orbit_states
 
 __all__ = [
     "BranchEnd",
@@ -202,12 +203,6 @@ def _on_branch(template, energy, k, branch: OrbitBranch, k2, states) -> bool:
     return False
 
 
-def _orbit_states(system, orbit):
-    from .search import orbit_states  # noqa: PLC0415
-
-    return orbit_states(system, orbit)
-
-
 def _seeds(template, h, k, lo, hi, n_k2):
     """Starting states: the drops' first touchdowns and a grid over the section."""
     energy = drop_energy(template, h)
@@ -261,7 +256,7 @@ def branches(system, h, K2=(100.0, 4000.0), period: int = 1, *, seeds: int = 9,
     found: list[OrbitBranch] = []
 
     def consider(sys_, orbit):
-        states = _orbit_states(sys_, orbit)
+        states = orbit_states(sys_, orbit)
         if k > 1 and np.min(np.linalg.norm(states[1:] - states[0], axis=1)) < SAME:
             return  # an orbit of lower period
         if any(_on_branch(template, energy, k, b, sys_.K2, states) for b in found):
