@@ -19,7 +19,6 @@ __all__ = [
     "check_choice",
     "check_interval",
     "check_array",
-    "check_positive_values",
 ]
 
 
@@ -61,7 +60,7 @@ def check_choice(name: str, value, choices) -> str:
 
 def check_interval(name: str, value, unit: str, nonnegative=False) -> tuple:
     """Return ``value`` as a pair of floats ``(low, high)`` with low < high."""
-    if not isinstance(value, (tuple, list)) or len(value) != 2:
+    if not isinstance(value, (tuple, list, np.ndarray)) or len(value) != 2:
         raise ValueError(f"{name} must be a pair (low, high) in {unit}, got {value!r}")
     low = (check_nonnegative if nonnegative else check_real)(f"{name}[0]", value[0])
     high = check_real(f"{name}[1]", value[1])
@@ -70,26 +69,88 @@ def check_interval(name: str, value, unit: str, nonnegative=False) -> tuple:
     return low, high
 
 
-def check_positive_values(name: str, values: np.ndarray) -> np.ndarray:
-    """Return the float array ``values`` if every entry is finite and > 0."""
-    bad = ~(np.isfinite(values) & (values > 0.0))
-    if bad.any():
-        raise ValueError(
-            f"{name} values must be finite and > 0 (allowed range (0, inf)), got {values[bad][0]!r}"
-        )
-    return values
+_BOUNDS = {
+    # bound: (the condition as written, the allowed range, the test)
+    "positive": ("> 0", "(0, inf)", np.greater),
+    "nonnegative": (">= 0", "[0, inf)", np.greater_equal),
+}
 
 
-def check_array(name: str, value, ndim=1, allow_empty=False) -> np.ndarray:
-    """Return ``value`` as a finite float array of ``ndim`` dimensions."""
+def check_array(
+    name: str,
+    value,
+    ndim=1,
+    *,
+    allow_empty=False,
+    min_size=1,
+    bound=None,
+    unit="",
+    label=None,
+    scalar=False,
+    distinct=False,
+) -> np.ndarray:
+    """Return ``value`` as a finite float array, or raise ``ValueError`` naming ``name``.
+
+    The one check of an array argument in the package: numbers only (no
+    bools or text), ``ndim`` dimensions, at least ``min_size`` entries, every
+    entry finite and, with ``bound``, ``"positive"`` (> 0) or
+    ``"nonnegative"`` (>= 0).
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, as the caller wrote it.
+    value : array_like
+        What the caller passed.
+    ndim : int or None, optional
+        Dimensions required (after ``scalar``); None accepts any.
+    allow_empty : bool, optional
+        Accept an array with no entries (``min_size`` is then ignored).
+    min_size : int, optional
+        Entries required.
+    bound : {None, "positive", "nonnegative"}, optional
+        Sign every entry must have.
+    unit : str, optional
+        Unit shown after the bound in the message (``"N/m"``).
+    label : str, optional
+        The parameter as the message names it (default ``name``), e.g.
+        ``"K2 (foot stiffness)"``.
+    scalar : bool, optional
+        Accept one number as a 1-D array of one entry.
+    distinct : bool, optional
+        Refuse repeated entries.
+    """
+    label = name if label is None else label
     try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be an array of numbers, got {value!r}") from None
-    if arr.ndim != ndim:
-        raise ValueError(f"{name} must be {ndim}-dimensional, got shape {arr.shape}")
-    if arr.size == 0 and not allow_empty:
-        raise ValueError(f"{name} must not be empty")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite, got non-finite values")
+        arr = np.asarray(value)
+    except (TypeError, ValueError):  # ragged nesting
+        arr = np.asarray(None)
+    if arr.dtype.kind not in "iuf":  # not bools, text, objects or ragged lists
+        raise ValueError(f"{label} must be a number or an array of numbers, got {value!r}")
+    arr = np.array(arr, dtype=float, order="C")  # a copy: the caller keeps its array
+    if scalar:
+        arr = np.atleast_1d(arr)
+    if ndim is not None and arr.ndim != ndim:
+        raise ValueError(f"{label} must be {ndim}-dimensional, got shape {arr.shape}")
+    if arr.size < (0 if allow_empty else min_size):
+        if min_size == 1:
+            shape = "array" if ndim is None else f"{ndim}-D array"
+            raise ValueError(f"{label} must be a non-empty {shape}, got {value!r}")
+        raise ValueError(f"{label} must hold at least {min_size} values, got {arr.size}")
+    if bound is None:
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"{label} must be finite, got {arr[~np.isfinite(arr)][0]:g}")
+    else:
+        text, allowed, test = _BOUNDS[bound]
+        bad = ~(np.isfinite(arr) & test(arr, 0.0))
+        if bad.any():
+            unit = f" {unit}" if unit else ""
+            raise ValueError(
+                f"{label} must be finite and {text}{unit} (allowed range {allowed}),"
+                f" got {arr[bad][0]:g}"
+            )
+    if distinct and np.unique(arr).size != arr.size:
+        raise ValueError(
+            f"{label} values must be distinct, got {arr.size - np.unique(arr).size} repeats"
+        )
     return arr

@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 
-from ._validation import check_positive
+from ._validation import check_array, check_positive
 from .models import G, OneDOF
 
 __all__ = [
@@ -174,12 +174,7 @@ def one_dof_motion(system: OneDOF, h, t):
     """
     s = _one_dof(system)
     h = check_positive("h", h)
-    try:
-        t = np.asarray(t, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"t must be times in s, got {t!r}") from None
-    if not np.all(np.isfinite(t)) or np.any(t < 0.0):
-        raise ValueError("t must contain finite times >= 0")
+    t = check_array("t", t, ndim=None, bound="nonnegative", unit="s")
     tg = ground_period(s, h)
     tf = flight_period(h, s.g)
     speed = math.sqrt(2.0 * s.g * h)

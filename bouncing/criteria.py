@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._validation import check_array
 from .lyapunov.verdict import LABELS
 
 __all__ = [
@@ -164,9 +165,8 @@ def fit_threshold(values, labels) -> float:
     v = np.asarray(values, dtype=float)
     labels = _labels(labels)
     keep = labels != "undecided"
-    v, labels = v[keep], labels[keep]
-    if not np.all(np.isfinite(v)):
-        raise ValueError("values must be finite")
+    # an undecided case may have no value (NaN): only the decided ones must be finite
+    v, labels = check_array("values", v[keep], allow_empty=True), labels[keep]
     u = np.unique(v)
     if u.size < 2:
         return float(u[0]) if u.size else float("nan")

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit, prange
 
-from ._validation import check_choice, check_positive, check_positive_values
+from ._validation import check_array, check_choice, check_positive
 from .measures import SPACING, section_measures, thesis_band, velocity_grid
 from .models import THESIS_TWO_DOF, TwoDOF, release_velocity
 from .solvers import MODE_SELECTIONS, THESIS_DT, get_solver
@@ -150,13 +150,7 @@ def sweep(
     SweepResult
         The measures of every drop; the thesis's RK4 is the solver.
     """
-    try:
-        k2 = np.atleast_1d(np.asarray(K2, dtype=float))
-    except (TypeError, ValueError):
-        raise ValueError(f"K2 must be a sequence of stiffness values in N/m, got {K2!r}") from None
-    if k2.ndim != 1 or k2.size == 0:
-        raise ValueError(f"K2 must be a non-empty 1-D sequence of stiffness values, got {K2!r}")
-    check_positive_values("K2", k2)
+    k2 = check_array("K2", K2, scalar=True, bound="positive", unit="N/m")
     h = check_positive("h", h)
     check_choice("mode_selection", mode_selection, MODE_SELECTIONS)
     # the stiffest spring has the fastest mode: check the step against it

@@ -31,7 +31,7 @@ def test_sweep_writes_csv(tmp_path):
         ("100:4000", "range must be start:stop:step"),
         ("100:4000:-5", "step must be > 0"),
         ("x:4000:5", "three numbers"),
-        ("-100:4000:5", "K2 values must be finite and > 0"),
+        ("-100:4000:5", "K2 must be finite and > 0"),
     ],
 )
 def test_sweep_rejects_malformed_ranges(tmp_path, k2, message):

@@ -148,6 +148,57 @@ def test_the_dof_check_finds_a_branch(tmp_path):
     assert _dof_compares(f) == [1, 2]
 
 
+def _own_finite_checks(path: Path) -> list:
+    """Lines of an ``if`` that tests ``isfinite`` and raises ``ValueError`` (an argument check)."""
+    hits = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if not isinstance(node, ast.If):
+            continue
+        tests_finite = any(
+            isinstance(n, ast.Attribute) and n.attr == "isfinite" for n in ast.walk(node.test)
+        )
+        raises = any(
+            isinstance(n, ast.Raise)
+            and isinstance(n.exc, ast.Call)
+            and getattr(n.exc.func, "id", None) == "ValueError"
+            for stmt in node.body
+            for n in ast.walk(stmt)
+        )
+        if tests_finite and raises:
+            hits.append(node.lineno)
+    return hits
+
+
+#: Finite checks that are not of an argument (allowed, with the reason).
+OWN_FINITE_CHECKS = {
+    "orbits/periodic.py": "Newton's own iterate diverging, not a caller's value",
+}
+
+
+@pytest.mark.parametrize(
+    "path",
+    [p for p in MODULES if p.name != "_validation.py"],
+    ids=lambda p: str(p.relative_to(PACKAGE)),
+)
+def test_arrays_are_checked_by_the_one_array_check(path):
+    """Outside ``_validation`` no module refuses a non-finite argument itself."""
+    hits = _own_finite_checks(path)
+    if str(path.relative_to(PACKAGE)) in OWN_FINITE_CHECKS:
+        assert len(hits) == 1  # that one, and no other
+    else:
+        assert hits == [], f"{path.name}: lines {hits}"
+
+
+def test_the_finite_check_finds_an_own_check(tmp_path):
+    """The check above flags ``if not np.all(np.isfinite(a)): raise ValueError(...)``."""
+    f = tmp_path / "m.py"
+    f.write_text(
+        "if not np.all(np.isfinite(a)):\n    raise ValueError('a')\n"
+        "if not math.isfinite(b):\n    b = 0.0\n"
+    )
+    assert _own_finite_checks(f) == [1]
+
+
 def test_no_chapter_imports_another():
     """What two pages share lives below them, not in a chapter."""
     for path in (PACKAGE / "book" / "chapters").glob("*.py"):

@@ -113,8 +113,8 @@ def test_batch_keeps_the_shape_of_its_grid():
 @pytest.mark.parametrize(
     "kwargs, match",
     [
-        ({"K2": -5.0, "h": 0.2}, "K2 values must be finite and > 0"),
-        ({"K2": 500.0, "h": float("nan")}, "h values must be finite and > 0"),
+        ({"K2": -5.0, "h": 0.2}, "K2 must be finite and > 0"),
+        ({"K2": 500.0, "h": float("nan")}, "h must be finite and > 0 m"),
         ({"K2": [500.0, 600.0], "h": [0.2, 0.3, 0.4]}, "K2 and h must be"),
         ({"K2": 500.0, "h": 0.2, "method": "euler"}, "method must be one of"),
         ({"K2": 500.0, "h": 0.2, "duration": 0.0}, "duration must be > 0"),

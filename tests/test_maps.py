@@ -69,7 +69,7 @@ def test_parse_range_includes_stop_and_rounds_to_written_digits():
     "text, match",
     [("100:50:5", "K2 range '100:50:5' is empty"), ("100:4000:-5", "K2 step must be > 0"),
      ("1:2", "K2 must be a number or start:stop:step"), ("a:b:c", "K2 must contain numbers"),
-     ("nan", "K2 values must be finite")],
+     ("nan", "K2 'nan' must be finite")],
 )  # fmt: skip
 def test_parse_range_names_the_parameter(text, match):
     """A malformed range is refused with the parameter's name."""
@@ -285,9 +285,12 @@ def _counts(summary: str):
     [
         (["--k2", "100:50:5"], "K2 range '100:50:5' is empty"),
         (["--k2", "100:4000:-5"], "K2 step must be > 0"),
-        (["--k2", "-5:100:5"], "K2 (foot stiffness) must be > 0 N/m, got -5"),
-        (["--m1", "0"], "M1 (body mass) must be > 0 kg"),
-        (["--c2", "-1"], "C2 (foot damping) must be >= 0 N s/m"),
+        (
+            ["--k2", "-5:100:5"],
+            "K2 (foot stiffness) must be finite and > 0 N/m (allowed range (0, inf)), got -5",
+        ),
+        (["--m1", "0"], "M1 (body mass) must be finite and > 0 kg"),
+        (["--c2", "-1"], "C2 (foot damping) must be finite and >= 0 N s/m"),
         (["--quantity", "speed"], "quantity must be one of lyapunov"),
         (["--method", "rk5"], "method must be one of exact, rk4"),
         (["--duration", "-1"], "duration must be > 0"),

@@ -70,7 +70,7 @@ def test_separation_on_synthetic_intervals():
         (lambda tr: separate(tr, "air", "x1"), "mode must be one of"),
         (lambda tr: separate(tr, "flight", "x"), "signal must be one of x1"),
         (lambda tr: separate(tr, "flight", "x1", every=0), "every must be a positive integer"),
-        (lambda tr: amplitude_spectrum([], 0.01), "samples must not be empty"),
+        (lambda tr: amplitude_spectrum([], 0.01), "samples must be a non-empty"),
         (lambda tr: amplitude_spectrum([1.0, np.nan], 0.01), "samples must be finite"),
         (lambda tr: amplitude_spectrum([1.0, 2.0], 0.0), "dt must be > 0"),
         (lambda tr: peaks([1.0, 2.0]), "at least 3 bins"),

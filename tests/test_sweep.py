@@ -50,8 +50,8 @@ def test_progress_is_reported_per_chunk():
     "k2, message",
     [
         ([], "K2 must be a non-empty"),
-        ([100.0, -5.0], "K2 values must be finite and > 0"),
-        ([np.nan], "K2 values must be finite and > 0"),
+        ([100.0, -5.0], "K2 must be finite and > 0"),
+        ([np.nan], "K2 must be finite and > 0"),
     ],
 )
 def test_rejects_bad_stiffness(k2, message):

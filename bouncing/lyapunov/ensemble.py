@@ -14,6 +14,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .._validation import check_array
 from ..models import THESIS_TWO_DOF
 from .estimate import DURATION, lyapunov_exponents
 from .verdict import classify
@@ -105,9 +106,7 @@ def lyapunov_ensemble(
         One per case, in the order given.
     """
     hh = np.atleast_1d(np.asarray(h, dtype=float))
-    d = np.asarray(nudges, dtype=float)
-    if d.ndim != 1 or d.size < 2 or np.any(d < 0) or not np.all(np.isfinite(d)):
-        raise ValueError(f"nudges must be at least two finite offsets >= 0 m, got {nudges!r}")
+    d = check_array("nudges", nudges, min_size=2, bound="nonnegative", unit="m")
     kw = {} if dt is None else {"dt": dt}
     heights = hh[:, None] + d[None, :]
     if K2 is None:

@@ -17,7 +17,7 @@ import dataclasses
 
 import numpy as np
 
-from .._validation import check_choice, check_positive, check_positive_values
+from .._validation import check_array, check_choice, check_positive
 from ..models import TwoDOF, check_system
 from ..solvers import (
     MODE_SELECTIONS,
@@ -53,27 +53,20 @@ def _estimate(method) -> tuple:
 
 def _grid(system, K2, h):
     """The drops of a call: systems and heights as flat lists, and the shape."""
-    for name, value in (("h", h), ("K2", K2)):
-        kind = np.asarray(value).dtype.kind
-        if value is not None and kind not in "iuf":  # not bools, text or objects
-            raise ValueError(f"{name} must be a number or a sequence of numbers, got {value!r}")
+    hh = check_array("h", h, ndim=None, bound="positive", unit="m")
+    k2 = None if K2 is None else check_array("K2", K2, ndim=None, bound="positive", unit="N/m")
     try:
-        hh = np.asarray(h, dtype=float)
-        k2 = None if K2 is None else np.asarray(K2, dtype=float)
         shape = hh.shape if k2 is None else np.broadcast_shapes(hh.shape, k2.shape)
-    except (TypeError, ValueError):
+    except ValueError:
         raise ValueError(
             f"K2 and h must be numbers or equal-length sequences, got K2={K2!r}, h={h!r}"
         ) from None
     hh = np.ascontiguousarray(np.broadcast_to(hh, shape).ravel())
-    if hh.size == 0:
-        raise ValueError("K2 and h must not be empty")
-    check_positive_values("h", hh)
     if k2 is None:
         return [system] * hh.size, hh, shape
     if not isinstance(system, TwoDOF):
         raise ValueError(f"K2 applies to a TwoDOF system, got {type(system).__name__}")
-    k2 = check_positive_values("K2", np.ascontiguousarray(np.broadcast_to(k2, shape).ravel()))
+    k2 = np.broadcast_to(k2, shape).ravel()
     return [dataclasses.replace(system, K2=float(k)) for k in k2], hh, shape
 
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import check_positive
+from .._validation import check_array, check_positive
 from ..models import THESIS_TWO_DOF
 
 __all__ = ["PARAMETERS", "UNITS", "NAMES", "DEFAULTS", "MapGrid", "map_grid", "parse_range"]
@@ -78,8 +78,7 @@ def parse_range(name: str, text: str, single: bool = True) -> np.ndarray:
     except ValueError:
         count = "numbers" if single else "three numbers"
         raise ValueError(f"{name} must contain {count} (start:stop:step), got {text!r}") from None
-    if not all(math.isfinite(x) for x in numbers):
-        raise ValueError(f"{name} values must be finite, got {text!r}")
+    numbers = check_array(name, numbers, label=f"{name} {text!r}").tolist()
     if len(numbers) == 1:
         return np.array(numbers)
     start, stop, step = numbers
@@ -104,24 +103,11 @@ def _decimals(text: str) -> int:
 
 
 def _check_values(name: str, values) -> np.ndarray:
-    try:
-        a = np.atleast_1d(np.asarray(values, dtype=float))
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be numbers, got {values!r}") from None
-    if a.ndim != 1 or a.size == 0:
-        raise ValueError(f"{name} must be one value or a non-empty 1-D sequence, got {values!r}")
-    if not np.all(np.isfinite(a)):
-        raise ValueError(f"{name} must be finite, got {a[~np.isfinite(a)][0]!r}")
-    low = a.min()
-    if name == "C2" and low < 0:
-        raise ValueError(f"{name} ({NAMES[name]}) must be >= 0 {UNITS[name]}, got {low:g}")
-    if name != "C2" and low <= 0:
-        raise ValueError(f"{name} ({NAMES[name]}) must be > 0 {UNITS[name]}, got {low:g}")
-    if np.unique(a).size != a.size:
-        raise ValueError(
-            f"{name} values must be distinct, got {a.size - np.unique(a).size} repeats"
-        )
-    return np.ascontiguousarray(a)
+    bound = "nonnegative" if name == "C2" else "positive"
+    label = f"{name} ({NAMES[name]})"
+    return check_array(
+        name, values, scalar=True, bound=bound, unit=UNITS[name], label=label, distinct=True
+    )
 
 
 @dataclass(frozen=True, eq=False)

@@ -32,7 +32,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validation import check_positive
+from .._validation import check_interval, check_positive
 from ..models import TwoDOF, check_system
 from ._continuation import (
     BIFURCATION_TOL,
@@ -175,13 +175,8 @@ def _check(system, h, K2):
     if not isinstance(system, TwoDOF) or system.C2 != 0.0:
         raise ValueError("system must be an undamped TwoDOF (periodic orbits need C2 = 0)")
     h = check_positive("h", h)
-    try:
-        lo, hi = (float(x) for x in K2)
-    except (TypeError, ValueError):
-        raise ValueError(f"K2 must be a pair (low, high) in N/m, got {K2!r}") from None
-    check_positive("K2 low", lo)
-    if not (math.isfinite(hi) and hi > lo):
-        raise ValueError(f"K2 must have low < high (finite), got {K2!r}")
+    lo, hi = check_interval("K2", K2, "N/m")
+    check_positive("K2[0]", lo)
     template = dataclasses.replace(system, K2=lo)
     return template, drop_energy(template, h), (lo, hi)
 

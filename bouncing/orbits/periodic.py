@@ -18,7 +18,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validation import check_positive
+from .._validation import check_array, check_positive
 from ..models import OneDOF, check_system, drop_state
 from .touchdown import touchdown_map
 
@@ -181,8 +181,8 @@ def periodic_orbit(
     energy = drop_energy(system, h)
     if isinstance(system, OneDOF):
         return _one_dof(system, h, int(touchdowns))
-    y0 = drop_state(system, h) if guess is None else np.asarray(guess, dtype=float)
-    if y0.shape != (4,) or not np.all(np.isfinite(y0)):
+    y0 = drop_state(system, h) if guess is None else check_array("guess", guess)
+    if y0.shape != (4,):
         raise ValueError(f"guess must be 4 finite numbers (x1, x2, v1, v2), got {guess!r}")
     w = np.array([y0[0], y0[2]])
     if _foot_speed(system, energy, w[0], w[1]) is None:

@@ -27,6 +27,7 @@ from typing import NamedTuple
 import numpy as np
 from scipy.linalg import expm
 
+from .._validation import check_array
 from ..models import check_system, mode_matrix
 from ..solvers.modes import ModeFlow
 from ..solvers.switches import contact_parts, next_switch, scan_spacing
@@ -137,9 +138,9 @@ def touchdown_map(system, y) -> TouchdownStep:
         When ``y`` is not at a touchdown, or a phase does not end.
     """
     check_system(system)
-    y = np.asarray(y, dtype=float)
+    y = check_array("y", y)
     dof = system.dof
-    if y.shape != (2 * dof,) or not np.all(np.isfinite(y)):
+    if y.shape != (2 * dof,):
         raise ValueError(f"y must be {2 * dof} finite numbers (x..., v...), got {y!r}")
     if abs(y[dof - 1]) > 1e-9 or y[2 * dof - 1] >= 0.0:
         raise ValueError(

@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._validation import check_array
+
 __all__ = ["FREQUENCIES", "THRESHOLD", "zero_one_k", "zero_one_label"]
 
 #: The test's frequencies, 100 evenly spaced in (pi/5, 4 pi/5), away from resonance.
@@ -36,9 +38,7 @@ def zero_one_k(phi, frequencies=FREQUENCIES) -> float:
     float
         K in [-1, 1]: near 1 for chaos, near 0 for regular motion.
     """
-    phi = np.asarray(phi, dtype=float)
-    if phi.ndim != 1 or phi.size < 100 or not np.all(np.isfinite(phi)):
-        raise ValueError(f"phi must be at least 100 finite values, got shape {phi.shape}")
+    phi = check_array("phi", phi, min_size=100)
     n_total = phi.size
     ncut = n_total // 10
     c = np.asarray(frequencies, dtype=float)[:, None]
