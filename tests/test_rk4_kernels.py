@@ -32,3 +32,29 @@ def test_compiled_kernels_are_bit_identical_to_pure_python(tmp_path):
     m = phase_plane_measures(tr)
     compiled = np.concatenate([tr.x.ravel(), tr.v.ravel(), [m.sum_std, m.area]])
     assert np.array_equal(np.load(out), compiled)
+
+
+def test_lockstep_rows_equal_runs_of_their_own():
+    """rk4_two_dof_lanes gives every row the bits of its own rk4_two_dof run, both mode rules."""
+    from bouncing.solvers._rk4_kernels import rk4_two_dof, rk4_two_dof_lanes
+
+    params = np.array([TwoDOF(K2=k, C2=c).parameter_vector() for k, c in
+                       ((1860.0, 0.0), (3080.0, 25.0), (575.0, 0.0))])  # fmt: skip
+    start = np.array([[0.0, 0.0, -3.1, -3.1], [0.01, -0.002, -1.0, -2.0], [0.0, 0.0, -1.98, -1.98]])
+    for per_stage in (False, True):
+        for no_tension in (False, True):
+            states = start.copy()
+            rk4_two_dof_lanes(params, states, 1e-3, 3000, per_stage, no_tension)
+            for row, p, y in zip(states, params, start, strict=True):
+                own = rk4_two_dof(*p, *y, 1e-3, 3000, per_stage, no_tension, 3000)[-1]
+                assert np.array_equal(row, own)
+
+
+def test_samples_every_few_steps_are_the_full_runs_samples():
+    """save_every = 7 gives every 7th sample of the every-step run, the last one included."""
+    from bouncing.solvers._rk4_kernels import rk4_two_dof
+
+    p = TwoDOF(K2=1860.0).parameter_vector()
+    full = rk4_two_dof(*p, 0.0, 0.0, -3.1, -3.1, 1e-3, 700, False, False, 1)
+    every = rk4_two_dof(*p, 0.0, 0.0, -3.1, -3.1, 1e-3, 700, False, False, 7)
+    assert every.shape == (101, 4) and np.array_equal(every, full[::7])

@@ -65,3 +65,22 @@ def test_one_dof_batch_equals_single_estimates():
     s = OneDOF(M=11.0, K=570.0)
     batch = _rk4(s, [0.2, 0.5], 20.0)
     assert batch.exponent[1] == _rk4(s, 0.5, 20.0).exponent
+
+
+@pytest.mark.parametrize("per_stage", [False, True])
+def test_lockstep_drops_equal_the_single_drop_kernel(per_stage):
+    """Drops stepped in lockstep (an odd count, so one group is short) give the
+    separation logs of the one-drop kernel bit for bit, chaotic and regular alike."""
+    from bouncing.lyapunov._two_trajectory_kernels import two_trajectory_batch, two_trajectory_logs
+
+    systems = [TwoDOF(K2=k) for k in (1860.0, 3080.0, 575.0)]
+    params = np.array([s.parameter_vector() for s in systems])
+    v0s = np.array([-3.1, -3.1, -1.98])
+    logs = np.empty((3, 40))
+    two_trajectory_batch(2, params, v0s, 1e-8, 1e-3, 500, per_stage, False, logs)
+    for j in range(3):
+        y0 = np.array([0.0, 0.0, v0s[j], v0s[j]])
+        one = np.empty(40)
+        two_trajectory_logs(2, params[j], y0, 1e-8, 1e-3, 500, per_stage, False, one)
+        assert np.array_equal(logs[j], one)
+    assert logs[0].mean() > 0.05  # the chaotic drop's separation grows

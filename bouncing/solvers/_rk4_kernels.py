@@ -28,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["rk4_one_dof", "rk4_two_dof", "rk4_state"]
+__all__ = ["rk4_one_dof", "rk4_two_dof", "rk4_two_dof_lanes", "rk4_state"]
 
 
 @njit(cache=True, inline="always")
@@ -102,6 +102,51 @@ def _accel_two_dof(x1, x2, v2, ground, M1, M2, K1, K2, C2, g, no_tension):
     return a1, a2
 
 
+@njit(cache=True, inline="always")
+def _step_two_dof(x1, x2, v1, v2, M1, M2, K1, K2, C2, g, dt, half, sixth, per_stage, no_tension):
+    """One RK4 step of the two-DOF system; the one definition of its arithmetic."""
+    mode = x2 <= 0.0
+    k1x1 = v1
+    k1x2 = v2
+    k1v1, k1v2 = _accel_two_dof(x1, x2, v2, mode, M1, M2, K1, K2, C2, g, no_tension)
+
+    s1 = x1 + half * k1x1
+    s2 = x2 + half * k1x2
+    u1 = v1 + half * k1v1
+    u2 = v2 + half * k1v2
+    if per_stage:
+        mode = s2 <= 0.0
+    k2x1 = u1
+    k2x2 = u2
+    k2v1, k2v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension)
+
+    s1 = x1 + half * k2x1
+    s2 = x2 + half * k2x2
+    u1 = v1 + half * k2v1
+    u2 = v2 + half * k2v2
+    if per_stage:
+        mode = s2 <= 0.0
+    k3x1 = u1
+    k3x2 = u2
+    k3v1, k3v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension)
+
+    s1 = x1 + dt * k3x1
+    s2 = x2 + dt * k3x2
+    u1 = v1 + dt * k3v1
+    u2 = v2 + dt * k3v2
+    if per_stage:
+        mode = s2 <= 0.0
+    k4x1 = u1
+    k4x2 = u2
+    k4v1, k4v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension)
+
+    x1 = x1 + sixth * (k1x1 + 2.0 * k2x1 + 2.0 * k3x1 + k4x1)
+    x2 = x2 + sixth * (k1x2 + 2.0 * k2x2 + 2.0 * k3x2 + k4x2)
+    v1 = v1 + sixth * (k1v1 + 2.0 * k2v1 + 2.0 * k3v1 + k4v1)
+    v2 = v2 + sixth * (k1v2 + 2.0 * k2v2 + 2.0 * k3v2 + k4v2)
+    return x1, x2, v1, v2
+
+
 @njit(cache=True)
 def rk4_two_dof_into(
     out, M1, M2, K1, K2, C2, g, x10, x20, v10, v20, dt, n_steps, per_stage, no_tension, save_every
@@ -118,52 +163,40 @@ def rk4_two_dof_into(
     out[0, 3] = v2
     half = 0.5 * dt
     sixth = dt / 6.0
-    for i in range(n_steps):
-        mode = x2 <= 0.0
-        k1x1 = v1
-        k1x2 = v2
-        k1v1, k1v2 = _accel_two_dof(x1, x2, v2, mode, M1, M2, K1, K2, C2, g, no_tension)
-
-        s1 = x1 + half * k1x1
-        s2 = x2 + half * k1x2
-        u1 = v1 + half * k1v1
-        u2 = v2 + half * k1v2
-        if per_stage:
-            mode = s2 <= 0.0
-        k2x1 = u1
-        k2x2 = u2
-        k2v1, k2v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension)
-
-        s1 = x1 + half * k2x1
-        s2 = x2 + half * k2x2
-        u1 = v1 + half * k2v1
-        u2 = v2 + half * k2v2
-        if per_stage:
-            mode = s2 <= 0.0
-        k3x1 = u1
-        k3x2 = u2
-        k3v1, k3v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension)
-
-        s1 = x1 + dt * k3x1
-        s2 = x2 + dt * k3x2
-        u1 = v1 + dt * k3v1
-        u2 = v2 + dt * k3v2
-        if per_stage:
-            mode = s2 <= 0.0
-        k4x1 = u1
-        k4x2 = u2
-        k4v1, k4v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension)
-
-        x1 = x1 + sixth * (k1x1 + 2.0 * k2x1 + 2.0 * k3x1 + k4x1)
-        x2 = x2 + sixth * (k1x2 + 2.0 * k2x2 + 2.0 * k3x2 + k4x2)
-        v1 = v1 + sixth * (k1v1 + 2.0 * k2v1 + 2.0 * k3v1 + k4v1)
-        v2 = v2 + sixth * (k1v2 + 2.0 * k2v2 + 2.0 * k3v2 + k4v2)
-        if (i + 1) % save_every == 0:
-            j = (i + 1) // save_every
+    countdown = save_every  # steps to the next sample (a counter, not an integer division)
+    j = 0
+    for _ in range(n_steps):
+        x1, x2, v1, v2 = _step_two_dof(
+            x1, x2, v1, v2, M1, M2, K1, K2, C2, g, dt, half, sixth, per_stage, no_tension
+        )
+        countdown -= 1
+        if countdown == 0:
+            countdown = save_every
+            j += 1
             out[j, 0] = x1
             out[j, 1] = x2
             out[j, 2] = v1
             out[j, 3] = v2
+
+
+@njit(cache=True)
+def rk4_two_dof_lanes(params, states, dt, n_steps, per_stage, no_tension):
+    """Advance every row of ``states`` (x1, x2, v1, v2) in place by ``n_steps``
+    RK4 steps of the system in the same row of ``params`` (M1, M2, K1, K2, C2, g).
+
+    The rows are independent runs stepped in lockstep, so the processor overlaps
+    their dependency chains (a lone run waits on its own divisions); each row's
+    arithmetic is :func:`rk4_two_dof_into`'s, so it gets the same bits as a run of
+    its own."""
+    half = 0.5 * dt
+    sixth = dt / 6.0
+    for _ in range(n_steps):
+        for r in range(states.shape[0]):
+            states[r, 0], states[r, 1], states[r, 2], states[r, 3] = _step_two_dof(
+                states[r, 0], states[r, 1], states[r, 2], states[r, 3],
+                params[r, 0], params[r, 1], params[r, 2], params[r, 3], params[r, 4],
+                params[r, 5], dt, half, sixth, per_stage, no_tension,
+            )  # fmt: skip
 
 
 @njit(cache=True)
