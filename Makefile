@@ -65,9 +65,13 @@ pdf: venv
 	$(BIN)/python book/_pdf/build.py
 
 # Unit tests and nbval in one run: every notebook is re-executed and each
-# text output compared with the committed one.
+# text output compared with the committed one. The test files run on every core
+# (pytest-xdist), each file whole in one worker so its fixtures are built once
+# (the browser tests' page loads, a notebook's kernel); PYTEST_WORKERS=0 runs
+# them in this process.
+PYTEST_WORKERS ?= auto
 test: venv lint
-	$(BIN)/python -m pytest --nbval --nbval-current-env tests $(NOTEBOOKS)
+	$(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadfile --nbval --nbval-current-env tests $(NOTEBOOKS)
 
 lint: venv
 	$(BIN)/ruff check bouncing tests benchmarks book/_ext book/_pdf $(NOTEBOOKS)
