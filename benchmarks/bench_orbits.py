@@ -18,7 +18,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _timing import REPEAT, median_time  # noqa: E402
 
 from bouncing import TwoDOF, periodic_orbit  # noqa: E402
-from bouncing.book.chapters.beyond_orbits import DIAGRAM_K2, DIAGRAM_TOUCHDOWNS  # noqa: E402
+from bouncing.book.chapters.orbits import DIAGRAM_K2, DIAGRAM_TOUCHDOWNS  # noqa: E402
 from bouncing.orbits.diagram import continue_branch, orbit_diagram  # noqa: E402
 
 H = 0.5

@@ -199,13 +199,65 @@ def test_the_finite_check_finds_an_own_check(tmp_path):
     assert _own_finite_checks(f) == [1]
 
 
-def test_no_chapter_imports_another():
-    """What two pages share lives below them, not in a chapter."""
-    for path in (PACKAGE / "book" / "chapters").glob("*.py"):
-        if path.name == "__init__.py":
-            continue
-        text = path.read_text()
-        assert "from . import" not in text and "from .chapter" not in text, path.name
+CHAPTERS = PACKAGE / "book" / "chapters"
+
+
+def _page_imports(path: Path) -> set:
+    """The pages (modules or subpackages of ``book/chapters``) a page module imports."""
+    rel = path.relative_to(CHAPTERS).parts[:-1]  # () for a page module, (page,) inside one
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.level:
+            up = node.level - 1  # levels above the module's own package
+            if up > len(rel):
+                continue  # leaves book/chapters
+            parts = list(rel[: len(rel) - up]) + (node.module.split(".") if node.module else [])
+            if parts:
+                out.add(parts[0])
+            else:
+                out |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith(
+            "bouncing.book.chapters."
+        ):
+            out.add(node.module.split(".")[3])
+    return out
+
+
+@pytest.mark.parametrize(
+    "path",
+    [p for p in CHAPTERS.rglob("*.py") if p != CHAPTERS / "__init__.py"],
+    ids=lambda p: str(p.relative_to(CHAPTERS)),
+)
+def test_no_page_imports_another(path):
+    """What two pages share lives below them, not in a page; a page's parts import each other."""
+    page = path.relative_to(CHAPTERS).parts[0].removesuffix(".py")
+    assert _page_imports(path) - {page} == set(), path
+
+
+def test_the_page_check_finds_an_import(tmp_path):
+    """The check above flags ``from .beyond import x`` in a page module and ``from ..beyond``
+    inside a page package, and allows ``from .analyses import x`` there."""
+    page = tmp_path / "chapters"
+    (page / "orbits").mkdir(parents=True)
+    (page / "chapter2.py").write_text("from .beyond import x\nfrom ..comparisons import y\n")
+    (page / "orbits" / "tables.py").write_text("from .diagrams import a\nfrom ..beyond import b\n")
+    global CHAPTERS
+    saved, CHAPTERS = CHAPTERS, page
+    try:
+        assert _page_imports(page / "chapter2.py") == {"beyond"}
+        assert _page_imports(page / "orbits" / "tables.py") == {"orbits", "beyond"}
+    finally:
+        CHAPTERS = saved
+
+
+def test_notebooks_build_no_tables():
+    """A page's tables are built in its module: no notebook cell calls ``Table(``."""
+    import json
+
+    for nb in sorted((PACKAGE.parent / "book").glob("*.ipynb")):
+        cells = json.loads(nb.read_text())["cells"]
+        code = ["".join(c["source"]) for c in cells if c["cell_type"] == "code"]
+        assert not any("Table(" in src for src in code), nb.name
 
 
 @pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(PACKAGE)))

@@ -37,6 +37,7 @@ __all__ = [
     "separation_times",
     "statistics",
     "comparisons",
+    "statistics_table",
 ]
 
 _CASE = thesis.values()["appendix_a_time_step"]["case"]
@@ -273,4 +274,31 @@ def rule_table() -> Table:
         rows,
         caption="The 1 ms and 10 µs runs under both mode rules",
         name="tab-a-rules",
+    )  # fmt: skip
+
+
+def statistics_table(stats) -> Table:
+    """The chapter's statistics at each time step.
+
+    Parameters
+    ----------
+    stats : list of dict
+        :func:`statistics`.
+
+    Returns
+    -------
+    Table
+    """
+
+    def hz(f):
+        return "—" if f != f else f"{f:.4f}"  # no spectrum for the coarse steps
+
+    return Table(
+        ["dt [s]", "sum of std [m]", "area [m²/s]", "flight [s]", "ground [s]", "bounces",
+         "f flight [Hz]", "f ground [Hz]"],
+        [[f"{r['dt']:g}", f"{r['sum_std']:.3f}", f"{r['area']:.4f}", f"{r['flight']:.4f}",
+          f"{r['ground']:.4f}", r["bounces"], hz(r["f_flight"]), hz(r["f_ground"])]
+         for r in stats],
+        caption="The chapter's statistics at each time step",
+        name="tab-a-stats",
     )  # fmt: skip

@@ -14,7 +14,7 @@ from ...events import mode_intervals
 from ...models import G, OneDOF
 from ...solvers import simulate
 from .. import thesis
-from ..comparisons import Comparison, Inference, register, register_inference
+from ..comparisons import Comparison, Inference, Table, register, register_inference
 from ..comparisons.format import as_printed
 
 __all__ = [
@@ -24,6 +24,7 @@ __all__ = [
     "comparisons",
     "DURATION",
     "DT",
+    "closed_table",
 ]
 
 #: The thesis's period diagrams span about 14 s; its time step is 1 ms.
@@ -299,3 +300,27 @@ def gravity_inference() -> list[Inference]:
             fitted_on=(fit_key,),
         )
     ]
+
+
+def closed_table(rows) -> Table:
+    """Ground and flight periods: the thesis's, the closed form (Eqs. B.2, B.3) and simulation.
+
+    Parameters
+    ----------
+    rows : list of dict
+        :func:`period_table`.
+
+    Returns
+    -------
+    Table
+    """
+    return Table(
+        ["table", "K [N/m]", "h [m]", "ground, thesis", "Eq. B.2", "RK4", "flight, thesis",
+         "Eq. B.3", "RK4"],
+        [[r["table"], f"{r['K']:g}", r["h"], f"{r['ground_period']:.3f}",
+          f"{r['closed_ground']:.4f}", f"{r['sim_ground']:.4f}", f"{r['flight_period']:.3f}",
+          f"{r['closed_flight']:.4f}", f"{r['sim_flight']:.4f}"] for r in rows],
+        caption="Ground and flight periods in s: the thesis's period diagrams, the closed form "
+        "(Eqs. B.2, B.3) and simulation",
+        name="tab-b-closed",
+    )  # fmt: skip

@@ -10,7 +10,7 @@ from ...lyapunov import DURATION as LYAPUNOV_DURATION
 from ...models import OneDOF, TwoDOF
 from ...solvers import simulate
 from .. import thesis
-from ..comparisons import Comparison, ComparisonTable, register
+from ..comparisons import Comparison, ComparisonTable, Table, register
 from ..verdicts import RULE, case_verdicts
 
 __all__ = [
@@ -23,6 +23,7 @@ __all__ = [
     "two_dof_verdicts",
     "comparisons",
     "one_dof_table",
+    "spread_table",
 ]
 
 #: Length of the phase-plane runs in s (the thesis's time axes span ~14 s).
@@ -190,3 +191,24 @@ def one_dof_table():
     return ComparisonTable(rows).numbered(
         "tab-ch2-verdicts", "Thesis Figures 2.2-2.4: the verdicts on the one-DOF cases"
     )
+
+
+def spread_table(one_dof) -> Table:
+    """One-DOF runs: the largest relative spread of the ground and flight intervals.
+
+    Parameters
+    ----------
+    one_dof : list of tuple
+        (case, trajectory) pairs of the one-DOF figures.
+
+    Returns
+    -------
+    Table
+    """
+    return Table(
+        ["thesis figure", "K [N/m]", "h [m]", "relative spread of the interval lengths"],
+        [[c["figure"], f"{c['K']:g}", c["h"], f"{one_dof_regularity(t):.1e}"]
+         for c, t in one_dof],
+        caption="One-DOF runs: largest relative spread of the ground and flight intervals",
+        name="tab-ch2-spread",
+    )  # fmt: skip

@@ -1,5 +1,5 @@
-"""Beyond the thesis, part 2: periodic orbits of the touchdown map, their stability,
-orbit diagrams over K2 with every branch found, and the 0-1 test for chaos."""
+"""The orbits page's drops: the orbit diagrams over K2, the period-1 branch
+continued from the thesis's spring, the 0-1 test and the touchdown map's checks."""
 
 from __future__ import annotations
 
@@ -8,20 +8,18 @@ import functools
 
 import numpy as np
 
-from ..._parallel import ordered_map
-from ...criteria import confusion
-from ...diskcache import persistent
-from ...lyapunov import DURATION as LYAPUNOV_DURATION
-from ...lyapunov import labels, lyapunov_exponents
-from ...models import THESIS_TWO_DOF, TwoDOF
-from ...orbits import branches, periodic_orbit, touchdown_map
-from ...orbits.branches import elliptic_cover
-from ...orbits.diagram import continue_branch, orbit_diagram, touchdown_sequence
-from ...orbits.search import circles, circles_branch
-from ...orbits.zero_one import zero_one_k, zero_one_label
-from .. import thesis
-from ..comparisons import Table
-from ..verdicts import SECTION_TOUCHDOWNS, ZERO_ONE_TOUCHDOWNS, case_verdicts
+from ...._parallel import ordered_map
+from ....criteria import confusion
+from ....diskcache import persistent
+from ....lyapunov import DURATION as LYAPUNOV_DURATION
+from ....lyapunov import labels, lyapunov_exponents
+from ....models import THESIS_TWO_DOF, TwoDOF
+from ....orbits import periodic_orbit, touchdown_map
+from ....orbits.diagram import continue_branch, orbit_diagram, touchdown_sequence
+from ....orbits.search import circles
+from ....orbits.zero_one import zero_one_k, zero_one_label
+from ... import thesis
+from ...verdicts import SECTION_TOUCHDOWNS, ZERO_ONE_TOUCHDOWNS, case_verdicts
 
 __all__ = [
     "DIAGRAM_K2",
@@ -36,12 +34,6 @@ __all__ = [
     "circling",
     "damped_bounces",
     "checks",
-    "case_table",
-    "every_branch",
-    "branch_table",
-    "circling_every",
-    "orbit_confusion_every",
-    "named_circling",
 ]
 
 #: The orbit diagrams' stiffness grid (N/m) and touchdowns per drop (as the cases').
@@ -127,8 +119,8 @@ def damped_bounces() -> list[dict]:
         and ``liouville`` (per bounce, det J and its prediction from Liouville's
         formula) and ``speeds`` (the foot's touchdown speeds, m/s).
     """
-    from ...models import drop_state
-    from ...orbits import section_coordinates
+    from ....models import drop_state
+    from ....orbits import section_coordinates
 
     sweep = thesis.values()["chapter_4_damping_study"]["sweep"]
     rows = []
@@ -223,9 +215,9 @@ def checks() -> dict:
         ``damped`` (per bounce of a damped drop: det J and the Liouville
         prediction).
     """
-    from ...analytic import flight_period, ground_period
-    from ...models import OneDOF, drop_state
-    from ...orbits import difference_jacobian, section_coordinates
+    from ....analytic import flight_period, ground_period
+    from ....models import OneDOF, drop_state
+    from ....orbits import difference_jacobian, section_coordinates
 
     worst = 0.0
     for k2, h in ((3080.0, 0.5), (1860.0, 0.5)):
@@ -246,153 +238,3 @@ def checks() -> dict:
                                                          strict=True)]  # fmt: skip
     return {"fd_error": worst, "product_error": max(products), "one_dof_gap": gap,
             "damped": damped}  # fmt: skip
-
-
-def case_table():
-    """The periodic orbits of every case the thesis judges, with the book's verdict.
-
-    Returns
-    -------
-    Table
-        Per case: the thesis's verdict, the orbits found (period: stability),
-        the one its drop circles, the exact-flow exponent and the book's verdict.
-    """
-    rows = []
-    for v in case_orbits():
-        found = ", ".join(f"{o.touchdowns}: {o.stability}" for o in v.orbits) or "none found"
-        circled = v.readings["orbit"].removeprefix("circles ")
-        mark = "✓" if v.agrees else f"✗ {v.cause()}"
-        mark += " (indicators disagree)" if v.agrees and v.disagree else ""
-        rows.append([v.case(), v.thesis, found, circled, f"{v.exact.median:.3f} ({v.exact.label})",
-                     f"{v.words} {mark}"])  # fmt: skip
-    return Table(
-        ["case", "thesis", "orbits found (period: stability)", "the drop circles",
-         "exponent, exact flow [1/s]", "book's verdict"],
-        rows,
-        caption="The periodic orbits of every case the thesis judges, beside the exponent and "
-        "the book's one verdict",
-        name="tab-orbit-cases",
-    )  # fmt: skip
-
-
-@persistent
-def every_branch() -> list[dict]:
-    """Every period-1 branch found over the diagrams' interval at each thesis height,
-    and the period-2 branches born at their flips (:func:`bouncing.orbits.branches`).
-
-    Returns
-    -------
-    list of dict
-        Per height: ``h``; ``branches`` (period 1 first); ``cover``, per K2 of
-        DIAGRAM_K2, whether some period-1 branch has an elliptic orbit there;
-        ``cover_page``, the same on the one branch of :func:`diagrams`.
-    """
-    lo, hi, out = float(DIAGRAM_K2[0]), float(DIAGRAM_K2[-1]), []
-    for d in diagrams():
-        one = branches(THESIS_TWO_DOF, d["h"], (lo, hi), 1)
-        two = branches(THESIS_TWO_DOF, d["h"], (lo, hi), 2, seeds=0, parents=one)
-        page = d["branch"]
-        out.append({
-            "h": d["h"], "branches": one + two, "cover": elliptic_cover(one, DIAGRAM_K2),
-            "cover_page": np.isin(DIAGRAM_K2, page.K2[np.asarray(page.stability) == "elliptic"]),
-        })  # fmt: skip
-    return out
-
-
-def branch_table(every) -> Table:
-    """Every branch of :func:`every_branch`: its range, its ends and its bifurcations.
-
-    Parameters
-    ----------
-    every : list of dict
-        :func:`every_branch`.
-
-    Returns
-    -------
-    Table
-    """
-    short = {"grazing in flight": "grazes in flight", "grazing in stance": "grazes in stance",
-             "end of the interval": "interval's end", "flip": "born at a flip",
-             "lost": "lost"}  # fmt: skip
-    rows = []
-    for e in every:
-        for b in e["branches"]:
-            low, high = sorted(b.ends, key=lambda end: end.K2)
-            bifs = "; ".join(f"{x.kind} {x.K2:.3f}" for x in b.bifurcations) or "none"
-            share = np.mean(np.asarray(b.stability) == "elliptic")
-            rows.append([f"{e['h']:g}", b.period, f"{b.K2.min():.1f}-{b.K2.max():.1f}",
-                         f"{short[low.kind]}, {low.K2:.3f}", f"{short[high.kind]}, {high.K2:.3f}",
-                         bifs, f"{100 * share:.0f} %"])  # fmt: skip
-    return Table(
-        ["h [m]", "period", "K2 [N/m]", "low end [N/m]", "high end [N/m]",
-         "bifurcations [N/m]", "elliptic points"],
-        rows,
-        caption="Every periodic branch found at the thesis's three heights (period 1 from the "
-        "drops and a grid over the section, period 2 from the flips)",
-        name="tab-every-branch",
-    )  # fmt: skip
-
-
-@persistent
-def circling_every() -> list[dict]:
-    """Per drop of the diagrams: the elliptic orbit of any branch of :func:`every_branch`
-    (period 1 or 2) whose island it circles.
-
-    Returns
-    -------
-    list of dict
-        Per height: ``h``, ``circles`` (bool per K2 of DIAGRAM_K2) and ``period``
-        (the circled orbit's period per K2, 0 where none).
-    """
-    out = []
-    for d, e in zip(diagrams(), every_branch(), strict=True):
-        period = np.zeros(DIAGRAM_K2.size, dtype=int)  # 0: circles none
-        for b in sorted(e["branches"], key=lambda b: b.period):
-            cover = elliptic_cover([b], DIAGRAM_K2)
-            for i in np.flatnonzero(cover & (period == 0)):
-                sec = np.column_stack([d["diagram"].x1[i], d["diagram"].v1[i]])
-                if circles_branch(THESIS_TWO_DOF, d["h"], float(DIAGRAM_K2[i]), sec, b):
-                    period[i] = b.period
-        out.append({"h": d["h"], "circles": period > 0, "period": period})
-    return out
-
-
-def orbit_confusion_every() -> np.ndarray:
-    """Circling an elliptic orbit of any branch against the Lyapunov labels, all heights.
-
-    Returns
-    -------
-    ndarray
-        Rows: Lyapunov chaotic, regular, undecided; columns: the drop circles no
-        elliptic orbit found, it circles one.
-    """
-    lab = np.concatenate([d["labels"] for d in diagrams()])
-    around = np.concatenate([c["circles"] for c in circling_every()])
-    return confusion(~around, lab)
-
-
-def named_circling() -> dict:
-    """What every branch says of the cases where the indicators disagreed, in words.
-
-    Returns
-    -------
-    dict
-        ``named_575`` and ``named_3670``: the drop's exact-flow label and the
-        elliptic orbit it circles, if any; ``chaos_circling``: where the chaotic
-        drops that circle one are.
-    """
-    where = [f"{int(np.sum(m))} at h = {d['h']:g} m, {d['diagram'].K2[m].min():g}-"
-             f"{d['diagram'].K2[m].max():g} N/m" for d, c in zip(diagrams(), circling_every(),
-             strict=True) if (m := (d["labels"] == "chaotic") & c["circles"]).any()]  # fmt: skip
-    out = {"chaos_circling": "; ".join(where) or "none"}
-    i_h = HEIGHTS.index(0.2)
-    d, c = diagrams()[i_h], circling_every()[i_h]
-    for k2 in (575.0, 3670.0):
-        i = int(np.argmin(np.abs(DIAGRAM_K2 - k2)))
-        period = int(c["period"][i])
-        what = (f"circles an elliptic period-{period} orbit" if period
-                else "circles no elliptic orbit of period 1 or 2")  # fmt: skip
-        page = " (the diagrams' branch's own)" if period == 1 and circling(d)[i] else ""
-        out[f"named_{k2:g}"] = (f"{k2:g} N/m at h = 0.2 m has a {d['labels'][i]} exponent and "
-                                f"{what}{page}")  # fmt: skip
-    return out

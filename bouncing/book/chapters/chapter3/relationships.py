@@ -7,9 +7,9 @@ import re
 
 import numpy as np
 
-from ...spectrum import BIN_HZ
-from .. import thesis
-from ..comparisons import (
+from ....spectrum import BIN_HZ
+from ... import thesis
+from ...comparisons import (
     Comparison,
     ComparisonTable,
     Inference,
@@ -18,10 +18,10 @@ from ..comparisons import (
     register,
     register_inference,
 )
-from ..comparisons.format import as_printed, math_text
-from ..dominant import SYMBOL, dominant_tables
-from ..held_out import interval_fit
-from ..relationships import (
+from ...comparisons.format import as_printed, math_text
+from ...dominant import SYMBOL, dominant_tables
+from ...held_out import interval_fit
+from ...relationships import (
     APPROX_BINS,
     CASE_KEYS,
     EQUAL_BINS,

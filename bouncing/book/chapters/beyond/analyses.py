@@ -10,27 +10,27 @@ from functools import cache
 
 import numpy as np
 
-from ...criteria import balanced_accuracy, score_criterion
-from ...diskcache import persistent
-from ...lyapunov import DURATION as LYAPUNOV_DURATION
-from ...lyapunov import (
+from ....criteria import balanced_accuracy, score_criterion
+from ....diskcache import persistent
+from ....lyapunov import DURATION as LYAPUNOV_DURATION
+from ....lyapunov import (
     LABELS,
     case_ensembles,
     classify,
     labels,
     lyapunov_exponents,
 )
-from ...maps import cached_map
-from ...models import THESIS_TWO_DOF, TwoDOF
-from ...solvers import simulate, touchdown_section
-from ...solvers.reference import solve_ivp_drop
-from ...sweep import MAP_HEIGHTS, MAP_K2
-from .. import thesis
-from ..comparisons import Comparison, register
-from ..dominant import best_setting
-from ..relationships import frequency_criteria
-from ..sweeps import thesis_sweep, thesis_sweep_settings
-from ..verdicts import RULE, case_verdicts
+from ....maps import cached_map
+from ....models import THESIS_TWO_DOF, TwoDOF
+from ....solvers import simulate, touchdown_section
+from ....solvers.reference import solve_ivp_drop
+from ....sweep import MAP_HEIGHTS, MAP_K2
+from ... import thesis
+from ...comparisons import Comparison, register
+from ...dominant import best_setting
+from ...relationships import frequency_criteria
+from ...sweeps import thesis_sweep, thesis_sweep_settings
+from ...verdicts import RULE, case_verdicts
 
 __all__ = [
     "LYAPUNOV_DURATION",

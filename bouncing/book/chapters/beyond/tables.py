@@ -7,15 +7,24 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...criteria import PREDICTIONS
-from ...lyapunov import CHAOTIC_ABOVE, LABELS, REGULAR_BELOW
-from ...orbits.zero_one import THRESHOLD as ZERO_ONE_THRESHOLD
-from ..comparisons import Inference, Table, register_inference
-from ..held_out import chance_agreement, interval_fit
-from ..verdicts import case_verdicts
-from ..verdicts import verdict_table as shared_verdict_table
+from ....criteria import PREDICTIONS
+from ....lyapunov import CHAOTIC_ABOVE, LABELS, REGULAR_BELOW
+from ....orbits.zero_one import THRESHOLD as ZERO_ONE_THRESHOLD
+from ...comparisons import Inference, Table, register_inference
+from ...held_out import chance_agreement, interval_fit
+from ...verdicts import case_verdicts
+from ...verdicts import verdict_table as shared_verdict_table
 
-__all__ = ["verdict_table", "score_table", "flip_table", "cutoff_inference"]
+__all__ = [
+    "verdict_table",
+    "score_table",
+    "flip_table",
+    "cutoff_inference",
+    "exact_table",
+    "spectrum_table",
+    "sweep_table",
+    "fine_table",
+]
 
 
 def verdict_table(verdicts=None, name="tab-beyond-cases") -> Table:
@@ -42,15 +51,17 @@ def verdict_table(verdicts=None, name="tab-beyond-cases") -> Table:
 _UNITS = {"sum of standard deviations": "m", "area": "m²/s"}
 
 
-def score_table(scores, reference: str) -> Table:
+def score_table(scores, reference: str, collapse=None) -> Table:
     """Balanced accuracy and confusion matrix of each criterion.
 
     Parameters
     ----------
     scores : list of dict
-        :func:`bouncing.book.chapters.beyond.criterion_scores`.
+        :func:`.analyses.criterion_scores`.
     reference : str
         Which labels were the reference ("exact" or "rk4").
+    collapse : str, optional
+        Shown folded under this title.
 
     Returns
     -------
@@ -76,6 +87,7 @@ def score_table(scores, reference: str) -> Table:
         caption=f"The thesis's criteria scored against the {reference} labels on the held-out "
         "half of the sweeps",
         name=f"tab-beyond-scores-{reference}",
+        collapse=collapse,
     )
 
 
@@ -85,7 +97,7 @@ def flip_table(matrix) -> Table:
     Parameters
     ----------
     matrix : ndarray
-        :func:`bouncing.book.chapters.beyond.flips`.
+        :func:`.analyses.flips`.
 
     Returns
     -------
@@ -209,3 +221,104 @@ def indicator_inference() -> list[Inference]:
             fitted_on=decided,
         ),
     ]
+
+
+def exact_table(checks) -> Table:
+    """The exact solver against DOP853 and its energy conservation.
+
+    Parameters
+    ----------
+    checks : dict
+        :func:`.analyses.exact_checks`.
+
+    Returns
+    -------
+    Table
+    """
+    return Table(
+        ["case (5 s)", "largest |exact − DOP853| [m]"],
+        [[f"K2 = {k2:g} N/m, h = {h} m", f"{gap:.1e}"] for (k2, h), gap in checks["gaps"].items()]
+        + [["energy, K2 = 1860 N/m, h = 0.5 m, 100 s (relative)",
+            f"{checks['energy_relative']:.1e}"]],
+        caption="The exact solver against DOP853 (rtol = atol = 1e-12) and its energy "
+        "conservation",
+        name="tab-beyond-exact",
+    )  # fmt: skip
+
+
+def spectrum_table(sc, bound: float) -> Table:
+    """Checks of the tangent-vector exponents: spectra, sums, damped traces, one DOF.
+
+    Parameters
+    ----------
+    sc : dict
+        :func:`.analyses.spectrum_checks`.
+    bound : float
+        ln(T)/T of the exponents' run length T, in 1/s (a regular drop's scale).
+
+    Returns
+    -------
+    Table
+    """
+    rows = [
+        [f"K2 = {r['K2']:g} N/m, h = {r['h']} m", ", ".join(f"{x:+.3f}" for x in r["spectrum"]),
+         f"{r['sum']:+.1e}",
+         f"{r['spectrum'][0]:.3f} / {r['fast']:.3f} / {r['two_trajectory']:.3f}"]
+        for r in sc["chaotic"]
+    ] + [
+        [f"K2 = 1860 N/m, h = 0.5 m, C2 = {c2:g} N s/m", "—",
+         f"{d['sum']:.6f} (trace {d['trace']:.6f})", "—"] for c2, d in sc["damped"].items()
+    ] + [
+        [f"one-DOF, K = {k:g} N/m, h = {h} m", "—", "—",
+         f"{d['exponent']:.4f} = {d['exponent'] / bound:.2f} ln(T)/T; [T/2, T]: "
+         f"{d['late'] / bound:+.2f} ln(T)/T"] for (k, h), d in sc["one_dof"].items()
+    ]  # fmt: skip
+    return Table(
+        ["case", "spectrum [1/s]", "sum [1/s]", "largest: QR / single vector / RK4 [1/s]"],
+        rows,
+        caption="Checks of the tangent-vector exponents",
+        name="tab-beyond-spectrum",
+    )
+
+
+def sweep_table(sweeps) -> Table:
+    """The labels of the thesis's three sweeps on the exact flow.
+
+    Parameters
+    ----------
+    sweeps : list of dict
+        :func:`.analyses.sweep_labels`.
+
+    Returns
+    -------
+    Table
+    """
+    return Table(
+        ["thesis figure", "h [m]", "K2 values"] + [f"exact flow: {name}" for name in LABELS],
+        [[sw["figure"], sw["h"], sw["K2"].size]
+         + [int((sw["exact_label"] == n).sum()) for n in LABELS] for sw in sweeps],
+    )  # fmt: skip
+
+
+def fine_table(checks_fine, fine_dt: float) -> Table:
+    """Regular-to-chaotic flips re-estimated with a finer RK4 step.
+
+    Parameters
+    ----------
+    checks_fine : list of dict
+        :func:`.analyses.flip_check`.
+    fine_dt : float
+        The finer step in s.
+
+    Returns
+    -------
+    Table
+    """
+    return Table(
+        ["sweep point", "exact [1/s]", "RK4 1 ms [1/s]", f"RK4 {fine_dt * 1e3:g} ms [1/s]",
+         "verdict at the finer step"],
+        [[f"K2 = {r['K2']:g} N/m, h = {r['h']} m", f"{r['exact']:.3f}", f"{r['rk4']:.3f}",
+          f"{r['rk4_fine']:.3f}", r["fine_verdict"]] for r in checks_fine],
+        caption="Regular-to-chaotic flips re-estimated with a finer RK4 step",
+        name="tab-beyond-fine",
+    )  # fmt: skip

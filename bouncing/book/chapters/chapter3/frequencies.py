@@ -3,12 +3,12 @@
 
 from __future__ import annotations
 
-from ...modal import natural_frequencies
-from ...models import TwoDOF
-from .. import thesis
-from ..comparisons import Comparison, register
-from ..comparisons.format import math_text
-from ..comparisons.thesis_tables import ThesisTable
+from ....modal import natural_frequencies
+from ....models import TwoDOF
+from ... import thesis
+from ...comparisons import Comparison, register
+from ...comparisons.format import math_text
+from ...comparisons.thesis_tables import ThesisTable
 
 __all__ = ["natural_frequency_table", "natural_tables", "comparisons", "TOLERANCE_HZ"]
 

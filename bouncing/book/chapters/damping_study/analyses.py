@@ -8,12 +8,18 @@ from functools import cache
 
 import numpy as np
 
-from ...damping import bounce_summary, critical_damping, step_error
-from ...diskcache import persistent
-from ...models import CONTACT_LAWS, TwoDOF
-from .. import thesis
-from ..comparisons import Comparison, ComparisonTable, Inference, register, register_inference
-from ..comparisons.thesis_tables import ThesisTable
+from ....damping import bounce_summary, critical_damping, step_error
+from ....diskcache import persistent
+from ....models import CONTACT_LAWS, TwoDOF
+from ... import thesis
+from ...comparisons import (
+    Comparison,
+    ComparisonTable,
+    Inference,
+    register,
+    register_inference,
+)
+from ...comparisons.thesis_tables import ThesisTable
 
 __all__ = [
     "DURATION",

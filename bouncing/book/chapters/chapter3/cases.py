@@ -6,10 +6,10 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 
-from ...plotting import period_diagram_figure, spectra_figure, waveform_figure
-from ..comparisons import collect
-from ..comparisons.thesis_tables import ThesisTable
-from ..dominant import SYMBOL, best_setting, run_for, table_spectra
+from ....plotting import period_diagram_figure, spectra_figure, waveform_figure
+from ...comparisons import collect
+from ...comparisons.thesis_tables import ThesisTable
+from ...dominant import SYMBOL, best_setting, run_for, table_spectra
 
 __all__ = ["case_title", "case_figures", "frequency_tables", "period_table", "case_tab"]
 

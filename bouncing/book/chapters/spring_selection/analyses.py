@@ -7,13 +7,13 @@ from __future__ import annotations
 import numpy as np
 from scipy.stats import spearmanr
 
-from ...criteria import HIGH_PERCENTILE, LOW_PERCENTILE, rank_label
-from ...maps import cached_map
-from ...sweep import DURATION
-from .. import thesis
-from ..comparisons import Comparison, Inference, register, register_inference
-from ..held_out import interval_fit
-from ..sweeps import thesis_sweep, thesis_sweep_settings
+from ....criteria import HIGH_PERCENTILE, LOW_PERCENTILE, rank_label
+from ....maps import cached_map
+from ....sweep import DURATION
+from ... import thesis
+from ...comparisons import Comparison, Inference, register, register_inference
+from ...held_out import interval_fit
+from ...sweeps import thesis_sweep, thesis_sweep_settings
 
 __all__ = [
     "DURATION",

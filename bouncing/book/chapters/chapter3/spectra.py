@@ -5,10 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...spectrum import BIN_HZ
-from .. import thesis
-from ..comparisons import Comparison, Inference, register, register_inference
-from ..dominant import (
+from ....spectrum import BIN_HZ
+from ... import thesis
+from ...comparisons import Comparison, Inference, register, register_inference
+from ...dominant import (
     BIN_TOLERANCE,
     RUN_DT,
     SYMBOL,
@@ -18,8 +18,8 @@ from ..dominant import (
     score,
     within,
 )
-from ..held_out import fft_setting_folds
-from ..peak_checks import peak_check
+from ...held_out import fft_setting_folds
+from ...peak_checks import peak_check
 
 __all__ = ["spectra_comparisons", "compare_lines", "sensitivity", "accurate_score"]
 

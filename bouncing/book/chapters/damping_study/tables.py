@@ -1,0 +1,65 @@
+"""The damping page's sweep of Figures 4.4-4.8: every drop under both contact laws and its table."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ....damping import bounce_summary
+from ....models import CONTACT_LAWS, TwoDOF
+from ...comparisons import Table
+from .analyses import DURATION
+
+__all__ = ["sweep_summaries", "sweep_table"]
+
+
+def sweep_summaries(cases) -> dict:
+    """Every drop of the damping sweep under both contact laws.
+
+    Parameters
+    ----------
+    cases : list of dict
+        :func:`sweep_cases`.
+
+    Returns
+    -------
+    dict
+        ``(C2, contact law)`` to :func:`bouncing.damping.bounce_summary` of the
+        run of DURATION s.
+    """
+    return {
+        (case["C2"], law): bounce_summary(
+            TwoDOF(K2=case["K2"], C2=case["C2"], contact_law=law), case["h"], DURATION
+        )
+        for case in cases
+        for law in CONTACT_LAWS
+    }
+
+
+def sweep_table(cases, summaries) -> Table:
+    """Bounces of the damping sweep (Figures 4.4-4.8) under both contact laws.
+
+    Parameters
+    ----------
+    cases : list of dict
+        :func:`sweep_cases`.
+    summaries : dict
+        :func:`sweep_summaries`.
+
+    Returns
+    -------
+    Table
+    """
+    rows = []
+    for case in cases:
+        for law in CONTACT_LAWS:
+            s = summaries[(case["C2"], law)]
+            rest = "not within the run" if np.isnan(s["settling"]) else f"{s['settling']:.2f}"
+            cycles = "—" if case["cycles"] is None else case["cycles"]
+            rows.append([f"{case['C2']:g}", law, s["bounces"], s["visible"], cycles, rest])
+    return Table(
+        ["$C_2$ [N s/m]", "contact law", "lift-offs", "clear 1 mm", "thesis's cycles",
+         "at rest after [s]"],
+        rows,
+        caption=f"Bounces of the damping sweep (Figures 4.4-4.8) in {DURATION:g} s runs",
+        name="tab-damping-sweep",
+    )  # fmt: skip

@@ -1,0 +1,15 @@
+"""The orbits page (``book/orbits.ipynb``): periodic orbits of the touchdown map,
+orbit diagrams over K2, every branch found and the 0-1 test.
+
+One import for the page; its parts are :mod:`.diagrams` (the drops and the
+page's branch), :mod:`.branches` (every branch) and :mod:`.tables`.
+"""
+
+from .branches import *  # noqa: F403
+from .branches import __all__ as _branches
+from .diagrams import *  # noqa: F403
+from .diagrams import __all__ as _diagrams
+from .tables import *  # noqa: F403
+from .tables import __all__ as _tables
+
+__all__ = [*_diagrams, *_branches, *_tables]

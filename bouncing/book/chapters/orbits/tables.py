@@ -1,0 +1,253 @@
+"""The orbits page's tables, from the analyses of :mod:`.diagrams` and :mod:`.branches`."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ....criteria import PREDICTIONS
+from ....lyapunov import LABELS
+from ...comparisons import Table
+from .diagrams import DIAGRAM_K2, case_orbits
+
+__all__ = [
+    "checks_table",
+    "damped_table",
+    "case_table",
+    "page_branch_table",
+    "page_branch_shares",
+    "branch_table",
+    "zero_one_table",
+    "circling_table",
+    "circling_every_table",
+]
+
+
+def checks_table(c) -> Table:
+    """The checks of the touchdown map and the periodic orbits.
+
+    Parameters
+    ----------
+    c : dict
+        :func:`.diagrams.checks`.
+
+    Returns
+    -------
+    Table
+    """
+    return Table(
+        ["check", "measured", "target"],
+        [["exact Jacobian against central differences (relative, regular and chaotic drops)",
+          f"{c['fd_error']:.1e}", "1e-6"],
+         ["|m1 m2 - 1| of the period-1 orbits of the repeated-bouncing cases",
+          f"{c['product_error']:.1e}", "1e-9"],
+         ["one-DOF period against Appendix B's Eqs. B.2 + B.3 [s]", f"{c['one_dof_gap']:.1e}",
+          "1e-12"]]
+        + [[f"damped ($C_2$ = 25 N s/m), bounce {i + 1}: det J and exp(-C2 t_g / M2) v2 ratio",
+            f"{d['det']:.4e} / {d['liouville']:.4e}", "equal, < 1"]
+           for i, d in enumerate(c["damped"])],
+        caption="Checks of the touchdown map and the periodic orbits",
+        name="tab-orbit-checks",
+    )  # fmt: skip
+
+
+def damped_table(damped) -> Table:
+    """The damping sweep of Section 4.3 through the touchdown map.
+
+    Parameters
+    ----------
+    damped : list of dict
+        :func:`.diagrams.damped_bounces`.
+
+    Returns
+    -------
+    Table
+    """
+    return Table(
+        ["$C_2$ [N s/m]", "thesis's bouncing cycles", "bounces of the map",
+         "volume factor per bounce", "largest multiplier of the product"],
+        [[f"{r['C2']:g}", r["thesis"], r["map_bounces"], f"{r['contraction']:.2e}",
+          f"{r['radius']:.3f}"] for r in damped],
+        caption="The damping sweep of Section 4.3 through the touchdown map (K2 = 1860 N/m, "
+        "h = 0.5 m)",
+        name="tab-orbit-damped",
+    )  # fmt: skip
+
+
+def case_table():
+    """The periodic orbits of every case the thesis judges, with the book's verdict.
+
+    Returns
+    -------
+    Table
+        Per case: the thesis's verdict, the orbits found (period: stability),
+        the one its drop circles, the exact-flow exponent and the book's verdict.
+    """
+    rows = []
+    for v in case_orbits():
+        found = ", ".join(f"{o.touchdowns}: {o.stability}" for o in v.orbits) or "none found"
+        circled = v.readings["orbit"].removeprefix("circles ")
+        mark = "✓" if v.agrees else f"✗ {v.cause()}"
+        mark += " (indicators disagree)" if v.agrees and v.disagree else ""
+        rows.append([v.case(), v.thesis, found, circled, f"{v.exact.median:.3f} ({v.exact.label})",
+                     f"{v.words} {mark}"])  # fmt: skip
+    return Table(
+        ["case", "thesis", "orbits found (period: stability)", "the drop circles",
+         "exponent, exact flow [1/s]", "book's verdict"],
+        rows,
+        caption="The periodic orbits of every case the thesis judges, beside the exponent and "
+        "the book's one verdict",
+        name="tab-orbit-cases",
+    )  # fmt: skip
+
+
+def page_branch_shares(diagrams) -> list[tuple]:
+    """Per height, the share of regular drops on and off the page branch's elliptic points.
+
+    Parameters
+    ----------
+    diagrams : list of dict
+        :func:`.diagrams.diagrams`.
+
+    Returns
+    -------
+    list of tuple
+        ``(on, off)``: the share of drops with a regular exponent where the
+        branch has an elliptic orbit, and where it has none.
+    """
+    shares = []
+    for d in diagrams:
+        b = d["branch"]
+        on = np.isin(DIAGRAM_K2, b.K2[np.array(b.stability) == "elliptic"])
+        shares.append(
+            (np.mean(d["labels"][on] == "regular"), np.mean(d["labels"][~on] == "regular"))
+        )
+    return shares
+
+
+def page_branch_table(diagrams) -> Table:
+    """The period-1 branch at each height continued from the thesis's spring.
+
+    Parameters
+    ----------
+    diagrams : list of dict
+        :func:`.diagrams.diagrams`.
+
+    Returns
+    -------
+    Table
+    """
+    rows = []
+    for d in diagrams:
+        b = d["branch"]
+        ell = [k for k, s in zip(b.K2, b.stability, strict=True) if s == "elliptic"]
+        rows.append([
+            d["h"], f"{b.K2[0]:g}-{b.K2[-1]:g}", len(b.K2), len(ell),
+            "; ".join(f"{at:.0f} N/m ({a} to {c})" for at, a, c in b.changes) or "none",
+            len(b.changes),
+            (f"{len(b.grazes)}, from {min(b.grazes):g} N/m" if b.grazes else "none"),
+        ])  # fmt: skip
+    return Table(
+        ["h [m]", "branch K2 [N/m]", "points", "elliptic", "stability changes", "changes",
+         "grazing points"],
+        rows,
+        caption="The period-1 branch at each height, continued from the thesis's spring of "
+        "Figures 4.1-4.3",
+        name="tab-orbit-branches",
+    )  # fmt: skip
+
+
+def branch_table(every) -> Table:
+    """Every branch of :func:`every_branch`: its range, its ends and its bifurcations.
+
+    Parameters
+    ----------
+    every : list of dict
+        :func:`every_branch`.
+
+    Returns
+    -------
+    Table
+    """
+    short = {"grazing in flight": "grazes in flight", "grazing in stance": "grazes in stance",
+             "end of the interval": "interval's end", "flip": "born at a flip",
+             "lost": "lost"}  # fmt: skip
+    rows = []
+    for e in every:
+        for b in e["branches"]:
+            low, high = sorted(b.ends, key=lambda end: end.K2)
+            bifs = "; ".join(f"{x.kind} {x.K2:.3f}" for x in b.bifurcations) or "none"
+            share = np.mean(np.asarray(b.stability) == "elliptic")
+            rows.append([f"{e['h']:g}", b.period, f"{b.K2.min():.1f}-{b.K2.max():.1f}",
+                         f"{short[low.kind]}, {low.K2:.3f}", f"{short[high.kind]}, {high.K2:.3f}",
+                         bifs, f"{100 * share:.0f} %"])  # fmt: skip
+    return Table(
+        ["h [m]", "period", "K2 [N/m]", "low end [N/m]", "high end [N/m]",
+         "bifurcations [N/m]", "elliptic points"],
+        rows,
+        caption="Every periodic branch found at the thesis's three heights (period 1 from the "
+        "drops and a grid over the section, period 2 from the flips)",
+        name="tab-every-branch",
+    )  # fmt: skip
+
+
+def zero_one_table(m) -> Table:
+    """The 0-1 test against the Lyapunov labels.
+
+    Parameters
+    ----------
+    m : ndarray
+        :func:`.diagrams.zero_one_confusion`.
+
+    Returns
+    -------
+    Table
+    """
+    return Table(
+        ["Lyapunov label"] + [f"0-1 test says {p}" for p in PREDICTIONS],
+        [[lab] + [int(x) for x in m[i]] for i, lab in enumerate(LABELS)],
+        caption="The 0-1 test against the Lyapunov labels, 100-4000 N/m at the heights of "
+        "Figures 3.2-3.4",
+        name="tab-orbit-zero-one",
+    )
+
+
+def circling_table(mo) -> Table:
+    """Circling the page branch's elliptic period-1 orbit against the Lyapunov labels.
+
+    Parameters
+    ----------
+    mo : ndarray
+        :func:`.diagrams.orbit_confusion`.
+
+    Returns
+    -------
+    Table
+    """
+    return Table(
+        ["Lyapunov label", "does not circle the branch's orbit", "circles it"],
+        [[lab] + [int(x) for x in mo[i]] for i, lab in enumerate(LABELS)],
+        caption="Circling the elliptic period-1 orbit against the Lyapunov labels, 100-4000 N/m "
+        "at the heights of Figures 3.2-3.4",
+        name="tab-orbit-circling",
+    )  # fmt: skip
+
+
+def circling_every_table(me) -> Table:
+    """Circling an elliptic orbit of any branch against the Lyapunov labels.
+
+    Parameters
+    ----------
+    me : ndarray
+        :func:`.branches.orbit_confusion_every`.
+
+    Returns
+    -------
+    Table
+    """
+    return Table(
+        ["Lyapunov label", "circles no elliptic orbit found", "circles one"],
+        [[lab] + [int(x) for x in me[i]] for i, lab in enumerate(LABELS)],
+        caption="Circling an elliptic orbit of any branch found (period 1 or 2) against the "
+        "Lyapunov labels, the same drops",
+        name="tab-orbit-circling-every",
+    )
