@@ -158,6 +158,22 @@ def test_zero_one_on_known_sequences():
         zero_one_k(np.ones(10))
 
 
+def test_zero_one_phases_are_computed_once_and_give_the_same_bits():
+    """The cached cos(jc), sin(jc) give K bit for bit as computed afresh, per length and c."""
+    from bouncing.orbits import zero_one
+    from bouncing.orbits.zero_one import FREQUENCIES, zero_one_k
+
+    phi = np.random.default_rng(1).standard_normal(500)
+    c, j = FREQUENCIES[:, None], np.arange(1, 501)[None, :]
+    zero_one._phases.cache_clear()
+    k_first, k_again = zero_one_k(phi), zero_one_k(phi)
+    assert zero_one._phases.cache_info().hits == 1
+    cos_jc, sin_jc = zero_one._phases(500, tuple(FREQUENCIES))
+    assert np.array_equal(cos_jc, np.cos(j * c)) and np.array_equal(sin_jc, np.sin(j * c))
+    assert k_first == k_again
+    assert zero_one_k(phi, FREQUENCIES[:50]) != k_first  # other frequencies, other phases
+
+
 def test_touchdown_sequence_starts_at_the_drop():
     """The sequence starts at the drop's own touchdown and every row is on the section."""
     from bouncing.orbits.diagram import touchdown_sequence

@@ -11,6 +11,8 @@ frequencies are fixed (not random), so the test is deterministic.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from .._validation import check_array
@@ -42,11 +44,11 @@ def zero_one_k(phi, frequencies=FREQUENCIES) -> float:
     n_total = phi.size
     ncut = n_total // 10
     c = np.asarray(frequencies, dtype=float)[:, None]
-    j = np.arange(1, n_total + 1)[None, :]
     lags = np.arange(1, ncut + 1)
+    cos_jc, sin_jc = _phases(n_total, tuple(c[:, 0]))
     # translation variables of every frequency at once (rows: c)
-    p = np.cumsum(phi * np.cos(j * c), axis=1)
-    q = np.cumsum(phi * np.sin(j * c), axis=1)
+    p = np.cumsum(phi * cos_jc, axis=1)
+    q = np.cumsum(phi * sin_jc, axis=1)
     m = _mean_square_displacement(p, lags) + _mean_square_displacement(q, lags)
     d = m - phi.mean() ** 2 * (1.0 - np.cos(lags * c)) / (1.0 - np.cos(c))
     dc = d - d.mean(axis=1, keepdims=True)
@@ -54,6 +56,20 @@ def zero_one_k(phi, frequencies=FREQUENCIES) -> float:
     norm = np.sqrt((dc**2).sum(axis=1) * (lc**2).sum())
     kc = np.where(norm > 0.0, (dc * lc).sum(axis=1) / np.where(norm > 0.0, norm, 1.0), 0.0)
     return float(np.median(kc))
+
+
+@functools.lru_cache(maxsize=4)
+def _phases(n_total: int, frequencies: tuple) -> tuple:
+    """cos(j c) and sin(j c) for j = 1..n_total (columns) and each c (rows).
+
+    The same for every sequence of a length, so computed once per length (an
+    orbit diagram tests thousands of drops of 1000 touchdowns each); read-only.
+    """
+    jc = np.arange(1, n_total + 1)[None, :] * np.asarray(frequencies)[:, None]
+    out = np.cos(jc), np.sin(jc)
+    for a in out:
+        a.flags.writeable = False
+    return out
 
 
 def _mean_square_displacement(x, lags):
