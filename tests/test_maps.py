@@ -139,6 +139,29 @@ def test_bounce_and_orbit_maps_equal_their_functions(tmp_path):
     assert o.period.values[1] == orbit.period and names[o.stability.values[1]] == orbit.stability
 
 
+def test_elliptic_map_equals_the_orbit_search_and_the_circling_test(tmp_path):
+    """elliptic counts find_orbits(grid=True)'s orbits and elliptic ones, keeps the trace
+    closest to elliptic and says whether the drop's 300 touchdowns circle one."""
+    from bouncing.maps.compute import CIRCLE_TOUCHDOWNS
+    from bouncing.orbits.diagram import touchdown_sequence
+    from bouncing.orbits.search import circles, find_orbits
+
+    k2 = [3080.0, 1860.0]
+    e = compute_map("elliptic", tmp_path / "e.zarr", K2=k2, h=0.5, workers=1).dataset
+    for i, k in enumerate(k2):
+        s = TwoDOF(K2=k)
+        orbits = find_orbits(s, 0.5, (1,), seeds=4, max_steps=15, grid=True)
+        stable = [o for o in orbits if o.stability == "elliptic"]
+        assert e.found.values[i] == len(orbits) and e.elliptic.values[i] == len(stable)
+        traces = [float(np.sum(o.multipliers).real) for o in orbits]
+        assert e.trace.values[i] == min(traces, key=abs)
+        seq = touchdown_sequence(s, 0.5, CIRCLE_TOUCHDOWNS)
+        sec = np.column_stack([seq[:, 0], seq[:, 2]])
+        assert e.circled.values[i] == any(circles(sec, (o.x[0], o.v[0])) for o in stable)
+    # the thesis's repeated-bouncing spring circles its orbit; its chaotic one does not
+    assert e.circled.values.tolist() == [1, 0]
+
+
 def test_dataset_carries_units_definition_and_provenance(tmp_path):
     """Every variable and coordinate has units; the attributes say what, how and by which code."""
     ds = _run(tmp_path).dataset
@@ -334,12 +357,14 @@ def _points(k2, h):
     drops=st.lists(st.tuples(st.floats(100.0, 4000.0), st.floats(0.1, 1.5)), min_size=2,
                    max_size=6),
     cut=st.integers(1, 5),
-    quantity=st.sampled_from(["lyapunov", "bounces", "orbit"]),
+    quantity=st.sampled_from(["lyapunov", "bounces", "orbit", "elliptic"]),
 )  # fmt: skip
 def test_a_points_values_do_not_depend_on_its_chunk(drops, cut, quantity):
     """Computed in two chunks or in one, every point gets the same bits."""
     k2, h = zip(*drops, strict=True)
-    settings_ = map_settings(quantity, duration=None if quantity == "orbit" else 20.0)
+    settings_ = map_settings(
+        quantity, duration=20.0 if quantity in ("lyapunov", "bounces") else None
+    )
     whole = compute_points(_points(k2, h), settings_)
     cut = min(cut, len(k2) - 1)
     parts = [compute_points(_points(k2[s], h[s]), settings_)

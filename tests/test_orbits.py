@@ -174,6 +174,25 @@ def test_zero_one_phases_are_computed_once_and_give_the_same_bits():
     assert zero_one_k(phi, FREQUENCIES[:50]) != k_first  # other frequencies, other phases
 
 
+def test_section_grid_lies_on_the_energy_surface_and_the_search_uses_it():
+    """The nine grid states have the drop's energy room (v2 follows), and starting from
+    them too finds every orbit the drop's starts find, and at 3080 N/m, 0.5 m one more."""
+    from bouncing.orbits.periodic import drop_energy
+    from bouncing.orbits.search import find_orbits, section_grid
+
+    s = TwoDOF(K2=3080.0)
+    grid = section_grid(s, 0.5)
+    energy = drop_energy(s, 0.5)
+    assert len(grid) == 9
+    for y in grid:
+        body = 0.5 * s.M1 * y[2] ** 2 + 0.5 * s.K1 * y[0] ** 2 + s.M1 * s.g * y[0]
+        assert y[1] == 0.0 and y[3] < 0.0 and body < energy
+    plain = find_orbits(s, 0.5, (1,), seeds=4, max_steps=15)
+    more = find_orbits(s, 0.5, (1,), seeds=4, max_steps=15, grid=True)
+    assert len(more) == len(plain) + 1
+    assert all(any(np.allclose(p.x, q.x) for q in more) for p in plain)
+
+
 def test_touchdown_sequence_starts_at_the_drop():
     """The sequence starts at the drop's own touchdown and every row is on the section."""
     from bouncing.orbits.diagram import touchdown_sequence

@@ -83,3 +83,25 @@ def test_the_wide_figures_fit_the_column():
     fig = plotting.evidence_figure(**picture(comparisons.collect("chapter3")))
     assert fig.get_figwidth() <= 6.8
     plt.close(fig)
+
+
+def test_stability_chart_draws_the_regions_over_the_labels():
+    """The chart draws hatched circling, a grey no-orbit region and the marks, within the column."""
+    import xarray as xr
+
+    k2, h = np.arange(100.0, 1000.1, 100.0), np.array([0.1, 0.2, 0.3])
+    shape = (h.size, k2.size)
+    circled = np.zeros(shape, dtype="i1")
+    circled[1:, :4] = 1
+    elliptic = np.ones(shape, dtype="i2")
+    elliptic[0, -2:] = 0
+    chart = xr.Dataset({"circled": (("h", "K2"), circled), "elliptic": (("h", "K2"), elliptic)},
+                       coords={"h": h, "K2": k2})  # fmt: skip
+    label = xr.DataArray(np.zeros(shape, dtype="i1"), dims=("h", "K2"), coords={"h": h, "K2": k2},
+                         attrs={"flag_meanings": "chaotic regular undecided"})  # fmt: skip
+    fig = plotting.stability_chart_figure(chart, xr.Dataset({"label": label}),
+                                          [(500.0, 0.2, "flip")])  # fmt: skip
+    texts = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert "the drop circles an elliptic orbit (hatched)" in texts
+    assert "no elliptic period-1 orbit found" in texts and "flip (trace -2)" in texts
+    assert fig.get_figwidth() <= 6.8

@@ -9,7 +9,8 @@ reproduce`` import it; ``import bouncing`` does not.
 * :mod:`.comparisons`: the registry of comparisons and its tables;
 * :mod:`.chapters`: one module per page, which registers the page's comparisons;
 * :mod:`.dominant`, :mod:`.relationships`, :mod:`.held_out`,
-  :mod:`.peak_checks`, :mod:`.verdicts`, :mod:`.sweeps`, :mod:`.explorer`: the
+  :mod:`.peak_checks`, :mod:`.verdicts`, :mod:`.sweeps`, :mod:`.shared_maps`,
+  :mod:`.explorer`: the
   analyses the pages share.
 """
 
@@ -19,7 +20,7 @@ from importlib import import_module as _import_module
 #: imported on first use.
 _SUBMODULES = (
     "chapters", "comparisons", "dominant", "explorer", "held_out", "peak_checks",
-    "relationships", "sweeps", "thesis", "verdicts",
+    "relationships", "shared_maps", "sweeps", "thesis", "verdicts",
 )  # fmt: skip
 
 __all__ = list(_SUBMODULES)

@@ -191,7 +191,7 @@ def compute_map(
     ----------
     quantity : str
         A key of :data:`~bouncing.maps.quantities.QUANTITIES`: "lyapunov",
-        "sum_std", "area", "bounces" or "orbit".
+        "sum_std", "area", "bounces", "orbit" or "elliptic".
     out : str or Path
         The store's directory. A store of the same map is resumed: only its
         missing chunks are computed.

@@ -17,18 +17,24 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validation import check_positive
-from ..damping import count_bounces
-from ..lyapunov import LABELS, labels, lyapunov_exponents
-from ..measures import scaled_band
-from ..models import TwoDOF
-from ..orbits import periodic_orbit
-from ..solvers import TANGENT, get_solver, simulate
-from ..sweep import sweep
+from ..lyapunov import LABELS
+from ..solvers import get_solver
+from .compute import (
+    CIRCLE_TOUCHDOWNS,
+    STABILITY,
+    bounces_cost,
+    bounces_points,
+    elliptic_cost,
+    elliptic_points,
+    lyapunov_cost,
+    lyapunov_points,
+    measure_cost,
+    measure_points,
+    orbit_cost,
+    orbit_points,
+)
 
 __all__ = ["Variable", "Quantity", "QUANTITIES", "MapSettings", "map_settings", "compute_points"]
-
-#: The names of a period-1 orbit's stability codes (-1 is "not computed").
-STABILITY = ("none found", "elliptic", "hyperbolic", "flip")
 
 
 @dataclass(frozen=True)
@@ -187,91 +193,6 @@ def map_settings(quantity: str, method=None, duration=None, dt=None) -> MapSetti
     return MapSettings(quantity, method, float(duration), float(dt))
 
 
-def _groups(points: dict, keys: tuple) -> list:
-    """Indices of the points sharing the values of ``keys``, in first-seen order."""
-    table = np.stack([points[k] for k in keys], axis=1)
-    _, first, inverse = np.unique(table, axis=0, return_index=True, return_inverse=True)
-    return [np.flatnonzero(inverse.ravel() == g) for g in np.argsort(first, kind="stable")]
-
-
-def _system(points: dict, i: int) -> TwoDOF:
-    return TwoDOF(K2=float(points["K2"][i]), M1=float(points["M1"][i]),
-                  M2=float(points["M2"][i]), K1=float(points["K1"][i]),
-                  C2=float(points["C2"][i]))  # fmt: skip
-
-
-def _step(settings):
-    """The settings' step for a call that takes one (None: the method has none)."""
-    return settings.dt if settings.dt > 0.0 else None
-
-
-def _lyapunov(points, settings, out):
-    for idx in _groups(points, ("M1", "M2", "K1", "C2")):
-        result = lyapunov_exponents(
-            _system(points, idx[0]), points["h"][idx], settings.duration, settings.method,
-            K2=points["K2"][idx], dt=_step(settings),
-        )  # fmt: skip
-        out["exponent"][idx] = result.exponent
-        out["exponent_half"][idx] = result.exponent_half
-        named = labels(result.exponent, result.exponent_half)
-        out["label"][idx] = [LABELS.index(str(x)) for x in np.atleast_1d(named)]
-        out["contact_fraction"][idx] = result.contact_fraction
-        out["switches"][idx] = result.switches
-
-
-def _lyapunov_cost(settings, damped):
-    if get_solver(settings.method).can(TANGENT):
-        return (4e-4 if damped else 4.4e-6) * settings.duration  # QR path with damping
-    return 7.4e-8 * settings.duration / settings.dt
-
-
-def _measure(name):
-    """The compute function of the measure ``name`` (sum_std or area) of a sweep."""
-
-    def compute(points, settings, out):
-        for idx in _groups(points, ("M1", "M2", "K1", "h")):
-            h = float(points["h"][idx[0]])
-            result = sweep(points["K2"][idx], h, duration=settings.duration, dt=settings.dt,
-                           band=scaled_band(h), system=_system(points, idx[0]))  # fmt: skip
-            out[name][idx] = getattr(result, name)
-            out["grid_points"][idx] = round((result.band[1] - result.band[0]) / result.spacing)
-
-    return compute
-
-
-def _measure_cost(settings, damped):
-    return 4.1e-8 * settings.duration / settings.dt
-
-
-def _bounces(points, settings, out):
-    for i in range(points["h"].size):
-        run = simulate(_system(points, i), float(points["h"][i]), settings.duration,
-                       dt=_step(settings), method=settings.method)  # fmt: skip
-        out["bounces"][i] = count_bounces(run)
-
-
-def _bounces_cost(settings, damped):
-    per_second = 2.7e-4 if get_solver(settings.method).can(TANGENT) else 1.3e-4
-    return 1e-3 + per_second * settings.duration
-
-
-def _orbit(points, settings, out):
-    for i in range(points["h"].size):
-        try:
-            orbit = periodic_orbit(_system(points, i), float(points["h"][i]), 1)
-        except ValueError:  # Newton did not converge from the drop's touchdown
-            out["stability"][i] = 0
-            continue
-        out["stability"][i] = STABILITY.index(orbit.stability)
-        out["trace"][i] = float(np.sum(orbit.multipliers).real)
-        out["period"][i] = orbit.period
-        out["lowest"][i] = orbit.lowest
-
-
-def _orbit_cost(settings, damped):
-    return 3e-3  # one Newton solve of the touchdown map
-
-
 _SUM_STD = (
     "Sum over the velocity grid points of the band +-0.5 sqrt(2 g h) (rounded to 0.05 m/s, "
     "one rule for every height) of the standard deviation of the body displacement x1 at "
@@ -308,8 +229,8 @@ QUANTITIES = {
             methods=("exact", "rk4"),
             duration=1000.0,
             undamped_only=False,
-            compute=_lyapunov,
-            cost=_lyapunov_cost,
+            compute=lyapunov_points,
+            cost=lyapunov_cost,
         ),
         Quantity(
             name="sum_std",
@@ -321,8 +242,8 @@ QUANTITIES = {
             methods=("rk4",),
             duration=14.0,
             undamped_only=True,
-            compute=_measure("sum_std"),
-            cost=_measure_cost,
+            compute=measure_points("sum_std"),
+            cost=measure_cost,
         ),
         Quantity(
             name="area",
@@ -334,8 +255,8 @@ QUANTITIES = {
             methods=("rk4",),
             duration=14.0,
             undamped_only=True,
-            compute=_measure("area"),
-            cost=_measure_cost,
+            compute=measure_points("area"),
+            cost=measure_cost,
         ),
         Quantity(
             name="bounces",
@@ -347,8 +268,8 @@ QUANTITIES = {
             methods=("rk4", "exact"),
             duration=14.0,
             undamped_only=False,
-            compute=_bounces,
-            cost=_bounces_cost,
+            compute=bounces_points,
+            cost=bounces_cost,
         ),
         Quantity(
             name="orbit",
@@ -367,8 +288,39 @@ QUANTITIES = {
             methods=("exact",),
             duration=0.0,
             undamped_only=True,
-            compute=_orbit,
-            cost=_orbit_cost,
+            compute=orbit_points,
+            cost=orbit_cost,
+        ),
+        Quantity(
+            name="elliptic",
+            definition=(
+                "Every period-1 orbit of the touchdown map at the energy of the drop that "
+                "Newton finds from 13 starts: the drop's first 4 touchdowns and a 3 x 3 grid "
+                "over the section (bouncing.orbits.find_orbits with grid=True, the starts of "
+                "bouncing.orbits.branches at one stiffness; exact flow): how many distinct "
+                "orbits (found), how many of them elliptic (|trace| < 2), the trace of the "
+                "one closest to elliptic (smallest |trace|), and whether the drop's first "
+                f"{CIRCLE_TOUCHDOWNS} touchdowns circle an elliptic one (circled; "
+                "bouncing.orbits.circles)."
+            ),
+            variables=(
+                Variable("found", "1", "period-1 orbits found", "i2", -1),
+                Variable("elliptic", "1", "elliptic period-1 orbits found", "i2", -1),
+                Variable("trace", "1", "trace of the orbit closest to elliptic", "f8", math.nan),
+                Variable(
+                    "circled",
+                    "1",
+                    "the drop circles an elliptic period-1 orbit",
+                    "i1",
+                    -1,
+                    ("no", "yes"),
+                ),  # fmt: skip
+            ),
+            methods=("exact",),
+            duration=0.0,
+            undamped_only=True,
+            compute=elliptic_points,
+            cost=elliptic_cost,
         ),
     )
 }

@@ -27,7 +27,6 @@ branch records
 from __future__ import annotations
 
 import dataclasses
-import math
 from typing import NamedTuple
 
 import numpy as np
@@ -49,7 +48,7 @@ from ._continuation import (
 )
 from .diagram import touchdown_sequence
 from .periodic import drop_energy, periodic_orbit, stability_of
-from .search import orbit_states
+from .search import orbit_states, section_grid
 
 __all__ = [
     "BranchEnd",
@@ -200,17 +199,7 @@ def _on_branch(template, energy, k, branch: OrbitBranch, k2, states) -> bool:
 
 def _seeds(template, h, k, lo, hi, n_k2):
     """Starting states: the drops' first touchdowns and a grid over the section."""
-    energy = drop_energy(template, h)
-    m1, k1, g = template.M1, template.K1, template.g
-    # the section's reach on the energy surface: 0.5 M1 v1^2 + 0.5 K1 x1^2 + M1 g x1 < E
-    disc = math.sqrt((m1 * g) ** 2 + 2.0 * k1 * energy)
-    x_lo, x_hi = (-m1 * g - disc) / k1, (-m1 * g + disc) / k1
-    grid = []
-    for fx in (0.25, 0.5, 0.75):
-        x1 = x_lo + fx * (x_hi - x_lo)
-        room = energy - 0.5 * k1 * x1 * x1 - m1 * g * x1
-        for fv in (-0.5, 0.0, 0.5):
-            grid.append(np.array([x1, 0.0, fv * math.sqrt(2.0 * room / m1), -1.0]))
+    grid = section_grid(template, h)  # the energy is K2's: one grid for the interval
     for k2 in np.linspace(lo, hi, n_k2):
         system = dataclasses.replace(template, K2=float(k2))
         for y in [*touchdown_sequence(system, h, 4), *grid]:

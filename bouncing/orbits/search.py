@@ -4,14 +4,15 @@ touchdowns, and whether the drop circles an elliptic one."""
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 
 from .diagram import touchdown_sequence
-from .periodic import periodic_orbit
+from .periodic import drop_energy, periodic_orbit
 from .touchdown import touchdown_map
 
-__all__ = ["orbit_states", "find_orbits", "circles", "circles_branch"]
+__all__ = ["orbit_states", "section_grid", "find_orbits", "circles", "circles_branch"]
 
 #: Two touchdown states closer than this (m and m/s) are the same point.
 SAME = 1e-6
@@ -40,12 +41,48 @@ def orbit_states(system, orbit) -> np.ndarray:
     return np.array(out)
 
 
-def find_orbits(system, h, periods=range(1, 7), seeds: int = 6, max_steps: int = 10) -> list:
+def section_grid(system, h) -> list:
+    """A 3 x 3 grid of touchdown states over the section at the energy of a drop.
+
+    Body positions at 1/4, 1/2 and 3/4 of the section's reach on the energy
+    surface (``0.5 M1 v1^2 + 0.5 K1 x1^2 + M1 g x1 < E``), and at each the body
+    velocities 0 and +-1/2 of the largest the energy allows; the foot at the
+    ground, coming down (its speed follows from the energy when Newton starts).
+
+    Parameters
+    ----------
+    system : TwoDOF
+        The system.
+    h : float
+        Dropping height in m (fixes the energy).
+
+    Returns
+    -------
+    list of ndarray
+        Nine states ``(x1, 0, v1, -1)``.
+    """
+    energy = drop_energy(system, h)
+    m1, k1, g = system.M1, system.K1, system.g
+    disc = math.sqrt((m1 * g) ** 2 + 2.0 * k1 * energy)
+    x_lo, x_hi = (-m1 * g - disc) / k1, (-m1 * g + disc) / k1
+    grid = []
+    for fx in (0.25, 0.5, 0.75):
+        x1 = x_lo + fx * (x_hi - x_lo)
+        room = energy - 0.5 * k1 * x1 * x1 - m1 * g * x1
+        for fv in (-0.5, 0.0, 0.5):
+            grid.append(np.array([x1, 0.0, fv * math.sqrt(2.0 * room / m1), -1.0]))
+    return grid
+
+
+def find_orbits(
+    system, h, periods=range(1, 7), seeds: int = 6, max_steps: int = 10, grid: bool = False
+) -> list:
     """Periodic orbits of minimal period in ``periods``, each found once.
 
-    Newton starts from the first ``seeds`` touchdowns of the drop from ``h``.
-    An orbit is kept when its period is minimal (no earlier return) and it is
-    not one already found (any of its touchdown states).
+    Newton starts from the first ``seeds`` touchdowns of the drop from ``h``
+    and, with ``grid``, from :func:`section_grid` too. An orbit is kept when its
+    period is minimal (no earlier return) and it is not one already found (any
+    of its touchdown states).
 
     Parameters
     ----------
@@ -56,16 +93,21 @@ def find_orbits(system, h, periods=range(1, 7), seeds: int = 6, max_steps: int =
     periods : iterable of int, optional
         Touchdowns per period to search.
     seeds : int, optional
-        Starting points.
+        Starting points from the drop.
     max_steps : int, optional
         Newton steps per start.
+    grid : bool, optional
+        Start from the 3 x 3 grid over the section as well (orbits the drop
+        never comes near).
 
     Returns
     -------
     list of PeriodicOrbit
         In order of period.
     """
-    starts = touchdown_sequence(system, h, seeds)
+    starts = list(touchdown_sequence(system, h, seeds))
+    if grid:
+        starts += section_grid(system, h)
     found, points = [], []
     for k in periods:
         for y0 in starts:

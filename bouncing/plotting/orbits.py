@@ -1,14 +1,16 @@
 """Figures of the periodic orbits: orbit diagrams over foot stiffness with the
-continued period-1 branch, and every branch found with its bifurcations."""
+continued period-1 branch, every branch found with its bifurcations, and the
+(K2, h) chart of the elliptic period-1 orbits over the Lyapunov map."""
 
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.colors import ListedColormap
 
 from .style import LABEL_COLORS, drawn
 
-__all__ = ["orbit_diagram_figure", "bifurcation_figure"]
+__all__ = ["orbit_diagram_figure", "bifurcation_figure", "stability_chart_figure"]
 
 
 @drawn
@@ -125,4 +127,58 @@ def bifurcation_figure(diagram, branches, title=None):
     fig.legend(*ax.get_legend_handles_labels(), loc="upper center", ncols=3, frameon=False,
                fontsize=9)  # fmt: skip
     fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.8))
+    return fig
+
+
+@drawn
+def stability_chart_figure(chart, lyapunov, marks=()):
+    """Where the drop circles an elliptic period-1 orbit over (K2, h), and where
+    one exists, drawn over the drops' Lyapunov labels with the branches' located
+    bifurcations and ends.
+
+    Parameters
+    ----------
+    chart : xarray.Dataset
+        An "elliptic" map over h and K2 (:mod:`bouncing.maps`).
+    lyapunov : xarray.Dataset
+        A "lyapunov" map over h and K2 (its labels are the background).
+    marks : sequence of (float, float, str), optional
+        (K2, h, kind) of located points (the kinds of :func:`bifurcation_figure`).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, ax = plt.subplots(figsize=(6.8, 5.6))
+    names = list(LABEL_COLORS)
+    stored = lyapunov.label.attrs["flag_meanings"].split()
+    codes = np.array([names.index(stored[c]) for c in range(len(stored))])[lyapunov.label.values]
+    ax.pcolormesh(lyapunov.K2.values, lyapunov.h.values, codes, shading="nearest",
+                  cmap=ListedColormap([LABEL_COLORS[n] for n in names]), vmin=-0.5,
+                  vmax=2.5, alpha=0.45, rasterized=True)  # fmt: skip
+    for n in names:
+        ax.plot([], [], "s", color=LABEL_COLORS[n], alpha=0.45, label=f"drop's exponent: {n}")
+    k2, h = chart.K2.values, chart.h.values
+    circled = (chart.circled.values == 1).astype(float)
+    exists = (chart.elliptic.values > 0).astype(float)
+    if circled.any():
+        ax.contourf(k2, h, circled, levels=[0.5, 1.5], colors="none", hatches=["////"])
+        ax.contour(k2, h, circled, levels=[0.5], colors="k", linewidths=1.4)
+    ax.plot([], [], "-", color="k", label="the drop circles an elliptic orbit (hatched)")
+    if (exists < 1).any():
+        ax.contourf(k2, h, exists, levels=[-0.5, 0.5], colors="0.3", alpha=0.5)
+        ax.plot([], [], "s", color="0.3", alpha=0.5, label="no elliptic period-1 orbit found")
+    shown = set()
+    for k, hh, kind in marks:
+        marker, color, text = _MARKS[kind]
+        ax.plot(k, hh, marker, color=color, mec="k" if marker in "vsD" else color, ms=7,
+                mew=1.4, ls="none", label=None if text in shown else text)  # fmt: skip
+        shown.add(text)
+    ax.set_xlim(float(k2.min()), float(k2.max()))
+    ax.set_ylim(min(float(h.min()), float(lyapunov.h.min())), float(h.max()))
+    ax.set_xlabel("foot stiffness $K_2$ [N/m]")
+    ax.set_ylabel("dropping height h [m]")
+    fig.legend(*ax.get_legend_handles_labels(), loc="upper center", ncols=2, frameon=False,
+               fontsize=9)  # fmt: skip
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.76))
     return fig

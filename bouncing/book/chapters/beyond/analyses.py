@@ -6,7 +6,6 @@ Lyapunov labels over the sweeps of Figures 3.2-3.4."""
 from __future__ import annotations
 
 import re
-from functools import cache
 
 import numpy as np
 
@@ -20,15 +19,14 @@ from ....lyapunov import (
     labels,
     lyapunov_exponents,
 )
-from ....maps import cached_map
 from ....models import THESIS_TWO_DOF, TwoDOF
 from ....solvers import simulate, touchdown_section
 from ....solvers.reference import solve_ivp_drop
-from ....sweep import MAP_HEIGHTS, MAP_K2
 from ... import thesis
 from ...comparisons import Comparison, register
 from ...dominant import best_setting
 from ...relationships import frequency_criteria
+from ...shared_maps import exponent_map
 from ...sweeps import thesis_sweep, thesis_sweep_settings
 from ...verdicts import RULE, case_verdicts
 
@@ -180,20 +178,6 @@ def sections(cases) -> dict:
         tr = simulate(TwoDOF(K2=float(K2)), h, SECTION_DURATION, method="exact", dt=0.01)
         out[(K2, h)] = touchdown_section(tr)
     return out
-
-
-@cache
-def exponent_map():
-    """Exact-flow largest exponent over MAP_HEIGHTS x MAP_K2, through :mod:`bouncing.maps`.
-
-    Returns
-    -------
-    xarray.Dataset
-        The "lyapunov" map over (h, K2) at LYAPUNOV_DURATION, from its Zarr store.
-    """
-    run = cached_map("beyond_exponent_map", "lyapunov", K2=MAP_K2, h=MAP_HEIGHTS,
-                     duration=LYAPUNOV_DURATION)  # fmt: skip
-    return run.dataset
 
 
 #: The thesis's criteria tested over the sweeps, the two measures of

@@ -18,7 +18,7 @@ def sweep_summaries(cases) -> dict:
     Parameters
     ----------
     cases : list of dict
-        :func:`sweep_cases`.
+        :func:`.analyses.sweep_cases`.
 
     Returns
     -------
@@ -41,7 +41,7 @@ def sweep_table(cases, summaries) -> Table:
     Parameters
     ----------
     cases : list of dict
-        :func:`sweep_cases`.
+        :func:`.analyses.sweep_cases`.
     summaries : dict
         :func:`sweep_summaries`.
 

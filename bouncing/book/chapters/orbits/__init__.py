@@ -2,14 +2,17 @@
 orbit diagrams over K2, every branch found and the 0-1 test.
 
 One import for the page; its parts are :mod:`.diagrams` (the drops and the
-page's branch), :mod:`.branches` (every branch) and :mod:`.tables`.
+page's branch), :mod:`.branches` (every branch), :mod:`.chart` (the (K2, h)
+chart) and :mod:`.tables`.
 """
 
 from .branches import *  # noqa: F403
 from .branches import __all__ as _branches
+from .chart import *  # noqa: F403
+from .chart import __all__ as _chart
 from .diagrams import *  # noqa: F403
 from .diagrams import __all__ as _diagrams
 from .tables import *  # noqa: F403
 from .tables import __all__ as _tables
 
-__all__ = [*_diagrams, *_branches, *_tables]
+__all__ = [*_diagrams, *_branches, *_chart, *_tables]

@@ -26,7 +26,7 @@ def every_branch() -> list[dict]:
     list of dict
         Per height: ``h``; ``branches`` (period 1 first); ``cover``, per K2 of
         DIAGRAM_K2, whether some period-1 branch has an elliptic orbit there;
-        ``cover_page``, the same on the one branch of :func:`diagrams`.
+        ``cover_page``, the same on the one branch of :func:`.diagrams.diagrams`.
     """
     lo, hi, out = float(DIAGRAM_K2[0]), float(DIAGRAM_K2[-1]), []
     for d in diagrams():

@@ -157,12 +157,12 @@ def page_branch_table(diagrams) -> Table:
 
 
 def branch_table(every) -> Table:
-    """Every branch of :func:`every_branch`: its range, its ends and its bifurcations.
+    """Every branch of :func:`.branches.every_branch`: its range, its ends and its bifurcations.
 
     Parameters
     ----------
     every : list of dict
-        :func:`every_branch`.
+        :func:`.branches.every_branch`.
 
     Returns
     -------

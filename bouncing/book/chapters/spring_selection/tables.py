@@ -62,7 +62,7 @@ def robustness_table(robust) -> Table:
     Parameters
     ----------
     robust : list of dict
-        :func:`robustness`.
+        :func:`.analyses.robustness`.
 
     Returns
     -------
