@@ -32,6 +32,8 @@ __all__ = [
     "sweep_cases",
     "step_error",
     "comparisons",
+    "table_4_1_view",
+    "section_table",
 ]
 
 #: Length of each damped run in s; C_cr does not change at 28 s. The lightest
