@@ -190,6 +190,16 @@ def branch_table(every) -> Table:
     )  # fmt: skip
 
 
+def _by_label(matrix, columns, caption, name) -> Table:
+    """A confusion matrix with one row per Lyapunov label."""
+    return Table(
+        ["Lyapunov label", *columns],
+        [[lab] + [int(x) for x in matrix[i]] for i, lab in enumerate(LABELS)],
+        caption=caption,
+        name=name,
+    )
+
+
 def zero_one_table(m) -> Table:
     """The 0-1 test against the Lyapunov labels.
 
@@ -202,13 +212,11 @@ def zero_one_table(m) -> Table:
     -------
     Table
     """
-    return Table(
-        ["Lyapunov label"] + [f"0-1 test says {p}" for p in PREDICTIONS],
-        [[lab] + [int(x) for x in m[i]] for i, lab in enumerate(LABELS)],
-        caption="The 0-1 test against the Lyapunov labels, 100-4000 N/m at the heights of "
-        "Figures 3.2-3.4",
-        name="tab-orbit-zero-one",
-    )
+    return _by_label(
+        m, [f"0-1 test says {p}" for p in PREDICTIONS],
+        "The 0-1 test against the Lyapunov labels, 100-4000 N/m at the heights of Figures "
+        "3.2-3.4", "tab-orbit-zero-one",
+    )  # fmt: skip
 
 
 def circling_table(mo) -> Table:
@@ -223,12 +231,10 @@ def circling_table(mo) -> Table:
     -------
     Table
     """
-    return Table(
-        ["Lyapunov label", "does not circle the branch's orbit", "circles it"],
-        [[lab] + [int(x) for x in mo[i]] for i, lab in enumerate(LABELS)],
-        caption="Circling the elliptic period-1 orbit against the Lyapunov labels, 100-4000 N/m "
-        "at the heights of Figures 3.2-3.4",
-        name="tab-orbit-circling",
+    return _by_label(
+        mo, ["does not circle the branch's orbit", "circles it"],
+        "Circling the elliptic period-1 orbit against the Lyapunov labels, 100-4000 N/m at the "
+        "heights of Figures 3.2-3.4", "tab-orbit-circling",
     )  # fmt: skip
 
 
@@ -244,10 +250,8 @@ def circling_every_table(me) -> Table:
     -------
     Table
     """
-    return Table(
-        ["Lyapunov label", "circles no elliptic orbit found", "circles one"],
-        [[lab] + [int(x) for x in me[i]] for i, lab in enumerate(LABELS)],
-        caption="Circling an elliptic orbit of any branch found (period 1 or 2) against the "
-        "Lyapunov labels, the same drops",
-        name="tab-orbit-circling-every",
-    )
+    return _by_label(
+        me, ["circles no elliptic orbit found", "circles one"],
+        "Circling an elliptic orbit of any branch found (period 1 or 2) against the Lyapunov "
+        "labels, the same drops", "tab-orbit-circling-every",
+    )  # fmt: skip
