@@ -318,7 +318,8 @@ def test_every_choice_is_an_inference_item():
     fitted settings each report their scores."""
     names = {i.name for i in comparisons.inference()}
     assert {"g", "contact_law", "exponent_chaotic_above", "exponent_regular_below",
-            "spring_selection_range_rule", "correction_FFT-02"} <= names  # fmt: skip
+            "spring_selection_range_rule", "correction_FFT-02", "repeated_spread",
+            "visible_hop"} <= names  # fmt: skip
 
 
 def test_records_that_rest_on_a_correction_say_so():

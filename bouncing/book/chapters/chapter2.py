@@ -5,12 +5,22 @@ from __future__ import annotations
 
 import re
 
+import numpy as np
+
 from ...events import mode_intervals
 from ...lyapunov import DURATION as LYAPUNOV_DURATION
 from ...models import OneDOF, TwoDOF
 from ...solvers import simulate
 from .. import thesis
-from ..comparisons import Comparison, ComparisonTable, Table, register
+from ..comparisons import (
+    Comparison,
+    ComparisonTable,
+    Inference,
+    Table,
+    register,
+    register_inference,
+)
+from ..held_out import chance_agreement, interval_fit
 from ..verdicts import RULE, case_verdicts
 
 __all__ = [
@@ -212,3 +222,40 @@ def spread_table(one_dof) -> Table:
         caption="One-DOF runs: largest relative spread of the ground and flight intervals",
         name="tab-ch2-spread",
     )  # fmt: skip
+
+
+@register_inference("chapter2")
+def spread_inference() -> list[Inference]:
+    """The spread below which a one-DOF run is repeated bouncing, against the thesis.
+
+    Returns
+    -------
+    list of Inference
+    """
+    spreads, repeated, keys = [], [], []
+    for case, traj in one_dof_runs():
+        spreads.append(one_dof_regularity(traj))
+        repeated.append(case["behaviour"] == "stable repeated bouncing")
+        fig = case["figure"].replace(".", "_").replace("(", "").replace(")", "")
+        keys.append(f"figure_{fig}.behaviour")
+    fit = interval_fit(np.array(spreads), np.array(repeated), REPEATED_SPREAD)
+    return [
+        Inference(
+            name="repeated_spread",
+            question="The largest relative spread of a one-DOF run's interval lengths that "
+            "is still repeated bouncing",
+            chosen=REPEATED_SPREAD,
+            in_sample=float(np.mean((np.array(spreads) < REPEATED_SPREAD) == repeated)),
+            held_out=fit.held_out,
+            chance=chance_agreement(np.array(spreads) < REPEATED_SPREAD, repeated),
+            n=fit.n,
+            consistent_range=fit.consistent_range,
+            detail=(
+                f"{fit.n} thesis verdicts, all repeated bouncing, so any cut-off above the "
+                f"largest spread ({max(spreads):.1e}) fits them and chance is already "
+                "perfect: the item carries no evidence; 1e-3 was set from RK4's energy error "
+                "(about 1e-5 of an interval over 14 s), not from the verdicts"
+            ),
+            fitted_on=(),
+        )
+    ]
