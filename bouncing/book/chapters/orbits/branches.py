@@ -11,7 +11,7 @@ from ....models import THESIS_TWO_DOF
 from ....orbits import branches
 from ....orbits.branches import elliptic_cover
 from ....orbits.search import circles_branch
-from .diagrams import DIAGRAM_K2, HEIGHTS, circling, diagrams
+from .diagrams import DIAGRAM_K2, HEIGHTS, circling, diagrams, page_cover
 
 __all__ = ["every_branch", "circling_every", "orbit_confusion_every", "named_circling"]
 
@@ -32,10 +32,9 @@ def every_branch() -> list[dict]:
     for d in diagrams():
         one = branches(THESIS_TWO_DOF, d["h"], (lo, hi), 1)
         two = branches(THESIS_TWO_DOF, d["h"], (lo, hi), 2, seeds=0, parents=one)
-        page = d["branch"]
         out.append({
             "h": d["h"], "branches": one + two, "cover": elliptic_cover(one, DIAGRAM_K2),
-            "cover_page": np.isin(DIAGRAM_K2, page.K2[np.asarray(page.stability) == "elliptic"]),
+            "cover_page": page_cover(d),
         })  # fmt: skip
     return out
 

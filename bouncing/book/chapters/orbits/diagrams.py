@@ -32,6 +32,7 @@ __all__ = [
     "zero_one_confusion",
     "orbit_confusion",
     "circling",
+    "page_cover",
     "damped_bounces",
     "checks",
 ]
@@ -150,6 +151,23 @@ def damped_bounces() -> list[dict]:
             "radius": float(np.max(np.abs(np.linalg.eigvals(jac)))), "speeds": speeds,
         })  # fmt: skip
     return rows
+
+
+def page_cover(d) -> np.ndarray:
+    """For one height of :func:`diagrams`: whether the page's branch has an elliptic
+    orbit at each K2 of DIAGRAM_K2.
+
+    Parameters
+    ----------
+    d : dict
+        One entry of :func:`diagrams`.
+
+    Returns
+    -------
+    ndarray of bool
+    """
+    b = d["branch"]
+    return np.isin(DIAGRAM_K2, b.K2[np.asarray(b.stability) == "elliptic"])
 
 
 def circling(d) -> np.ndarray:

@@ -7,7 +7,7 @@ import numpy as np
 from ....criteria import PREDICTIONS
 from ....lyapunov import LABELS
 from ...comparisons import Table
-from .diagrams import DIAGRAM_K2, case_orbits
+from .diagrams import case_orbits, page_cover
 
 __all__ = [
     "checks_table",
@@ -116,8 +116,7 @@ def page_branch_shares(diagrams) -> list[tuple]:
     """
     shares = []
     for d in diagrams:
-        b = d["branch"]
-        on = np.isin(DIAGRAM_K2, b.K2[np.array(b.stability) == "elliptic"])
+        on = page_cover(d)
         shares.append(
             (np.mean(d["labels"][on] == "regular"), np.mean(d["labels"][~on] == "regular"))
         )
