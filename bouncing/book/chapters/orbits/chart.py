@@ -12,8 +12,8 @@ from .diagrams import DIAGRAM_K2
 
 __all__ = ["CHART_K2", "CHART_H", "chart", "chart_marks", "chart_summary"]
 
-#: The chart's grid: the issue's K2 100-4000 N/m and h 0.1-1.5 m. Every point with
-#: h <= 1 m is also a point of the Beyond page's exponent map (MAP_K2 x MAP_HEIGHTS).
+#: The chart's grid over K2 100-4000 N/m and h 0.1-1.5 m; every point with h <= 1 m
+#: is also a drop of the Beyond page's exponent map (MAP_K2 x MAP_HEIGHTS).
 CHART_K2 = np.arange(100.0, 4000.1, 100.0)
 CHART_H = np.round(np.arange(0.1, 1.5001, 0.1), 3)
 

@@ -1,4 +1,5 @@
-"""The orbits page's tables, from the analyses of :mod:`.diagrams` and :mod:`.branches`."""
+"""The orbits page's tables, from the analyses of
+:mod:`bouncing.book.chapters.orbits.diagrams` and :mod:`bouncing.book.chapters.orbits.branches`."""
 
 from __future__ import annotations
 
