@@ -48,6 +48,7 @@ parts:
           - file: book/api/verdicts
           - file: book/api/plotting
           - file: book/api/chapters
+          - file: book/api/chapters_3
           - file: book/api/chapters_beyond
       - file: book/exec_stats
       - file: book/references
