@@ -54,6 +54,9 @@ book: venv $(MATHJAX)
 	@if [ "$$(cat _build/.fingerprint 2>/dev/null)" != "$(FINGERPRINT)" ]; then \
 	  echo "bouncing/ or requirements changed: clearing the execution cache"; \
 	  rm -rf _build/.jupyter_cache _build/.doctrees; fi
+	@# the notebooks run on every core first, into the execution cache, so
+	@# Sphinx (which would run them one by one) finds each one executed
+	$(BIN)/python book/_execute/parallel.py
 	$(BIN)/jupyter-book build . -W -n --keep-going
 	@echo "$(FINGERPRINT)" > _build/.fingerprint
 	@echo "site: _build/html/index.html"
@@ -74,8 +77,8 @@ test: venv lint
 	$(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadfile --nbval --nbval-current-env tests $(NOTEBOOKS)
 
 lint: venv
-	$(BIN)/ruff check bouncing tests benchmarks book/_ext book/_pdf $(NOTEBOOKS)
-	$(BIN)/ruff format --check bouncing tests benchmarks book/_ext book/_pdf $(NOTEBOOKS)
+	$(BIN)/ruff check bouncing tests benchmarks book/_ext book/_pdf book/_execute $(NOTEBOOKS)
+	$(BIN)/ruff format --check bouncing tests benchmarks book/_ext book/_pdf book/_execute $(NOTEBOOKS)
 
 # Re-execute the notebooks in place (after a change to bouncing/ that is meant
 # to change results), so the committed outputs that nbval compares are current.

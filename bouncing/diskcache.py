@@ -9,6 +9,10 @@ again. The fingerprint covers the package's sources and data and the versions
 of the libraries that do the arithmetic, so a change to any of them starts an
 empty directory: a fresh checkout computes everything once.
 
+Processes that run at the same time (the notebooks of a build executed in
+parallel) compute each result once too: the first to need it holds a lock on
+the result's file while it computes, and the others wait for it and read it.
+
 Only pure functions of their arguments are decorated; the arguments must
 pickle the same way each time (numbers, strings, tuples, frozen dataclasses,
 arrays).
@@ -16,6 +20,7 @@ arrays).
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
 import inspect
@@ -26,7 +31,12 @@ from functools import cache
 from importlib import metadata
 from pathlib import Path
 
-__all__ = ["cache_dir", "code_fingerprint", "persistent", "store"]
+try:
+    import fcntl
+except ImportError:  # not POSIX: no lock, so parallel processes may compute a result twice
+    fcntl = None
+
+__all__ = ["cache_dir", "code_fingerprint", "locked", "persistent", "store"]
 
 _PACKAGE = Path(__file__).resolve().parent
 # the libraries whose arithmetic the results' bits depend on
@@ -89,6 +99,35 @@ def store(path: Path, value) -> None:
     os.replace(tmp, path)
 
 
+@contextlib.contextmanager
+def locked(path: Path):
+    """Hold an exclusive lock on ``path.lock`` for the ``with`` block, across processes.
+
+    Parameters
+    ----------
+    path : Path
+        The result the lock guards (the lock file stands beside it).
+
+    Yields
+    ------
+    None
+    """
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path.with_name(path.name + ".lock"), "a") as fh:
+        if fcntl is not None:
+            fcntl.flock(fh.fileno(), fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            if fcntl is not None:
+                fcntl.flock(fh.fileno(), fcntl.LOCK_UN)
+
+
+def _load(path: Path):
+    with open(path, "rb") as fh:
+        return pickle.load(fh)
+
+
 def _key(func, arguments: dict) -> str:
     blob = pickle.dumps(sorted(arguments.items()), protocol=4)
     return f"{func.__module__}.{func.__qualname__}-{hashlib.sha256(blob).hexdigest()[:16]}"
@@ -120,14 +159,15 @@ def persistent(func):
         if key in memory:
             return memory[key]
         path = cache_dir() / f"{key}.pkl"
-        if path.exists():
-            with open(path, "rb") as fh:
-                memory[key] = pickle.load(fh)
-            return memory[key]
-        result = func(*args, **kwargs)
-        store(path, result)
-        memory[key] = result
-        return result
+        if not path.exists():
+            with locked(path):
+                # another process may have stored it while this one waited
+                if not path.exists():
+                    memory[key] = func(*args, **kwargs)
+                    store(path, memory[key])
+                    return memory[key]
+        memory[key] = _load(path)
+        return memory[key]
 
     wrapper.cache_clear = memory.clear
     functools.update_wrapper(wrapper, func)

@@ -1,6 +1,9 @@
 """Tests of bouncing.diskcache: results kept per process and on disk, keyed by code and input."""
 
+import os
 import pickle
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -83,3 +86,36 @@ def test_wrapper_keeps_the_functions_name_and_doc():
     """The decorated function documents itself as the original (autodoc, help)."""
     wrapped = diskcache.persistent(_square)
     assert wrapped.__name__ == "_square" and wrapped.__wrapped__ is _square
+
+
+SLOW_MODULE = """
+import os, time
+from bouncing.diskcache import persistent
+
+@persistent
+def slow(x):
+    with open(os.environ["CALLS_FILE"], "a") as fh:
+        fh.write(f"{os.getpid()}\\n")
+    time.sleep(1.5)
+    return 2 * x
+"""
+
+
+def test_processes_at_the_same_time_compute_once(tmp_path):
+    """Two processes asking at once: one computes, the other waits and reads its file."""
+    (tmp_path / "slow.py").write_text(SLOW_MODULE)
+    calls = tmp_path / "calls.txt"
+    env = {**os.environ, "BOUNCING_CACHE": str(tmp_path / "cache"), "CALLS_FILE": str(calls),
+           "PYTHONPATH": os.pathsep.join([str(tmp_path), *sys.path])}  # fmt: skip
+    runs = [
+        subprocess.Popen(
+            [sys.executable, "-c", "import slow; print(slow.slow(21))"],
+            env=env,
+            stdout=subprocess.PIPE,
+            text=True,
+        )  # fmt: skip
+        for _ in range(2)
+    ]
+    outputs = [run.communicate(timeout=60)[0].strip() for run in runs]
+    assert outputs == ["42", "42"]
+    assert len(calls.read_text().split()) == 1

@@ -26,7 +26,7 @@ import numpy as np
 import xarray as xr
 
 from .._validation import check_positive
-from ..diskcache import code_fingerprint
+from ..diskcache import code_fingerprint, locked
 from .grid import MapGrid, map_grid
 from .quantities import QUANTITIES, MapSettings, compute_points, map_settings
 from .store import FORMAT, MapStore, open_map
@@ -286,7 +286,11 @@ def cached_map(name: str, quantity: str, **kwargs) -> MapRun:
     MapRun
     """
     root = os.environ.get("BOUNCING_MAP_CACHE") or Path(tempfile.gettempdir()) / "bouncing-maps"
-    return compute_map(quantity, Path(root) / code_fingerprint() / f"{name}.zarr", **kwargs)
+    path = Path(root) / code_fingerprint() / f"{name}.zarr"
+    # two processes asking for one map (notebooks run in parallel): the second
+    # waits, then finds every chunk stored
+    with locked(path):
+        return compute_map(quantity, path, **kwargs)
 
 
 def _gather(client, spec, todo, threads, store, sizes, finished, progress, total) -> float:
