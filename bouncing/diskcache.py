@@ -108,9 +108,10 @@ def locked(path: Path):
     path : Path
         The result the lock guards (the lock file stands beside it).
 
-    Yields
-    ------
-    None
+    Returns
+    -------
+    contextlib.AbstractContextManager
+        Entered, it waits for the lock; left, it releases it.
     """
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path.with_name(path.name + ".lock"), "a") as fh:

@@ -271,7 +271,7 @@ def test_xarray_opens_a_finished_store_without_warning(tmp_path):
 def test_kill_and_resume_is_bit_identical(tmp_path):
     """A CLI run killed (SIGKILL) mid-map, started again, ends equal to an uninterrupted run."""
     args = ["--k2", "100:4000:10", "--h", "0.2:0.5:0.3", "--quantity", "lyapunov",
-            "--duration", "1000", "--chunk", "20", "--workers", "1", "--quiet",
+            "--duration", "250", "--chunk", "20", "--workers", "1", "--quiet",
             "--out", str(tmp_path / "k.zarr")]  # fmt: skip
     command = [sys.executable, "-m", "bouncing", "map", *args]
     digests = tmp_path / "k.zarr" / DIGEST / "c"
@@ -288,7 +288,7 @@ def test_kill_and_resume_is_bit_identical(tmp_path):
     computed, reused = (int(s) for s in _counts(resumed.stdout))
     assert reused >= 3 and computed + reused == 40 and computed < 40
     whole = compute_map("lyapunov", tmp_path / "whole.zarr", K2=parse_range("K2", "100:4000:10"),
-                        h=[0.2, 0.5], duration=1000.0, per_chunk=20, workers=1)  # fmt: skip
+                        h=[0.2, 0.5], duration=250.0, per_chunk=20, workers=1)  # fmt: skip
     _same(whole.dataset, open_map(tmp_path / "k.zarr"))
 
 

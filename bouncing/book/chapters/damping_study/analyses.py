@@ -30,6 +30,7 @@ __all__ = [
     "critical_example",
     "critical_checks",
     "sweep_cases",
+    "sweep_summary",
     "step_error",
     "comparisons",
     "table_4_1_view",
@@ -148,6 +149,29 @@ def sweep_cases() -> list[dict]:
     ]
 
 
+@cache
+def sweep_summary(K2: float, h: float, C2: float, law: str) -> dict:
+    """One drop of the damping sweep, run once per process for every use of it.
+
+    The records, the visible-hop inference and the page's sweep table read the
+    same drops.
+
+    Parameters
+    ----------
+    K2, h, C2 : float
+        Foot stiffness (N/m), dropping height (m) and foot damping (N s/m).
+    law : str
+        The contact law (:data:`bouncing.models.CONTACT_LAWS`).
+
+    Returns
+    -------
+    dict
+        :func:`bouncing.damping.bounce_summary` of the run of DURATION s,
+        counting visible bounces at VISIBLE_HOP.
+    """
+    return bounce_summary(TwoDOF(K2=K2, C2=C2, contact_law=law), h, DURATION, VISIBLE_HOP)
+
+
 def _reading(law, key) -> dict:
     """The book's reading is the linear law's (the inference item ``contact_law``); the
     no-tension law's reading of the same thesis number is shown beside it, counted nowhere."""
@@ -237,8 +261,7 @@ def _comparisons() -> list[Comparison]:
         if case["cycles"] is None:
             continue
         for law in CONTACT_LAWS:
-            system = TwoDOF(K2=case["K2"], C2=case["C2"], contact_law=law)
-            s = bounce_summary(system, case["h"], DURATION, VISIBLE_HOP)
+            s = sweep_summary(case["K2"], case["h"], case["C2"], law)
             items.append(
                 Comparison(
                     key=f"section_4_3.C2_{case['C2']:g}.bounces.{law}",

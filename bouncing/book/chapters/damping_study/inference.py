@@ -4,10 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ....damping import bounce_summary
-from ....models import TwoDOF
 from ...comparisons import Inference, register_inference
-from .analyses import DURATION, VISIBLE_HOP, sweep_cases
+from .analyses import VISIBLE_HOP, sweep_cases, sweep_summary
 
 __all__ = ["visible_hop_inference"]
 
@@ -23,8 +21,7 @@ def visible_hop_inference() -> list[Inference]:
     counted = [c for c in sweep_cases() if c["cycles"] is not None]
     low, high, hits, plain = 0.0, np.inf, [], []
     for case in counted:
-        s = bounce_summary(TwoDOF(K2=case["K2"], C2=case["C2"]), case["h"], DURATION,
-                           VISIBLE_HOP)  # fmt: skip
+        s = sweep_summary(case["K2"], case["h"], case["C2"], "linear")
         d = np.sort(np.asarray(s["clearances"], dtype=float))[::-1]  # highest first
         c = int(case["cycles"])
         # exactly c lift-offs clear X when d[c] < X <= d[c - 1]

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ....damping import bounce_summary
-from ....models import CONTACT_LAWS, TwoDOF
+from ....models import CONTACT_LAWS
 from ...comparisons import Table
-from .analyses import DURATION
+from .analyses import DURATION, sweep_summary
 
 __all__ = ["sweep_summaries", "sweep_table"]
 
@@ -23,13 +22,10 @@ def sweep_summaries(cases) -> dict:
     Returns
     -------
     dict
-        ``(C2, contact law)`` to :func:`bouncing.damping.bounce_summary` of the
-        run of DURATION s.
+        ``(C2, contact law)`` to :func:`.analyses.sweep_summary`.
     """
     return {
-        (case["C2"], law): bounce_summary(
-            TwoDOF(K2=case["K2"], C2=case["C2"], contact_law=law), case["h"], DURATION
-        )
+        (case["C2"], law): sweep_summary(case["K2"], case["h"], case["C2"], law)
         for case in cases
         for law in CONTACT_LAWS
     }
