@@ -27,7 +27,7 @@ NOTEBOOKS := $(wildcard book/*.ipynb)
 # re-reads (so executes) only the pages it sees change, so both are cleared.
 FINGERPRINT = $(shell cat $(sort $(wildcard bouncing/*.py bouncing/*/*.py bouncing/*/*/*.py bouncing/book/data/*)) requirements.txt | sha256sum | cut -c1-16)
 
-.PHONY: venv book pdf test lint notebooks lab clean distclean lock
+.PHONY: venv book pdf test lint notebooks lab clean distclean lock mutation
 
 venv: $(STAMP)
 
@@ -78,6 +78,17 @@ PYTEST_WORKERS ?= auto
 test: venv lint
 	$(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadfile --nbval --nbval-current-env tests $(NOTEBOOKS)
 
+# Mutation testing of the library's analyses (not part of CI: thousands of
+# mutants, each run against the tests that reach the mutated function). The
+# modules and their test files are in pyproject.toml's [tool.mutmut]; mutmut
+# works in mutants/ and remembers what it has done, so a second run resumes.
+# `$(BIN)/mutmut results` lists the survivors, `mutmut show NAME` one of them.
+MUTMUT := mutmut==3.8.1
+mutation: venv
+	$(BIN)/python -m pip install --quiet "$(MUTMUT)"
+	$(BIN)/mutmut run --max-children $(or $(MUTATION_CHILDREN),2)
+	$(BIN)/python tests/mutation_report.py
+
 lint: venv
 	$(BIN)/ruff check bouncing tests benchmarks book/_ext book/_pdf book/_execute $(NOTEBOOKS)
 	$(BIN)/ruff format --check bouncing tests benchmarks book/_ext book/_pdf book/_execute $(NOTEBOOKS)
@@ -105,7 +116,7 @@ lock:
 	  /tmp/bouncing-lock/bin/python -m pip freeze --exclude-editable; } > requirements.txt
 
 clean:
-	rm -rf _build .pytest_cache .ruff_cache _vendor
+	rm -rf _build .pytest_cache .ruff_cache _vendor mutants
 	find . -name __pycache__ -not -path "./$(VENV)/*" -prune -exec rm -rf {} +
 
 distclean: clean

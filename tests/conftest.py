@@ -1,7 +1,10 @@
+import os
+
 import matplotlib
 
 matplotlib.use("Agg")  # tests never open a window
 
+import pytest
 from hypothesis import HealthCheck, settings
 
 # Property tests are deterministic and bounded: a fixed seed (derandomize), no
@@ -17,3 +20,18 @@ settings.register_profile(
     print_blob=True,
 )
 settings.load_profile("bouncing")
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _results_cache_per_mutant(tmp_path_factory):
+    """Under `make mutation`, each mutant's run keeps its results to itself: the stored
+    results are keyed by the code's fingerprint, which every mutant of a file shares."""
+    if "MUTANT_UNDER_TEST" not in os.environ:
+        yield
+        return
+    patch = pytest.MonkeyPatch()
+    root = tmp_path_factory.mktemp("mutant-results")
+    patch.setenv("BOUNCING_CACHE", str(root))
+    patch.setenv("BOUNCING_MAP_CACHE", str(root / "maps"))
+    yield
+    patch.undo()

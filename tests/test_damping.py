@@ -7,7 +7,14 @@ import pytest
 from scipy.optimize import brentq
 
 from bouncing import OneDOF, Trajectory, TwoDOF, simulate
-from bouncing.damping import count_bounces, critical_damping, settling_time, with_damping
+from bouncing.damping import (
+    count_bounces,
+    critical_damping,
+    settling_time,
+    step_error,
+    with_damping,
+)
+from bouncing.models import CONTACT_LAWS
 
 
 def _damped_peak(M, K, C, h, g=9.81):
@@ -135,3 +142,17 @@ def test_critical_damping_insensitive_to_step_and_duration():
     fine = critical_damping(TwoDOF(K2=570.0), 0.2, bracket=(0.0, 100.0), n_check=2, dt=1e-4).value
     long = critical_damping(TwoDOF(K2=570.0), 0.2, bracket=(0.0, 100.0), n_check=2, duration=28.0)
     assert abs(fine - base) < 0.2 and abs(long.value - base) < 0.2
+
+
+def test_step_error_falls_with_the_step_and_is_first_order_with_the_mode_per_step():
+    """RK4's error with a damper falls as the step shrinks, under both laws and mode
+    selections; with the mode fixed per step (the touchdown's jump inside a step) it is
+    first order."""
+    r = step_error([2e-3, 1e-3, 5e-4], duration=1.0, reference=1e-5)
+    assert set(r) == {"dt", *((law, sel) for law in CONTACT_LAWS for sel in ("stage", "step"))}
+    assert np.array_equal(r["dt"], [2e-3, 1e-3, 5e-4])
+    for key, errors in r.items():
+        if key != "dt":
+            assert errors.shape == (3,) and np.all(errors > 0) and np.all(np.diff(errors) < 0), key
+    order = np.log2(r[("linear", "step")][:-1] / r[("linear", "step")][1:])
+    assert np.all((order > 0.8) & (order < 1.5)), order
