@@ -36,9 +36,10 @@ $(STAMP): requirements.txt pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found; run 'make PYTHON=/path/to/python3.11 ...'"; exit 1; }
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade "pip==26.3"
-	@# no .pyc for every installed file up front (80 of the install's 133 s here):
-	@# Python compiles a module the first time it is imported
-	$(BIN)/python -m pip install --quiet --no-compile -r requirements.txt
+	@# pip writes every module's .pyc now (about 70 s): with PYTHONDONTWRITEBYTECODE
+	@# set, as on this machine, no import could write it later, and each process
+	@# of a build would compile its modules again (measured: make book 1.5x slower)
+	$(BIN)/python -m pip install --quiet -r requirements.txt
 	$(BIN)/python -m pip install --quiet --no-deps -e .
 	touch $(STAMP)
 
