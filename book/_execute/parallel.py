@@ -12,8 +12,13 @@ executes none.
 Results do not depend on the order or the parallelism: a notebook's results
 come from :mod:`bouncing.diskcache` and the maps' cache, which compute each one
 once however many processes ask at the same time, and the cache is keyed by the
-notebook's code as myst-nb keys it. A notebook that fails is not stored; its
-traceback is printed and the script exits with status 1 once the others end.
+notebook's code as myst-nb keys it. Kernels start one at a time (a lock
+held from the kernel's launch until it answers): jupyter_client picks a
+kernel's ports free and the kernel binds them only later, so two starting at
+once can be given the same port, and a notebook then waits on a reply that
+never comes. A notebook that fails here is not stored: its traceback is
+printed and Sphinx executes it again as it always did, so this script only
+ever saves time.
 
 Usage: ``python book/_execute/parallel.py [--processes N]``.
 """
@@ -21,10 +26,13 @@ Usage: ``python book/_execute/parallel.py [--processes N]``.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import fcntl
 import multiprocessing
 import os
 import sys
 import time
+import traceback
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
@@ -33,6 +41,7 @@ import yaml
 from jupyter_cache import get_cache
 from jupyter_cache.base import CacheBundleIn
 from jupyter_cache.executors.utils import single_nb_execution
+from nbclient import NotebookClient
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -53,11 +62,39 @@ def _settings() -> dict:
             "allow_errors": execute["allow_errors"]}  # fmt: skip
 
 
+def _one_kernel_start_at_a_time(lock_path: str) -> None:
+    """In a worker: hold ``lock_path`` from a kernel's launch until its client is ready."""
+    start = NotebookClient.async_start_new_kernel
+    ready = NotebookClient.async_start_new_kernel_client
+    held = contextlib.ExitStack()
+
+    async def start_new_kernel(self, **kwargs):
+        fh = held.enter_context(open(lock_path, "a"))
+        fcntl.flock(fh.fileno(), fcntl.LOCK_EX)  # released with the file, in held.close()
+        try:
+            await start(self, **kwargs)
+        except BaseException:
+            held.close()
+            raise
+
+    async def start_new_kernel_client(self):
+        try:
+            return await ready(self)
+        finally:
+            held.close()
+
+    NotebookClient.async_start_new_kernel = start_new_kernel
+    NotebookClient.async_start_new_kernel_client = start_new_kernel_client
+
+
 def _execute(path: str, timeout: int, allow_errors: bool):
     """Run one notebook as myst-nb would; the executed notebook, seconds, error text."""
     nb = nbformat.read(path, as_version=4)
-    result = single_nb_execution(nb, cwd=str(Path(path).parent), timeout=timeout,
-                                 allow_errors=allow_errors, meta_override=True)  # fmt: skip
+    try:
+        result = single_nb_execution(nb, cwd=str(Path(path).parent), timeout=timeout,
+                                     allow_errors=allow_errors, meta_override=True)  # fmt: skip
+    except Exception:  # a kernel that dies or never starts: Sphinx tries again
+        return None, 0.0, traceback.format_exc()
     return result.nb, result.time, result.exc_string
 
 
@@ -73,7 +110,7 @@ def to_execute(notebooks, cache) -> list[Path]:
 
 
 def main(argv=None) -> int:
-    """Execute the uncached notebooks in parallel; 1 if any failed."""
+    """Execute the uncached notebooks in parallel; 0 (a failure is Sphinx's to report)."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--processes", type=int, default=os.cpu_count() or 1)
     args = parser.parse_args(argv)
@@ -87,7 +124,10 @@ def main(argv=None) -> int:
     print(f"notebooks: executing {len(todo)} on {processes} processes", flush=True)
     failed, start = [], time.perf_counter()
     context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(processes, mp_context=context) as pool:
+    settings["cache"].parent.mkdir(parents=True, exist_ok=True)
+    lock = str(settings["cache"].parent / ".kernel-start.lock")
+    with ProcessPoolExecutor(processes, mp_context=context, initializer=_one_kernel_start_at_a_time,
+                             initargs=(lock,)) as pool:  # fmt: skip
         futures = {
             pool.submit(_execute, str(p), settings["timeout"], settings["allow_errors"]): p
             for p in todo
@@ -104,10 +144,11 @@ def main(argv=None) -> int:
                 print(f"  [{done}/{len(todo)}] {name}: {seconds:.0f} s", flush=True)
             else:
                 failed.append(name)
-                print(f"  [{done}/{len(todo)}] {name} FAILED\n{error}",
-                      flush=True)  # fmt: skip
-    print(f"notebooks: {time.perf_counter() - start:.0f} s", flush=True)
-    return 1 if failed else 0
+                print(f"  [{done}/{len(todo)}] {name} failed here; Sphinx executes it "
+                      f"again\n{error}", flush=True)  # fmt: skip
+    left = f", {len(failed)} left to Sphinx" if failed else ""
+    print(f"notebooks: {time.perf_counter() - start:.0f} s{left}", flush=True)
+    return 0
 
 
 if __name__ == "__main__":
