@@ -161,7 +161,7 @@ def sweep_summary(K2: float, h: float, C2: float, law: str) -> dict:
     K2, h, C2 : float
         Foot stiffness (N/m), dropping height (m) and foot damping (N s/m).
     law : str
-        The contact law (:data:`bouncing.models.CONTACT_LAWS`).
+        The contact law, "linear" or "no-tension".
 
     Returns
     -------
