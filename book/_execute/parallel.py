@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import fcntl
 import multiprocessing
 import os
 import sys
@@ -43,6 +42,8 @@ from jupyter_cache.base import CacheBundleIn
 from jupyter_cache.executors.utils import single_nb_execution
 from nbclient import NotebookClient
 
+from bouncing.diskcache import locked
+
 ROOT = Path(__file__).resolve().parents[2]
 
 # Seconds each notebook took on the 2-core machine (fresh clone, December
@@ -51,7 +52,7 @@ ROOT = Path(__file__).resolve().parents[2]
 SECONDS = {
     "orbits": 420, "beyond": 395, "chapter2": 50, "spring_selection": 48, "chapter3": 46,
     "appendix_a": 30, "damping_study": 27, "summary": 20, "thesis_index": 15,
-    "appendix_b": 13, "explorer": 13, "index": 10, "intro": 6,
+    "appendix_b": 13, "explorer": 13, "intro": 6,
 }  # fmt: skip
 
 
@@ -69,8 +70,7 @@ def _one_kernel_start_at_a_time(lock_path: str) -> None:
     held = contextlib.ExitStack()
 
     async def start_new_kernel(self, **kwargs):
-        fh = held.enter_context(open(lock_path, "a"))
-        fcntl.flock(fh.fileno(), fcntl.LOCK_EX)  # released with the file, in held.close()
+        held.enter_context(locked(Path(lock_path)))  # released in held.close()
         try:
             await start(self, **kwargs)
         except BaseException:
@@ -125,7 +125,7 @@ def main(argv=None) -> int:
     failed, start = [], time.perf_counter()
     context = multiprocessing.get_context("spawn")
     settings["cache"].parent.mkdir(parents=True, exist_ok=True)
-    lock = str(settings["cache"].parent / ".kernel-start.lock")
+    lock = str(settings["cache"].parent / ".kernel-start")  # locked() adds ".lock"
     with ProcessPoolExecutor(processes, mp_context=context, initializer=_one_kernel_start_at_a_time,
                              initargs=(lock,)) as pool:  # fmt: skip
         futures = {
