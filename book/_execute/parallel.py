@@ -12,13 +12,26 @@ executes none.
 Results do not depend on the order or the parallelism: a notebook's results
 come from :mod:`bouncing.diskcache` and the maps' cache, which compute each one
 once however many processes ask at the same time, and the cache is keyed by the
-notebook's code as myst-nb keys it. Kernels start one at a time (a lock
-held from the kernel's launch until it answers): jupyter_client picks a
-kernel's ports free and the kernel binds them only later, so two starting at
-once can be given the same port, and a notebook then waits on a reply that
-never comes. A notebook that fails here is not stored: its traceback is
-printed and Sphinx executes it again as it always did, so this script only
-ever saves time.
+notebook's code as myst-nb keys it.
+
+Two guards for running kernels side by side:
+
+- A kernel's reply is polled for in slices of :data:`POLL_SLICE` seconds,
+  not in one wait as long as the cell's timeout. With the machine's cores
+  busy, ``zmq.asyncio``'s poll can miss the wake-up of a reply that has
+  arrived, and then returns only when its timeout ends. Measured beside a
+  busy core: the explorer's widget cell (a burst of comm messages) waited
+  out the whole cell timeout in 13 of 25 runs, and its reply was then found
+  waiting (nbclient issue 312 reports hangs with ipywidgets too); with the
+  slices, in none of 10 (8-15 s each).
+- Kernels start one at a time (a lock held from a kernel's launch until it
+  answers), a precaution: jupyter_client picks a kernel's ports free and
+  the kernel binds them only later, so two starting at once could be given
+  the same one.
+
+A notebook that fails here is not stored: its traceback is printed and
+Sphinx executes it again as it always did, so this script only ever saves
+time.
 
 Usage: ``python book/_execute/parallel.py [--processes N]``.
 """
@@ -34,12 +47,14 @@ import time
 import traceback
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
+from queue import Empty
 
 import nbformat
 import yaml
 from jupyter_cache import get_cache
 from jupyter_cache.base import CacheBundleIn
 from jupyter_cache.executors.utils import single_nb_execution
+from jupyter_client.channels import AsyncZMQSocketChannel
 from nbclient import NotebookClient
 
 from bouncing.diskcache import locked
@@ -63,8 +78,29 @@ def _settings() -> dict:
             "allow_errors": execute["allow_errors"]}  # fmt: skip
 
 
+#: Longest single wait, in s, for a message from a kernel (see the module's docstring).
+POLL_SLICE = 1.0
+
+
+async def _get_msg_in_slices(self, timeout: float | None = None) -> dict:
+    """``AsyncZMQSocketChannel.get_msg``, polling at most POLL_SLICE s at a time."""
+    deadline = None if timeout is None else time.monotonic() + timeout
+    while True:
+        wait = POLL_SLICE if deadline is None else min(POLL_SLICE, deadline - time.monotonic())
+        if await self.socket.poll(int(max(wait, 0.0) * 1000)):
+            return await self._recv()
+        if deadline is not None and time.monotonic() >= deadline:
+            raise Empty
+
+
+def _worker_setup(lock_path: str) -> None:
+    """In a worker: poll kernels in slices, and start kernels one at a time."""
+    AsyncZMQSocketChannel.get_msg = _get_msg_in_slices
+    _one_kernel_start_at_a_time(lock_path)
+
+
 def _one_kernel_start_at_a_time(lock_path: str) -> None:
-    """In a worker: hold ``lock_path`` from a kernel's launch until its client is ready."""
+    """Hold ``lock_path`` from a kernel's launch until its client is ready."""
     start = NotebookClient.async_start_new_kernel
     ready = NotebookClient.async_start_new_kernel_client
     held = contextlib.ExitStack()
@@ -126,7 +162,7 @@ def main(argv=None) -> int:
     context = multiprocessing.get_context("spawn")
     settings["cache"].parent.mkdir(parents=True, exist_ok=True)
     lock = str(settings["cache"].parent / ".kernel-start")  # locked() adds ".lock"
-    with ProcessPoolExecutor(processes, mp_context=context, initializer=_one_kernel_start_at_a_time,
+    with ProcessPoolExecutor(processes, mp_context=context, initializer=_worker_setup,
                              initargs=(lock,)) as pool:  # fmt: skip
         futures = {
             pool.submit(_execute, str(p), settings["timeout"], settings["allow_errors"]): p
