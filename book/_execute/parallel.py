@@ -123,15 +123,34 @@ def _one_kernel_start_at_a_time(lock_path: str) -> None:
     NotebookClient.async_start_new_kernel_client = start_new_kernel_client
 
 
+#: A cell that takes longer than this (s) is named in the progress line.
+SLOW_CELL = 20.0
+
+
 def _execute(path: str, timeout: int, allow_errors: bool):
-    """Run one notebook as myst-nb would; the executed notebook, seconds, error text."""
+    """Run one notebook as myst-nb would.
+
+    Returns the executed notebook, its seconds, the error text (None if
+    none) and the slow cells as (cell index, seconds), slowest first.
+    """
     nb = nbformat.read(path, as_version=4)
+    started, cells = {}, []
+
+    def on_start(cell, cell_index):
+        started[cell_index] = time.perf_counter()
+
+    def on_executed(cell, cell_index, execute_reply):
+        cells.append((cell_index, time.perf_counter() - started.pop(cell_index)))
+
     try:
-        result = single_nb_execution(nb, cwd=str(Path(path).parent), timeout=timeout,
-                                     allow_errors=allow_errors, meta_override=True)  # fmt: skip
+        result = single_nb_execution(
+            nb, cwd=str(Path(path).parent), timeout=timeout, allow_errors=allow_errors,
+            meta_override=True, on_cell_start=on_start, on_cell_executed=on_executed,
+        )  # fmt: skip
     except Exception:  # a kernel that dies or never starts: Sphinx tries again
-        return None, 0.0, traceback.format_exc()
-    return result.nb, result.time, result.exc_string
+        return None, 0.0, traceback.format_exc(), []
+    slow = sorted((c for c in cells if c[1] >= SLOW_CELL), key=lambda c: -c[1])
+    return result.nb, result.time, result.exc_string, slow
 
 
 def to_execute(notebooks, cache) -> list[Path]:
@@ -170,14 +189,16 @@ def main(argv=None) -> int:
         }
         for done, future in enumerate(as_completed(futures), 1):
             path = futures[future]
-            nb, seconds, error = future.result()
+            nb, seconds, error, slow = future.result()
             name = path.relative_to(ROOT)
             if error is None:
                 cache.cache_notebook_bundle(
                     CacheBundleIn(nb, str(path), data={"execution_seconds": seconds}),
                     check_validity=False, overwrite=True,
                 )  # fmt: skip
-                print(f"  [{done}/{len(todo)}] {name}: {seconds:.0f} s", flush=True)
+                cells = ", ".join(f"cell {i} {t:.0f} s" for i, t in slow)
+                print(f"  [{done}/{len(todo)}] {name}: {seconds:.0f} s"
+                      + (f" ({cells})" if cells else ""), flush=True)  # fmt: skip
             else:
                 failed.append(name)
                 print(f"  [{done}/{len(todo)}] {name} failed here; Sphinx executes it "
