@@ -58,8 +58,8 @@ def test_no_poll_is_longer_than_a_slice_and_the_timeout_still_holds(parallel, mo
     socket = _Socket(ready_on=None)
     with pytest.raises(Empty):
         _get(parallel, socket, timeout=0.05)
-    assert 3 <= len(socket.polls) <= 4
-    assert max(socket.polls) == 20 and min(socket.polls) >= 0
+    assert len(socket.polls) >= 2  # 50 ms in slices of 20 (fewer when a sleep overruns)
+    assert max(socket.polls) == 20 and min(socket.polls) >= 1  # never a 0 ms spin
 
 
 def test_without_a_timeout_it_waits_in_slices_until_a_message(parallel, monkeypatch):

@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import math
 import multiprocessing
 import os
 import sys
@@ -87,7 +88,7 @@ async def _get_msg_in_slices(self, timeout: float | None = None) -> dict:
     deadline = None if timeout is None else time.monotonic() + timeout
     while True:
         wait = POLL_SLICE if deadline is None else min(POLL_SLICE, deadline - time.monotonic())
-        if await self.socket.poll(int(max(wait, 0.0) * 1000)):
+        if await self.socket.poll(math.ceil(max(wait, 0.0) * 1000)):  # no 0 ms spin
             return await self._recv()
         if deadline is not None and time.monotonic() >= deadline:
             raise Empty
