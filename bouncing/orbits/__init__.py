@@ -2,7 +2,8 @@
 Jacobian (:func:`~bouncing.orbits.touchdown.touchdown_map`), Newton's
 method on its iterates (:func:`~bouncing.orbits.periodic.periodic_orbit`) and
 every branch of them over the foot stiffness, with its ends and bifurcations
-(:func:`~bouncing.orbits.branches.branches`)."""
+(:func:`~bouncing.orbits.branches.branches`), and the flip and fold curves
+over foot stiffness and height (:func:`~bouncing.orbits.curves.bifurcation_curve`)."""
 
 from .branches import (
     Bifurcation,
@@ -12,6 +13,7 @@ from .branches import (
     continue_orbit,
     elliptic_cover,
 )
+from .curves import BifurcationCurve, bifurcation_curve, crossings
 from .periodic import PeriodicOrbit, drop_energy, periodic_orbit, stability_of
 from .touchdown import TouchdownStep, difference_jacobian, section_coordinates, touchdown_map
 
@@ -30,4 +32,7 @@ __all__ = [
     "OrbitBranch",
     "BranchEnd",
     "Bifurcation",
+    "bifurcation_curve",
+    "crossings",
+    "BifurcationCurve",
 ]
