@@ -99,9 +99,16 @@ def test_stability_chart_draws_the_regions_over_the_labels():
                        coords={"h": h, "K2": k2})  # fmt: skip
     label = xr.DataArray(np.zeros(shape, dtype="i1"), dims=("h", "K2"), coords={"h": h, "K2": k2},
                          attrs={"flag_meanings": "chaotic regular undecided"})  # fmt: skip
+    from bouncing.orbits import BifurcationCurve
+
+    curve = BifurcationCurve("flip", 1, np.array([300.0, 400.0]), np.array([0.1, 0.3]),
+                             np.zeros((2, 2)), ("lost", "lost"))  # fmt: skip
     fig = plotting.stability_chart_figure(chart, xr.Dataset({"label": label}),
-                                          [(500.0, 0.2, "flip")])  # fmt: skip
+                                          [(500.0, 0.2, "flip")], [curve])  # fmt: skip
     texts = [t.get_text() for t in fig.legends[0].get_texts()]
     assert "the drop circles an elliptic orbit (hatched)" in texts
     assert "no elliptic period-1 orbit found" in texts and "flip (trace -2)" in texts
+    assert "flip curve (period 1)" in texts
+    drawn = [ln for ln in fig.axes[0].lines if ln.get_label() == "flip curve (period 1)"]
+    assert drawn and list(drawn[0].get_xdata()) == [300.0, 400.0]
     assert fig.get_figwidth() <= 6.8

@@ -131,10 +131,10 @@ def bifurcation_figure(diagram, branches, title=None):
 
 
 @drawn
-def stability_chart_figure(chart, lyapunov, marks=()):
+def stability_chart_figure(chart, lyapunov, marks=(), curves=()):
     """Where the drop circles an elliptic period-1 orbit over (K2, h), and where
     one exists, drawn over the drops' Lyapunov labels with the branches' located
-    bifurcations and ends.
+    bifurcations and ends and the flip and fold curves through them.
 
     Parameters
     ----------
@@ -144,6 +144,8 @@ def stability_chart_figure(chart, lyapunov, marks=()):
         A "lyapunov" map over h and K2 (its labels are the background).
     marks : sequence of (float, float, str), optional
         (K2, h, kind) of located points (the kinds of :func:`bifurcation_figure`).
+    curves : sequence of BifurcationCurve, optional
+        Flip and fold curves (:func:`bouncing.orbits.curves.bifurcation_curve`).
 
     Returns
     -------
@@ -169,6 +171,12 @@ def stability_chart_figure(chart, lyapunov, marks=()):
         ax.contourf(k2, h, exists, levels=[-0.5, 0.5], colors="0.3", alpha=0.5)
         ax.plot([], [], "s", color="0.3", alpha=0.5, label="no elliptic period-1 orbit found")
     shown = set()
+    for c in curves:
+        color = _MARKS[c.kind][1]
+        text = f"{c.kind} curve (period {c.period})"
+        ax.plot(c.K2, c.h, "-" if c.kind == "flip" else "--", color=color, lw=1.6,
+                label=None if text in shown else text)  # fmt: skip
+        shown.add(text)
     for k, hh, kind in marks:
         marker, color, text = _MARKS[kind]
         ax.plot(k, hh, marker, color=color, mec="k" if marker in "vsD" else color, ms=7,
