@@ -36,3 +36,11 @@ def test_index_rows_name_the_case():
     row = next(r for r in table.rows if r[0] == "Table 3.12")
     assert "= 445 N/m, h = 0.5 m, one-DOF" in row[1] and "total data" in row[1]
     assert "K2 = 445 N/m, h = 0.5 m" in row[2] and "<table-3-12>" in row[2]
+
+
+def test_the_page_column_gives_the_sidebar_title_with_its_thesis_numbers():
+    """Each row names its page as the sidebar does, thesis section numbers first."""
+    found = thesis_index.rebuilt(BOOK)
+    assert found["tables"]["3.12"][0] == "3.3-3.6. Spectra of the separated modes"
+    assert found["figures"]["2.2"][0] == "2. Phase planes"
+    assert found["tables"]["4.1"][0] == "4.3. Foot damping"

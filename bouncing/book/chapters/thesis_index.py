@@ -77,10 +77,11 @@ def rebuilt(book_dir) -> dict:
         ``{"figures": {number: (page, label)}, "tables": {number: (page, label)}}``.
     """
     figures, tables = {}, {}
+    short = _toc_titles(Path(book_dir))
     for path in sorted(Path(book_dir).glob("*.ipynb")):
         cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
         first = "".join(cells[0]["source"]).splitlines()[0] if cells else path.stem
-        page = first.lstrip("# ").strip() or path.stem
+        page = short.get(path.stem) or first.lstrip("# ").strip() or path.stem
         for cell in cells:
             fig = cell.get("metadata", {}).get("mystnb", {}).get("figure")
             if fig:
@@ -97,9 +98,18 @@ def rebuilt(book_dir) -> dict:
                         tables.setdefault(n, (page, label))
     for case in cases():  # Chapter 3's figures sit in tabs, glued from one loop
         for number in case["figures"].values():
-            page = "Spectra of the separated modes"
+            page = short.get("chapter3", "Spectra of the separated modes")
             figures.setdefault(number, (page, "fig-" + number.replace(".", "-")))
     return {"figures": figures, "tables": tables}
+
+
+def _toc_titles(book_dir: Path) -> dict:
+    """The sidebar's short page titles, with the thesis's section numbers, by notebook name."""
+    toc = book_dir.resolve().parent / "_toc.yml"
+    if not toc.exists():
+        return {}
+    pairs = re.findall(r"- file: book/(\w+)\s*\n\s*title: \"?([^\"\n]+)\"?", toc.read_text())
+    return dict(pairs)
 
 
 def _status(kind: str, number: str, records) -> str:
