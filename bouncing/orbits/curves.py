@@ -1,6 +1,6 @@
 """Bifurcation curves in two parameters: where a periodic orbit flips or folds over (K2, h).
 
-A period-``k`` orbit of the touchdown map (:mod:`.branches`) flips where the
+A period-``k`` orbit of the touchdown map (:mod:`bouncing.orbits.branches`) flips where the
 trace of its Jacobian is -2 and folds where it is +2 (the map keeps area, so
 its two multipliers then are both -1 or both +1). With the dropping height
 ``h`` free as well as the foot stiffness ``K2``, these conditions hold on
@@ -15,7 +15,7 @@ corrector still converges to ``G = 0`` within ``TOL``, so a curve's points are
 exact to that tolerance whatever the difference step. A curve ends where it
 leaves the box, where its orbit grazes (the foot touches the ground inside a
 flight or nearly lifts off inside a stance, within 1 mm: the map is no longer
-smooth there, :func:`._continuation.margins`), or where the corrector fails
+smooth there: the branches' margins to a graze), or where the corrector fails
 ("lost"). :func:`crossings` finds where a curve crosses a height, each point
 solved again at that height: the check against the one-parameter branches.
 """
@@ -50,7 +50,8 @@ DIFF = 1e-7
 #: step (scaled units) of a located point (1e-9 N/m in K2, 1e-12 m in h) and
 #: of a point of the walk (1e-6 N/m, 1e-9 m: enough to draw and to start from).
 STEPS, TOL, STEP_TOL, WALK_TOL = 10, 1e-10, 1e-12, 1e-9
-#: A margin (of GRAZE or GRAZE_TIME, :mod:`._continuation`) below which the orbit grazes.
+#: A margin (in units of the branches' GRAZE, 1 mm, or GRAZE_TIME, 1 ms) below
+#: which the orbit grazes.
 GRAZING = 1.0
 #: Most points on one curve (a guard against a curve that circles for ever).
 MAX_POINTS = 2000
