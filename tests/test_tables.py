@@ -95,3 +95,13 @@ def test_table_and_tabs_render_text_and_myst():
     assert str(t).splitlines()[1].startswith("a ") and "{dropdown} more" in t.markdown()
     tabs = TabSet([("one", "body 1"), ("two", "body 2")])
     assert tabs._repr_markdown_().count("{tab-item}") == 2 and str(tabs) == "[tab] one\n[tab] two"
+
+
+def test_a_cell_that_starts_like_a_list_is_escaped():
+    """'2. Phase planes' in a list-table cell stays text: MyST would read a list starting at 2."""
+    from bouncing.book.comparisons.format import md_cell
+
+    assert md_cell("2. Phase planes") == "2\\. Phase planes"
+    assert md_cell("- a dash") == "\\- a dash"
+    assert md_cell("3.3-3.6. Spectra") == "3.3-3.6. Spectra"  # no marker: unchanged
+    assert md_cell("0.7813") == "0.7813" and md_cell("a|b\nc") == "a\\|b c"

@@ -171,6 +171,9 @@ def md_cell(text: str) -> str:
     Returns
     -------
     str
-        The text with pipes escaped and newlines replaced by spaces.
+        The text with pipes escaped, newlines replaced by spaces and a leading
+        list marker escaped ("2. Phase planes" is a page's title, not a list
+        that starts at 2).
     """
-    return text.replace("|", "\\|").replace("\n", " ")
+    text = text.replace("|", "\\|").replace("\n", " ")
+    return re.sub(r"^(\d+)([.)])(?=\s)", r"\1\\\2", re.sub(r"^([-+*])(?=\s)", r"\\\1", text))
