@@ -5,12 +5,19 @@ and the fastest mode."""
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 
 from .models import TwoDOF, check_system, mode_matrix
 
-__all__ = ["natural_frequencies", "ground_mode_shapes", "static_equilibrium", "fastest_rate"]
+__all__ = [
+    "natural_frequencies",
+    "ground_mode_shapes",
+    "static_equilibrium",
+    "fastest_rate",
+    "mode_eigenvalues",
+]
 
 
 def ground_mode_shapes(M1: float, M2: float, K1: float, K2: float) -> tuple:
@@ -101,6 +108,35 @@ def fastest_rate(system) -> float:
         Largest ``|eigenvalue|`` (1/s) of the flight and ground mode matrices.
     """
     check_system(system)
-    return max(
-        float(np.max(np.abs(np.linalg.eigvals(mode_matrix(system, g))))) for g in (True, False)
-    )
+    return max(float(np.max(np.abs(mode_eigenvalues(system, g)))) for g in (True, False))
+
+
+@lru_cache(maxsize=4096)
+def mode_eigenvalues(system, ground: bool) -> np.ndarray:
+    """Eigenvalues of one mode's matrix (:func:`~bouncing.models.mode_matrix`).
+
+    Remembered per system (systems are frozen, so hashable) and per matrix: a
+    batch of drops asks for the same system's step limit or time scale at every
+    drop, and the flight matrix of every foot stiffness is the same.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The bouncing system.
+    ground : bool
+        True for ground mode, False for flight mode.
+
+    Returns
+    -------
+    ndarray
+        The eigenvalues (complex), read-only since they are shared.
+    """
+    a = mode_matrix(check_system(system), bool(ground))
+    return _eigenvalues(a.tobytes(), a.shape[0])
+
+
+@lru_cache(maxsize=4096)
+def _eigenvalues(matrix: bytes, n: int) -> np.ndarray:
+    lams = np.linalg.eigvals(np.frombuffer(matrix).reshape(n, n))
+    lams.flags.writeable = False
+    return lams

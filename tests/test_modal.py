@@ -7,7 +7,7 @@ import pytest
 
 from bouncing import OneDOF, TwoDOF, natural_frequencies
 from bouncing.book import thesis
-from bouncing.modal import fastest_rate, ground_mode_shapes, static_equilibrium
+from bouncing.modal import fastest_rate, ground_mode_shapes, mode_eigenvalues, static_equilibrium
 from bouncing.models import mode_matrix
 from bouncing.solvers import _exact_kernels
 
@@ -62,6 +62,19 @@ def test_fastest_rate_is_the_stiffer_ground_mode():
     """The fastest two-DOF mode is system a's second frequency (rad/s)."""
     s = TwoDOF(K2=1860.0)
     assert fastest_rate(s) == pytest.approx(2 * math.pi * natural_frequencies(s)["a2"], rel=1e-12)
+
+
+def test_remembered_eigenvalues_are_the_mode_matrix_eigenvalues_and_read_only():
+    """mode_eigenvalues equals eigvals of the mode matrix, per system and mode, and cannot be altered."""
+    for system in (TwoDOF(K2=1860.0), TwoDOF(K2=1860.0, C2=3.0), OneDOF(M=11.0, K=1000.0)):
+        for ground in (True, False):
+            lams = mode_eigenvalues(system, ground)
+            assert np.array_equal(lams, np.linalg.eigvals(mode_matrix(system, ground)))
+            with pytest.raises(ValueError, match="read-only"):
+                lams[0] = 0.0
+    assert not np.array_equal(
+        mode_eigenvalues(TwoDOF(K2=1860.0), True), mode_eigenvalues(TwoDOF(K2=1861.0), True)
+    )
 
 
 @pytest.mark.parametrize("k2", [445.0, 1860.0, 3775.0])

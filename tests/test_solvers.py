@@ -148,6 +148,20 @@ def test_max_stable_dt_matches_the_rk4_limit():
     assert max_stable_dt(s2) == pytest.approx(2 * math.sqrt(2) / w_fast, rel=1e-5)
 
 
+def test_max_stable_dt_is_the_last_stable_float():
+    """The bisection ends on adjacent floats: stable at the limit, unstable one float above."""
+    from bouncing.modal import mode_eigenvalues
+    from bouncing.solvers.rk4 import _rk4_amplification
+
+    for s in (OneDOF(M=10.0, K=1000.0), TwoDOF(K2=1860.0), TwoDOF(K2=3775.0, C2=2.0)):
+        limit = max_stable_dt(s)
+        lams = np.concatenate([mode_eigenvalues(s, True), mode_eigenvalues(s, False)])
+        lams = lams[np.abs(lams) > 1e-6 * np.abs(lams).max()]  # rigid-body flight: no limit
+        assert max(abs(_rk4_amplification(lam * limit)) for lam in lams) <= 1.0
+        above = np.nextafter(limit, np.inf)
+        assert max(abs(_rk4_amplification(lam * above)) for lam in lams) > 1.0
+
+
 def test_rejects_time_step_too_coarse_for_fastest_mode():
     """A dt beyond RK4's stability limit raises ValueError naming dt and the limit."""
     s = TwoDOF(K2=4500.0)

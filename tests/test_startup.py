@@ -57,9 +57,11 @@ def test_help_loads_no_solver_map_or_book():
 
 
 def test_sweep_command_loads_no_map_engine_or_book(tmp_path):
-    """The sweep command runs without xarray, dask or the book's pages."""
+    """The sweep command runs without xarray, dask, the book's pages or scipy.optimize."""
     out = tmp_path / "s.csv"
     mods = _loaded(f"from bouncing.cli import main\nmain(['sweep', '--h', '0.5', '--k2', "
                    f"'1000:1010:5', '--out', {str(out)!r}, '--quiet'])")  # fmt: skip
     assert out.read_text().startswith("K2_N_per_m")
     assert _hits(mods, ("xarray", "zarr", "dask", "bouncing.book", "matplotlib")) == []
+    # scipy.optimize (1 s to import) serves the exact solver's switch search only
+    assert _hits(mods, ("scipy.optimize",)) == []

@@ -22,6 +22,7 @@ the section along the arriving flow,
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
@@ -87,10 +88,14 @@ def section_coordinates(system) -> list[int]:
     return [i for i in range(2 * system.dof) if i != c]
 
 
+@lru_cache(maxsize=1024)
 def _field(system, ground):
+    # remembered per system (frozen, so hashable): an orbit search applies the
+    # map to one system hundreds of times; read-only, since the arrays are shared
     a = mode_matrix(system, ground)
     b = np.zeros(2 * system.dof)
     b[system.dof :] = -system.g
+    a.flags.writeable = b.flags.writeable = False
     return a, b
 
 

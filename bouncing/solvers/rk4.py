@@ -9,10 +9,12 @@ evaluates the contact condition in the right-hand side at every stage;
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 
-from ..models import OneDOF, TwoDOF, check_system, mode_matrix
+from ..modal import mode_eigenvalues
+from ..models import OneDOF, TwoDOF, check_system
 from ..trajectory import Trajectory
 from . import _rk4_kernels
 from .registry import THESIS_DT, TRAJECTORY, TWO_TRAJECTORY, Solver, check_times, register_solver
@@ -46,10 +48,15 @@ def max_stable_dt(system) -> float:
     float
         The step limit in s.
     """
-    check_system(system)
+    return _max_stable_dt(check_system(system))
+
+
+@lru_cache(maxsize=4096)
+def _max_stable_dt(system) -> float:
+    # remembered per system: every RK4 run checks its step against it
     limit = math.inf
     for ground in (True, False):
-        lams = np.linalg.eigvals(mode_matrix(system, ground))
+        lams = mode_eigenvalues(system, ground)
         # the rigid-body flight mode is a double zero eigenvalue (a Jordan
         # block), which eigvals returns as ~sqrt(machine eps) * scale
         scale = max(float(np.max(np.abs(lams))), 1e-300)
@@ -62,6 +69,8 @@ def max_stable_dt(system) -> float:
                 hi *= 2.0
             for _ in range(200):
                 mid = 0.5 * (lo + hi)
+                if not lo < mid < hi:
+                    break  # lo and hi are adjacent floats: no step changes them
                 if abs(_rk4_amplification(lam * mid)) <= 1.0:
                     lo = mid
                 else:

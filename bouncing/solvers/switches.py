@@ -19,7 +19,6 @@ same switches.)
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ..modal import fastest_rate
 from ._exact_kernels import MIN_GAP
@@ -180,6 +179,10 @@ def _bisect(flow, a, b, k, c, clip, wrong):
     if fa == 0.0 or fb == 0.0 or np.sign(fa) == np.sign(fb):
         root = b  # touching zero: the wrong-side end is the switch
     else:
+        # imported here: scipy.optimize takes about 1 s to import, and the RK4
+        # commands (sweep, lyapunov --method rk4) load this module without a switch search
+        from scipy.optimize import brentq  # noqa: PLC0415
+
         root = brentq(f, a, b, xtol=1e-16, rtol=4.0 * _EPS, maxiter=200)
     # step to the first float on the wrong side (at most a few ulps away)
     for _ in range(64):
