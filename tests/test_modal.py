@@ -65,7 +65,7 @@ def test_fastest_rate_is_the_stiffer_ground_mode():
 
 
 def test_remembered_eigenvalues_are_the_mode_matrix_eigenvalues_and_read_only():
-    """mode_eigenvalues equals eigvals of the mode matrix, per system and mode, and cannot be altered."""
+    """mode_eigenvalues is eigvals of the mode matrix, per system and mode, and read-only."""
     for system in (TwoDOF(K2=1860.0), TwoDOF(K2=1860.0, C2=3.0), OneDOF(M=11.0, K=1000.0)):
         for ground in (True, False):
             lams = mode_eigenvalues(system, ground)
