@@ -114,3 +114,16 @@ def test_bad_arguments_are_refused_by_name(kwargs, words):
     ):
         bifurcation_curve(args.pop("system"), args.pop("kind"), args.pop("K2"), args.pop("h"),
                           args.pop("state"), args.pop("period"), box=args["box"])  # fmt: skip
+
+
+def test_at_height_interpolates_each_crossing_once():
+    """A polyline up and down through h gives two crossings, a vertex at h one, above it none."""
+    curve = C.BifurcationCurve("flip", 1, np.array([100.0, 200.0, 300.0]),
+                               np.array([0.4, 0.6, 0.4]),
+                               np.array([[0.0, -1.0], [1.0, -2.0], [2.0, -3.0]]),
+                               ("lost", "lost"))  # fmt: skip
+    (k_up, w_up), (k_down, w_down) = curve.at_height(0.5)
+    assert k_up == pytest.approx(150.0) and k_down == pytest.approx(250.0)
+    assert np.allclose(w_up, [0.5, -1.5]) and np.allclose(w_down, [1.5, -2.5])
+    assert [k for k, _ in curve.at_height(0.6)] == [200.0]
+    assert curve.at_height(0.7) == []

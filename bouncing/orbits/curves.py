@@ -84,6 +84,29 @@ class BifurcationCurve(NamedTuple):
     states: np.ndarray
     ends: tuple
 
+    def at_height(self, h: float) -> list[tuple]:
+        """Where the curve's points, joined by straight lines, cross the height ``h``.
+
+        Parameters
+        ----------
+        h : float
+            Dropping height in m.
+
+        Returns
+        -------
+        list of tuple
+            ``(K2, (x1, v1))`` per crossing, interpolated linearly between the
+            two points either side, in order along the curve (a point at ``h``
+            exactly counts once).
+        """
+        side = self.h - h
+        out = []
+        for i in np.flatnonzero((side[:-1] * side[1:] <= 0.0) & (side[1:] != 0.0)):
+            a = (h - self.h[i]) / (self.h[i + 1] - self.h[i])
+            k2 = self.K2[i] + a * (self.K2[i + 1] - self.K2[i])
+            out.append((k2, self.states[i] + a * (self.states[i + 1] - self.states[i])))
+        return out
+
 
 def _g(template, k, target, z):
     """G at the scaled unknowns, and the orbit's touchdown state (a ValueError off the map)."""
@@ -300,11 +323,4 @@ def crossings(system, curve: BifurcationCurve, h: float) -> list[tuple]:
         ``(K2, (x1, v1))`` per crossing, in order along the curve.
     """
     check_positive("h", h)
-    out = []
-    side = curve.h - h
-    for i in np.flatnonzero((side[:-1] * side[1:] <= 0.0) & (side[1:] != 0.0)):
-        a = (h - curve.h[i]) / (curve.h[i + 1] - curve.h[i])
-        k2 = curve.K2[i] + a * (curve.K2[i + 1] - curve.K2[i])
-        w = curve.states[i] + a * (curve.states[i + 1] - curve.states[i])
-        out.append(refine(system, curve.kind, k2, h, w, curve.period))
-    return out
+    return [refine(system, curve.kind, k2, h, w, curve.period) for k2, w in curve.at_height(h)]

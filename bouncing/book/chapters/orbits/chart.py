@@ -111,18 +111,7 @@ def chart_summary(ch, lyapunov) -> dict:
 
 def _on_curve(curve, kind, k2, h) -> bool:
     """Whether the followed ``curve`` passes within SAME_CURVE of (k2, h)."""
-    if curve.kind != kind:
-        return False
-    side = curve.h - h
-    for i in np.flatnonzero(side[:-1] * side[1:] <= 0.0):
-        a = (
-            0.0
-            if curve.h[i + 1] == curve.h[i]
-            else (h - curve.h[i]) / (curve.h[i + 1] - curve.h[i])
-        )
-        if abs(curve.K2[i] + a * (curve.K2[i + 1] - curve.K2[i]) - k2) < SAME_CURVE:
-            return True
-    return False
+    return curve.kind == kind and any(abs(k - k2) < SAME_CURVE for k, _ in curve.at_height(h))
 
 
 @persistent
