@@ -6,12 +6,14 @@ and decode to a picture that is not blank; equations must be typeset by
 MathJax with no raw TeX left; no page may be taller than 20 screens with its
 collapsible parts closed; no output may overflow its column; every figure's
 caption leads with the thesis figure it rebuilds (or says it goes beyond the
-thesis); every internal link must resolve; search must find pages.
+thesis); every internal link must resolve; search must find pages. The book's
+verdicts on each case are compared across pages from the built pages' tables.
 """
 
 from __future__ import annotations
 
 import functools
+import html.parser
 import http.server
 import re
 import shutil
@@ -305,27 +307,56 @@ def _verdict_cell(header, row):
     return None
 
 
-def test_every_page_gives_a_case_the_same_verdict(server, browser):
+class _Tables(html.parser.HTMLParser):
+    """The tables of a page's article as (header cells, body rows), text as a reader reads it."""
+
+    def __init__(self):
+        super().__init__()
+        self.tables, self._cell, self._part, self._depth = [], None, None, 0
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "article":
+            self._depth += 1
+        elif self._depth and tag == "table":
+            self.tables.append(([], []))
+        elif self._depth and self.tables and tag in ("thead", "tbody"):
+            self._part = tag
+        elif self._depth and self.tables and tag == "tr" and self._part == "tbody":
+            self.tables[-1][1].append([])
+        elif self._depth and self.tables and tag in ("th", "td"):
+            self._cell = []
+
+    def handle_endtag(self, tag):
+        if tag == "article":
+            self._depth -= 1
+        elif tag in ("th", "td") and self._cell is not None:
+            text = " ".join("".join(self._cell).split()).replace("\u2019", "'")
+            header, rows = self.tables[-1]
+            if tag == "th" and self._part == "thead":
+                header.append(text)
+            elif tag == "td" and rows:
+                rows[-1].append(text)
+            self._cell = None
+        elif tag in ("thead", "tbody"):
+            self._part = None
+
+    def handle_data(self, data):
+        if self._cell is not None:
+            self._cell.append(data)
+
+
+def test_every_page_gives_a_case_the_same_verdict():
     """Every verdict of the book on a two-DOF case, on every page that shows one (the
     tables with a "book's verdict" column and the comparison rows of a behaviour), is the
-    same for that case."""
+    same for that case. Read from the built pages' tables, every dropdown and tab
+    included (they are hidden by the theme's CSS, not left out of the page)."""
     found = {}
     for page_path in PAGES:
         if page_path.startswith("book/api/"):
             continue
-        page, _ = _open(browser, server + page_path)
-        try:
-            page.evaluate(OPEN_ALL)
-            tables = page.evaluate(
-                "Array.from(document.querySelectorAll('article table')).map(t => ["
-                "Array.from(t.querySelectorAll('thead th')).map(h => h.innerText.trim()"
-                '.replace(/\u2019/g, "\'")),'
-                "Array.from(t.querySelectorAll('tbody tr')).map(r =>"
-                " Array.from(r.querySelectorAll('td')).map(d => d.innerText.trim()))])"
-            )
-        finally:
-            page.close()
-        for header, rows in tables:
+        parser = _Tables()
+        parser.feed((SITE / page_path).read_text("utf-8"))
+        for header, rows in parser.tables:
             for row in rows:
                 verdict_cell = _verdict_cell(header, row)
                 if verdict_cell is None:

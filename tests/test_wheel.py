@@ -61,11 +61,16 @@ def installed(tmp_path_factory):
     (wheel,) = dist.glob("bouncing-*.whl")
     _timed("create the environment", [sys.executable, "-m", "venv", "--without-pip", str(env)])
     python = env / "bin" / "python"
-    # This checkout's pip installs into the new environment (--python), which saves
-    # bootstrapping a pip there; --no-compile leaves the bytecode to the first import,
-    # which compiles only the modules it loads.
-    _timed("install the wheel [maps]", [*pip, "--python", str(python), "install", "--quiet",
-                                        "--no-compile", f"{wheel}[maps]",
+    # The checkout's installer puts it into the new environment (--python), which
+    # saves bootstrapping a pip there; the bytecode is left to the first import, which
+    # compiles only the modules it loads. uv (which `make venv` installs) takes the
+    # wheels from its cache in about 1 s where pip took 17 s; pip where uv is absent.
+    uv = Path(sys.executable).with_name("uv")
+    if uv.exists():
+        install = [str(uv), "pip", "install", "--quiet", "--python", str(python)]
+    else:
+        install = [*pip, "--python", str(python), "install", "--quiet", "--no-compile"]
+    _timed("install the wheel [maps]", [*install, f"{wheel}[maps]",
                                         "-c", str(ROOT / "requirements.txt")])  # fmt: skip
     environ = {k: v for k, v in os.environ.items()
                if k not in ("PYTHONPATH", "PYTHONHOME", "PYTHONDONTWRITEBYTECODE",

@@ -8,6 +8,7 @@ import numpy as np
 from scipy.stats import spearmanr
 
 from ....criteria import HIGH_PERCENTILE, LOW_PERCENTILE, rank_label
+from ....diskcache import persistent
 from ....maps import cached_map
 from ....sweep import DURATION
 from ... import thesis
@@ -145,6 +146,7 @@ def _evaluate(row, result, measure):
     return rank_label(values, values[i])
 
 
+@persistent
 def robustness() -> list[dict]:
     """Labels of the thesis's choices under other readings of the measure.
 
