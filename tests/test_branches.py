@@ -49,6 +49,35 @@ def test_a_period_two_branch_starts_at_the_flip(flip_branch):
     assert min(abs(e.K2 - flip.K2) for e in born) < 1e-6
 
 
+def test_a_guess_starts_its_branch_and_a_known_branch_is_not_found_again(flip_branch):
+    """A guess on the 800 N/m orbit alone (no other seeds) gives that branch, its flip at
+    the same K2 to 1e-6 N/m; with the branch given as known, the same guess gives none."""
+    i = int(np.argmin(np.abs(flip_branch.K2 - 800.0)))
+    guess = (float(flip_branch.K2[i]), flip_branch.states[i][[0, 2]])
+    (found,) = branches(THESIS_TWO_DOF, 0.5, (700.0, 900.0), 1, seeds=0, guesses=[guess])
+    (flip,) = [b.K2 for b in flip_branch.bifurcations if b.kind == "flip"]
+    assert [abs(b.K2 - flip) < 1e-6 for b in found.bifurcations if b.kind == "flip"] == [True]
+    again = branches(THESIS_TWO_DOF, 0.5, (700.0, 900.0), 1, seeds=0, guesses=[guess],
+                     known=[found])  # fmt: skip
+    assert again == ()
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"guesses": [(5000.0, (0.0, -3.0))]}, r"guesses K2 must lie in the interval \[700"),
+        ({"guesses": [1.0]}, r"guesses must be \(K2, \(x1, v1\)\) pairs"),
+        ({"guesses": [(800.0, (float("nan"), -3.0))]}, "guesses x1"),
+        ({"known": ["branch"]}, "known must hold period-1 OrbitBranch"),
+    ],
+)
+def test_bad_guesses_and_known_branches_name_the_argument(kwargs, match):
+    """Guesses outside the interval or malformed, and known branches that are not
+    branches of this period, raise ValueError naming the argument."""
+    with pytest.raises(ValueError, match=match):
+        branches(THESIS_TWO_DOF, 0.5, (700.0, 900.0), 1, seeds=0, **kwargs)
+
+
 def test_a_graze_end_does_not_depend_on_where_the_walk_started():
     """Walking down from 500 N/m at 0.5 m, or from the branch's own point nearest
     420 N/m, the branch ends where the foot grazes the ground in flight, at the same

@@ -31,7 +31,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validation import check_interval, check_positive
+from .._validation import check_interval, check_positive, check_real
 from ..models import TwoDOF, check_system
 from ._continuation import (
     BIFURCATION_TOL,
@@ -207,7 +207,7 @@ def _seeds(template, h, k, lo, hi, n_k2):
 
 
 def branches(system, h, K2=(100.0, 4000.0), period: int = 1, *, seeds: int = 9,
-             parents=None) -> tuple:  # fmt: skip
+             parents=None, guesses=(), known=()) -> tuple:  # fmt: skip
     """Every period-``k`` branch found over an interval of foot stiffness.
 
     Parameters
@@ -226,18 +226,30 @@ def branches(system, h, K2=(100.0, 4000.0), period: int = 1, *, seeds: int = 9,
     parents : sequence of OrbitBranch, optional
         For an even period, the period-``k/2`` branches whose flips seed it
         (computed when not given).
+    guesses : sequence of (float, array_like), optional
+        More starts: ``(K2, (x1, v1))`` pairs, each a stiffness in the interval
+        and a touchdown state near an orbit there (for example where a
+        bifurcation curve, :func:`bouncing.orbits.curves.crossings`, crosses ``h``).
+        They are tried after the flips and before the drops and the grid.
+    known : sequence of OrbitBranch, optional
+        Branches found before (of this period and height): an orbit on one of
+        them starts nothing, and they are not returned again.
 
     Returns
     -------
     tuple of OrbitBranch
-        Each branch once, in the order found.
+        Each branch once, in the order found (the ``known`` ones left out).
     """
     template, energy, (lo, hi) = _check(system, h, K2)
     integer = isinstance(period, (int, np.integer)) and not isinstance(period, bool)
     if not integer or not 1 <= period <= 6:
         raise ValueError(f"period must be an integer in 1..6, got {period!r}")
     k = int(period)
-    found: list[OrbitBranch] = []
+    known = tuple(known)
+    if any(not isinstance(b, OrbitBranch) or b.period != k or b.h != h for b in known):
+        raise ValueError(f"known must hold period-{k} OrbitBranch objects at h = {h!r} m")
+    starts = [_guess(template, lo, hi, g) for g in guesses]
+    found: list[OrbitBranch] = list(known)
 
     def consider(sys_, orbit):
         states = orbit_states(sys_, orbit)
@@ -250,13 +262,32 @@ def branches(system, h, K2=(100.0, 4000.0), period: int = 1, *, seeds: int = 9,
     if k % 2 == 0:
         for sys_, orbit in _flip_seeds(template, h, k, lo, hi, parents):
             consider(sys_, orbit)
+    for sys_, y in starts:
+        try:
+            orbit = periodic_orbit(sys_, h, k, y, max_steps=15)
+        except ValueError:
+            continue
+        consider(sys_, orbit)
     for sys_, y in _seeds(template, h, k, lo, hi, int(seeds)):
         try:
             orbit = periodic_orbit(sys_, h, k, y, max_steps=15)
         except ValueError:
             continue
         consider(sys_, orbit)
-    return tuple(found)
+    return tuple(found[len(known) :])
+
+
+def _guess(template, lo, hi, guess):
+    """A start of ``guesses``: the system at its stiffness and a touchdown state."""
+    try:
+        k2, (x1, v1) = guess
+    except (TypeError, ValueError):
+        raise ValueError(f"guesses must be (K2, (x1, v1)) pairs, got {guess!r}") from None
+    k2 = check_positive("guesses K2", k2)
+    if not lo <= k2 <= hi:
+        raise ValueError(f"guesses K2 must lie in the interval [{lo:g}, {hi:g}] N/m, got {k2!r}")
+    system = dataclasses.replace(template, K2=k2)
+    return system, [check_real("guesses x1", x1), 0.0, check_real("guesses v1", v1), -1.0]
 
 
 def _flip_seeds(template, h, k, lo, hi, parents):
