@@ -1,5 +1,7 @@
 """The orbits page's every branch: the period-1 and period-2 branches found at
-each height, and which elliptic orbit of any of them each drop circles."""
+each height (by the branch search, and from where the chart's bifurcation
+curves cross the height on an orbit the search missed), and which elliptic
+orbit of any of them each drop circles."""
 
 from __future__ import annotations
 
@@ -13,27 +15,60 @@ from ....orbits.branches import elliptic_cover
 from ....orbits.search import circles_branch
 from .diagrams import DIAGRAM_K2, HEIGHTS, circling, diagrams, page_cover
 
-__all__ = ["every_branch", "circling_every", "orbit_confusion_every", "named_circling"]
+__all__ = ["searched_branches", "every_branch", "circling_every", "orbit_confusion_every",
+           "named_circling"]  # fmt: skip
 
 
 @persistent
-def every_branch() -> list[dict]:
-    """Every period-1 branch found over the diagrams' interval at each thesis height,
-    and the period-2 branches born at their flips (:func:`bouncing.orbits.branches`).
+def searched_branches() -> list[dict]:
+    """The branch search at each thesis height over the diagrams' interval: every
+    period-1 branch it finds and the period-2 branches born at their flips
+    (:func:`bouncing.orbits.branches`).
 
     Returns
     -------
     list of dict
-        Per height: ``h``; ``branches`` (period 1 first); ``cover``, per K2 of
+        Per height: ``h``, ``one`` and ``two`` (tuples of OrbitBranch).
+    """
+    lo, hi, out = float(DIAGRAM_K2[0]), float(DIAGRAM_K2[-1]), []
+    for h in HEIGHTS:
+        one = branches(THESIS_TWO_DOF, h, (lo, hi), 1)
+        two = branches(THESIS_TWO_DOF, h, (lo, hi), 2, seeds=0, parents=one)
+        out.append({"h": h, "one": one, "two": two})
+    return out
+
+
+@persistent
+def every_branch() -> list[dict]:
+    """Every branch found at each thesis height: the search's
+    (:func:`searched_branches`), the period-1 branches started where a flip or fold
+    curve of the chart crosses the height on an orbit the search missed
+    (:func:`.chart.chart_curves`), and the period-2 branches born at their flips.
+
+    Returns
+    -------
+    list of dict
+        Per height: ``h``; ``branches`` (period 1 first); ``added``, how many
+        period-1 branches were started from the curves' crossings, and
+        ``from_curves``, those branches; ``cover``, per K2 of
         DIAGRAM_K2, whether some period-1 branch has an elliptic orbit there;
         ``cover_page``, the same on the one branch of :func:`.diagrams.diagrams`.
     """
+    # the curves start from the search's branches; their crossings start these
+    from .chart import LOCATED, chart_curves  # noqa: PLC0415
+
     lo, hi, out = float(DIAGRAM_K2[0]), float(DIAGRAM_K2[-1]), []
-    for d in diagrams():
-        one = branches(THESIS_TWO_DOF, d["h"], (lo, hi), 1)
-        two = branches(THESIS_TWO_DOF, d["h"], (lo, hi), 2, seeds=0, parents=one)
+    rows = chart_curves()["crossings"]
+    for s, d in zip(searched_branches(), diagrams(), strict=True):
+        guesses = [(r["K2"], r["state"]) for r in rows if r["h"] == s["h"] and r["gap"] > LOCATED]
+        more = branches(THESIS_TWO_DOF, s["h"], (lo, hi), 1, seeds=0, guesses=guesses,
+                        known=s["one"])  # fmt: skip
+        more_two = branches(THESIS_TWO_DOF, s["h"], (lo, hi), 2, seeds=0, parents=more,
+                            known=s["two"])  # fmt: skip
+        one = s["one"] + more
         out.append({
-            "h": d["h"], "branches": one + two, "cover": elliptic_cover(one, DIAGRAM_K2),
+            "h": s["h"], "branches": one + s["two"] + more_two, "added": len(more),
+            "from_curves": more, "cover": elliptic_cover(one, DIAGRAM_K2),
             "cover_page": page_cover(d),
         })  # fmt: skip
     return out

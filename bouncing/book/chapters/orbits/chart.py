@@ -15,11 +15,11 @@ from ....models import THESIS_TWO_DOF
 from ....orbits import continue_orbit, periodic_orbit
 from ....orbits.curves import bifurcation_curve, crossings
 from ....sweep import MAP_HEIGHTS
-from .branches import every_branch
+from .branches import every_branch, searched_branches
 from .diagrams import DIAGRAM_K2
 
 __all__ = ["CHART_K2", "CHART_H", "chart", "chart_marks", "chart_summary", "chart_curves",
-           "curve_summary", "SAME_CURVE", "LOCATED"]  # fmt: skip
+           "curve_summary", "SAME_CURVE", "LOCATED", "CHECK_WINDOW"]  # fmt: skip
 
 #: The chart's grid over K2 100-4000 N/m and h 0.1-1.5 m; every point with h <= 1 m
 #: is also a drop of the Beyond page's exponent map (MAP_K2 x MAP_HEIGHTS).
@@ -118,24 +118,26 @@ def _on_curve(curve, kind, k2, h) -> bool:
 def chart_curves() -> dict:
     """The flip and fold curves of the period-1 orbits over the chart's box
     (:func:`bouncing.orbits.curves.bifurcation_curve`), started from every
-    bifurcation of every period-1 branch at the thesis's heights, and checked
-    where they cross those heights.
+    bifurcation of every period-1 branch that the branch search finds at the
+    thesis's heights (:func:`.branches.searched_branches`), and checked where
+    they cross those heights.
 
     Returns
     -------
     dict
         ``curves`` (list of BifurcationCurve); ``unfollowed``, the seeds
         ``(K2, h, kind)`` where no curve could be started; ``crossings``, per
-        crossing of a curve with a thesis height: ``h``, ``kind``, ``K2``,
-        ``gap`` (N/m) to the nearest bifurcation of that kind that the branch
-        search located there, and, where that is over LOCATED, ``own_gap``: the
+        crossing of a curve with a thesis height: ``h``, ``kind``, ``K2``, the
+        orbit's touchdown ``state`` (x1, v1), ``gap`` (N/m) to the nearest
+        bifurcation of that kind that the branch search located there, and,
+        where that is over LOCATED, ``own_gap``: the
         gap to the bifurcation found by continuing the crossing's own orbit over
         ``K2 +- CHECK_WINDOW`` with ``own_branch``, that branch's K2 range.
     """
     box = ((float(CHART_K2[0]), float(CHART_K2[-1])), (float(CHART_H[0]), float(CHART_H[-1])))
     curves, unfollowed = [], []
-    for e in every_branch():
-        for b in (b for b in e["branches"] if b.period == 1):
+    for e in searched_branches():
+        for b in e["one"]:
             for x in b.bifurcations:
                 kind = "flip" if x.kind == "flip" else "fold"  # a tangent is trace +2 too
                 if any(_on_curve(c, kind, x.K2, e["h"]) for c in curves):
@@ -147,10 +149,9 @@ def chart_curves() -> dict:
                 except ValueError:
                     unfollowed.append((float(x.K2), e["h"], x.kind))
     checks = []
-    for e in every_branch():
+    for e in searched_branches():
         for c in curves:
-            known = np.array([x.K2 for b in e["branches"] if b.period == 1
-                              for x in b.bifurcations
+            known = np.array([x.K2 for b in e["one"] for x in b.bifurcations
                               if (x.kind == "flip") == (c.kind == "flip")])  # fmt: skip
             for k2, w in crossings(THESIS_TWO_DOF, c, e["h"]):
                 if any(r["h"] == e["h"] and r["kind"] == c.kind
@@ -161,6 +162,7 @@ def chart_curves() -> dict:
                     "kind": c.kind,
                     "K2": k2,
                     "gap": float(np.min(np.abs(known - k2))) if known.size else math.inf,
+                    "state": (float(w[0]), float(w[1])),
                 }
                 if row["gap"] > LOCATED:
                     row.update(_own_check(c.kind, k2, e["h"], w))

@@ -177,15 +177,19 @@ def branch_table(every) -> Table:
             low, high = sorted(b.ends, key=lambda end: end.K2)
             bifs = "; ".join(f"{x.kind} {x.K2:.3f}" for x in b.bifurcations) or "none"
             share = np.mean(np.asarray(b.stability) == "elliptic")
-            rows.append([f"{e['h']:g}", b.period, f"{b.K2.min():.1f}-{b.K2.max():.1f}",
+            start = ("a flip" if b.period > 1 else
+                     "a curve's crossing" if any(b is c for c in e["from_curves"])
+                     else "drops, grid")  # fmt: skip
+            rows.append([f"{e['h']:g}", b.period, start, f"{b.K2.min():.1f}-{b.K2.max():.1f}",
                          f"{short[low.kind]}, {low.K2:.3f}", f"{short[high.kind]}, {high.K2:.3f}",
                          bifs, f"{100 * share:.0f} %"])  # fmt: skip
     return Table(
-        ["h [m]", "period", "K2 [N/m]", "low end [N/m]", "high end [N/m]",
+        ["h [m]", "period", "started from", "K2 [N/m]", "low end [N/m]", "high end [N/m]",
          "bifurcations [N/m]", "elliptic points"],
         rows,
         caption="Every periodic branch found at the thesis's three heights (period 1 from the "
-        "drops and a grid over the section, period 2 from the flips)",
+        "drops and a grid over the section, or where a bifurcation curve of the chart "
+        "crosses the height on no other branch; period 2 from the flips)",
         name="tab-every-branch",
     )  # fmt: skip
 
