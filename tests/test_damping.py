@@ -8,12 +8,15 @@ from scipy.optimize import brentq
 
 from bouncing import OneDOF, Trajectory, TwoDOF, simulate
 from bouncing.damping import (
+    bounce_summary,
     count_bounces,
     critical_damping,
     settling_time,
     step_error,
+    tradeoff,
     with_damping,
 )
+from bouncing.modal import static_equilibrium
 from bouncing.models import CONTACT_LAWS
 
 
@@ -156,3 +159,122 @@ def test_step_error_falls_with_the_step_and_is_first_order_with_the_mode_per_ste
             assert errors.shape == (3,) and np.all(errors > 0) and np.all(np.diff(errors) < 0), key
     order = np.log2(r[("linear", "step")][:-1] / r[("linear", "step")][1:])
     assert np.all((order > 0.8) & (order < 1.5)), order
+
+
+def _excess(traj):
+    """Energy above static equilibrium along a run, from the system's own energy."""
+    x = static_equilibrium(traj.system)[None, :]
+    return traj.energy() - float(traj.system.energy(x, np.zeros_like(x), True)[0])
+
+
+def test_settling_time_is_the_first_sample_after_the_last_large_excess():
+    """From the settling time on, the energy above equilibrium stays within the fraction of
+    its start; the sample before it is above; a fraction above 1 is settled at once."""
+    run = simulate(TwoDOF(K2=1860.0, C2=260.0), 0.5, 10.0)
+    excess, t = _excess(run), settling_time(run, fraction=0.01)
+    i = int(np.searchsorted(run.t, t))
+    assert run.t[i] == t and np.all(excess[i:] <= 0.01 * excess[0])
+    assert excess[i - 1] > 0.01 * excess[0]
+    assert settling_time(run, fraction=2.0) == 0.0
+
+
+def test_run_checks_name_the_type_they_were_given():
+    """count_bounces and settling_time refuse a non-Trajectory, naming its type."""
+    for func in (count_bounces, settling_time):
+        with pytest.raises(ValueError, match="traj must be a bouncing.Trajectory, got int"):
+            func(5)
+
+
+def test_with_damping_sets_the_contact_damper_of_either_system_by_its_name():
+    """A one-DOF system's damper is C, a two-DOF system's C2; a negative one is refused by
+    that name, and anything else than a system by its repr."""
+    assert with_damping(OneDOF(M=11.0, K=570.0), 3.0).C == 3.0
+    assert with_damping(TwoDOF(K2=570.0), 3.0).C2 == 3.0
+    with pytest.raises(ValueError, match=r"^C must be >= 0"):
+        with_damping(OneDOF(M=11.0, K=570.0), -1.0)
+    with pytest.raises(
+        ValueError, match="system must be a bouncing.OneDOF or bouncing.TwoDOF, got 'x'"
+    ):
+        with_damping("x", 1.0)
+
+
+@pytest.fixture(scope="module")
+def critical_1860():
+    """The critical damping of the 1860 N/m drop from 0.5 m, every default kept."""
+    return critical_damping(TwoDOF(K2=1860.0), 0.5)
+
+
+def test_critical_damping_with_its_defaults(critical_1860):
+    """With the defaults (bracket 0-1500 N s/m, tol 0.1, 14 s at 1 ms, 21 checks) the value
+    bounces just below and not at all at it, over 14 s; the checks are the bracket's 21
+    evenly spaced values and their own bounce counts."""
+    r = critical_1860
+    assert 0.05 < r.tolerance <= 0.1 and r.monotone and r.contact_law == "linear"
+    bounces = [count_bounces(simulate(TwoDOF(K2=1860.0, C2=c), 0.5, 14.0))
+               for c in (r.value, r.value - r.tolerance)]  # fmt: skip
+    assert bounces[0] == 0 and bounces[1] > 0
+    assert np.array_equal(r.checked, np.linspace(0.0, 1500.0, 21))
+    sample = [0, 1, 20]
+    assert [int(r.bounces[i]) for i in sample] == [
+        count_bounces(simulate(TwoDOF(K2=1860.0, C2=float(r.checked[i])), 0.5, 14.0))
+        for i in sample
+    ]
+    again = critical_damping(TwoDOF(K2=1860.0), 0.5, (0.0, 1500.0), 0.1, 14.0, 1e-3, 21)
+    assert (again.value, again.tolerance) == (r.value, r.tolerance)
+    assert np.array_equal(again.bounces, r.bounces)
+
+
+def test_critical_damping_refuses_a_high_end_that_bounces_once(critical_1860):
+    """A bracket whose high end still bounces, even once, is refused."""
+    low_bounces = [c for c, n in zip(critical_1860.checked, critical_1860.bounces, strict=True)
+                   if n >= 1]  # fmt: skip
+    once = [c for c, n in zip(critical_1860.checked, critical_1860.bounces, strict=True) if n == 1]
+    high = float(once[0] if once else low_bounces[-1])
+    with pytest.raises(ValueError, match="still bounces at the high end"):
+        critical_damping(TwoDOF(K2=1860.0), 0.5, bracket=(0.0, high), n_check=2)
+
+
+def test_critical_damping_messages_name_the_argument_and_unit():
+    """Too few checks are refused by name, a bracket that is not a pair with its unit."""
+    with pytest.raises(ValueError, match="n_check must be >= 2, got 1"):
+        critical_damping(TwoDOF(K2=445.0), 0.5, n_check=1)
+    with pytest.raises(ValueError, match=r"bracket must be a pair \(low, high\) in N s/m"):
+        critical_damping(TwoDOF(K2=445.0), 0.5, bracket=5.0)
+
+
+def test_bounce_summary_counts_each_flight_and_its_clearance():
+    """Every lift-off of a damped drop has one clearance, the foot's highest point in that
+    flight; visible hops are those clearing the threshold (inclusive); the settling time is
+    settling_time's."""
+    s = bounce_summary(TwoDOF(K2=1860.0, C2=25.0), 0.5, duration=10.0)
+    run = s["trajectory"]
+    assert s["bounces"] == count_bounces(run) == s["clearances"].size > 2
+    # the flights, from the contact flags: runs of False after the first touchdown
+    edges = np.flatnonzero(np.diff(run.contact.astype(int)))
+    flights = [run.x[a + 1 : b + 1, 1] for a, b in zip(edges[::2], [*edges[1::2], run.n - 1],
+                                                       strict=False)]  # fmt: skip
+    assert np.array_equal(s["clearances"], [f.max() for f in flights])
+    assert np.all(s["clearances"] > 0.0)
+    k = int(np.argsort(s["clearances"])[len(flights) // 2])
+    at = bounce_summary(TwoDOF(K2=1860.0, C2=25.0), 0.5, 10.0, visible_hop=s["clearances"][k])
+    assert at["visible"] == int(np.sum(s["clearances"] >= s["clearances"][k]))
+    np.testing.assert_equal(s["settling"], settling_time(run))
+
+
+def test_tradeoff_is_bounce_summary_per_damping():
+    """tradeoff gives, per C2, the bounces, visible hops and settling of bounce_summary with
+    the stiffness, height, law and duration it is given."""
+    values = [10.0, 60.0]
+    t = tradeoff(values, K2=2000.0, h=0.4, law="no-tension", duration=8.0)
+    assert t["C2"].dtype == float and np.array_equal(t["C2"], values)
+    for i, c in enumerate(values):
+        s = bounce_summary(TwoDOF(K2=2000.0, C2=c, contact_law="no-tension"), 0.4, 8.0)
+        assert t["bounces"][i] == s["bounces"] and t["visible"][i] == s["visible"]
+        np.testing.assert_equal(t["settling"][i], s["settling"])
+    # the arguments matter here: the defaults (1860 N/m, 0.5 m, linear) give other counts
+    linear = tradeoff(values, K2=2000.0, h=0.4, duration=8.0)
+    default = tradeoff(values, duration=8.0)
+    assert not np.array_equal(linear["visible"], t["visible"]) or not np.array_equal(
+        linear["settling"], t["settling"]
+    )
+    assert not np.array_equal(default["bounces"], linear["bounces"])

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from bouncing import OneDOF, Trajectory, TwoDOF, simulate
-from bouncing.measures import phase_plane_measures, thesis_band
+from bouncing.measures import phase_plane_measures, scaled_band, thesis_band, velocity_grid
 
 
 def _trajectory(x, v, contact):
@@ -93,3 +93,42 @@ def test_rejects_bad_arguments(kwargs, message):
     tr = simulate(TwoDOF(K2=1000.0), 0.2, 1.0)
     with pytest.raises(ValueError, match=message):
         phase_plane_measures(tr, **kwargs)
+
+
+def test_scaled_band_keeps_at_least_one_step_and_names_the_height():
+    """A drop too low for one 0.05 m/s step still gets +-0.05 m/s; a height off the
+    thesis's three scales; a non-positive height is refused by name."""
+    assert scaled_band(1e-4) == (-0.05, 0.05)
+    assert thesis_band(0.35) == scaled_band(0.35) != thesis_band(0.5)
+    for func in (scaled_band, thesis_band):
+        with pytest.raises(ValueError, match=r"^h must be > 0"):
+            func(-1.0)
+
+
+def test_velocity_grid_cells_and_the_tolerance_of_a_dividing_spacing():
+    """A spacing that divides the band gives its cells, one cell included; one within
+    1e-9 of the band's width of dividing it is accepted; one that does not divide is
+    refused with the band's width; a band that is not a pair is refused with its unit."""
+    assert velocity_grid((-1.0, 1.0), 0.5) == (-1.0, 1.0, 0.5, 4)
+    assert velocity_grid((0.0, 0.01), 0.01)[3] == 1
+    assert velocity_grid((-1.0, 1.0), 0.01 + 5e-12)[3] == 200  # off by 1e-9 m/s in all
+    with pytest.raises(ValueError, match=r"^spacing = 0.3 m/s must divide the band width 2.0 "
+                                         r"m/s into a whole number of cells$"):  # fmt: skip
+        velocity_grid((-1.0, 1.0), 0.3)
+    with pytest.raises(ValueError, match=r"band must be a pair \(low, high\) in m/s"):
+        velocity_grid(5.0, 0.01)
+
+
+def test_measures_report_their_band_and_spacing_and_need_a_band_without_a_height():
+    """The result carries the band and spacing it used; a run with no dropping height
+    needs a band, and a non-run is refused by its type."""
+    run = simulate(TwoDOF(K2=1000.0), 0.2, 1.0)
+    m = phase_plane_measures(run, spacing=0.05)
+    assert m.band == thesis_band(0.2) and m.spacing == 0.05
+    bare = _trajectory([1.0, 0.0, 1.0], [0.5, -0.5, 0.5], [False, True, False])
+    with pytest.raises(
+        ValueError, match="^band must be given for a trajectory without a dropping height$"
+    ):
+        phase_plane_measures(bare)
+    with pytest.raises(ValueError, match="traj must be a bouncing.Trajectory, got int"):
+        phase_plane_measures(5)

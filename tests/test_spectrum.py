@@ -107,6 +107,17 @@ def test_spectrum_setting_validation():
         SpectrumSetting(record="middle")
     with pytest.raises(ValueError, match="sample_dt must be > 0"):
         SpectrumSetting(sample_dt=0.0)
+    with pytest.raises(ValueError, match="^mode_selection must be one of 'stage', 'step'"):
+        SpectrumSetting(mode_selection="half")
+
+
+def test_spectrum_setting_accepts_every_signal_and_mode_selection():
+    """Each of the four signals and both mode selections is a valid setting."""
+    from bouncing.spectrum import SpectrumSetting
+
+    for signal in ("x1", "v1", "x2", "v2"):
+        for mode in ("stage", "step"):
+            assert SpectrumSetting(signal=signal, mode_selection=mode).signal == signal
 
 
 def test_first_record_needs_a_long_enough_run():
