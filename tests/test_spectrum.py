@@ -141,3 +141,60 @@ def test_one_dof_ground_frequency_is_the_inverse_ground_period():
     f, a = mode_spectrum(tr, "ground", SpectrumSetting(signal="x1"))
     _, most = dominant(f, a, 3)
     assert abs(most - 1.0 / analytic.ground_period(s, 0.2)) <= BIN_HZ / 2
+
+
+def test_dc_and_nyquist_bins_are_not_doubled_and_bin_one_is():
+    """A constant shows its value at DC, a cosine at the first bin its amplitude, and the
+    alternating sequence (the Nyquist frequency of an even FFT) its amplitude."""
+    n, dt = 64, 0.01
+    j = np.arange(n)
+    for record, k, amplitude in [(np.full(n, 0.3), 0, 0.3),
+                                 (0.7 * np.cos(2 * np.pi * j / n), 1, 0.7),
+                                 (0.4 * (-1.0) ** j, n // 2, 0.4)]:  # fmt: skip
+        freqs, spec = amplitude_spectrum(record, dt, n_fft=n)
+        assert spec[k] == pytest.approx(amplitude, rel=1e-12)
+        assert np.max(np.delete(spec, k)) < 1e-12
+    assert freqs[-1] == pytest.approx(0.5 / dt)
+
+
+def test_spectrum_length_defaults_and_zero_padding():
+    """By default 1024 points (513 bins at 1/(1024 dt)); a short record is zero-padded to
+    n_fft, with amplitudes over its own length; two points are the least, as integers."""
+    freqs, spec = amplitude_spectrum(np.ones(2000), 0.01)
+    assert spec.size == freqs.size == 513 and freqs[1] == pytest.approx(1 / 10.24)
+    freqs, spec = amplitude_spectrum(np.ones(10), 0.01, n_fft=64)
+    assert spec.size == 33 and spec[0] == pytest.approx(1.0)
+    assert amplitude_spectrum([1.0, -1.0], 0.5, n_fft=2)[1].tolist() == [0.0, 1.0]
+    for bad in (2.0, True, 1):
+        with pytest.raises(ValueError, match="n_fft must be an integer >= 2"):
+            amplitude_spectrum(np.ones(8), 0.01, n_fft=bad)
+
+
+def test_signal_for_picks_the_systems_own_name_of_the_same_kind():
+    """A two-DOF signal is kept for the two-DOF system; for the one-DOF system a
+    displacement becomes x and a velocity v."""
+    from bouncing.spectrum import SpectrumSetting
+
+    one, two = OneDOF(M=11.0, K=1860.0), TwoDOF(K2=1860.0)
+    for signal, single in (("x1", "x"), ("x2", "x"), ("v1", "v"), ("v2", "v")):
+        setting = SpectrumSetting(signal=signal)
+        assert setting.signal_for(two) == signal and setting.signal_for(one) == single
+
+
+def test_mode_spectrum_sampling_record_and_mean_follow_the_setting():
+    """The record is sampled every sample_dt (a multiple of the run's step, 1 ms itself
+    allowed), must fill n_fft exactly or more for a first record, and the setting's
+    mean removal is applied; other sample intervals are refused by name."""
+    from bouncing.spectrum import SpectrumSetting, mode_spectrum
+
+    run = simulate(TwoDOF(K2=1860.0), 0.5, 14.0)
+    kept = mode_spectrum(run, "total", SpectrumSetting(sample_dt=0.001, n_fft=14001))
+    assert kept[1].size == 7001
+    removed = mode_spectrum(run, "total", SpectrumSetting(sample_dt=0.001, n_fft=14001,
+                                                          remove_mean=True))  # fmt: skip
+    assert removed[1][0] < 1e-12 < kept[1][0]
+    with pytest.raises(ValueError, match=r"^sample_dt = 0.0015 s must be a multiple of the "
+                                         r"run's sample interval 0.001 s$"):  # fmt: skip
+        mode_spectrum(run, "total", SpectrumSetting(sample_dt=0.0015))
+    with pytest.raises(ValueError, match="fewer than n_fft = 14002: simulate longer$"):
+        mode_spectrum(run, "total", SpectrumSetting(sample_dt=0.001, n_fft=14002))
