@@ -198,3 +198,52 @@ def test_mode_spectrum_sampling_record_and_mean_follow_the_setting():
         mode_spectrum(run, "total", SpectrumSetting(sample_dt=0.0015))
     with pytest.raises(ValueError, match="fewer than n_fft = 14002: simulate longer$"):
         mode_spectrum(run, "total", SpectrumSetting(sample_dt=0.001, n_fft=14002))
+
+
+def test_peaks_at_three_bins_and_a_dc_tie():
+    """Three bins are enough; DC counts as a peak only when above the first bin (a tie is
+    not a peak), whatever the second bin holds."""
+    assert peaks([0.0, 1.0, 0.0]).tolist() == [1]
+    assert peaks([2.0, 1.0, 3.0, 0.0]).tolist() == [2, 0]
+    assert peaks([1.0, 1.0, 0.0, 0.5, 0.0]).tolist() == [3]
+    assert peaks([2.0, 1.0, 5.0, 0.0], include_dc=True).tolist() == [2, 0]
+    with pytest.raises(ValueError, match="^amplitude must be a 1-D spectrum of at least 3 bins$"):
+        peaks([1.0, 0.0])
+
+
+def test_dominant_is_the_strongest_peak_above_zero_or_nan():
+    """The most dominant frequency is the strongest peak above 0 Hz, the first bin
+    included; with no peak above 0 Hz it is NaN."""
+    from bouncing.spectrum import dominant
+
+    freqs = np.array([0.0, 0.1, 0.2, 0.3, 0.4])
+    top, most = dominant(freqs, np.array([0.1, 3.0, 0.5, 2.0, 0.0]), 2)
+    assert top.tolist() == [0.1, 0.3] and most == 0.1
+    top, most = dominant(freqs, np.array([4.0, 3.0, 2.0, 1.0, 0.0]), 2)
+    assert top.tolist() == [0.0] and np.isnan(most)
+
+
+def test_period_diagram_ends_at_the_run_end_in_its_last_mode():
+    """The step function ends at the last interval's end and holds the last interval's
+    mode there (1 in flight, 0 in ground)."""
+    from bouncing import mode_intervals
+    from bouncing.spectrum import period_diagram
+
+    tr = simulate(TwoDOF(K2=1860.0), 0.5, 3.0)
+    t, mode = period_diagram(tr)
+    iv = mode_intervals(tr)
+    assert t[-1] == iv.end[-1] and t.size == iv.start.size + 1
+    assert mode.dtype == float and mode[-1] == mode[-2] == float(not iv.ground[-1])
+
+
+def test_separate_total_and_its_checks():
+    """The total record is every sample (the first signal by default), a copy; the mode
+    and every are checked by name; a non-run is refused by its type."""
+    tr = simulate(TwoDOF(K2=1860.0), 0.5, 2.0)
+    total = separate(tr, "total")
+    assert np.array_equal(total, tr.x[:, 0]) and total is not tr.x[:, 0]
+    assert separate(tr, "total", every=10).size == tr.x[::10, 0].size
+    with pytest.raises(ValueError, match="every must be a positive integer, got 2.0"):
+        separate(tr, "total", every=2.0)
+    with pytest.raises(ValueError, match="traj must be a bouncing.Trajectory, got int"):
+        separate(5, "total")
