@@ -247,3 +247,17 @@ def test_separate_total_and_its_checks():
         separate(tr, "total", every=2.0)
     with pytest.raises(ValueError, match="traj must be a bouncing.Trajectory, got int"):
         separate(5, "total")
+
+
+def test_signal_names_and_the_setting_label():
+    """An unknown signal is refused by name; one the run's system lacks lists the
+    system's own; a setting's label says whether the mean is removed."""
+    from bouncing.spectrum import SpectrumSetting
+
+    tr = simulate(TwoDOF(K2=1860.0), 0.5, 1.0)
+    with pytest.raises(ValueError, match="^signal must be one of"):
+        separate(tr, "total", signal="y1")
+    with pytest.raises(ValueError, match=r"^signal must be one of x1, x2, v1, v2 for a 2-DOF run"):
+        separate(tr, "total", signal="x")
+    assert "mean removed" in SpectrumSetting(remove_mean=True).label()
+    assert "mean kept" in SpectrumSetting().label()
