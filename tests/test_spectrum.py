@@ -259,5 +259,5 @@ def test_signal_names_and_the_setting_label():
         separate(tr, "total", signal="y1")
     with pytest.raises(ValueError, match=r"^signal must be one of x1, x2, v1, v2 for a 2-DOF run"):
         separate(tr, "total", signal="x")
-    assert "mean removed" in SpectrumSetting(remove_mean=True).label()
-    assert "mean kept" in SpectrumSetting().label()
+    assert SpectrumSetting().label() == "0.01 s x 1024, x1, first, mean kept, mode per stage"
+    assert SpectrumSetting(remove_mean=True).label().split(", ")[3] == "mean removed"
