@@ -148,9 +148,9 @@ def test_critical_damping_insensitive_to_step_and_duration():
 
 
 def test_step_error_falls_with_the_step_and_is_first_order_with_the_mode_per_step():
-    """RK4's error with a damper falls as the step shrinks, under both laws and mode
-    selections; with the mode fixed per step (the touchdown's jump inside a step) it is
-    first order."""
+    """RK4's error with a damper falls as the step shrinks, under both laws (which differ)
+    and mode selections; with the mode fixed per step (the touchdown's jump inside a step)
+    it is first order."""
     r = step_error([2e-3, 1e-3, 5e-4], duration=1.0, reference=1e-5)
     assert set(r) == {"dt", *((law, sel) for law in CONTACT_LAWS for sel in ("stage", "step"))}
     assert np.array_equal(r["dt"], [2e-3, 1e-3, 5e-4])
@@ -159,6 +159,8 @@ def test_step_error_falls_with_the_step_and_is_first_order_with_the_mode_per_ste
             assert errors.shape == (3,) and np.all(errors > 0) and np.all(np.diff(errors) < 0), key
     order = np.log2(r[("linear", "step")][:-1] / r[("linear", "step")][1:])
     assert np.all((order > 0.8) & (order < 1.5)), order
+    # the laws are different systems with a damper: each has its own errors
+    assert not np.array_equal(r[("linear", "stage")], r[("no-tension", "stage")])
 
 
 def _excess(traj):

@@ -229,11 +229,12 @@ def test_period_diagram_ends_at_the_run_end_in_its_last_mode():
     from bouncing import mode_intervals
     from bouncing.spectrum import period_diagram
 
-    tr = simulate(TwoDOF(K2=1860.0), 0.5, 3.0)
-    t, mode = period_diagram(tr)
-    iv = mode_intervals(tr)
-    assert t[-1] == iv.end[-1] and t.size == iv.start.size + 1
-    assert mode.dtype == float and mode[-1] == mode[-2] == float(not iv.ground[-1])
+    for duration in (2.5, 3.0):  # ending in ground mode, and in flight
+        tr = simulate(TwoDOF(K2=1860.0), 0.5, duration)
+        t, mode = period_diagram(tr)
+        iv = mode_intervals(tr)
+        assert t[-1] == iv.end[-1] and t.size == iv.start.size + 1
+        assert mode.dtype == float and mode[-1] == mode[-2] == float(not iv.ground[-1])
 
 
 def test_separate_total_and_its_checks():
