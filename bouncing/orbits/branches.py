@@ -27,6 +27,7 @@ branch records
 from __future__ import annotations
 
 import dataclasses
+import itertools
 from typing import NamedTuple
 
 import numpy as np
@@ -262,13 +263,7 @@ def branches(system, h, K2=(100.0, 4000.0), period: int = 1, *, seeds: int = 9,
     if k % 2 == 0:
         for sys_, orbit in _flip_seeds(template, h, k, lo, hi, parents):
             consider(sys_, orbit)
-    for sys_, y in starts:
-        try:
-            orbit = periodic_orbit(sys_, h, k, y, max_steps=15)
-        except ValueError:
-            continue
-        consider(sys_, orbit)
-    for sys_, y in _seeds(template, h, k, lo, hi, int(seeds)):
+    for sys_, y in itertools.chain(starts, _seeds(template, h, k, lo, hi, int(seeds))):
         try:
             orbit = periodic_orbit(sys_, h, k, y, max_steps=15)
         except ValueError:
