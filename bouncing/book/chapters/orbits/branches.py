@@ -48,9 +48,8 @@ def every_branch() -> list[dict]:
     Returns
     -------
     list of dict
-        Per height: ``h``; ``branches`` (period 1 first); ``added``, how many
-        period-1 branches were started from the curves' crossings, and
-        ``from_curves``, those branches; ``cover``, per K2 of
+        Per height: ``h``; ``branches`` (period 1 first); ``from_curves``, the
+        period-1 branches started from the curves' crossings; ``cover``, per K2 of
         DIAGRAM_K2, whether some period-1 branch has an elliptic orbit there;
         ``cover_page``, the same on the one branch of :func:`.diagrams.diagrams`.
     """
@@ -67,8 +66,8 @@ def every_branch() -> list[dict]:
                             known=s["two"])  # fmt: skip
         one = s["one"] + more
         out.append({
-            "h": s["h"], "branches": one + s["two"] + more_two, "added": len(more),
-            "from_curves": more, "cover": elliptic_cover(one, DIAGRAM_K2),
+            "h": s["h"], "branches": one + s["two"] + more_two, "from_curves": more,
+            "cover": elliptic_cover(one, DIAGRAM_K2),
             "cover_page": page_cover(d),
         })  # fmt: skip
     return out
