@@ -49,6 +49,18 @@ def test_a_period_two_branch_starts_at_the_flip(flip_branch):
     assert min(abs(e.K2 - flip.K2) for e in born) < 1e-6
 
 
+def test_a_period_two_branch_has_no_tangent_at_its_birth():
+    """At 1 m a period-1 branch flips near 2464.8 N/m; the period-2 branch born there
+    ends at that flip, and its trace of +2 there (the doubled orbit's) is no tangent."""
+    one = branches(THESIS_TWO_DOF, 1.0, (100.0, 4000.0), 1)
+    (parent,) = [b for b in one if any(2464 < x.K2 < 2466 for x in b.bifurcations)]
+    (flip,) = [x.K2 for x in parent.bifurcations if 2464 < x.K2 < 2466]
+    doubled = branches(THESIS_TWO_DOF, 1.0, (100.0, 4000.0), 2, seeds=0, parents=[parent])
+    born = [b for b in doubled if any(abs(e.K2 - flip) < 1e-6 for e in b.ends if e.kind == "flip")]
+    assert len(born) == 1, [b.ends for b in doubled]
+    assert [x for x in born[0].bifurcations if abs(x.K2 - flip) <= 1e-3] == []
+
+
 def test_a_guess_starts_its_branch_and_a_known_branch_is_not_found_again(flip_branch):
     """A guess on the 800 N/m orbit alone (no other seeds) gives that branch, its flip at
     the same K2 to 1e-6 N/m; with the branch given as known, the same guess gives none."""

@@ -129,6 +129,32 @@ def test_damped_map_contracts_volume():
         y = step.state
 
 
+@pytest.mark.parametrize("k2, h", [(3080.0, 0.5), (1860.0, 0.5), (430.0, 1.0), (3670.0, 0.2)])
+def test_compiled_touchdown_map_is_the_general_path(k2, h):
+    """The compiled map of the undamped two-DOF system and the general path agree over
+    ten touchdowns: states to 1e-10 m, Jacobians to 1e-9 (relative), times to 1e-12 s."""
+    s = TwoDOF(K2=k2)
+    y = drop_state(s, h)
+    for _ in range(10):
+        fast, general = touchdown_map(s, y), touchdown_map(s, y, compiled=False)
+        assert np.max(np.abs(fast.state - general.state)) <= 1e-10
+        scale = np.max(np.abs(general.jacobian))
+        assert np.max(np.abs(fast.jacobian - general.jacobian)) <= 1e-9 * scale
+        assert abs(fast.ground_time - general.ground_time) <= 1e-12
+        assert abs(fast.flight_time - general.flight_time) <= 1e-12
+        assert abs(fast.lowest - general.lowest) <= 1e-12
+        assert -1e-12 <= fast.state[1] <= 0.0  # on the section, on its ground side
+        y = general.state
+
+
+@pytest.mark.parametrize("compiled", [True, False])
+def test_touchdown_map_refuses_a_foot_that_never_lifts_off(compiled):
+    """A touchdown too slow to lift the foot again is refused on both paths, by name."""
+    s = TwoDOF(K2=3080.0)
+    with pytest.raises(ValueError, match="does not lift off within 60 s"):
+        touchdown_map(s, [0.0, 0.0, -1e-6, -1e-6], compiled=compiled)
+
+
 def test_touchdown_map_refuses_off_section_states():
     """A state that is not at a touchdown is refused by name."""
     with pytest.raises(ValueError, match="touchdown section"):

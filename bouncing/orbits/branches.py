@@ -167,6 +167,10 @@ def continue_orbit(system, h, orbit, K2=(100.0, 4000.0)) -> OrbitBranch:
     for i, c in ((0, chords[0]), (-1, chords[-1])):
         tangents[i] = c / np.linalg.norm(c)
     bifs = [b for _, b, _ in bifurcations_between(template, energy, k, points, tangents)]
+    # born at a flip, a period-2k branch is the doubled orbit, whose trace is +2 there by
+    # construction: that is the branch's "flip" end, not a tangent bifurcation
+    bifs = [b for b in bifs if not (b.kind == "tangent" and any(
+        e.kind == "flip" and abs(b.K2 - e.K2) <= END_TOL for e in (end_down, end_up)))]  # fmt: skip
     return _assemble(template, h, k, points, (end_down, end_up), bifs)
 
 

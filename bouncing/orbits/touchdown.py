@@ -29,9 +29,10 @@ import numpy as np
 from scipy.linalg import expm
 
 from .._validation import check_array
-from ..models import check_system, mode_matrix
+from ..models import TwoDOF, check_system, mode_matrix
 from ..solvers.modes import ModeFlow
 from ..solvers.switches import contact_parts, next_switch, scan_spacing
+from . import _touchdown_kernel
 
 __all__ = [
     "difference_jacobian",
@@ -123,7 +124,7 @@ def _phase(system, ground, y, scan):
     return flow.state([tau])[0], float(tau), flow
 
 
-def touchdown_map(system, y) -> TouchdownStep:
+def touchdown_map(system, y, compiled: bool = True) -> TouchdownStep:
     """Apply the touchdown map once, with its exact Jacobian.
 
     Parameters
@@ -132,6 +133,9 @@ def touchdown_map(system, y) -> TouchdownStep:
         The bouncing system.
     y : array_like
         A state at touchdown: contact coordinate 0 and its velocity < 0.
+    compiled : bool, optional
+        Use the compiled closed form of the undamped two-DOF system where it
+        applies (``False`` forces the general path, its independent check).
 
     Returns
     -------
@@ -154,6 +158,8 @@ def touchdown_map(system, y) -> TouchdownStep:
         )
     y = y.copy()
     y[dof - 1] = 0.0  # on the section exactly
+    if compiled and isinstance(system, TwoDOF) and system.C2 == 0.0:  # the kernel's case
+        return _compiled(system, y)
     scan = scan_spacing(system)
     a_g, b_g = _field(system, True)
     a_f, b_f = _field(system, False)
@@ -172,6 +178,22 @@ def touchdown_map(system, y) -> TouchdownStep:
     f_t = a_f @ y_t + b_f
     proj = np.eye(2 * dof) - np.outer(f_t, grad_t) / (grad_t @ f_t)
     return TouchdownStep(y_t, proj @ phi, t_g, t_f, lowest)
+
+
+def _compiled(system, y) -> TouchdownStep:
+    """:func:`touchdown_map` for the undamped two-DOF system, compiled."""
+    s = system
+    state, jac = np.empty(4), np.empty((4, 4))
+    t_g, t_f, lowest, status = _touchdown_kernel.touchdown_step(
+        s.M1, s.M2, s.K1, s.K2, s.g, y, HORIZON, state, jac
+    )
+    if status:
+        what = "lift off" if status == 1 else "touch down"
+        raise ValueError(
+            f"the foot does not {what} within {HORIZON:g} s of the state {list(map(float, y))}: "
+            "the state is not on a bouncing orbit"
+        )
+    return TouchdownStep(state, jac, t_g, t_f, lowest)
 
 
 def interior_extrema(system, y, samples: int = 200) -> tuple:
