@@ -276,6 +276,58 @@ def test_circles_a_curve_not_a_cloud():
     assert not circles(ring + (5.0, 0.0), (0.0, 0.0))  # a curve that does not enclose it
 
 
+def _drop_section(k2, h, n=300):
+    from bouncing.orbits.diagram import touchdown_sequence
+
+    return touchdown_sequence(TwoDOF(K2=k2), h, n)[:, [0, 2]]
+
+
+def test_island_orbit_of_a_regular_drop_is_its_period_one_orbit():
+    """The drop at 3080 N/m, 0.5 m circles the period-1 orbit that Newton finds from its
+    touchdown: the island search finds the same orbit (to 1e-9 m, m/s)."""
+    from bouncing.orbits.search import island_orbit
+
+    found = island_orbit(TwoDOF(K2=3080.0), 0.5, _drop_section(3080.0, 0.5))
+    orbit = periodic_orbit(TwoDOF(K2=3080.0), 0.5)
+    assert found.touchdowns == 1 and found.stability == "elliptic"
+    assert np.allclose(np.concatenate([found.x, found.v]),
+                       np.concatenate([orbit.x, orbit.v]), rtol=0, atol=1e-9)  # fmt: skip
+
+
+def test_island_orbit_finds_a_period_three_island_that_closes_on_the_exact_flow():
+    """At 690 N/m, 0.5 m the drop circles an elliptic period-3 orbit (minimal period 3),
+    which returns to its state after three touchdowns of the exact flow to 1e-10."""
+    from bouncing.orbits.search import island_orbit, orbit_states
+
+    s = TwoDOF(K2=690.0)
+    found = island_orbit(s, 0.5, _drop_section(690.0, 0.5))
+    assert found.touchdowns == 3 and found.stability == "elliptic"
+    states = orbit_states(s, found)
+    assert np.min(np.linalg.norm(states[1:] - states[0], axis=1)) > 1e-3  # not period 1
+    back = touchdown_map(s, states[-1]).state
+    assert np.max(np.abs(back - states[0])) < 1e-10
+
+
+def test_island_orbit_of_a_chaotic_drop_is_none():
+    """The chaotic drop at 1860 N/m, 0.5 m circles no elliptic orbit of period 1-6."""
+    from bouncing.orbits.search import island_orbit
+
+    assert island_orbit(TwoDOF(K2=1860.0), 0.5, _drop_section(1860.0, 0.5)) is None
+
+
+@pytest.mark.parametrize(
+    "section, periods, match",
+    [(np.zeros((5, 2)), (1,), "section"), (np.zeros((20, 3)), (1,), "section"),
+     (np.full((20, 2), np.nan), (1,), "section"), (np.zeros((20, 2)), (0, 1), "periods")],
+)  # fmt: skip
+def test_island_orbit_refuses_bad_input_by_name(section, periods, match):
+    """A malformed section or a period below 1 raises a ValueError naming it."""
+    from bouncing.orbits.search import island_orbit
+
+    with pytest.raises(ValueError, match=match):
+        island_orbit(TwoDOF(K2=3080.0), 0.5, section, periods)
+
+
 @pytest.mark.parametrize("c2", [10.0, 25.0, 100.0])
 def test_map_counts_the_simulated_bounces(c2):
     """Iterated to rest, the damped touchdown map makes as many bounces as the simulation."""

@@ -12,7 +12,14 @@ from .diagram import touchdown_sequence
 from .periodic import drop_energy, periodic_orbit
 from .touchdown import touchdown_map
 
-__all__ = ["orbit_states", "section_grid", "find_orbits", "circles", "circles_branch"]
+__all__ = [
+    "orbit_states",
+    "section_grid",
+    "find_orbits",
+    "circles",
+    "circles_branch",
+    "island_orbit",
+]
 
 #: Two touchdown states closer than this (m and m/s) are the same point.
 SAME = 1e-6
@@ -195,3 +202,60 @@ def circles_branch(template, h, k2, section, branch) -> bool:
     centres = orbit_states(system, orbit)[:, [0, 2]]
     k = branch.period
     return any(circles(section[j::k], c) for j in range(k) for c in centres)
+
+
+def island_orbit(system, h, section, periods=range(1, 7)):
+    """The elliptic orbit whose island a drop's touchdowns circle, found from
+    the island's centre.
+
+    A drop that circles an elliptic period-``k`` orbit visits its ``k`` islands in
+    turn, so every ``k``-th touchdown goes round one of them and the mean of those
+    touchdowns lies near its centre. For each ``k`` in ``periods`` (in order) and
+    each of the ``k`` interleaved subsequences ``section[j::k]``, Newton starts from
+    that mean; the first elliptic orbit that the drop circles (:func:`circles`) is
+    returned at its minimal period.
+
+    Parameters
+    ----------
+    system : TwoDOF
+        An undamped two-DOF system (the drop's).
+    h : float
+        Dropping height in m (fixes the energy).
+    section : array_like
+        Shape (n, 2): the drop's ``(x1, v1)`` at successive touchdowns, n >= 10.
+    periods : iterable of int, optional
+        Touchdowns per period to try, each at least 1.
+
+    Returns
+    -------
+    PeriodicOrbit or None
+        The orbit (``touchdowns`` its minimal period), or None when no elliptic
+        orbit found this way is circled.
+    """
+    sec = np.asarray(section, dtype=float)
+    if sec.ndim != 2 or sec.shape[1] != 2 or sec.shape[0] < 10 or not np.all(np.isfinite(sec)):
+        raise ValueError(
+            f"section must be finite (x1, v1) rows, at least 10 of them, got shape {sec.shape}"
+        )
+    periods = [int(k) for k in periods]
+    if any(k < 1 for k in periods):
+        raise ValueError(f"periods must be integers >= 1, got {periods!r}")
+    for k in periods:
+        for j in range(k):
+            centre = sec[j::k].mean(axis=0)
+            try:
+                orbit = periodic_orbit(system, h, k, [centre[0], 0.0, centre[1], -1.0],
+                                       max_steps=15)  # fmt: skip
+            except ValueError:
+                continue
+            if orbit.stability != "elliptic":
+                continue
+            states = orbit_states(system, orbit)
+            if not any(circles(sec[i::k], c) for i in range(k) for c in states[:, [0, 2]]):
+                continue
+            back = np.linalg.norm(states[1:] - states[0], axis=1) < SAME
+            d = 1 + int(np.argmax(back)) if back.any() else k  # the minimal period
+            if d < k:
+                orbit = periodic_orbit(system, h, d, states[0], max_steps=15)
+            return orbit
+    return None
