@@ -161,10 +161,12 @@ def circles(section, centre, share: float = 0.9, smooth: float = 0.05) -> bool:
     ang = np.unwrap(np.arctan2(d[:, 1] / scale[1], d[:, 0] / scale[0]))
     step = np.diff(ang)
     same = max(np.mean(step > 0), np.mean(step < 0))
+    if not (same >= share and abs(ang[-1] - ang[0]) >= 2 * np.pi):
+        return False  # the curve test below is the costly part: only when it matters
     radius = np.hypot(d[:, 0] / scale[0], d[:, 1] / scale[1])
     order = np.argsort(np.mod(ang, 2 * np.pi))
     jump = np.median(np.abs(np.diff(radius[order]))) / np.median(radius)
-    return bool(same >= share and abs(ang[-1] - ang[0]) >= 2 * np.pi and jump <= smooth)
+    return bool(jump <= smooth)
 
 
 def circles_branch(template, h, k2, section, branch) -> bool:
@@ -213,7 +215,7 @@ def island_orbit(system, h, section, periods=range(1, 7)):
     touchdowns lies near its centre. For each ``k`` in ``periods`` (in order) and
     each of the ``k`` interleaved subsequences ``section[j::k]``, Newton starts from
     that mean; the first elliptic orbit that the drop circles (:func:`circles`) is
-    returned at its minimal period.
+    returned at its minimal period. An orbit reached from two centres is tested once.
 
     Parameters
     ----------
@@ -241,6 +243,7 @@ def island_orbit(system, h, section, periods=range(1, 7)):
     if any(k < 1 for k in periods):
         raise ValueError(f"periods must be integers >= 1, got {periods!r}")
     for k in periods:
+        tested = []  # the orbits of this period tested already (and not circled)
         for j in range(k):
             centre = sec[j::k].mean(axis=0)
             try:
@@ -251,6 +254,9 @@ def island_orbit(system, h, section, periods=range(1, 7)):
             if orbit.stability != "elliptic":
                 continue
             states = orbit_states(system, orbit)
+            if any(np.min(np.linalg.norm(t - states[0], axis=1)) < SAME for t in tested):
+                continue  # the same orbit from another island's centre
+            tested.append(states)
             if not any(circles(sec[i::k], c) for i in range(k) for c in states[:, [0, 2]]):
                 continue
             back = np.linalg.norm(states[1:] - states[0], axis=1) < SAME

@@ -1,9 +1,11 @@
 """The orbits page's every branch: the period-1 and period-2 branches found at
-each height (by the branch search, and from where the chart's bifurcation
-curves cross the height on an orbit the search missed), and which elliptic
-orbit of any of them each drop circles."""
+each height (by the branch search, from where the chart's bifurcation curves
+cross the height on an orbit the search missed, and from the centres of the
+islands that the drops circle), and which elliptic orbit each drop circles."""
 
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 
@@ -12,11 +14,20 @@ from ....diskcache import persistent
 from ....models import THESIS_TWO_DOF
 from ....orbits import branches
 from ....orbits.branches import elliptic_cover
-from ....orbits.search import circles_branch
+from ....orbits.search import circles_branch, island_orbit
 from .diagrams import DIAGRAM_K2, HEIGHTS, circling, diagrams, page_cover
 
-__all__ = ["searched_branches", "every_branch", "circling_every", "orbit_confusion_every",
-           "named_circling"]  # fmt: skip
+__all__ = ["searched_branches", "followed_branches", "circling_followed", "island_orbits",
+           "every_branch", "circling_every", "orbit_confusion_every", "named_circling",
+           "island_periods",
+           "ISLAND_PERIODS", "CONTINUED"]  # fmt: skip
+
+#: Periods of the island search (:func:`bouncing.orbits.search.island_orbit`).
+ISLAND_PERIODS = range(1, 7)
+#: Island orbits of these periods are continued into branches (a period-k branch
+#: with k >= 3 can pass through a k-tupled orbit of lower period, which the
+#: continuation does not yet tell apart; those orbits are counted, not followed).
+CONTINUED = (1, 2)
 
 
 @persistent
@@ -39,76 +50,192 @@ def searched_branches() -> list[dict]:
 
 
 @persistent
-def every_branch() -> list[dict]:
-    """Every branch found at each thesis height: the search's
-    (:func:`searched_branches`), the period-1 branches started where a flip or fold
-    curve of the chart crosses the height on an orbit the search missed
-    (:func:`.chart.chart_curves`), and the period-2 branches born at their flips.
+def followed_branches() -> list[dict]:
+    """The branches followed from the search and the curves at each thesis height:
+    the search's (:func:`searched_branches`), the period-1 branches started where a
+    flip or fold curve of the chart crosses the height on an orbit the search
+    missed (:func:`.chart.chart_curves`), and the period-2 branches born at their flips.
 
     Returns
     -------
     list of dict
         Per height: ``h``; ``branches`` (period 1 first); ``from_curves``, the
-        period-1 branches started from the curves' crossings; ``cover``, per K2 of
-        DIAGRAM_K2, whether some period-1 branch has an elliptic orbit there;
-        ``cover_page``, the same on the one branch of :func:`.diagrams.diagrams`.
+        period-1 branches started from the curves' crossings.
     """
     # the curves start from the search's branches; their crossings start these
     from .chart import LOCATED, chart_curves  # noqa: PLC0415
 
     lo, hi, out = float(DIAGRAM_K2[0]), float(DIAGRAM_K2[-1]), []
     rows = chart_curves()["crossings"]
-    for s, d in zip(searched_branches(), diagrams(), strict=True):
+    for s in searched_branches():
         guesses = [(r["K2"], r["state"]) for r in rows if r["h"] == s["h"] and r["gap"] > LOCATED]
         more = branches(THESIS_TWO_DOF, s["h"], (lo, hi), 1, seeds=0, guesses=guesses,
                         known=s["one"])  # fmt: skip
         more_two = branches(THESIS_TWO_DOF, s["h"], (lo, hi), 2, seeds=0, parents=more,
                             known=s["two"])  # fmt: skip
         one = s["one"] + more
-        out.append({
-            "h": s["h"], "branches": one + s["two"] + more_two, "from_curves": more,
-            "cover": elliptic_cover(one, DIAGRAM_K2),
-            "cover_page": page_cover(d),
-        })  # fmt: skip
+        out.append({"h": s["h"], "branches": one + s["two"] + more_two, "from_curves": more})
     return out
 
 
-@persistent
-def circling_every() -> list[dict]:
-    """Per drop of the diagrams: the elliptic orbit of any branch of :func:`every_branch`
-    (period 1 or 2) whose island it circles.
-
-    Returns
-    -------
-    list of dict
-        Per height: ``h``, ``circles`` (bool per K2 of DIAGRAM_K2) and ``period``
-        (the circled orbit's period per K2, 0 where none).
-    """
+def _circled(branch_sets) -> list[dict]:
+    """Per height: the period of the elliptic orbit of these branches that each drop
+    circles (0: none), shorter periods tried first."""
     out = []
-    for d, e in zip(diagrams(), every_branch(), strict=True):
+    for d, bs in zip(diagrams(), branch_sets, strict=True):
         period = np.zeros(DIAGRAM_K2.size, dtype=int)  # 0: circles none
-        for b in sorted(e["branches"], key=lambda b: b.period):
+        for b in sorted(bs, key=lambda b: b.period):
             cover = elliptic_cover([b], DIAGRAM_K2)
             for i in np.flatnonzero(cover & (period == 0)):
                 sec = np.column_stack([d["diagram"].x1[i], d["diagram"].v1[i]])
                 if circles_branch(THESIS_TWO_DOF, d["h"], float(DIAGRAM_K2[i]), sec, b):
                     period[i] = b.period
-        out.append({"h": d["h"], "circles": period > 0, "period": period})
+        out.append({"h": d["h"], "period": period})
+    return out
+
+
+@persistent
+def circling_followed() -> list[dict]:
+    """Per drop of the diagrams: the period of the elliptic orbit of a branch of
+    :func:`followed_branches` (period 1 or 2) whose island it circles.
+
+    Returns
+    -------
+    list of dict
+        Per height: ``h`` and ``period`` (per K2 of DIAGRAM_K2, 0 where none).
+    """
+    return _circled([e["branches"] for e in followed_branches()])
+
+
+@persistent
+def island_orbits() -> list[dict]:
+    """Per drop of the diagrams that circles no orbit of :func:`followed_branches`:
+    the elliptic orbit of period 1-6 whose island it circles, found by Newton from
+    the island's centre (:func:`bouncing.orbits.search.island_orbit`).
+
+    Returns
+    -------
+    list of dict
+        Per height: ``h``, ``period`` (per K2 of DIAGRAM_K2, the orbit's minimal
+        period, 0 where none or where a followed branch's orbit is circled) and
+        ``state`` (per K2, the orbit's touchdown (x1, v1); NaN where none).
+    """
+    out = []
+    for d, c in zip(diagrams(), circling_followed(), strict=True):
+        period = np.zeros(DIAGRAM_K2.size, dtype=int)
+        state = np.full((DIAGRAM_K2.size, 2), np.nan)
+        for i in np.flatnonzero(c["period"] == 0):
+            system = dataclasses.replace(THESIS_TWO_DOF, K2=float(DIAGRAM_K2[i]))
+            sec = np.column_stack([d["diagram"].x1[i], d["diagram"].v1[i]])
+            orbit = island_orbit(system, d["h"], sec, ISLAND_PERIODS)
+            if orbit is not None:
+                period[i], state[i] = orbit.touchdowns, (orbit.x[0], orbit.v[0])
+        out.append({"h": d["h"], "period": period, "state": state})
+    return out
+
+
+@persistent
+def every_branch() -> list[dict]:
+    """Every branch found at each thesis height: the followed ones
+    (:func:`followed_branches`) and those continued from the island orbits of the
+    periods in CONTINUED (:func:`island_orbits`) that lie on none of them.
+
+    Returns
+    -------
+    list of dict
+        Per height: ``h``; ``branches`` (by period); ``from_curves`` and
+        ``from_islands``, the branches started from the curves' crossings and from
+        the islands' centres; ``cover``, per K2 of DIAGRAM_K2, whether some
+        period-1 branch has an elliptic orbit there; ``cover_page``, the same on
+        the one branch of :func:`.diagrams.diagrams`.
+    """
+    lo, hi, out = float(DIAGRAM_K2[0]), float(DIAGRAM_K2[-1]), []
+    for f, isl, d in zip(followed_branches(), island_orbits(), diagrams(), strict=True):
+        found = list(f["branches"])
+        from_islands = []
+        for k in CONTINUED:
+            at = np.flatnonzero(isl["period"] == k)
+            guesses = [(float(DIAGRAM_K2[i]), tuple(isl["state"][i])) for i in at]
+            if guesses:
+                known = [b for b in found if b.period == k]
+                from_islands += branches(THESIS_TWO_DOF, f["h"], (lo, hi), k, seeds=0,
+                                         parents=[], guesses=guesses, known=known)  # fmt: skip
+        found += from_islands
+        one = [b for b in found if b.period == 1]
+        out.append({
+            "h": f["h"], "branches": sorted(found, key=lambda b: b.period),
+            "from_curves": f["from_curves"], "from_islands": from_islands,
+            "cover": elliptic_cover(one, DIAGRAM_K2), "cover_page": page_cover(d),
+        })  # fmt: skip
+    return out
+
+
+def circling_every() -> list[dict]:
+    """Per drop of the diagrams: the elliptic orbit it circles, of a followed branch
+    (:func:`circling_followed`) or found from its island's centre (:func:`island_orbits`).
+
+    Returns
+    -------
+    list of dict
+        Per height: ``h``; ``circles`` (bool per K2 of DIAGRAM_K2); ``period`` (the
+        circled orbit's period, 0 where none); ``island`` (True where the orbit was
+        found from the island's centre).
+    """
+    out = []
+    for c, isl in zip(circling_followed(), island_orbits(), strict=True):
+        period = np.where(c["period"] > 0, c["period"], isl["period"])
+        out.append({"h": c["h"], "circles": period > 0, "period": period,
+                    "island": isl["period"] > 0})  # fmt: skip
     return out
 
 
 def orbit_confusion_every() -> np.ndarray:
-    """Circling an elliptic orbit of any branch against the Lyapunov labels, all heights.
+    """Circling an elliptic orbit against the Lyapunov labels, all heights.
 
     Returns
     -------
     ndarray
         Rows: Lyapunov chaotic, regular, undecided; columns: the drop circles no
-        elliptic orbit found, it circles one.
+        elliptic orbit found; it circles one of a followed branch
+        (:func:`circling_followed`); it circles only one found from its island's
+        centre (:func:`island_orbits`).
     """
     lab = np.concatenate([d["labels"] for d in diagrams()])
-    around = np.concatenate([c["circles"] for c in circling_every()])
-    return confusion(~around, lab)
+    c = circling_every()
+    island = np.concatenate([e["island"] for e in c])
+    around = np.concatenate([e["circles"] for e in c])
+    # confusion()'s first column counts the drops of each label where the flag is set
+    cols = [~around, around & ~island, island]
+    return np.column_stack([confusion(flag, lab)[:, 0] for flag in cols])
+
+
+def island_periods(label: str = "regular") -> str:
+    """The periods of the orbits that the island search alone finds circled, in words.
+
+    Parameters
+    ----------
+    label : str, optional
+        The drops' exact-flow Lyapunov label.
+
+    Returns
+    -------
+    str
+        For example "period 1 (307 drops), period 3 (21)"; "none" when there are none.
+    """
+    lab = np.concatenate([d["labels"] for d in diagrams()])
+    c = circling_every()
+    period = np.concatenate([e["period"] for e in c])[
+        np.concatenate([e["island"] for e in c]) & (lab == label)]  # fmt: skip
+    ks, counts = np.unique(period, return_counts=True)
+    words = [f"period {k} ({n}{' drops' if j == 0 else ''})"
+             for j, (k, n) in enumerate(zip(ks, counts, strict=True))]  # fmt: skip
+    return ", ".join(words) or "none"
+
+
+def _span(k2) -> str:
+    """The range "lo-hi" of stiffnesses, or its one value."""
+    lo, hi = float(np.min(k2)), float(np.max(k2))
+    return f"{lo:g}" if lo == hi else f"{lo:g}-{hi:g}"
 
 
 def named_circling() -> dict:
@@ -121,17 +248,18 @@ def named_circling() -> dict:
         elliptic orbit it circles, if any; ``chaos_circling``: where the chaotic
         drops that circle one are.
     """
-    where = [f"{int(np.sum(m))} at h = {d['h']:g} m, {d['diagram'].K2[m].min():g}-"
-             f"{d['diagram'].K2[m].max():g} N/m" for d, c in zip(diagrams(), circling_every(),
-             strict=True) if (m := (d["labels"] == "chaotic") & c["circles"]).any()]  # fmt: skip
+    where = [f"{int(np.sum(m))} at h = {d['h']:g} m, {_span(d['diagram'].K2[m])} N/m"
+             for d, c in zip(diagrams(), circling_every(), strict=True)
+             if (m := (d["labels"] == "chaotic") & c["circles"]).any()]  # fmt: skip
     out = {"chaos_circling": "; ".join(where) or "none"}
     i_h = HEIGHTS.index(0.2)
     d, c = diagrams()[i_h], circling_every()[i_h]
     for k2 in (575.0, 3670.0):
         i = int(np.argmin(np.abs(DIAGRAM_K2 - k2)))
         period = int(c["period"][i])
-        what = (f"circles an elliptic period-{period} orbit" if period
-                else "circles no elliptic orbit of period 1 or 2")  # fmt: skip
+        how = " (found from its island's centre)" if c["island"][i] else ""
+        what = (f"circles an elliptic period-{period} orbit{how}" if period
+                else "circles no elliptic orbit of period 1-6 found")  # fmt: skip
         page = " (the diagrams' branch's own)" if period == 1 and circling(d)[i] else ""
         out[f"named_{k2:g}"] = (f"{k2:g} N/m at h = 0.2 m has a {d['labels'][i]} exponent and "
                                 f"{what}{page}")  # fmt: skip

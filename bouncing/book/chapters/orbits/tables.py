@@ -177,7 +177,8 @@ def branch_table(every) -> Table:
             low, high = sorted(b.ends, key=lambda end: end.K2)
             bifs = "; ".join(f"{x.kind} {x.K2:.3f}" for x in b.bifurcations) or "none"
             share = np.mean(np.asarray(b.stability) == "elliptic")
-            start = ("a flip" if b.period > 1 else
+            start = ("an island's centre" if any(b is c for c in e["from_islands"]) else
+                     "a flip" if b.period > 1 else
                      "a curve's crossing" if any(b is c for c in e["from_curves"])
                      else "drops, grid")  # fmt: skip
             rows.append([f"{e['h']:g}", b.period, start, f"{b.K2.min():.1f}-{b.K2.max():.1f}",
@@ -188,8 +189,9 @@ def branch_table(every) -> Table:
          "bifurcations [N/m]", "elliptic points"],
         rows,
         caption="Every periodic branch found at the thesis's three heights (period 1 from the "
-        "drops and a grid over the section, or where a bifurcation curve of the chart "
-        "crosses the height on no other branch; period 2 from the flips)",
+        "drops and a grid over the section, where a bifurcation curve of the chart "
+        "crosses the height on no other branch, or from the centre of an island a drop "
+        "circles; period 2 from the flips or an island's centre)",
         name="tab-every-branch",
     )  # fmt: skip
 
@@ -243,7 +245,8 @@ def circling_table(mo) -> Table:
 
 
 def circling_every_table(me) -> Table:
-    """Circling an elliptic orbit of any branch against the Lyapunov labels.
+    """Circling an elliptic orbit against the Lyapunov labels: of a followed branch,
+    or only of the island search.
 
     Parameters
     ----------
@@ -255,7 +258,9 @@ def circling_every_table(me) -> Table:
     Table
     """
     return _by_label(
-        me, ["circles no elliptic orbit found", "circles one"],
-        "Circling an elliptic orbit of any branch found (period 1 or 2) against the Lyapunov "
-        "labels, the same drops", "tab-orbit-circling-every",
+        me, ["circles no elliptic orbit found", "a followed branch's (period 1-2)",
+             "only an island's centre's (period 1-6)"],
+        "Circling an elliptic orbit against the Lyapunov labels, the same drops: of a branch "
+        "followed from the search or the curves, or else of the orbit Newton finds from "
+        "the centre of the island the drop circles", "tab-orbit-circling-every",
     )  # fmt: skip
