@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 
+from .._validation import check_array
 from .diagram import touchdown_sequence
 from .periodic import drop_energy, periodic_orbit
 from .touchdown import touchdown_map
@@ -234,10 +235,10 @@ def island_orbit(system, h, section, periods=range(1, 7)):
         The orbit (``touchdowns`` its minimal period), or None when no elliptic
         orbit found this way is circled.
     """
-    sec = np.asarray(section, dtype=float)
-    if sec.ndim != 2 or sec.shape[1] != 2 or sec.shape[0] < 10 or not np.all(np.isfinite(sec)):
+    sec = check_array("section", section, ndim=2, min_size=20)
+    if sec.shape[1] != 2 or sec.shape[0] < 10:
         raise ValueError(
-            f"section must be finite (x1, v1) rows, at least 10 of them, got shape {sec.shape}"
+            f"section must be (x1, v1) rows, at least 10 of them, got shape {sec.shape}"
         )
     periods = [int(k) for k in periods]
     if any(k < 1 for k in periods):
