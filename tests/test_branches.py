@@ -61,6 +61,23 @@ def test_a_period_two_branch_has_no_tangent_at_its_birth():
     assert [x for x in born[0].bifurcations if abs(x.K2 - flip) <= 1e-3] == []
 
 
+def test_a_period_three_branch_never_runs_onto_the_tripled_period_one_orbit():
+    """Every point of every period-3 branch at 0.5 m is of minimal period 3: one touchdown
+    moves the orbit's state by more than 1e-6 (a period-3 walk used to cross into the
+    tripled period-1 branch, taking the period-1 flips at 812 and 2109 N/m with it)."""
+    from bouncing.orbits import touchdown_map
+
+    three = branches(THESIS_TWO_DOF, 0.5, (100.0, 4000.0), 3)
+    assert three
+    for b in three:
+        for k2, y in zip(b.K2, b.states, strict=True):
+            step = touchdown_map(dataclasses.replace(THESIS_TWO_DOF, K2=float(k2)), y).state
+            assert np.linalg.norm((step - y)[[0, 2]]) > 1e-6, (b.K2[0], b.K2[-1], k2)
+    kinds = {e.kind for b in three for e in b.ends}
+    assert kinds <= {"grazing in flight", "grazing in stance", "end of the interval",
+                     "lower period", "lost"}  # fmt: skip
+
+
 def test_a_guess_starts_its_branch_and_a_known_branch_is_not_found_again(flip_branch):
     """A guess on the 800 N/m orbit alone (no other seeds) gives that branch, its flip at
     the same K2 to 1e-6 N/m; with the branch given as known, the same guess gives none."""

@@ -49,7 +49,9 @@ class BranchEnd(NamedTuple):
         Foot stiffness in N/m.
     kind : str
         "grazing in flight", "grazing in stance", "end of the interval", "flip"
-        (a branch of even period, born at a flip of the half period) or "lost".
+        (a branch of even period, born at a flip of the half period), "lower
+        period" (a period-k branch that runs into an orbit of period d with
+        k / d >= 3, tupled) or "lost".
     """
 
     K2: float
@@ -157,6 +159,9 @@ def walk(template, energy, k, start: Point, direction: float, bounds):
         t = -t
     ds = DS_FIRST
     gaps = [half_gap(template, k, start)] if k % 2 == 0 else []
+    # periods d with k / d >= 3: a period-k branch can run into the k/d-tupled
+    # period-d orbit (the islands shrink onto it, or pass through it for k/d = 3)
+    lower = {d: gap(template, d, start) for d in range(1, k) if k % d == 0 and k // d >= 3}
     for _ in range(20000):
         last = points[-1]
         try:
@@ -183,14 +188,19 @@ def walk(template, energy, k, start: Point, direction: float, bounds):
                     pass
             return points, BranchEnd(bound, "end of the interval")
         if k % 2 == 0:
-            gap = half_gap(template, k, p)
-            if gap @ gaps[-1] < 0.0:  # through the doubled period-k/2 orbit: born at its flip
+            half = half_gap(template, k, p)
+            if half @ gaps[-1] < 0.0:  # through the doubled period-k/2 orbit: born at its flip
                 at = flip_at_collapse(template, energy, k, last)
                 if at is None:
                     return points, BranchEnd(last.k2, "lost")
                 points.append(at)
                 return points, BranchEnd(at.k2, "flip")
-            gaps.append(gap)
+            gaps.append(half)
+        for d, before in lower.items():
+            now = gap(template, d, p)
+            if now @ before < 0.0 or np.linalg.norm(now) < SAME:
+                return points, BranchEnd(last.k2, "lower period")
+            lower[d] = now
         t = tangent(p, p.z - last.z)
         points.append(p)
         if steps <= 3:
@@ -233,9 +243,14 @@ def flip_at_collapse(template, energy, k, last: Point):
 def half_gap(template, k, p: Point) -> np.ndarray:
     """(x1, v1) at the touchdown half a period on, less p's own (scaled): zero on
     the doubled orbit of period k/2, and of one sign along each half of the branch."""
+    return gap(template, k // 2, p)
+
+
+def gap(template, d, p: Point) -> np.ndarray:
+    """(x1, v1) ``d`` touchdowns on, less p's own (scaled): zero on an orbit of period d."""
     system = dataclasses.replace(template, K2=p.k2)
     y = p.y
-    for _ in range(k // 2):
+    for _ in range(d):
         y = touchdown_map(system, y).state
     return (y[[0, 2]] - p.y[[0, 2]]) / SCALE[:2]
 

@@ -17,7 +17,9 @@ branch records
   nearly lifts off inside a ground phase), "end of the interval", or "lost"
   (the corrector fails for another reason, e.g. the orbit leaves the energy
   surface), located to ``END_TOL`` (1e-3 N/m) in ``K2``; a branch of even period
-  born at a flip of the half period ends there: "flip";
+  born at a flip of the half period ends there: "flip"; a period-``k`` branch that
+  runs into an orbit of period ``d`` (``k / d >= 3``, the islands shrinking onto
+  it) ends at its last point before it: "lower period";
 * its **bifurcations**: "flip" (the trace of the Jacobian passes -2: a
   period-``2k`` branch is born), "fold" (the branch turns back in ``K2``; the
   trace passes +2 there) and "tangent" (the trace passes +2 without a fold),

@@ -170,7 +170,7 @@ def branch_table(every) -> Table:
     """
     short = {"grazing in flight": "grazes in flight", "grazing in stance": "grazes in stance",
              "end of the interval": "interval's end", "flip": "born at a flip",
-             "lost": "lost"}  # fmt: skip
+             "lower period": "meets a lower period", "lost": "lost"}  # fmt: skip
     rows = []
     for e in every:
         for b in e["branches"]:
