@@ -8,7 +8,7 @@ state-transition matrix is its tangent flow (the closed form with ``g = 0``)
 started from the unit vectors, the lift-off saltation matrix, and the
 projection onto the section along the arriving flow. Products are written out
 in a fixed order (no BLAS), so results are bit-identical run to run.
-``tests/test_touchdown.py`` checks it against the general path.
+``tests/test_orbits.py`` checks it against the general path.
 """
 
 from __future__ import annotations

@@ -236,7 +236,7 @@ def island_orbit(system, h, section, periods=range(1, 7)):
         orbit found this way is circled.
     """
     sec = check_array("section", section, ndim=2, min_size=20)
-    if sec.shape[1] != 2 or sec.shape[0] < 10:
+    if sec.shape[1] != 2:  # 20 entries in two columns: at least 10 rows
         raise ValueError(
             f"section must be (x1, v1) rows, at least 10 of them, got shape {sec.shape}"
         )

@@ -110,17 +110,22 @@ def _gradient(system, lift_off: bool):
     return grad
 
 
+def _no_switch(ground, y) -> ValueError:
+    """The error for a phase from ``y`` that does not end within HORIZON."""
+    what = "lift off" if ground else "touch down"
+    return ValueError(
+        f"the foot does not {what} within {HORIZON:g} s of the state {list(map(float, y))}: "
+        "the state is not on a bouncing orbit"
+    )
+
+
 def _phase(system, ground, y, scan):
     """The phase that starts at ``y``: its end state, duration and flow."""
     k, c, clip = contact_parts(system)
     flow = ModeFlow(system, ground, y)
     tau = next_switch(flow, HORIZON, k, c, clip, scan)
     if tau is None:
-        what = "lift off" if ground else "touch down"
-        raise ValueError(
-            f"the foot does not {what} within {HORIZON:g} s of the state {list(map(float, y))}: "
-            "the state is not on a bouncing orbit"
-        )
+        raise _no_switch(ground, y)
     return flow.state([tau])[0], float(tau), flow
 
 
@@ -188,11 +193,7 @@ def _compiled(system, y) -> TouchdownStep:
         s.M1, s.M2, s.K1, s.K2, s.g, y, HORIZON, state, jac
     )
     if status:
-        what = "lift off" if status == 1 else "touch down"
-        raise ValueError(
-            f"the foot does not {what} within {HORIZON:g} s of the state {list(map(float, y))}: "
-            "the state is not on a bouncing orbit"
-        )
+        raise _no_switch(status == 1, y)  # 1: in the ground phase, 2: in flight
     return TouchdownStep(state, jac, t_g, t_f, lowest)
 
 

@@ -24,9 +24,8 @@ __all__ = ["searched_branches", "followed_branches", "circling_followed", "islan
 
 #: Periods of the island search (:func:`bouncing.orbits.search.island_orbit`).
 ISLAND_PERIODS = range(1, 7)
-#: Island orbits of these periods are continued into branches (a period-k branch
-#: with k >= 3 can pass through a k-tupled orbit of lower period, which the
-#: continuation does not yet tell apart; those orbits are counted, not followed).
+#: Island orbits of these periods are continued into branches, the periods the
+#: page's branch table and figures show; longer ones are counted, not followed.
 CONTINUED = (1, 2)
 
 
