@@ -182,7 +182,8 @@ def test_page_fits_and_nothing_overflows(loaded, page_path):
 
 
 def test_internal_links_resolve(server, browser):
-    """Every link within the site points at an existing page and anchor."""
+    """Every link within the site points at an existing page and anchor (the PDF once
+    make pdf has written it)."""
     broken = []
     for page_path in PAGES:
         html = (SITE / page_path).read_text("utf-8")
@@ -194,6 +195,8 @@ def test_internal_links_resolve(server, browser):
             if path.is_dir():
                 path = path / "index.html"
             if not path.exists():
+                if path == SITE / "bouncing-book.pdf":
+                    continue  # "Download PDF": written by make pdf, then checked by test_pdf.py
                 broken.append(f"{page_path}: {href}")
                 continue
             if target.fragment and path.suffix == ".html":
