@@ -118,13 +118,13 @@ def _reproduce(args) -> int:
 
 
 def _inference_line(item) -> str:
-    rng = ""
-    if item.consistent_range is not None:
-        lo, hi = item.consistent_range
-        rng = f"; every thesis verdict holds for cut-offs between {lo:.4g} and {hi:.4g}"
+    lo, hi = item.consistent_range or (0.0, 0.0)
+    rng = f"; every thesis verdict holds for cut-offs between {lo:.4g} and {hi:.4g}"
+    rng = rng if item.consistent_range is not None else ""
+    held = "none" if item.held_out is None else f"{item.held_out:.0%}"  # all fitted on
     return (
         f"inference {item.name}: chosen {item.chosen}; in sample {item.in_sample:.0%}, "
-        f"held out {item.held_out:.0%}, chance {item.chance:.0%} (n = {item.n}){rng}"
+        f"held out {held}, chance {item.chance:.0%} (n = {item.n}){rng}"
     )
 
 
