@@ -61,3 +61,32 @@ def test_elementwise_labels_use_the_one_verdict_rule():
     expected = [classify(a, b) for a, b in zip(lam, half, strict=True)]
     assert labels(lam, half).tolist() == expected
     assert labels(lam, half).tolist() == ["chaotic", "regular", "undecided", "undecided"]
+
+
+def test_every_spring_of_section_4_2_is_compared_once_by_its_orbit():
+    """The orbits section has one record per spring Section 4.2 names and one for its
+    range; a spring another page judges is an alternative beside that verdict."""
+    from bouncing.book import comparisons, thesis
+    from bouncing.book.chapters.orbits import selection
+
+    recs = comparisons.collect("orbits")
+    picks = selection._picks()
+    assert len(recs) == len(picks) + 1 == 11
+    judged = {(c["h"], c["K2"]) for c in thesis.verdict_cases()}
+    keys = {c.key for c in comparisons.collect()}
+    for c, (h, k2) in zip(recs, picks, strict=False):
+        assert c.key == f"orbits.K2_{k2:g}.h_{h}.circles" and c.thesis == "repeated bouncing"
+        assert (c.evidence == "alternative") == ((h, k2) in judged), c.key
+        assert c.derived_from is None or c.derived_from in keys
+    assert sum(c.evidence == "independent" for c in recs) == 6
+
+
+def test_a_spring_reads_as_repeated_bouncing_exactly_when_its_drop_circles():
+    """The book's value of each record follows from the drop's circling on the page."""
+    from bouncing.book.chapters.orbits import selection
+
+    for r in selection.selection_rows():
+        assert (r["book"] == selection.REPEATED) == (r["period"] > 0)
+        assert r["label"] in ("chaotic", "regular", "undecided")
+    g = selection.selection_range()
+    assert g["n"] == 201 and 0 <= g["circling"] <= g["n"] and 0 <= g["regular"] <= g["n"]

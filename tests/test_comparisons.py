@@ -85,6 +85,19 @@ def test_cli_writes_json(tmp_path):
     assert len(data["records"]) == 24 and all(FIELDS <= set(r) for r in data["records"])
 
 
+def test_cli_prints_every_section_with_its_inference_items():
+    """python -m bouncing reproduce prints the table, every inference item (one fitted on
+    every answer has none held out) and the headline."""
+    proc = subprocess.run(
+        [sys.executable, "-m", "bouncing", "reproduce"], capture_output=True, text=True
+    )
+    assert proc.returncode == 0, proc.stderr
+    lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("inference ")]
+    assert len(lines) == len(comparisons.inference())
+    assert any("held out none" in ln for ln in lines)
+    assert "orbits.K2_195.h_0.5.circles" in proc.stdout
+
+
 def test_cli_rejects_unknown_section():
     """The CLI exits with status 2 and a clear message for an unknown section."""
     proc = subprocess.run(
@@ -154,6 +167,7 @@ def test_sections_in_book_order():
         "chapter3_relationships",
         "damping_study",
         "beyond",
+        "orbits",
         "appendix_a",
         "appendix_b",
     ]
