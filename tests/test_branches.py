@@ -136,6 +136,19 @@ def test_a_fold_is_where_the_branch_turns_and_the_trace_is_two():
     assert np.sum(b.K2 < fold.K2 - 1.0) >= 2  # both halves come back down
 
 
+def test_a_branch_that_grazes_at_its_fold_ends_there_once():
+    """At h = 0.9 m a period-1 branch grazes in stance where it folds (3658.7 N/m): the walk
+    ends there, every point once and the fold once (it had added one point 20,000 times)."""
+    system = TwoDOF(K2=3658.6989174978635)
+    orbit = periodic_orbit(system, 0.9, 1, [-0.000835877, 0.0, -4.337459, -1.0])
+    b = continue_orbit(system, 0.9, orbit, K2=(3600.0, 3700.0))
+    assert len(b.K2) < 200
+    assert not np.any(np.all(np.diff(b.states, axis=0) == 0.0, axis=1))
+    assert [e.kind for e in b.ends] == ["grazing in stance", "grazing in stance"]
+    folds = [x.K2 for x in b.bifurcations if x.kind == "fold"]
+    assert len(folds) == 1 and abs(folds[0] - 3658.699) < 1e-3
+
+
 def test_two_period_one_branches_coexist_at_one_metre():
     """At h = 1.0 m, around 1500 N/m, the elliptic branch and a mostly flip-unstable one
     coexist: different orbits at the same stiffness."""

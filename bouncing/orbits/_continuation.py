@@ -269,9 +269,12 @@ def settle(template, energy, k, good: Point, bad: float):
 
     Returns the last point that exists (to END_TOL of the first that does not)
     and False, or a point past ``bad`` and True when the branch goes on there
-    (the corrector had lost it, the branch had not ended).
+    (the corrector had lost it, the branch had not ended). A ``bad`` within
+    END_TOL of the last point (the walk failing where the branch turns in K2)
+    is never past it: Newton there finds the last point again, and the walk
+    would add it for ever.
     """
-    beyond = try_at(template, energy, k, good, bad)
+    beyond = try_at(template, energy, k, good, bad) if abs(bad - good.k2) > END_TOL else None
     if beyond is not None:
         return beyond, True
     while abs(bad - good.k2) > END_TOL:

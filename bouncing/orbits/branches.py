@@ -165,14 +165,20 @@ def continue_orbit(system, h, orbit, K2=(100.0, 4000.0)) -> OrbitBranch:
     # each tangent points along the branch's order (towards the next point)
     chords = [b.z - a.z for a, b in zip(points[:-1], points[1:], strict=True)]
     tangents = [tangent(p, c) for p, c in zip(points, chords + chords[-1:], strict=True)]
-    # at the two ends (where the branch may graze within the difference step) the chord
+    # at the two ends (where the branch may graze within the difference step) the chord,
+    # unless the walk's last step was too short to give one
     for i, c in ((0, chords[0]), (-1, chords[-1])):
-        tangents[i] = c / np.linalg.norm(c)
+        if np.linalg.norm(c) > 0.0:
+            tangents[i] = c / np.linalg.norm(c)
     bifs = [b for _, b, _ in bifurcations_between(template, energy, k, points, tangents)]
     # born at a flip, a period-2k branch is the doubled orbit, whose trace is +2 there by
     # construction: that is the branch's "flip" end, not a tangent bifurcation
     bifs = [b for b in bifs if not (b.kind == "tangent" and any(
         e.kind == "flip" and abs(b.K2 - e.K2) <= END_TOL for e in (end_down, end_up)))]  # fmt: skip
+    # where the branch grazes at a fold the walk zigzags across it by 1e-10 N/m: one fold
+    # (two points of one kind closer than they are located are one point)
+    bifs = [b for i, b in enumerate(bifs) if not any(
+        a.kind == b.kind and abs(a.K2 - b.K2) <= BIFURCATION_TOL for a in bifs[:i])]  # fmt: skip
     return _assemble(template, h, k, points, (end_down, end_up), bifs)
 
 
