@@ -1,5 +1,6 @@
 """Tests of bouncing.book.chapters: the pipelines behind the notebooks."""
 
+import numpy as np
 import pytest
 
 from bouncing.book import dominant, relationships
@@ -90,3 +91,25 @@ def test_a_spring_reads_as_repeated_bouncing_exactly_when_its_drop_circles():
         assert r["label"] in ("chaotic", "regular", "undecided")
     g = selection.selection_range()
     assert g["n"] == 201 and 0 <= g["circling"] <= g["n"] and 0 <= g["regular"] <= g["n"]
+
+
+def test_the_atlas_runs_the_search_at_every_height_and_marks_only_located_points():
+    """The atlas covers ATLAS_H (the thesis's heights from the page's own search); its marks
+    are the branches' grazing ends and bifurcations, each at its branch's height."""
+    from bouncing.book.chapters import orbits
+
+    atlas = orbits.atlas()
+    assert [e["h"] for e in atlas] == [float(h) for h in orbits.ATLAS_H]
+    own = {s["h"]: s for s in orbits.searched_branches()}
+    for e in atlas:
+        assert all(b.h == e["h"] for b in (*e["one"], *e["two"]))
+        if e["h"] in own:
+            mine = own[e["h"]]["one"]
+            assert len(e["one"]) == len(mine)
+            assert all(np.array_equal(a.K2, b.K2) for a, b in zip(e["one"], mine, strict=True))
+    kinds = {"flip", "fold", "tangent", "grazing in flight", "grazing in stance"}
+    marks = orbits.atlas_marks()
+    assert marks and {m[2] for m in marks} <= kinds and {m[3] for m in marks} == {1, 2}
+    curves = orbits.chart_curves()
+    assert len(curves["seeds"]) == len(curves["curves"])
+    assert {c.period for c in curves["curves"]} == {1, 2}

@@ -92,6 +92,37 @@ def test_a_fold_curve_has_trace_plus_two():
         assert abs(float(np.sum(orbit.multipliers).real) - 2.0) < 1e-4
 
 
+def test_a_period_two_fold_curve_closes_after_two_touchdowns_with_trace_plus_two():
+    """The fold of the period-2 branch born at the 812 N/m flip (h = 0.5 m), followed over h:
+    each point is a period-2 orbit with trace +2, and the curve starts at the branch's fold."""
+    from bouncing.orbits import branches
+
+    system = dataclasses.replace(THESIS_TWO_DOF, K2=812.0)
+    one = continue_orbit(system, H, periodic_orbit(system, H, 1), K2=(800.0, 830.0))
+    (two,) = branches(THESIS_TWO_DOF, H, (800.0, 830.0), 2, seeds=0, parents=[one])
+    folds = [x.K2 for x in two.bifurcations if x.kind == "fold"]
+    assert len(folds) == 1 and abs(folds[0] - 826.301) < 1e-3
+    state = two.states[int(np.argmin(np.abs(two.K2 - folds[0])))]
+    fold = bifurcation_curve(THESIS_TWO_DOF, "fold", folds[0], H, state, period=2,
+                             box=((800.0, 850.0), (0.49, 0.51)))  # fmt: skip
+    assert fold.period == 2 and fold.h.min() < 0.495 and fold.h.max() > 0.505
+    i = int(np.argmin(np.abs(fold.h - H)))
+    assert abs(fold.K2[i] - folds[0]) < 0.5
+    # Newton in w alone converges slowly where P^2 - I is singular: check the closing on
+    # the general (uncompiled) touchdown map instead, and the trace the curve solved for
+    from bouncing.orbits import touchdown_map
+    from bouncing.orbits._continuation import residual
+    from bouncing.orbits.periodic import drop_energy
+
+    for k2, h, w in zip(fold.K2[::4], fold.h[::4], fold.states[::4], strict=True):
+        system = dataclasses.replace(THESIS_TWO_DOF, K2=float(k2))
+        _, jw, y, _, _ = residual(system, drop_energy(system, float(h)), 2, w, k2)
+        half = touchdown_map(system, y, compiled=False).state
+        end = touchdown_map(system, half, compiled=False).state
+        assert np.allclose(end, y, atol=1e-8) and not np.allclose(half, y, atol=1e-4)
+        assert abs(np.trace(jw) - 2.0) < 1e-6
+
+
 @pytest.mark.parametrize(
     "kwargs, words",
     [

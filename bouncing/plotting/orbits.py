@@ -131,7 +131,7 @@ def bifurcation_figure(diagram, branches, title=None):
 
 
 @drawn
-def stability_chart_figure(chart, lyapunov, marks=(), curves=()):
+def stability_chart_figure(chart, lyapunov, marks=(), curves=(), sampled=()):
     """Where the drop circles an elliptic period-1 orbit over (K2, h), and where
     one exists, drawn over the drops' Lyapunov labels with the branches' located
     bifurcations and ends and the flip and fold curves through them.
@@ -145,7 +145,11 @@ def stability_chart_figure(chart, lyapunov, marks=(), curves=()):
     marks : sequence of (float, float, str), optional
         (K2, h, kind) of located points (the kinds of :func:`bifurcation_figure`).
     curves : sequence of BifurcationCurve, optional
-        Flip and fold curves (:func:`bouncing.orbits.curves.bifurcation_curve`).
+        Flip and fold curves (:func:`bouncing.orbits.curves.bifurcation_curve`);
+        those of period 2 are drawn thinner.
+    sampled : sequence of (float, float, str), optional
+        (K2, h, kind) of points located at many heights (small markers): the
+        grazing ends, which no curve follows, traced along h.
 
     Returns
     -------
@@ -174,9 +178,13 @@ def stability_chart_figure(chart, lyapunov, marks=(), curves=()):
     for c in curves:
         color = _MARKS[c.kind][1]
         text = f"{c.kind} curve (period {c.period})"
-        ax.plot(c.K2, c.h, "-" if c.kind == "flip" else "--", color=color, lw=1.6,
+        ax.plot(c.K2, c.h, "-" if c.kind == "flip" else "--", color=color,
+                lw=1.6 if c.period == 1 else 0.8,
                 label=None if text in shown else text)  # fmt: skip
         shown.add(text)
+    for k, hh, kind in sampled:
+        marker, color, text = _MARKS[kind]
+        ax.plot(k, hh, marker, color=color, ms=3.5, mew=0.9, ls="none")
     for k, hh, kind in marks:
         marker, color, text = _MARKS[kind]
         ax.plot(k, hh, marker, color=color, mec="k" if marker in "vsD" else color, ms=7,

@@ -51,15 +51,17 @@ def searched_branches() -> list[dict]:
 @persistent
 def followed_branches() -> list[dict]:
     """The branches followed from the search and the curves at each thesis height:
-    the search's (:func:`searched_branches`), the period-1 branches started where a
-    flip or fold curve of the chart crosses the height on an orbit the search
-    missed (:func:`.chart.chart_curves`), and the period-2 branches born at their flips.
+    the search's (:func:`searched_branches`), the period-1 and period-2 branches
+    started where a flip or fold curve of the chart crosses the height on an orbit
+    the search missed (:func:`.chart.chart_curves`), and the period-2 branches
+    born at the new period-1 branches' flips.
 
     Returns
     -------
     list of dict
-        Per height: ``h``; ``branches`` (period 1 first); ``from_curves``, the
-        period-1 branches started from the curves' crossings.
+        Per height: ``h``; ``branches`` (period 1 first); ``from_curves`` and
+        ``from_curves_two``, the period-1 and period-2 branches started from the
+        curves' crossings.
     """
     # the curves start from the search's branches; their crossings start these
     from .chart import LOCATED, chart_curves  # noqa: PLC0415
@@ -67,13 +69,16 @@ def followed_branches() -> list[dict]:
     lo, hi, out = float(DIAGRAM_K2[0]), float(DIAGRAM_K2[-1]), []
     rows = chart_curves()["crossings"]
     for s in searched_branches():
-        guesses = [(r["K2"], r["state"]) for r in rows if r["h"] == s["h"] and r["gap"] > LOCATED]
-        more = branches(THESIS_TWO_DOF, s["h"], (lo, hi), 1, seeds=0, guesses=guesses,
+        guesses = {k: [(r["K2"], r["state"]) for r in rows if r["h"] == s["h"]
+                       and r["period"] == k and r["gap"] > LOCATED] for k in (1, 2)}  # fmt: skip
+        more = branches(THESIS_TWO_DOF, s["h"], (lo, hi), 1, seeds=0, guesses=guesses[1],
                         known=s["one"])  # fmt: skip
-        more_two = branches(THESIS_TWO_DOF, s["h"], (lo, hi), 2, seeds=0, parents=more,
-                            known=s["two"])  # fmt: skip
-        one = s["one"] + more
-        out.append({"h": s["h"], "branches": one + s["two"] + more_two, "from_curves": more})
+        born = branches(THESIS_TWO_DOF, s["h"], (lo, hi), 2, seeds=0, parents=more,
+                        known=s["two"])  # fmt: skip
+        two = branches(THESIS_TWO_DOF, s["h"], (lo, hi), 2, seeds=0, parents=[],
+                       guesses=guesses[2], known=s["two"] + born)  # fmt: skip
+        out.append({"h": s["h"], "branches": s["one"] + more + s["two"] + born + two,
+                    "from_curves": more, "from_curves_two": two})  # fmt: skip
     return out
 
 
