@@ -31,6 +31,23 @@ def test_damped_sum_is_the_contact_trace():
     assert r.spectrum.sum() == pytest.approx(-25.0 / 1.0 * r.contact_fraction, rel=1e-9)
 
 
+@pytest.mark.parametrize(
+    "system",
+    [
+        TwoDOF(K2=1860.0),
+        TwoDOF(K2=1860.0, C2=25.0),
+        TwoDOF(K2=1860.0, C2=25.0, contact_law="no-tension"),
+    ],
+)
+def test_the_half_time_spectrum_is_the_spectrum_of_the_first_half(system):
+    """Over [0, T/2] the QR spectrum of a run of T is that of a run of T/2 (to 1e-9), for
+    both contact laws: the half is a renormalisation of its own, not the step past it."""
+    full, half = _spectrum(system, 0.5, 20.0), _spectrum(system, 0.5, 10.0)
+    assert full.spectrum_half == pytest.approx(half.spectrum, rel=1e-9, abs=1e-12)
+    assert full.exponent_half == pytest.approx(half.exponent, rel=1e-9)
+    assert not np.allclose(full.spectrum, half.spectrum, rtol=1e-3)
+
+
 def test_tangent_and_two_trajectory_estimates_agree_on_a_chaotic_case():
     """K2 = 1860 N/m, h = 0.5 m: tangent (exact flow) and two-trajectory (RK4) agree to 25 %."""
     tangent = _spectrum(TwoDOF(K2=1860.0), 0.5, 400.0).exponent
@@ -170,6 +187,30 @@ def test_ensemble_members_are_the_single_drops():
     assert ens.low <= ens.median <= ens.high
 
 
+@pytest.mark.parametrize("by_k2", [False, True])
+def test_an_ensemble_passes_its_method_and_step_and_names_its_case(by_k2):
+    """With RK4 at 0.5 ms, each member and its half-time exponent are that single drop's,
+    and the ensemble carries its case (K2, h) and method, with K2 given or the system's."""
+    from bouncing import THESIS_TWO_DOF, TwoDOF, lyapunov_ensemble, lyapunov_exponents
+
+    nudges = (0.0, 1e-6)
+    system, kw = (THESIS_TWO_DOF, {"K2": [1860.0]}) if by_k2 else (TwoDOF(K2=1860.0), {})
+    (ens,) = lyapunov_ensemble(system, [0.5], 20.0, "rk4", nudges=nudges, dt=5e-4, **kw)
+    assert (ens.K2, ens.h, ens.method) == (1860.0, 0.5, "rk4")
+    for d, lam, half in zip(nudges, ens.exponents, ens.halves, strict=True):
+        one = lyapunov_exponents(TwoDOF(K2=1860.0), 0.5 + d, 20.0, "rk4", dt=5e-4)
+        assert (lam, half) == (one.exponent, one.exponent_half)
+    assert ens.exponents[0] != lyapunov_exponents(TwoDOF(K2=1860.0), 0.5, 20.0, "rk4").exponent
+
+
+def test_a_one_dof_ensemble_has_no_foot_stiffness():
+    """A one-DOF system has no K2: its ensemble says so with NaN, not a number or None."""
+    from bouncing import lyapunov_ensemble
+
+    (ens,) = lyapunov_ensemble(OneDOF(M=11.0, K=570.0), 0.5, 10.0, nudges=(0.0, 1e-6))
+    assert isinstance(ens.K2, float) and math.isnan(ens.K2) and ens.exponents.size == 2
+
+
 def test_ensemble_verdicts():
     """A chaotic drop's ensemble is chaotic with a spread; a regular one is regular and tight."""
     from bouncing import THESIS_TWO_DOF, lyapunov_ensemble
@@ -188,5 +229,9 @@ def test_ensemble_rejects_bad_nudges():
 
     with pytest.raises(ValueError, match="nudges"):
         lyapunov_ensemble(TwoDOF(K2=1860.0), 0.5, 10.0, nudges=(0.0, -1e-9))
+    with pytest.raises(ValueError, match=r"^nudges must be finite and >= 0 m \(allowed range"):
+        lyapunov_ensemble(TwoDOF(K2=1860.0), 0.5, 10.0, nudges=(0.0, -1e-9))
     with pytest.raises(ValueError, match="nudges"):
         lyapunov_ensemble(TwoDOF(K2=1860.0), 0.5, 10.0, nudges=(0.0,))
+    (two,) = lyapunov_ensemble(TwoDOF(K2=1860.0), 0.5, 10.0, nudges=(0.0, 1e-9))
+    assert two.exponents.size == 2
