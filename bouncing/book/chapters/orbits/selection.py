@@ -62,6 +62,13 @@ def _circled(drop: dict) -> str:
     return f"the elliptic period-{drop['period']} orbit {how}"
 
 
+def _cell(drop: dict) -> str:
+    """The table's short form of :func:`_circled`."""
+    if not drop["period"]:
+        return "none found"
+    return f"period {drop['period']} ({'its island' if drop['island'] else 'a followed branch'})"
+
+
 def selection_rows() -> list[dict]:
     """Every spring Section 4.2 selects by value: what its drop circles.
 
@@ -221,14 +228,14 @@ def selection_table(collapse: str | None = None) -> Table:
     for r in selection_rows():
         mark = "✓" if r["book"] == REPEATED else "✗"
         star = "*" if r["verdict_key"] else ""
-        rows.append([f"{r['K2']:g}{star}", f"{r['h']:g}", _circled(r), r["label"], mark])
+        rows.append([f"{r['K2']:g}{star}", f"{r['h']:g}", _cell(r), r["label"], mark])
     g = selection_range()
     mark = "✓" if g["circling"] == g["n"] else "✗"
     rows.append([f"{g['lo']:g}-{g['hi']:g} (about, the thesis says)", f"{g['h']:g}",
                  f"{g['circling']} of the {g['n']} drops circle one",
                  f"{g['regular']} of {g['n']} regular", mark])  # fmt: skip
     return Table(
-        ["K2 [N/m]", "h [m]", "the drop circles", "exponent, exact flow",
+        ["K2 [N/m]", "h [m]", "elliptic orbit the drop circles", "exponent, exact flow",
          "repeated bouncing, as the thesis says?"],
         rows,
         caption="The springs Section 4.2 selects for repeated bouncing: the elliptic orbit "
