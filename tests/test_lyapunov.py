@@ -177,6 +177,23 @@ def test_verdict_bands():
     assert set(LABELS) == {"chaotic", "regular", "undecided"}
 
 
+def test_verdict_thresholds_are_strict_at_equality():
+    """Exactly at a threshold a drop is undecided: chaotic needs both exponents above
+    CHAOTIC_ABOVE, regular an exponent below REGULAR_BELOW; labels keep the grid's shape
+    and refuse exponent and half-time arrays of different sizes."""
+    from bouncing.lyapunov import CHAOTIC_ABOVE, REGULAR_BELOW
+
+    assert classify(CHAOTIC_ABOVE, 1.0) == classify(1.0, CHAOTIC_ABOVE) == "undecided"
+    assert classify(np.nextafter(CHAOTIC_ABOVE, 1.0), np.nextafter(CHAOTIC_ABOVE, 1.0)) == (
+        "chaotic")  # fmt: skip
+    assert classify(REGULAR_BELOW, 0.0) == "undecided"
+    assert classify(np.nextafter(REGULAR_BELOW, 0.0), 1.0) == "regular"
+    grid = labels(np.full((2, 3), 0.3), np.full((2, 3), 0.3))
+    assert grid.shape == (2, 3) and grid.dtype.kind == "U"
+    with pytest.raises(ValueError):
+        labels([0.3, 0.01], [0.3])
+
+
 def test_ensemble_members_are_the_single_drops():
     """Each ensemble member equals the single drop from its nudged height (bit for bit)."""
     from bouncing import TwoDOF, lyapunov_ensemble, lyapunov_exponents
