@@ -50,5 +50,6 @@ parts:
           - file: book/api/chapters
           - file: book/api/chapters_3
           - file: book/api/chapters_beyond
+          - file: book/api/chapters_orbits
       - file: book/exec_stats
       - file: book/references
