@@ -7,7 +7,12 @@ chart's grid (K2 100-3900 N/m every 200, h 0.1-1.5 m every 0.2):
 * the baseline: the same points computed here, one after another
   (:func:`bouncing.maps.quantities.compute_points`).
 
-It prints the ratio, and the full chart's time at the sample's rate against the
+It prints the ratio, and the full chart's time at the sample's rate. Then, once
+each from an empty results cache, what the chart's figure adds to the map: the
+branch search at the thesis's heights, the flip and fold curves followed from
+it (:func:`~bouncing.book.chapters.orbits.chart.chart_curves`) and the branch
+search at the 29 heights of the atlas
+(:func:`~bouncing.book.chapters.orbits.chart.atlas`). The whole against the
 issue's target of 10 minutes on 2 cores.
 
     .venv/bin/python benchmarks/bench_chart.py
@@ -15,17 +20,22 @@ issue's target of 10 minutes on 2 cores.
 
 from __future__ import annotations
 
+import os
 import shutil
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+# an empty results cache, so the curves and the atlas are computed here
+os.environ["BOUNCING_CACHE"] = tempfile.mkdtemp(prefix="bench-chart-")
 
 from _timing import median_time  # noqa: E402
 
+from bouncing.book.chapters import orbits  # noqa: E402
 from bouncing.book.chapters.orbits import CHART_H, CHART_K2  # noqa: E402
 from bouncing.maps import compute_map  # noqa: E402
 from bouncing.maps.quantities import compute_points, map_settings  # noqa: E402
@@ -53,8 +63,20 @@ def main():
     full = CHART_K2.size * CHART_H.size
     print(f"{n} points: map {t_map:.1f} s, one by one here {t_serial:.1f} s; "
           f"ratio {t_serial / t_map:.2f}x")  # fmt: skip
-    print(f"the chart's {full} points at the map's rate: {t_map / n * full:.0f} s (target 600 s)")
+    t_full = t_map / n * full
+    print(f"the chart's {full} points at the map's rate: {t_full:.0f} s")
     shutil.rmtree(root)
+    parts = {}
+    for name, func in (("branch search at the thesis's heights", orbits.searched_branches),
+                       ("flip and fold curves", orbits.chart_curves),
+                       ("branch search at the atlas's heights", orbits.atlas)):  # fmt: skip
+        start = time.perf_counter()
+        func()
+        parts[name] = time.perf_counter() - start
+        print(f"{name}: {parts[name]:.0f} s (once)")
+    total = t_full + sum(parts.values())
+    print(f"the chart with its curves and atlas: {total:.0f} s (target 600 s)")
+    shutil.rmtree(os.environ["BOUNCING_CACHE"], ignore_errors=True)
 
 
 if __name__ == "__main__":
