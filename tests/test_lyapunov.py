@@ -31,6 +31,34 @@ def test_damped_sum_is_the_contact_trace():
     assert r.spectrum.sum() == pytest.approx(-25.0 / 1.0 * r.contact_fraction, rel=1e-9)
 
 
+@pytest.mark.parametrize("law, c2", [("linear", 0.0), ("linear", 25.0), ("no-tension", 25.0)])
+def test_the_qr_spectrum_is_that_of_the_finite_difference_flow(law, c2):
+    """Over 1.5 s (a lift-off and a touchdown), the QR spectrum equals the one of the exact
+    flow's Jacobian by finite differences, to 1e-3 1/s: the tangent flow and its saltations
+    at both switches, for both contact laws (the no-tension touchdown had the lift-off's
+    switching gradient: 0.19 1/s off)."""
+    from bouncing.lyapunov.tangent import fastest_rate
+    from bouncing.models import drop_state
+    from bouncing.solvers.exact import simulate_exact
+
+    system, h, duration, eps = TwoDOF(K2=1860.0, C2=c2, contact_law=law), 0.5, 1.5, 1e-7
+    y0 = drop_state(system, h)
+    assert len(simulate_exact(system, y0, duration, 1e-3).events) == 2
+
+    def end(y):
+        return simulate_exact(system, y, duration, 1e-3).states[-1]
+
+    jac = np.empty((4, 4))
+    for j, e in enumerate(np.eye(4) * eps):
+        # the foot starts on the ground: its position is nudged into it only
+        one_sided = (end(y0) - end(y0 - e)) / eps
+        jac[:, j] = one_sided if j == 1 else (end(y0 + e) - end(y0 - e)) / (2 * eps)
+    scale = np.array([fastest_rate(system)] * 2 + [1.0, 1.0])  # the tangent norm
+    r = np.linalg.qr(jac * scale[:, None] / scale[None, :])[1]
+    expected = np.sort(np.log(np.abs(np.diag(r))) / duration)[::-1]
+    assert _spectrum(system, h, duration).spectrum == pytest.approx(expected, abs=1e-3)
+
+
 @pytest.mark.parametrize(
     "system",
     [

@@ -107,8 +107,10 @@ def qr_spectrum(system, h, duration, renormalize_every):
         if tau is not None:
             # saltation at the switch; n = gradient of the switching function
             grad = np.zeros(n)
-            xc = y_end[dof - 1]
-            if clip and xc < 0.0:  # the no-tension force vanished (x_c + (C/K) v_c = 0)
+            # a no-tension lift-off is where the force vanishes (x_c + (C/K) v_c = 0); every
+            # touchdown is at x_c = 0 (testing x_c < 0 there took the lift-off's gradient
+            # whenever the located touchdown lay a rounding error below the ground)
+            if clip and ground:
                 grad[dof - 1], grad[n - 1] = 1.0, c / k
             else:
                 grad[dof - 1] = 1.0
