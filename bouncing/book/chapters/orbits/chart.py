@@ -59,12 +59,24 @@ def chart_marks() -> list[tuple]:
     list of tuple
         ``(K2, h, kind)``, for the chart.
     """
+    return [m[:3] for e in every_branch() for m in _marks(e["h"], e["branches"])]
+
+
+def _marks(h, found) -> list[tuple]:
+    """``(K2, h, kind, period)`` of the bifurcations and grazing ends of ``found`` branches."""
     marks = []
-    for e in every_branch():
-        for b in e["branches"]:
-            marks += [(x.K2, e["h"], x.kind) for x in b.bifurcations]
-            marks += [(x.K2, e["h"], x.kind) for x in b.ends if x.kind.startswith("grazing")]
+    for b in found:
+        points = (*b.bifurcations, *(e for e in b.ends if e.kind.startswith("grazing")))
+        marks += [(x.K2, h, x.kind, b.period) for x in points]
     return marks
+
+
+def _gap(found, curve, k2) -> float:
+    """N/m from ``k2`` to the nearest bifurcation of ``found`` branches of the curve's
+    kind (a tangent counts as a fold) and period; inf if there is none."""
+    known = np.array([x.K2 for b in found if b.period == curve.period for x in b.bifurcations
+                      if (x.kind == "flip") == (curve.kind == "flip")])  # fmt: skip
+    return float(np.min(np.abs(known - k2))) if known.size else math.inf
 
 
 def chart_summary(ch, lyapunov) -> dict:
@@ -165,9 +177,6 @@ def chart_curves() -> dict:
     checks = []
     for e in searched_branches():
         for c in curves:
-            known = np.array([x.K2 for b in (*e["one"], *e["two"]) for x in b.bifurcations
-                              if b.period == c.period
-                              and (x.kind == "flip") == (c.kind == "flip")])  # fmt: skip
             for k2, w in crossings(THESIS_TWO_DOF, c, e["h"]):
                 if any(r["h"] == e["h"] and r["kind"] == c.kind and r["period"] == c.period
                        and abs(r["K2"] - k2) <= LOCATED for r in checks):  # fmt: skip
@@ -177,7 +186,7 @@ def chart_curves() -> dict:
                     "kind": c.kind,
                     "period": c.period,
                     "K2": k2,
-                    "gap": float(np.min(np.abs(known - k2))) if known.size else math.inf,
+                    "gap": _gap((*e["one"], *e["two"]), c, k2),
                     "state": (float(w[0]), float(w[1])),
                 }
                 if row["gap"] > LOCATED:
@@ -267,13 +276,7 @@ def atlas_marks() -> list[tuple]:
     list of tuple
         ``(K2, h, kind, period)`` per point, by height.
     """
-    marks = []
-    for e in atlas():
-        for b in (*e["one"], *e["two"]):
-            marks += [(x.K2, e["h"], x.kind, b.period) for x in b.bifurcations]
-            marks += [(x.K2, e["h"], x.kind, b.period) for x in b.ends
-                      if x.kind.startswith("grazing")]  # fmt: skip
-    return marks
+    return [m for e in atlas() for m in _marks(e["h"], (*e["one"], *e["two"]))]
 
 
 def atlas_summary(curves) -> dict:
@@ -298,9 +301,6 @@ def atlas_summary(curves) -> dict:
     n_cross = located = 0
     for e in atlas():
         for c, (k_seed, h_seed) in zip(curves["curves"], curves["seeds"], strict=True):
-            known = np.array([x.K2 for b in (*e["one"], *e["two"]) for x in b.bifurcations
-                              if b.period == c.period
-                              and (x.kind == "flip") == (c.kind == "flip")])  # fmt: skip
             for guess, w in c.at_height(e["h"]):
                 try:
                     k2 = refine(THESIS_TWO_DOF, c.kind, guess, e["h"], w, c.period)[0]
@@ -309,7 +309,7 @@ def atlas_summary(curves) -> dict:
                 if h_seed == e["h"] and abs(k2 - k_seed) <= LOCATED:
                     continue  # the curve's own start checks nothing
                 n_cross += 1
-                located += bool(known.size) and float(np.min(np.abs(known - k2))) <= LOCATED
+                located += _gap((*e["one"], *e["two"]), c, k2) <= LOCATED
     return {
         "n_h": len(ATLAS_H),
         "n_graze_flight": sum(m[2] == "grazing in flight" for m in marks),

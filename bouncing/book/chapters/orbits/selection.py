@@ -116,6 +116,15 @@ def _note(r: dict) -> str:
     return f"the drop circles {_circled(r)}; its exact-flow exponent is {r['label']}"
 
 
+def _record(key, quantity, book, reason, note, regular, **extra) -> Comparison:
+    """One record of the section; a difference's cause as the book's verdict names it:
+    another indicator (a regular exponent) with the thesis, or none."""
+    cause = None if book == REPEATED else ("indicators disagree" if regular else "thesis unclear")
+    return Comparison(key=key, where="Section 4.2", quantity=quantity, unit="", thesis=REPEATED,
+                      book=book, tolerance=None, tolerance_reason=reason, note=note, cause=cause,
+                      depends_on=(CIRCLING_ITEM,), **extra)  # fmt: skip
+
+
 @register(
     "orbits",
     title="Section 4.2 through the periodic orbits",
@@ -132,49 +141,25 @@ def comparisons() -> list[Comparison]:
     """
     items = []
     for r in selection_rows():
-        differs = r["book"] != REPEATED
-        # as the book's verdict names causes: another indicator with the thesis, or none
-        cause = ("indicators disagree" if r["label"] == "regular" else "thesis unclear") \
-            if differs else None  # fmt: skip
         extra = ({"evidence": "alternative", "derived_from": r["verdict_key"]}
                  if r["verdict_key"] else {})  # fmt: skip
-        items.append(
-            Comparison(
-                key=f"orbits.K2_{r['K2']:g}.h_{r['h']}.circles",
-                where="Section 4.2",
-                quantity=f"the drop circles an elliptic orbit (K2 = {r['K2']:g} N/m, "
-                f"h = {r['h']:g} m)",
-                unit="",
-                thesis=REPEATED,
-                book=r["book"],
-                tolerance=None,
-                tolerance_reason=SELECTION_RULE,
-                note=_note(r),
-                cause=cause,
-                depends_on=(CIRCLING_ITEM,),
-                **extra,
-            )
-        )
+        items.append(_record(
+            f"orbits.K2_{r['K2']:g}.h_{r['h']}.circles",
+            f"the drop circles an elliptic orbit (K2 = {r['K2']:g} N/m, h = {r['h']:g} m)",
+            r["book"], SELECTION_RULE, _note(r), r["label"] == "regular", **extra,
+        ))  # fmt: skip
     g = selection_range()
-    every = g["circling"] == g["n"]
-    items.append(
-        Comparison(
-            key=f"orbits.K2_{g['lo']:g}_{g['hi']:g}.h_{g['h']}.circles",
-            where="Section 4.2",
-            quantity=f"every drop circles an elliptic orbit (K2 = {g['lo']:g}-{g['hi']:g} N/m, "
-            f"h = {g['h']:g} m)",
-            unit="",
-            thesis=REPEATED,
-            book=REPEATED if every else SOME_CIRCLED,
-            tolerance=None,
-            tolerance_reason=f"{SELECTION_RULE}, at every stiffness of the range on the "
-            f"orbit diagrams' {DIAGRAM_K2[1] - DIAGRAM_K2[0]:g} N/m grid",
-            note=f"{g['circling']} of the {g['n']} drops circle an elliptic orbit; "
-            f"{g['regular']} have a regular exact-flow exponent",
-            cause=None if every else ("indicators disagree" if g["regular"] else "thesis unclear"),
-            depends_on=(CIRCLING_ITEM,),
-        )
-    )
+    items.append(_record(
+        f"orbits.K2_{g['lo']:g}_{g['hi']:g}.h_{g['h']}.circles",
+        f"every drop circles an elliptic orbit (K2 = {g['lo']:g}-{g['hi']:g} N/m, "
+        f"h = {g['h']:g} m)",
+        REPEATED if g["circling"] == g["n"] else SOME_CIRCLED,
+        f"{SELECTION_RULE}, at every stiffness of the range on the orbit diagrams' "
+        f"{DIAGRAM_K2[1] - DIAGRAM_K2[0]:g} N/m grid",
+        f"{g['circling']} of the {g['n']} drops circle an elliptic orbit; "
+        f"{g['regular']} have a regular exact-flow exponent",
+        g["regular"] > 0,
+    ))  # fmt: skip
     return items
 
 
