@@ -59,9 +59,8 @@ def followed_branches() -> list[dict]:
     Returns
     -------
     list of dict
-        Per height: ``h``; ``branches`` (period 1 first); ``from_curves`` and
-        ``from_curves_two``, the period-1 and period-2 branches started from the
-        curves' crossings.
+        Per height: ``h``; ``branches`` (period 1 first); ``from_curves``, the
+        period-1 branches started from the curves' crossings.
     """
     # the curves start from the search's branches; their crossings start these
     from .chart import LOCATED, chart_curves  # noqa: PLC0415
@@ -78,7 +77,7 @@ def followed_branches() -> list[dict]:
         two = branches(THESIS_TWO_DOF, s["h"], (lo, hi), 2, seeds=0, parents=[],
                        guesses=guesses[2], known=s["two"] + born)  # fmt: skip
         out.append({"h": s["h"], "branches": s["one"] + more + s["two"] + born + two,
-                    "from_curves": more, "from_curves_two": two})  # fmt: skip
+                    "from_curves": more})  # fmt: skip
     return out
 
 
