@@ -21,6 +21,34 @@ settings.register_profile(
 )
 settings.load_profile("bouncing")
 
+#: Under `make mutation` a mutant is tested by its own module's test files (issue
+#: 21): the registry's and the CLI's tests run the whole book (20-90 s a mutant)
+#: and would check a library function only through the thesis's numbers.
+OWN_TESTS = {
+    "bouncing.lyapunov.": ("test_lyapunov.py", "test_two_trajectory.py"),
+    "bouncing.orbits.": ("test_orbits.py", "test_branches.py"),
+    "bouncing.maps.": ("test_maps.py",),
+    "bouncing.book.comparisons.": ("test_comparisons.py", "test_tables.py"),
+    "bouncing.spectrum.": ("test_spectrum.py",),
+    "bouncing.measures.": ("test_measures.py",),
+    "bouncing.damping.": ("test_damping.py",),
+}
+#: The refusals of bad input, tested for every module in one file.
+SHARED_TESTS = ("test_bad_input.py",)
+
+
+def pytest_collection_modifyitems(config, items):
+    """Under `make mutation`, run only the mutated module's own tests (OWN_TESTS)."""
+    mutant = os.environ.get("MUTANT_UNDER_TEST", "")
+    own = next((f for prefix, f in OWN_TESTS.items() if mutant.startswith(prefix)), None)
+    if "__mutmut_" not in mutant or own is None:
+        return
+    keep = [item for item in items if item.path.name in own + SHARED_TESTS]
+    drop = [item for item in items if item.path.name not in own + SHARED_TESTS]
+    if drop:
+        config.hook.pytest_deselected(items=drop)
+        items[:] = keep
+
 
 @pytest.fixture(autouse=True, scope="session")
 def _results_cache_per_mutant(tmp_path_factory):
@@ -33,5 +61,28 @@ def _results_cache_per_mutant(tmp_path_factory):
     root = tmp_path_factory.mktemp("mutant-results")
     patch.setenv("BOUNCING_CACHE", str(root))
     patch.setenv("BOUNCING_MAP_CACHE", str(root / "maps"))
+    yield
+    patch.undo()
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _map_workers_in_process_for_mutation_stats():
+    """While mutmut records which tests reach which function (MUTANT_UNDER_TEST is
+    "stats"), a map's local cluster runs its workers as threads of this process:
+    calls made in worker processes go unrecorded, and their mutants would get no
+    tests. The mutants themselves run on the clusters the tests ask for."""
+    if os.environ.get("MUTANT_UNDER_TEST") != "stats":
+        yield
+        return
+    import distributed
+
+    real = distributed.LocalCluster
+
+    def in_process(*args, **kwargs):
+        kwargs.pop("host", None)
+        return real(*args, **(kwargs | {"processes": False}))
+
+    patch = pytest.MonkeyPatch()
+    patch.setattr(distributed, "LocalCluster", in_process)
     yield
     patch.undo()

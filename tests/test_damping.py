@@ -280,3 +280,32 @@ def test_tradeoff_is_bounce_summary_per_damping():
         linear["settling"], t["settling"]
     )
     assert not np.array_equal(default["bounces"], linear["bounces"])
+
+
+def test_a_run_never_above_its_starting_excess_settles_at_once():
+    """With fraction 1 the threshold is the starting excess itself, which a damped
+    run never exceeds: settled at t = 0 (the test is strict, > not >=)."""
+    traj = simulate(TwoDOF(K2=1860.0, C2=25.0), 0.5, 5.0)
+    assert settling_time(traj, fraction=1.0) == 0.0
+
+
+def test_damping_studies_default_to_the_thesis_case():
+    """step_error, bounce_summary and tradeoff default to Section 4.3's drop (K2 =
+    1860 N/m from 0.5 m, C2 = 25 N s/m for the step study), 30 s runs (3 s against a
+    1 us reference for the step study) and a 1 mm visible hop."""
+    import inspect
+
+    def defaults(f):
+        return {k: p.default for k, p in inspect.signature(f).parameters.items()
+                if p.default is not inspect.Parameter.empty}  # fmt: skip
+
+    assert defaults(step_error) == {"K2": 1860.0, "C2": 25.0, "h": 0.5, "duration": 3.0,
+                                    "reference": 1e-6}  # fmt: skip
+    assert defaults(bounce_summary) == {"duration": 30.0, "visible_hop": 1e-3}
+    assert defaults(tradeoff) == {"K2": 1860.0, "h": 0.5, "law": "linear", "duration": 30.0}
+
+
+def test_tradeoff_damping_column_is_float_from_integers():
+    """C2 given as integers comes back as a float column beside the counts."""
+    out = tradeoff([0, 25], duration=2.0)
+    assert out["C2"].dtype == np.float64 and list(out["C2"]) == [0.0, 25.0]

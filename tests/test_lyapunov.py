@@ -222,6 +222,16 @@ def test_verdict_thresholds_are_strict_at_equality():
         labels([0.3, 0.01], [0.3])
 
 
+def test_labels_of_no_drops_missing_exponents_and_a_longer_half_run():
+    """No drops give an empty array of str; a missing exponent (None, as JSON
+    writes NaN) is undecided; a half-time array longer than the exponents is refused."""
+    empty = labels([], [])
+    assert empty.shape == (0,) and empty.dtype.kind == "U"
+    assert list(labels([None, 0.01], [None, 0.01])) == ["undecided", "regular"]
+    with pytest.raises(ValueError):
+        labels([0.3], [0.3, 0.01])
+
+
 def test_ensemble_members_are_the_single_drops():
     """Each ensemble member equals the single drop from its nudged height (bit for bit)."""
     from bouncing import TwoDOF, lyapunov_ensemble, lyapunov_exponents
