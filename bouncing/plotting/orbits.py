@@ -71,6 +71,9 @@ def orbit_diagram_figure(diagram, labels, branch, chaotic=(), repeated=()):
 #: How each stability is drawn on the bifurcation diagram.
 _STABILITY_STYLE = {"elliptic": ("-", "#1f4e99"), "hyperbolic": ("--", "#c44e52"),
                     "flip": (":", "#c44e52")}  # fmt: skip
+#: Colours of the longer periods' branches: (stable, unstable).
+_PERIOD_COLOURS = {2: ("#2ca02c", "#8c564b"), 3: ("#17becf", "#bcbd22"),
+                   4: ("#6a3d9a", "#b15928")}  # fmt: skip
 #: Markers of the branches' bifurcations and ends.
 _MARKS = {"flip": ("v", "#ff7f0e", "flip (trace -2)"), "fold": ("s", "#9467bd", "fold"),
           "tangent": ("D", "#9467bd", "trace +2"),
@@ -107,8 +110,10 @@ def bifurcation_figure(diagram, branches, title=None):
         for kind, (ls, color) in _STABILITY_STYLE.items():
             y = np.where(stab == kind, b.states[:, 0], np.nan)
             label = f"period {b.period}: {'stable' if kind == 'elliptic' else 'unstable'}"
-            ax.plot(b.K2, y, ls, color=color if b.period == 1 else "#2ca02c" if
-                    kind == "elliptic" else "#8c564b", lw=width,
+            if b.period > 1:
+                stable, unstable = _PERIOD_COLOURS.get(b.period, ("0.2", "0.45"))
+                color = stable if kind == "elliptic" else unstable
+            ax.plot(b.K2, y, ls, color=color, lw=width,
                     label=None if label in shown else label)  # fmt: skip
             shown.add(label)
         marks = [(x.K2, x.kind) for x in b.bifurcations]
@@ -124,10 +129,21 @@ def bifurcation_figure(diagram, branches, title=None):
     ax.set_xlim(diagram.K2[0], diagram.K2[-1])
     if title:
         ax.set_title(title)
-    fig.legend(*ax.get_legend_handles_labels(), loc="upper center", ncols=3, frameon=False,
+    # the legend in reading order: the drops, each period's lines, then the marks
+    pairs = sorted(zip(*ax.get_legend_handles_labels(), strict=True), key=_legend_rank)
+    fig.legend(*zip(*pairs, strict=True), loc="upper center", ncols=4, frameon=False,
                fontsize=9)  # fmt: skip
     fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.8))
     return fig
+
+
+def _legend_rank(pair) -> tuple:
+    """Sort key of a (handle, label) of :func:`bifurcation_figure`'s legend."""
+    label = pair[1]
+    if label.startswith("period "):
+        period, stability = label.removeprefix("period ").split(": ")
+        return (1, int(period), stability != "stable")
+    return (0,) if label.startswith("drops") else (2, label)
 
 
 @drawn

@@ -1,7 +1,7 @@
-"""The orbits page's every branch: the period-1 and period-2 branches found at
-each height (by the branch search, from where the chart's bifurcation curves
-cross the height on an orbit the search missed, and from the centres of the
-islands that the drops circle), and which elliptic orbit each drop circles."""
+"""The orbits page's every branch: the branches of period 1 to 4 found at each
+height (by the branch search, from where the chart's bifurcation curves cross the
+height on an orbit the search missed, and from the centres of the islands that
+the drops circle), and which elliptic orbit each drop circles."""
 
 from __future__ import annotations
 
@@ -19,14 +19,15 @@ from .diagrams import DIAGRAM_K2, HEIGHTS, circling, diagrams, page_cover
 
 __all__ = ["searched_branches", "followed_branches", "circling_followed", "island_orbits",
            "every_branch", "circling_every", "orbit_confusion_every", "named_circling",
-           "island_periods",
+           "island_periods", "branch_counts",
            "ISLAND_PERIODS", "CONTINUED"]  # fmt: skip
 
 #: Periods of the island search (:func:`bouncing.orbits.search.island_orbit`).
 ISLAND_PERIODS = range(1, 7)
-#: Island orbits of these periods are continued into branches, the periods the
-#: page's branch table and figures show; longer ones are counted, not followed.
-CONTINUED = (1, 2)
+#: Periods of the page's branches: searched for at each height, and island orbits
+#: of these periods continued into branches (the periods the branch table and
+#: figures show); island orbits of longer period are counted, not followed.
+CONTINUED = (1, 2, 3, 4)
 
 
 @persistent
@@ -53,8 +54,9 @@ def followed_branches() -> list[dict]:
     """The branches followed from the search and the curves at each thesis height:
     the search's (:func:`searched_branches`), the period-1 and period-2 branches
     started where a flip or fold curve of the chart crosses the height on an orbit
-    the search missed (:func:`.chart.chart_curves`), and the period-2 branches
-    born at the new period-1 branches' flips.
+    the search missed (:func:`.chart.chart_curves`), the period-2 branches born at
+    the new period-1 branches' flips, and the search's period-3 and period-4
+    branches (period 4 also from the flips of every period-2 branch).
 
     Returns
     -------
@@ -76,8 +78,10 @@ def followed_branches() -> list[dict]:
                         known=s["two"])  # fmt: skip
         two = branches(THESIS_TWO_DOF, s["h"], (lo, hi), 2, seeds=0, parents=[],
                        guesses=guesses[2], known=s["two"] + born)  # fmt: skip
-        out.append({"h": s["h"], "branches": s["one"] + more + s["two"] + born + two,
-                    "from_curves": more})  # fmt: skip
+        three = branches(THESIS_TWO_DOF, s["h"], (lo, hi), 3)
+        four = branches(THESIS_TWO_DOF, s["h"], (lo, hi), 4, parents=s["two"] + born + two)
+        out.append({"h": s["h"], "branches": s["one"] + more + s["two"] + born + two + three
+                    + four, "from_curves": more})  # fmt: skip
     return out
 
 
@@ -100,7 +104,7 @@ def _circled(branch_sets) -> list[dict]:
 @persistent
 def circling_followed() -> list[dict]:
     """Per drop of the diagrams: the period of the elliptic orbit of a branch of
-    :func:`followed_branches` (period 1 or 2) whose island it circles.
+    :func:`followed_branches` (period 1 to 4) whose island it circles.
 
     Returns
     -------
@@ -171,6 +175,23 @@ def every_branch() -> list[dict]:
             "cover": elliptic_cover(one, DIAGRAM_K2), "cover_page": page_cover(d),
         })  # fmt: skip
     return out
+
+
+def branch_counts(found) -> str:
+    """The number of branches of each period in CONTINUED, in words.
+
+    Parameters
+    ----------
+    found : sequence of OrbitBranch
+        The branches at one height (``every_branch()[i]["branches"]``).
+
+    Returns
+    -------
+    str
+        For example "8 of period 1, 1 of period 2, 1 of period 3 and 0 of period 4".
+    """
+    words = [f"{sum(b.period == k for b in found)} of period {k}" for k in CONTINUED]
+    return ", ".join(words[:-1]) + " and " + words[-1]
 
 
 def circling_every() -> list[dict]:

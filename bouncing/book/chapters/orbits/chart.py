@@ -52,14 +52,16 @@ def chart():
 
 
 def chart_marks() -> list[tuple]:
-    """The located bifurcations and grazing ends of every branch at the thesis's heights.
+    """The located bifurcations and grazing ends of every branch of period 1 or 2 at
+    the thesis's heights.
 
     Returns
     -------
     list of tuple
         ``(K2, h, kind)``, for the chart.
     """
-    return [m[:3] for e in every_branch() for m in _marks(e["h"], e["branches"])]
+    # the chart follows the curves of periods 1 and 2: the marks of those periods
+    return [m[:3] for e in every_branch() for m in _marks(e["h"], e["branches"]) if m[3] <= 2]
 
 
 def _marks(h, found) -> list[tuple]:

@@ -177,8 +177,9 @@ def branch_table(every) -> Table:
             low, high = sorted(b.ends, key=lambda end: end.K2)
             bifs = "; ".join(f"{x.kind} {x.K2:.3f}" for x in b.bifurcations) or "none"
             share = np.mean(np.asarray(b.stability) == "elliptic")
+            born = b.period == 2 or any(end.kind == "flip" for end in b.ends)
             start = ("an island's centre" if any(b is c for c in e["from_islands"]) else
-                     "a flip" if b.period > 1 else
+                     "a flip" if b.period > 1 and born else
                      "a curve's crossing" if any(b is c for c in e["from_curves"])
                      else "drops, grid")  # fmt: skip
             rows.append([f"{e['h']:g}", b.period, start, f"{b.K2.min():.1f}-{b.K2.max():.1f}",
@@ -191,7 +192,8 @@ def branch_table(every) -> Table:
         caption="Every periodic branch found at the thesis's three heights (period 1 from the "
         "drops and a grid over the section, where a bifurcation curve of the chart "
         "crosses the height on no other branch, or from the centre of an island a drop "
-        "circles; period 2 from the flips or an island's centre)",
+        "circles; period 2 from the flips or an island's centre; periods 3 and 4 from the "
+        "drops and the grid, the flips of period 2 or an island's centre)",
         name="tab-every-branch",
     )  # fmt: skip
 
