@@ -341,3 +341,84 @@ def test_records_that_rest_on_a_correction_say_so():
     for c in comparisons.collect():
         if c.thesis_printed:
             assert any(d.startswith(("FFT-", "OCR-")) for d in c.depends_on), c.key
+
+
+@pytest.fixture
+def small_registry(monkeypatch):
+    """The summary page over two made-up sections (no page computed): a as printed,
+    an OCR difference and an alternative reading; a derived difference and a 0 Hz term."""
+    import importlib
+
+    from bouncing.book.comparisons.registry import Section
+
+    sm = importlib.import_module("bouncing.book.comparisons.summary")
+    regs = {
+        "a": [Comparison("t1.a", "Table 1", "omega", "Hz", 1.5, 1.5, 0.01, "bin"),
+              Comparison("t2.b", "Table 2", "area", "m^2/s", 2.0, 2.6, 0.01, "bin",
+                         note="the band differs", cause="OCR"),
+              Comparison("t2.c", "Table 2", "area, other band", "m^2/s", 2.0, 3.0, 0.01, "bin",
+                         evidence="alternative", derived_from="t2.b",
+                         cause="this book's choice")],
+        "b": [Comparison("t3.d", "Figure 3", "period", "s", 0.4, 0.5, 0.01, "step",
+                         evidence="derived", derived_from="t1.a", cause="discretisation",
+                         note="a step"),
+              Comparison("t3.e", "Figure 3", "dc", "Hz", 0.0, 0.0, 0.01, "bin",
+                         evidence="trivial")],
+    }  # fmt: skip
+    monkeypatch.setattr(sm, "collect", lambda name=None: regs[name] if name else
+                        [*regs["a"], *regs["b"]])  # fmt: skip
+    monkeypatch.setattr(sm, "sections", lambda: ["a", "b"])
+    monkeypatch.setattr(sm, "section", lambda name: Section(
+        name, f"Section {name.upper()}", f"page_{name}", f"tab-{name}", None))  # fmt: skip
+    monkeypatch.setattr(sm, "in_sample", lambda name=None: frozenset())
+    return sm.SummaryPage()
+
+
+def test_summary_page_counts_groups_and_lists_differences_by_cause(small_registry):
+    """Five records in two sections: 2 reproduced and 3 differ in all; each section's
+    line; the differences by cause (OCR kept upper case, the alternative left out, the
+    derived one naming its source); one count row per section linking its table."""
+    page = small_registry
+    assert [c.key for c in page.comparisons] == ["t1.a", "t2.b", "t2.c", "t3.d", "t3.e"]
+    assert page.counts() == {"reproduced": 2, "differs": 3, "not-attempted": 0}
+    lines = str(page).splitlines()
+    assert lines[:3] == [
+        "a: 2 comparisons: 1 as printed, 1 differs; 1 alternative reading beside them, not counted",
+        "b: 2 comparisons: 1 as printed, 1 differs; 1 of them derived from another",
+        "all: 5 comparisons: 2 reproduced, 3 differ, 0 not attempted",
+    ]
+    assert page.differences() == (
+        "**OCR** (1)\n\n- area, Table 2: thesis 2 m^2/s, this book 3 m^2/s. the band differs\n\n"
+        "**Discretisation** (1)\n\n- period, Figure 3: thesis 0.4 s, this book 0.5 s; follows "
+        "from Table 1. a step\n"
+    )
+    md = page._repr_markdown_()
+    assert md.startswith("## Every difference, with its cause\n\n**OCR** (1)")
+    rows = re.findall(r"\* - \{ref\}`(Section [AB]) <(tab-[ab])>`\n((?:  - \d+\n){5})", md)
+    assert [(t, lab, [int(x) for x in re.findall(r"\d+", n)]) for t, lab, n in rows] == [
+        ("Section A", "tab-a", [2, 1, 0, 1, 0]),
+        ("Section B", "tab-b", [2, 0, 0, 0, 2]),
+    ]
+    assert page.headline().lines() == str(page).splitlines()[3:]
+
+
+def test_inference_table_writes_ranges_shares_and_choices():
+    """An item's range prints its bounds (infinities as signs, 3 significant digits) or
+    "none" when empty, shares as percentages, a held-out share as a dash when there is
+    none, a float choice with :g and any other as text."""
+    from bouncing.book.comparisons import Inference, inference_table
+
+    items = [
+        Inference("a", "band", 0.25, 0.8, 0.75, 0.5, 8, (float("-inf"), 1.23456), "by eye"),
+        Inference("b", "window", "hann", 1.0, None, 0.125, 4, (2.0, 1.0)),
+        Inference("c", "step", 1e-3, 0.5, 0.5, 0.5, 2, (0.5, float("inf"))),
+        Inference("d", "none", 3, 1.0, None, 1.0, 1),
+    ]
+    t = inference_table(items)
+    assert [r[1:6] for r in t.rows] == [
+        ["0.25", "80% of 8", "75%", "50%", "−∞ to 1.23"],
+        ["hann", "100% of 4", "—", "12%", "none"],
+        ["0.001", "50% of 2", "50%", "50%", "0.5 to ∞"],
+        ["3", "100% of 1", "—", "100%", "—"],
+    ]
+    assert t.rows[0][6] == "by eye" and t.name == "summary-inference"

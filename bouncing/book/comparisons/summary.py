@@ -137,7 +137,7 @@ class SummaryPage:
                      and c.evidence != "alternative"]  # fmt: skip
             if not items:
                 continue
-            out.append(f"**{cause.capitalize()}** ({len(items)})\n")
+            out.append(f"**{cause[0].upper()}{cause[1:]}** ({len(items)})\n")  # "OCR" stays OCR
             for c in items:
                 unit = f" {c.unit}" if c.unit and not isinstance(c.thesis, str) else ""
                 kind = ""
