@@ -105,3 +105,30 @@ def test_a_cell_that_starts_like_a_list_is_escaped():
     assert md_cell("- a dash") == "\\- a dash"
     assert md_cell("3.3-3.6. Spectra") == "3.3-3.6. Spectra"  # no marker: unchanged
     assert md_cell("0.7813") == "0.7813" and md_cell("a|b\nc") == "a\\|b c"
+
+
+def test_thesis_table_fills_missing_cells_extra_columns_and_prefixed_notes():
+    """Two value columns with an extra column each: a row missing its second value gets
+    empty cells (extras too), the extra text sits beside its value ("" when the key has
+    none), notes name their column when there are several, and a figure's anchor is
+    figure-N-M."""
+    from bouncing.book.comparisons.thesis_tables import ThesisTable, anchor
+
+    a = _c(1.5, 1.5, key="a", note="bin")
+    b = _c(2.5, 3.5, key="b", note="window")
+    c = _c(0.5, 0.5, key="c")
+    t = ThesisTable(
+        "3.7", "two modes", ["K2 [N/m]"], ["flight [Hz]", "ground [Hz]"],
+        [(["570"], {"flight [Hz]": a, "ground [Hz]": b}), (["3080"], {"flight [Hz]": c})],
+        extra={"other": {"a": "1.4"}},
+    )  # fmt: skip
+    tab = t.table()
+    assert tab.header == ["$K_2$ [N/m]", "flight [Hz]: thesis", "this book", "other",
+                          "ground [Hz]: thesis", "this book", "other", "note"]  # fmt: skip
+    assert tab.rows == [
+        ["570", "1.5", "1.5 ✓", "1.4", "2.5", "3.5 ✗", "", "flight: bin; ground: window"],
+        ["3080", "0.5", "0.5 ✓", "", "", "", "", ""],
+    ]
+    assert anchor("Figure 3.5") == "figure-3-5" and anchor("3.7") == tab.name == "table-3-7"
+    one = ThesisTable("3.8", "one mode", ["i"], ["f [Hz]"], [(["1"], {"f [Hz]": a})])
+    assert one.table().rows == [["1", "1.5", "1.5 ✓", "bin"]]  # one column: no prefix
