@@ -422,3 +422,70 @@ def test_inference_table_writes_ranges_shares_and_choices():
         ["3", "100% of 1", "—", "100%", "—"],
     ]
     assert t.rows[0][6] == "by eye" and t.name == "summary-inference"
+
+
+def _records():
+    """Seven made-up records over the thesis's chapters, one of each kind and level."""
+    return [
+        Comparison("r1", "Table 3.1", "f", "Hz", 1.5, 1.5, 0.05, "bin"),
+        Comparison("r2", "Figure 2.5", "x", "m", 1.5, 1.56, 0.1, "read off"),
+        Comparison("r3", "Appendix A", "T", "s", 0.2, 0.3, 0.05, "step", cause="discretisation"),
+        Comparison("r4", "Section 4.2", "K2", "N/m", 10.0, 12.0, 1.0, "grid", evidence="derived",
+                   derived_from="r1", cause="OCR"),
+        Comparison("r5", "Table 3.1", "f'", "Hz", 1.5, 2.5, 0.05, "bin", evidence="alternative",
+                   derived_from="r1", cause="this book's choice"),
+        Comparison("r6", "Table 3.2", "dc", "Hz", 0.0, None, 0.05, "bin", evidence="trivial"),
+        Comparison("r7", "Figure 2.9", "verdict", "", "chaotic", "chaotic", None, "label"),
+    ]  # fmt: skip
+
+
+def test_headline_counts_levels_by_evidence_out_of_sample_and_cause():
+    """Independent: 2 as printed, 1 within the tolerance only, 1 differs; out of sample
+    drops the in-sample one; derived and alternative counted apart; causes count the
+    differences that are no alternative reading; a difference without a cause is refused."""
+    from bouncing.book.comparisons.evidence import headline, level
+
+    recs = _records()
+    assert [level(c) for c in recs] == ["as printed", "within tolerance", "differs", "differs",
+                                        "differs", None, "as printed"]  # fmt: skip
+    h = headline(recs, in_sample={"r3"})
+    assert h.total == 7 and h.independent() == {"as printed": 2, "within tolerance": 1,
+                                                 "differs": 1}  # fmt: skip
+    assert h.out_of_sample == {"as printed": 2, "within tolerance": 1, "differs": 0}
+    assert h.by_evidence["derived"]["differs"] == h.by_evidence["alternative"]["differs"] == 1
+    assert sum(h.by_evidence["trivial"].values()) == 0
+    assert {k: v for k, v in h.causes.items() if v} == {"OCR": 1, "discretisation": 1}
+    assert h.lines() == [
+        "independent and out of sample (no choice fitted on them): 3; 2 reproduced as printed "
+        "(labels exactly), 3 within the analysis tolerance, 0 differ",
+        "independent in all: 4 of 7 comparisons; 2 reproduced as printed (labels exactly), 3 "
+        "within the analysis tolerance, 1 differ",
+        "derived: 1 more follow from another record; 0 reproduced as printed (labels exactly), "
+        "0 within the analysis tolerance, 1 differ",
+        "alternative: 1 more are readings under a choice the book did not make; 0 reproduced "
+        "as printed (labels exactly), 0 within the analysis tolerance, 1 differ",
+        "differences by cause: OCR 1, discretisation 1",
+    ]
+    bad = Comparison("r8", "Table 3.1", "f", "Hz", 1.5, 2.5, 0.05, "bin")
+    with pytest.raises(ValueError, match="^r8 differs but names no cause$"):
+        headline([bad])
+
+
+def test_picture_counts_independent_records_per_chapter_and_scales_gaps():
+    """Chapters in the thesis's order with records; independent counts per chapter and
+    level; a scaled gap for every attempted numeric record, with its level and chapter;
+    a place the chapter cannot be read from is refused by name."""
+    from bouncing.book.comparisons.evidence import picture, thesis_chapter
+
+    recs = _records()
+    p = picture(recs)
+    assert p["chapters"] == ["2", "3", "4", "A"]
+    assert p["counts"] == {"as printed": [1, 1, 0, 0], "within tolerance": [1, 0, 0, 0],
+                           "differs": [0, 0, 0, 1]}  # fmt: skip
+    assert p["gap_levels"] == ["as printed", "within tolerance", "differs", "differs", "differs"]
+    assert p["gap_chapters"] == ["3", "2", "A", "4", "3"]
+    assert p["gaps"] == pytest.approx([0.0, 0.6, 2.0, 2.0, 20.0])
+    assert thesis_chapter(Comparison("s", "Sections 3.4", "q", "", 1.0, 1.0, 0.1, "r")) == "3"
+    assert thesis_chapter(Comparison("s", "Appendix B", "q", "", 1.0, 1.0, 0.1, "r")) == "B"
+    with pytest.raises(ValueError, match=r"^s: cannot tell the thesis chapter from 'Page 9'$"):
+        thesis_chapter(Comparison("s", "Page 9", "q", "", 1.0, 1.0, 0.1, "r"))
