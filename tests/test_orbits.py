@@ -364,3 +364,53 @@ def test_period_one_multipliers_are_a_reciprocal_pair_for_any_spring(k2, h):
     assert abs(m[0] * m[1] - 1.0) < 1e-7
     if np.all(np.abs(m.imag) > 0):  # elliptic: on the unit circle, conjugate
         assert np.allclose(np.abs(m), 1.0, atol=1e-7)
+
+
+def test_section_portrait_steps_the_map_from_a_lattice_on_the_energy_surface():
+    """Each orbit of the portrait starts one touchdown after a lattice start (the
+    2 x 2 lattice's first: a quarter into the reach, v1 at -1/2 of its largest) and
+    stays on the drop's energy surface; the same call gives the same points."""
+    import math
+
+    from bouncing.orbits import drop_energy, touchdown_map
+    from bouncing.orbits.search import section_portrait
+
+    s, h = TwoDOF(K2=3700.0), 0.5
+    portrait = section_portrait(s, h, grid=2, n=20)
+    assert len(portrait) == 4 and all(p.shape == (20, 2) for p in portrait)
+    energy = drop_energy(s, h)
+    disc = math.sqrt((s.M1 * s.g) ** 2 + 2.0 * s.K1 * energy)
+    x_lo, x_hi = (-s.M1 * s.g - disc) / s.K1, (-s.M1 * s.g + disc) / s.K1
+    x1 = x_lo + 0.25 * (x_hi - x_lo)
+    v1 = -0.5 * math.sqrt(2.0 * (energy - 0.5 * s.K1 * x1**2 - s.M1 * s.g * x1) / s.M1)
+    v2 = -math.sqrt(
+        2.0 * (energy - 0.5 * s.M1 * v1**2 - 0.5 * s.K1 * x1**2 - s.M1 * s.g * x1) / s.M2
+    )
+    first = touchdown_map(s, np.array([x1, 0.0, v1, v2])).state
+    np.testing.assert_array_equal(portrait[0][0], first[[0, 2]])
+    for p in portrait:
+        body = 0.5 * s.M1 * p[:, 1] ** 2 + 0.5 * s.K1 * p[:, 0] ** 2 + s.M1 * s.g * p[:, 0]
+        assert np.all(body < energy + 1e-9)  # the foot's share is what is left
+    again = section_portrait(s, h, grid=2, n=20)
+    assert all(np.array_equal(a, b) for a, b in zip(portrait, again, strict=True))
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"system": TwoDOF(K2=3700.0, C2=5.0)}, "system must be an undamped TwoDOF"),
+        ({"h": -0.5}, "^h"),
+        ({"grid": 1}, "grid must be an integer >= 2, got 1"),
+        ({"grid": 2.0}, "grid must be an integer >= 2, got 2.0"),
+        ({"n": 0}, "n must be an integer >= 1, got 0"),
+        ({"n": True}, "n must be an integer >= 1, got True"),
+    ],
+)
+def test_section_portrait_refuses_bad_input_by_name(kwargs, match):
+    """A damped system, a negative height, or a lattice or count that is not a
+    positive integer raise ValueError naming it."""
+    from bouncing.orbits.search import section_portrait
+
+    args = {"system": TwoDOF(K2=3700.0), "h": 0.5, "grid": 2, "n": 2} | kwargs
+    with pytest.raises(ValueError, match=match):
+        section_portrait(**args)

@@ -8,14 +8,16 @@ import math
 
 import numpy as np
 
-from .._validation import check_array
+from .._validation import check_array, check_positive
+from ..models import TwoDOF
 from .diagram import touchdown_sequence
-from .periodic import drop_energy, periodic_orbit
+from .periodic import _foot_speed, drop_energy, periodic_orbit
 from .touchdown import touchdown_map
 
 __all__ = [
     "orbit_states",
     "section_grid",
+    "section_portrait",
     "find_orbits",
     "circles",
     "circles_branch",
@@ -80,6 +82,63 @@ def section_grid(system, h) -> list:
         for fv in (-0.5, 0.0, 0.5):
             grid.append(np.array([x1, 0.0, fv * math.sqrt(2.0 * room / m1), -1.0]))
     return grid
+
+
+def section_portrait(system, h, grid: int = 8, n: int = 200) -> list:
+    """The touchdown map's phase portrait at the energy of a drop.
+
+    The starting touchdowns form a ``grid`` x ``grid`` lattice over the section:
+    body positions evenly inside the section's reach (its ends left out) and, at
+    each, body velocities evenly inside what the energy allows there; the foot is
+    at the ground, coming down at the speed the energy leaves. Each start is
+    iterated ``n`` times by :func:`~bouncing.orbits.touchdown.touchdown_map`; an
+    orbit ends early where the map fails (a foot that never lifts off).
+
+    Parameters
+    ----------
+    system : TwoDOF
+        An undamped two-DOF system (the energy is conserved).
+    h : float
+        Dropping height in m (fixes the energy).
+    grid : int, optional
+        Starts per axis, at least 2.
+    n : int, optional
+        Touchdowns per start, at least 1.
+
+    Returns
+    -------
+    list of ndarray
+        Per start that the map takes at least one step: shape (m, 2), the
+        ``(x1, v1)`` of its ``m <= n`` touchdowns after the start.
+    """
+    if not isinstance(system, TwoDOF) or system.C2 != 0.0:
+        raise ValueError(f"system must be an undamped TwoDOF, got {system!r}")
+    h = check_positive("h", h)
+    for name, value, low in (("grid", grid, 2), ("n", n, 1)):
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
+            raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
+    energy = drop_energy(system, h)
+    m1, k1, g = system.M1, system.K1, system.g
+    disc = math.sqrt((m1 * g) ** 2 + 2.0 * k1 * energy)
+    x_lo, x_hi = (-m1 * g - disc) / k1, (-m1 * g + disc) / k1
+    inner = (np.arange(grid) + 0.5) / grid  # the lattice's cells' centres in (0, 1)
+    out = []
+    for fx in inner:
+        x1 = x_lo + fx * (x_hi - x_lo)
+        top = math.sqrt(2.0 * (energy - 0.5 * k1 * x1 * x1 - m1 * g * x1) / m1)
+        for fv in inner:
+            v1 = (2.0 * fv - 1.0) * top
+            v2 = _foot_speed(system, energy, x1, v1)
+            y, points = np.array([x1, 0.0, v1, v2]), []
+            for _ in range(n):
+                try:
+                    y = touchdown_map(system, y).state
+                except ValueError:
+                    break
+                points.append((y[0], y[2]))
+            if points:
+                out.append(np.array(points))
+    return out
 
 
 def find_orbits(

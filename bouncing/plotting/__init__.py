@@ -5,7 +5,12 @@ result objects (a :class:`~bouncing.trajectory.Trajectory`, a
 from .chaos import convergence_figure, exponent_map_figure, sweep_exponent_figure
 from .evidence import LEVEL_COLORS, evidence_figure
 from .measures import height_map_figure, measure_figure, tradeoff_figure
-from .orbits import bifurcation_figure, orbit_diagram_figure, stability_chart_figure
+from .orbits import (
+    bifurcation_figure,
+    orbit_diagram_figure,
+    section_portrait_figure,
+    stability_chart_figure,
+)
 from .phase import (
     body_phase_planes,
     energy_error_figure,
@@ -32,6 +37,7 @@ __all__ = [
     "evidence_figure",
     "orbit_diagram_figure",
     "bifurcation_figure",
+    "section_portrait_figure",
     "stability_chart_figure",
     "LEVEL_COLORS",
     "FLIGHT_COLOR",

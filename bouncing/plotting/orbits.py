@@ -10,7 +10,8 @@ from matplotlib.colors import ListedColormap
 
 from .style import LABEL_COLORS, drawn
 
-__all__ = ["orbit_diagram_figure", "bifurcation_figure", "stability_chart_figure"]
+__all__ = ["orbit_diagram_figure", "bifurcation_figure", "section_portrait_figure",
+           "stability_chart_figure"]  # fmt: skip
 
 
 @drawn
@@ -144,6 +145,44 @@ def _legend_rank(pair) -> tuple:
         period, stability = label.removeprefix("period ").split(": ")
         return (1, int(period), stability != "stable")
     return (0,) if label.startswith("drops") else (2, label)
+
+
+@drawn
+def section_portrait_figure(cases):
+    """Drops over the touchdown map's phase portrait at their spring, one panel each.
+
+    Parameters
+    ----------
+    cases : sequence of dict
+        Each with ``h`` (m), ``K2`` (N/m), ``label`` (the drop's exponent's),
+        ``period`` (of the elliptic orbit it circles, 0 for none), ``drop`` (its
+        touchdowns' (x1, v1), shape (n, 2)) and ``portrait`` (the map's orbits,
+        :func:`bouncing.orbits.search.section_portrait`).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    rows = (len(cases) + 2) // 2  # two panels a row, and a place for the legend
+    fig, axes = plt.subplots(rows, 2, figsize=(6.8, 3.2 * rows), squeeze=False)
+    for ax, case in zip(axes.flat, cases, strict=False):
+        grey = np.concatenate(case["portrait"])
+        ax.plot(grey[:, 0], grey[:, 1], ",", color="0.45", rasterized=True)
+        ax.plot(case["drop"][:, 0], case["drop"][:, 1], ".", color="#1f4e99", ms=2.5)
+        circled = f"circles period {case['period']}" if case["period"] else "circles none found"
+        ax.set_title(f"h = {case['h']:g} m, $K_2$ = {case['K2']:g} N/m\n{case['label']} "
+                     f"exponent, {circled}", fontsize=9)  # fmt: skip
+        ax.set_xlabel("$x_1$ at touchdown [m]")
+        ax.set_ylabel("$\\dot x_1$ at touchdown [m/s]")
+    for ax in axes.flat[len(cases) :]:
+        ax.axis("off")
+    handles = [plt.Line2D([], [], ls="none", marker="s", color="0.45", ms=5),
+               plt.Line2D([], [], ls="none", marker="o", color="#1f4e99", ms=4)]  # fmt: skip
+    axes.flat[-1].legend(handles, ["the touchdown map from a\n12 x 12 grid of touchdowns",
+                                   "the drop from rest"], loc="center", frameon=False,
+                         fontsize=9)  # fmt: skip
+    fig.tight_layout()
+    return fig
 
 
 @drawn

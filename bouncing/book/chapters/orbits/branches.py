@@ -14,19 +14,23 @@ from ....diskcache import persistent
 from ....models import THESIS_TWO_DOF
 from ....orbits import branches
 from ....orbits.branches import elliptic_cover
-from ....orbits.search import circles_branch, island_orbit
+from ....orbits.periodic import drop_energy
+from ....orbits.search import circles_branch, island_orbit, section_portrait
 from .diagrams import DIAGRAM_K2, HEIGHTS, circling, diagrams, page_cover
 
 __all__ = ["searched_branches", "followed_branches", "circling_followed", "island_orbits",
            "every_branch", "circling_every", "orbit_confusion_every", "named_circling",
-           "island_periods", "branch_counts",
-           "ISLAND_PERIODS", "CONTINUED"]  # fmt: skip
+           "island_periods", "branch_counts", "uncircled_portraits", "landing_speeds",
+           "ISLAND_PERIODS", "CONTINUED", "PORTRAIT_CASES"]  # fmt: skip
 
 #: Periods of the island search (:func:`bouncing.orbits.search.island_orbit`).
 ISLAND_PERIODS = range(1, 7)
-#: Periods of the page's branches: searched for at each height, and island orbits
-#: of these periods continued into branches (the periods the branch table and
-#: figures show); island orbits of longer period are counted, not followed.
+#: Regular drops that circle no elliptic orbit found (h in m, K2 in N/m), drawn
+#: over the touchdown map's phase portrait at their spring.
+PORTRAIT_CASES = ((0.5, 3700.0), (0.2, 3000.0), (1.0, 950.0))
+#: The periods searched for at each height, whose island orbits are continued
+#: into branches too (the periods the branch table and figures show); island
+#: orbits of longer period are counted, not followed.
 CONTINUED = (1, 2, 3, 4)
 
 
@@ -288,3 +292,58 @@ def named_circling() -> dict:
         out[f"named_{k2:g}"] = (f"{k2:g} N/m at h = 0.2 m has a {d['labels'][i]} exponent and "
                                 f"{what}{page}")  # fmt: skip
     return out
+
+
+def uncircled_portraits() -> list[dict]:
+    """The drops of PORTRAIT_CASES over the touchdown map's phase portrait.
+
+    Returns
+    -------
+    list of dict
+        Per case: ``h``, ``K2``, the drop's exact-flow ``label``, ``period`` (of
+        the elliptic orbit it circles, 0 for none), ``drop`` (its (x1, v1) at
+        each touchdown of the orbit diagram) and ``portrait``
+        (:func:`bouncing.orbits.search.section_portrait` from a 12 x 12 grid, 300
+        touchdowns each).
+    """
+    out = []
+    for h, k2 in PORTRAIT_CASES:
+        i_h = HEIGHTS.index(h)
+        d, c = diagrams()[i_h], circling_every()[i_h]
+        i = int(np.argmin(np.abs(DIAGRAM_K2 - k2)))
+        system = dataclasses.replace(THESIS_TWO_DOF, K2=float(DIAGRAM_K2[i]))
+        out.append({
+            "h": h, "K2": float(DIAGRAM_K2[i]), "label": str(d["labels"][i]),
+            "period": int(c["period"][i]),
+            "drop": np.column_stack([d["diagram"].x1[i], d["diagram"].v1[i]]),
+            "portrait": section_portrait(system, h, grid=12, n=300),
+        })  # fmt: skip
+    return out
+
+
+def landing_speeds() -> dict:
+    """How slowly the foot lands, by what the drops circle.
+
+    For each drop of the diagrams, the 2nd percentile of the foot's landing speed
+    over its touchdowns (from the energy: the speed the body's position and
+    velocity leave it), over the speed of the release.
+
+    Returns
+    -------
+    dict
+        The median of that share over the regular drops that circle an elliptic
+        orbit (``circling``), the regular drops that circle none (``none``) and the
+        chaotic drops (``chaotic``).
+    """
+    groups = {"circling": [], "none": [], "chaotic": []}
+    s = THESIS_TWO_DOF
+    for d, c in zip(diagrams(), circling_every(), strict=True):
+        x1, v1 = d["diagram"].x1, d["diagram"].v1
+        rest = drop_energy(s, d["h"]) - 0.5 * s.M1 * v1**2 - 0.5 * s.K1 * x1**2 - s.M1 * s.g * x1
+        foot = np.sqrt(np.maximum(2.0 * rest / s.M2, 0.0))
+        slow = np.quantile(foot, 0.02, axis=1) / np.sqrt(2.0 * s.g * d["h"])
+        regular = d["labels"] == "regular"
+        groups["circling"].append(slow[regular & c["circles"]])
+        groups["none"].append(slow[regular & ~c["circles"]])
+        groups["chaotic"].append(slow[d["labels"] == "chaotic"])
+    return {k: float(np.median(np.concatenate(v))) for k, v in groups.items()}

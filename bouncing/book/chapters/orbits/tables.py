@@ -156,13 +156,16 @@ def page_branch_table(diagrams) -> Table:
     )  # fmt: skip
 
 
-def branch_table(every) -> Table:
+def branch_table(every, collapse: str | None = None) -> Table:
     """Every branch of :func:`.branches.every_branch`: its range, its ends and its bifurcations.
 
     Parameters
     ----------
     every : list of dict
         :func:`.branches.every_branch`.
+    collapse : str, optional
+        Title of a dropdown to fold the table into
+        (:class:`~bouncing.book.comparisons.tables.Table`).
 
     Returns
     -------
@@ -183,10 +186,10 @@ def branch_table(every) -> Table:
                      "a curve's crossing" if any(b is c for c in e["from_curves"])
                      else "drops, grid")  # fmt: skip
             rows.append([f"{e['h']:g}", b.period, start, f"{b.K2.min():.1f}-{b.K2.max():.1f}",
-                         f"{short[low.kind]}, {low.K2:.3f}", f"{short[high.kind]}, {high.K2:.3f}",
+                         f"{short[low.kind]}, {low.K2:.3f}; {short[high.kind]}, {high.K2:.3f}",
                          bifs, f"{100 * share:.0f} %"])  # fmt: skip
     return Table(
-        ["h [m]", "period", "started from", "K2 [N/m]", "low end [N/m]", "high end [N/m]",
+        ["h [m]", "period", "started from", "K2 [N/m]", "ends, low; high [N/m]",
          "bifurcations [N/m]", "elliptic points"],
         rows,
         caption="Every periodic branch found at the thesis's three heights (period 1 from the "
@@ -195,6 +198,7 @@ def branch_table(every) -> Table:
         "circles; period 2 from the flips or an island's centre; periods 3 and 4 from the "
         "drops and the grid, the flips of period 2 or an island's centre)",
         name="tab-every-branch",
+        collapse=collapse,
     )  # fmt: skip
 
 
