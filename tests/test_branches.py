@@ -84,6 +84,7 @@ def test_a_guess_starts_its_branch_and_a_known_branch_is_not_found_again(flip_br
     i = int(np.argmin(np.abs(flip_branch.K2 - 800.0)))
     guess = (float(flip_branch.K2[i]), flip_branch.states[i][[0, 2]])
     (found,) = branches(THESIS_TWO_DOF, 0.5, (700.0, 900.0), 1, seeds=0, guesses=[guess])
+    assert guess[0] in found.K2  # the walk starts at the guess's own stiffness
     (flip,) = [b.K2 for b in flip_branch.bifurcations if b.kind == "flip"]
     assert [abs(b.K2 - flip) < 1e-6 for b in found.bifurcations if b.kind == "flip"] == [True]
     again = branches(THESIS_TWO_DOF, 0.5, (700.0, 900.0), 1, seeds=0, guesses=[guess],
@@ -97,6 +98,9 @@ def test_a_guess_starts_its_branch_and_a_known_branch_is_not_found_again(flip_br
         ({"guesses": [(5000.0, (0.0, -3.0))]}, r"guesses K2 must lie in the interval \[700"),
         ({"guesses": [1.0]}, r"guesses must be \(K2, \(x1, v1\)\) pairs"),
         ({"guesses": [(800.0, (float("nan"), -3.0))]}, "guesses x1"),
+        ({"guesses": [(800.0, (0.0, float("nan")))]}, "guesses v1"),
+        ({"guesses": [(-800.0, (0.0, -3.0))]}, "^guesses K2 must be > 0"),
+        ({"guesses": [(699.999, (0.0, -3.0))]}, r"guesses K2 must lie in the interval"),
         ({"known": ["branch"]}, "known must hold period-1 OrbitBranch"),
     ],
 )
@@ -105,6 +109,15 @@ def test_bad_guesses_and_known_branches_name_the_argument(kwargs, match):
     branches of this period, raise ValueError naming the argument."""
     with pytest.raises(ValueError, match=match):
         branches(THESIS_TWO_DOF, 0.5, (700.0, 900.0), 1, seeds=0, **kwargs)
+
+
+def test_guesses_at_the_interval_ends_are_taken():
+    """A guess exactly at either end of the interval is inside it: no error, and what it
+    finds stays in the interval."""
+    found = branches(THESIS_TWO_DOF, 0.5, (700.0, 900.0), 1, seeds=0,
+                     guesses=[(700.0, (0.0, -3.0)), (900.0, (0.0, -3.0))])  # fmt: skip
+    assert isinstance(found, tuple)
+    assert all(700.0 <= b.K2.min() and b.K2.max() <= 900.0 for b in found)
 
 
 def test_a_graze_end_does_not_depend_on_where_the_walk_started():
@@ -161,8 +174,10 @@ def test_two_period_one_branches_coexist_at_one_metre():
 def test_branch_json_has_the_command_lines_fields(flip_branch):
     """to_json gives period, K2, trace, stability, ends and bifurcations as plain values."""
     out = flip_branch.to_json()
-    assert set(out) >= {"period", "K2", "trace", "stability", "ends", "bifurcations"}
-    assert out["bifurcations"][0]["kind"] == "flip"
+    assert set(out) >= {"period", "h", "K2", "trace", "stability", "ends", "bifurcations"}
+    assert out["h"] == flip_branch.h and out["bifurcations"][0]["kind"] == "flip"
+    assert all(set(e) == {"K2", "kind"} for e in out["ends"] + out["bifurcations"])
+    assert [e["K2"] for e in out["ends"]] == [e.K2 for e in flip_branch.ends]
     assert len(out["K2"]) == len(out["trace"]) == len(out["stability"])
 
 

@@ -81,6 +81,25 @@ def test_one_dof_period_is_appendix_b():
     assert orbit.stability == "neutral" and orbit.multipliers.size == 0
 
 
+def test_one_dof_orbit_is_the_drop_itself_with_its_lowest_point():
+    """Over two touchdowns the one-DOF orbit starts at the ground at -sqrt(2 g h), takes no
+    Newton step, closes to 1e-12, lasts two Appendix B periods, and its lowest point
+    (taken at 64 points of the ground phase) lies less than 1 mm above the spring's
+    closed form x_e - sqrt(x_e^2 + 2 M g h / K), x_e = -M g / K."""
+    import math
+
+    s, h = OneDOF(M=11.0, K=570.0), 0.2
+    o = periodic_orbit(s, h, 2)
+    assert o.x.tolist() == [0.0] and o.v.shape == (1,)
+    assert o.v[0] == pytest.approx(-math.sqrt(2.0 * s.g * h), rel=1e-15)
+    assert o.touchdowns == 2 and o.steps == 0 and o.residual < 1e-12
+    one = analytic.ground_period(s, h) + analytic.flight_period(h)
+    assert o.period == pytest.approx(2.0 * one, abs=1e-12)
+    xe = -s.M * s.g / s.K
+    exact = xe - math.sqrt(xe**2 + 2.0 * s.M * s.g * h / s.K)
+    assert exact <= o.lowest < exact + 1e-3
+
+
 def test_energy_conserved_on_the_orbit():
     """The orbit's touchdown state has the drop's energy."""
     from bouncing.orbits import drop_energy
