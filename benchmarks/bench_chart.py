@@ -12,8 +12,10 @@ each from an empty results cache, what the chart's figure adds to the map: the
 branch search at the thesis's heights, the flip and fold curves followed from
 it (:func:`~bouncing.book.chapters.orbits.chart.chart_curves`) and the branch
 search at the 29 heights of the atlas
-(:func:`~bouncing.book.chapters.orbits.chart.atlas`). The whole against the
-issue's target of 10 minutes on 2 cores.
+(:func:`~bouncing.book.chapters.orbits.chart.atlas`), and the grazing curves
+(:func:`~bouncing.book.chapters.orbits.grazing.chart_grazes`, after every branch
+at the thesis's heights that they start from). The whole against the issue's
+target of 10 minutes on 2 cores.
 
     .venv/bin/python benchmarks/bench_chart.py
 """
@@ -69,13 +71,15 @@ def main():
     parts = {}
     for name, func in (("branch search at the thesis's heights", orbits.searched_branches),
                        ("flip and fold curves", orbits.chart_curves),
-                       ("branch search at the atlas's heights", orbits.atlas)):  # fmt: skip
+                       ("branch search at the atlas's heights", orbits.atlas),
+                       ("every branch at the thesis's heights", orbits.every_branch),
+                       ("grazing curves", orbits.chart_grazes)):  # fmt: skip
         start = time.perf_counter()
         func()
         parts[name] = time.perf_counter() - start
         print(f"{name}: {parts[name]:.0f} s (once)")
     total = t_full + sum(parts.values())
-    print(f"the chart with its curves and atlas: {total:.0f} s (target 600 s)")
+    print(f"the chart with its curves, atlas and grazes: {total:.0f} s (target 600 s)")
     shutil.rmtree(os.environ["BOUNCING_CACHE"], ignore_errors=True)
 
 

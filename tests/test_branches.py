@@ -223,3 +223,17 @@ def test_bifurcation_figure_draws_every_branch(flip_branch):
     fig = bifurcation_figure(diagram, [flip_branch])
     labels = [t.get_text() for t in fig.legends[0].get_texts()]
     assert "flip (trace -2)" in labels and "period 1: stable" in labels
+
+
+def test_an_orbit_found_at_its_graze_is_a_branch_of_one_point():
+    """Continued from its point nearest the 386.27 N/m graze at 0.5 m (within the 1 mm
+    graze margin, so no step is taken either way), an orbit gives a branch of its own
+    point with two graze ends, not an error."""
+    (b,) = [b for b in branches(THESIS_TWO_DOF, 0.5, (300.0, 500.0), 1)
+            if any(abs(e.K2 - 386.273) < 0.01 for e in b.ends)]  # fmt: skip
+    i = int(np.argmin(np.abs(b.K2 - 386.273)))
+    system = dataclasses.replace(THESIS_TWO_DOF, K2=float(b.K2[i]))
+    orbit = periodic_orbit(system, 0.5, 1, b.states[i], max_steps=15)
+    one = continue_orbit(system, 0.5, orbit, (350.0, 450.0))
+    assert one.K2.size >= 1 and one.K2.min() <= b.K2[i] <= one.K2.max()
+    assert [e.kind for e in one.ends] == ["grazing in flight"] * 2

@@ -3,7 +3,8 @@ Jacobian (:func:`~bouncing.orbits.touchdown.touchdown_map`), Newton's
 method on its iterates (:func:`~bouncing.orbits.periodic.periodic_orbit`) and
 every branch of them over the foot stiffness, with its ends and bifurcations
 (:func:`~bouncing.orbits.branches.branches`), and the flip and fold curves
-over foot stiffness and height (:func:`~bouncing.orbits.curves.bifurcation_curve`)."""
+over foot stiffness and height (:func:`~bouncing.orbits.curves.bifurcation_curve`), and the
+grazing curves where branches end (:func:`~bouncing.orbits.grazes.grazing_curve`)."""
 
 from .branches import (
     Bifurcation,
@@ -14,6 +15,7 @@ from .branches import (
     elliptic_cover,
 )
 from .curves import BifurcationCurve, bifurcation_curve, crossings
+from .grazes import GrazingCurve, grazing_curve
 from .periodic import PeriodicOrbit, drop_energy, periodic_orbit, stability_of
 from .touchdown import TouchdownStep, difference_jacobian, section_coordinates, touchdown_map
 
@@ -35,4 +37,6 @@ __all__ = [
     "bifurcation_curve",
     "crossings",
     "BifurcationCurve",
+    "grazing_curve",
+    "GrazingCurve",
 ]

@@ -164,6 +164,8 @@ def continue_orbit(system, h, orbit, K2=(100.0, 4000.0)) -> OrbitBranch:
     points = down[::-1] + up[1:]
     # each tangent points along the branch's order (towards the next point)
     chords = [b.z - a.z for a, b in zip(points[:-1], points[1:], strict=True)]
+    if not chords:  # no step either way: the orbit grazes where it was found
+        return _assemble(template, h, k, points, (end_down, end_up), [])
     tangents = [tangent(p, c) for p, c in zip(points, chords + chords[-1:], strict=True)]
     # at the two ends (where the branch may graze within the difference step) the chord,
     # unless the walk's last step was too short to give one

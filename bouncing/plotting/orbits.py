@@ -186,7 +186,7 @@ def section_portrait_figure(cases):
 
 
 @drawn
-def stability_chart_figure(chart, lyapunov, marks=(), curves=(), sampled=()):
+def stability_chart_figure(chart, lyapunov, marks=(), curves=(), sampled=(), grazes=()):
     """Where the drop circles an elliptic period-1 orbit over (K2, h), and where
     one exists, drawn over the drops' Lyapunov labels with the branches' located
     bifurcations and ends and the flip and fold curves through them.
@@ -204,7 +204,10 @@ def stability_chart_figure(chart, lyapunov, marks=(), curves=(), sampled=()):
         those of period 2 are drawn thinner.
     sampled : sequence of (float, float, str), optional
         (K2, h, kind) of points located at many heights (small markers): the
-        grazing ends, which no curve follows, traced along h.
+        grazing ends, traced along h.
+    grazes : sequence of GrazingCurve, optional
+        Grazing ends followed over h (:func:`bouncing.orbits.grazes.grazing_curve`),
+        drawn in the colour of the grazes' markers.
 
     Returns
     -------
@@ -235,6 +238,12 @@ def stability_chart_figure(chart, lyapunov, marks=(), curves=(), sampled=()):
         text = f"{c.kind} curve (period {c.period})"
         ax.plot(c.K2, c.h, "-" if c.kind == "flip" else "--", color=color,
                 lw=1.6 if c.period == 1 else 0.8,
+                label=None if text in shown else text)  # fmt: skip
+        shown.add(text)
+    for c in grazes:
+        text = f"grazing curve, {c.kind.removeprefix('grazing ')}"
+        ax.plot(c.K2, c.h, "-." if c.kind == "grazing in flight" else ":",
+                color=_MARKS[c.kind][1], lw=1.3 if c.period == 1 else 0.8,
                 label=None if text in shown else text)  # fmt: skip
         shown.add(text)
     for k, hh, kind in sampled:

@@ -3,8 +3,8 @@ orbit diagrams over K2, every branch found and the 0-1 test.
 
 One import for the page; its parts are :mod:`.diagrams` (the drops and the
 page's branch), :mod:`.branches` (every branch), :mod:`.chart` (the (K2, h)
-chart), :mod:`.selection` (Section 4.2's springs, the page's comparisons) and
-:mod:`.tables`.
+chart), :mod:`.grazing` (its grazing curves), :mod:`.selection` (Section 4.2's
+springs, the page's comparisons) and :mod:`.tables`.
 """
 
 from .branches import *  # noqa: F403
@@ -13,9 +13,11 @@ from .chart import *  # noqa: F403
 from .chart import __all__ as _chart
 from .diagrams import *  # noqa: F403
 from .diagrams import __all__ as _diagrams
+from .grazing import *  # noqa: F403
+from .grazing import __all__ as _grazing
 from .selection import *  # noqa: F403
 from .selection import __all__ as _selection
 from .tables import *  # noqa: F403
 from .tables import __all__ as _tables
 
-__all__ = [*_diagrams, *_branches, *_chart, *_selection, *_tables]
+__all__ = [*_diagrams, *_branches, *_chart, *_grazing, *_selection, *_tables]

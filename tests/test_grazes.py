@@ -1,0 +1,88 @@
+"""Tests of bouncing.orbits.grazes: a branch's grazing end followed over the height."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from bouncing import THESIS_TWO_DOF, TwoDOF
+from bouncing.orbits import branches, continue_orbit, periodic_orbit
+from bouncing.orbits.grazes import INSIDE, grazing_curve
+
+
+@pytest.fixture(scope="module")
+def flight_graze():
+    """The period-1 branch at h = 0.5 m whose low end grazes in flight near 386.27 N/m."""
+    (branch,) = [b for b in branches(THESIS_TWO_DOF, 0.5, (300.0, 500.0), 1)
+                 if any(abs(e.K2 - 386.273) < 0.01 for e in b.ends)]  # fmt: skip
+    (end,) = [e for e in branch.ends if abs(e.K2 - 386.273) < 0.01]
+    return branch, end
+
+
+@pytest.fixture(scope="module")
+def upward(flight_graze):
+    """The graze followed from 0.5 to 0.6 m in steps of 0.05 m."""
+    branch, end = flight_graze
+    return grazing_curve(THESIS_TWO_DOF, branch, end, (0.5, 0.6), 0.05)
+
+
+def test_a_curve_starts_at_the_branch_end_and_rises_with_the_height(upward, flight_graze):
+    """The curve's first point is the branch's own end; it reaches 0.6 m (halving the
+    step where Newton failed) with K2 rising, each point an end of its kind."""
+    _, end = flight_graze
+    assert upward.h[0] == 0.5 and upward.K2[0] == end.K2 and upward.h[-1] == pytest.approx(0.6)
+    assert np.all(np.diff(upward.h) > 0) and np.all(np.diff(upward.K2) > 0)
+    assert upward.kind == "grazing in flight" and upward.period == 1
+    assert upward.stops == ("range", "range")
+    assert upward.at_height(0.5) == end.K2 and np.isnan(upward.at_height(0.7))
+
+
+def test_following_back_down_returns_to_the_branch_end(upward, flight_graze):
+    """From the orbit the curve keeps at 0.6 m, the branch there is continued again and
+    its graze followed back down to 0.5 m: it ends at the first branch's end to 2e-3 N/m
+    (both located to 1e-3 N/m, by different steps and Newton starts)."""
+    _, end = flight_graze
+    system = dataclasses.replace(THESIS_TWO_DOF, K2=float(upward.inner[-1]))
+    orbit = periodic_orbit(system, 0.6, 1, upward.states[-1], max_steps=15)
+    there = continue_orbit(system, 0.6, orbit, (350.0, 450.0))
+    (top,) = [e for e in there.ends if abs(e.K2 - upward.K2[-1]) < 1e-6]
+    down = grazing_curve(THESIS_TWO_DOF, there, top, (0.5, 0.6), 0.02)
+    assert down.h[0] == pytest.approx(0.5) and abs(down.K2[0] - end.K2) < 2e-3
+
+
+def test_each_point_keeps_an_orbit_inside_the_branch_that_closes(upward):
+    """At every height the kept state is a period-1 orbit at its K2 (Newton from it
+    takes it back to itself to 1e-9), inside the graze by less than 2 INSIDE (16 N/m)."""
+    for h, k2, inner, y in zip(upward.h, upward.K2, upward.inner, upward.states, strict=True):
+        system = dataclasses.replace(THESIS_TWO_DOF, K2=float(inner))
+        again = periodic_orbit(system, float(h), 1, y, max_steps=15)
+        assert np.max(np.abs(np.concatenate([again.x, again.v]) - y)) < 1e-9
+        assert 0.0 < inner - k2 < 2 * INSIDE
+
+
+@pytest.mark.parametrize(
+    "change, match",
+    [
+        ({"template": TwoDOF(K2=500.0, C2=5.0)}, "template must be an undamped TwoDOF"),
+        ({"end": "last"}, "end must be one of the branch's ends"),
+        ({"kind": "end of the interval"}, "end must be a graze"),
+        ({"h_range": (0.6, 0.8)}, r"h_range must hold the branch's height 0.5 m"),
+        ({"h_range": (0.6, 0.4)}, "h_range must have low < high"),
+        ({"dh": 0.0}, "dh must be > 0"),
+    ],
+)
+def test_bad_input_names_the_argument(flight_graze, change, match):
+    """A damped template, an end not of the branch or not a graze, a range without the
+    branch's height or reversed, and a step that is not positive raise ValueError."""
+    branch, end = flight_graze
+    args = {"template": THESIS_TWO_DOF, "branch": branch, "end": end, "h_range": (0.4, 0.6),
+            "dh": 0.05}  # fmt: skip
+    if "kind" in change:
+        (other,) = [e for e in branch.ends if e is not end] or [end]
+        args["end"] = other if other.kind == change["kind"] else end._replace(kind=change["kind"])
+        branch = branch._replace(ends=(args["end"], *branch.ends[1:]))
+        args["branch"] = branch
+    else:
+        args |= change
+    with pytest.raises(ValueError, match=match):
+        grazing_curve(**args)
