@@ -26,7 +26,7 @@ settings.load_profile("bouncing")
 #: and would check a library function only through the thesis's numbers.
 OWN_TESTS = {
     "bouncing.lyapunov.": ("test_lyapunov.py", "test_two_trajectory.py"),
-    "bouncing.orbits.": ("test_orbits.py", "test_branches.py", "test_curves.py"),
+    "bouncing.orbits.": ("test_orbits.py", "test_branches.py", "test_curves.py", "test_grazes.py"),
     "bouncing.maps.": ("test_maps.py",),
     "bouncing.book.comparisons.": ("test_comparisons.py", "test_tables.py"),
     "bouncing.spectrum.": ("test_spectrum.py",),
