@@ -8,6 +8,7 @@ import numpy as np
 from ....criteria import PREDICTIONS
 from ....lyapunov import LABELS
 from ...comparisons import Table
+from .branches import CONTINUED, ISLAND_PERIODS
 from .diagrams import case_orbits, page_cover
 
 __all__ = [
@@ -264,8 +265,9 @@ def circling_every_table(me) -> Table:
     Table
     """
     return _by_label(
-        me, ["circles no elliptic orbit found", "a followed branch's (period 1-2)",
-             "only an island's centre's (period 1-6)"],
+        me, ["circles no elliptic orbit found",
+             f"a followed branch's (period {min(CONTINUED)}-{max(CONTINUED)})",
+             f"only an island's centre's (period {min(ISLAND_PERIODS)}-{max(ISLAND_PERIODS)})"],
         "Circling an elliptic orbit against the Lyapunov labels, the same drops: of a branch "
         "followed from the search or the curves, or else of the orbit Newton finds from "
         "the centre of the island the drop circles", "tab-orbit-circling-every",
