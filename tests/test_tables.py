@@ -132,3 +132,66 @@ def test_thesis_table_fills_missing_cells_extra_columns_and_prefixed_notes():
     assert anchor("Figure 3.5") == "figure-3-5" and anchor("3.7") == tab.name == "table-3-7"
     one = ThesisTable("3.8", "one mode", ["i"], ["f [Hz]"], [(["1"], {"f [Hz]": a})])
     assert one.table().rows == [["1", "1.5", "1.5 ✓", "bin"]]  # one column: no prefix
+
+
+def _six():
+    """Six made-up records: as printed, an OCR difference with a printed form, a label that
+    differs, one not attempted, a derived one within the tolerance only, an alternative."""
+    return [
+        _c(1.5, 1.5, key="a", quantity="omega_1"),
+        _c(2.5, 3.5, key="b", note="bin", cause="OCR", thesis_printed="2.50"),
+        _c("chaotic", "regular", None, key="c", unit="", where="Figure 2.9",
+           cause="chaos sensitivity"),
+        _c(1.5, None, key="d", where="Figure 2.9"),
+        _c(1.5, 1.6, 0.2, key="e", evidence="derived", derived_from="a", where="Figure 2.9"),
+        _c(1.5, 2.5, key="f", evidence="alternative", derived_from="b",
+           cause="this book's choice"),
+    ]  # fmt: skip
+
+
+def test_numbered_tables_per_group_with_tolerances_statuses_and_notes():
+    """Grouped by place: one open table each; a shared tolerance goes into the caption,
+    several make a column; a label's tolerance reads "labels compared exactly"; a
+    difference names its cause (an alternative reading neither bold nor counted); a
+    group without notes has no note column; the counts close the output."""
+    from bouncing.book.comparisons.tables import ComparisonTable
+
+    md = ComparisonTable(_six(), 2).numbered("tab-x", "Some values", lambda c: c.where)
+    assert md._repr_markdown_() == (
+        "(tab-x)=\n\n```{list-table} Some values: Table 9.9 (tolerance: ± 0.05 Hz)\n"
+        ":header-rows: 1\n:class: results\n\n* - quantity\n  - thesis\n  - this book\n"
+        "  - status\n  - note\n* - omega_1\n  - 1.5 Hz\n  - 1.5 Hz\n  - ✓ as printed\n  - —\n"
+        "* - q\n  - 2.50 Hz (printed 2.50)\n  - 3.50 Hz\n  - **✗ differs**: OCR\n  - bin\n"
+        "* - q\n  - 1.5 Hz\n  - 2.5 Hz\n  - ✗ differs (alternative reading)\n  - —\n```\n\n\n"
+        "```{list-table} Some values: Figure 2.9\n:header-rows: 1\n:class: results\n\n"
+        "* - quantity\n  - thesis\n  - this book\n  - tolerance\n  - status\n"
+        "* - q\n  - chaotic\n  - regular\n  - labels compared exactly\n"
+        "  - **✗ differs**: chaos sensitivity\n* - q\n  - 1.5 Hz\n  - —\n  - ± 0.05 Hz\n"
+        "  - not-attempted\n* - q\n  - 1.5 Hz\n  - 1.6 Hz\n  - ± 0.2 Hz\n"
+        "  - ≈ within tolerance (derived)\n```\n\n\n5 comparisons: 1 as printed, 1 within the "
+        "tolerance only, 2 differ; 1 of them derived from another; 1 alternative reading "
+        "beside them, not counted.\n"
+    )
+
+
+def test_comparison_table_text_and_html_rows():
+    """The text form has one row per record with its status at the tolerance and as
+    printed (a dash for a label) and its notes by key under the counts; the HTML rows
+    carry the status as a class and the note as a title."""
+    from bouncing.book.comparisons.tables import ComparisonTable
+
+    t = ComparisonTable(_six(), 2)
+    lines = str(t).splitlines()
+    assert lines[0].split() == ["key", "where", "quantity", "thesis", "book", "unit",
+                                "tolerance", "status", "as", "printed", "evidence"]  # fmt: skip
+    assert lines[3].split() == ["b", "Table", "9.9", "q", "2.50", "3.50", "Hz", "0.05",
+                                "differs", "differs", "independent"]  # fmt: skip
+    assert lines[4].split() == ["c", "Figure", "2.9", "q", "chaotic", "regular", "equal",
+                                "differs", "-", "independent"]  # fmt: skip
+    assert lines[6].split()[-3:] == ["reproduced", "differs", "derived"]
+    assert lines[-1] == "[b] bin" and lines[-2].startswith("5 comparisons: 1 as printed")
+    page = t._repr_html_()
+    assert page.startswith('<table class="comparison"><thead><tr><th>key</th>')
+    assert '<tr class="status-differs" title="bin"><td>b</td>' in page
+    assert '<tr class="status-not-attempted" title=""><td>d</td>' in page
+    assert page.endswith("not counted</p><ul><li><code>b</code>: bin</li></ul>")
