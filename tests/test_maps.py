@@ -77,6 +77,27 @@ def test_parse_range_names_the_parameter(text, match):
         parse_range("K2", text)
 
 
+@pytest.mark.parametrize(
+    "text, match",
+    [("25", r"^h must be start:stop:step \(e.g. 100:4000:5\), got '25'$"),
+     ("1:2", r"^h must be start:stop:step \(e.g. 100:4000:5\), got '1:2'$"),
+     ("a:b:c", r"^h must contain three numbers \(start:stop:step\), got 'a:b:c'$"),
+     ("0.1:1:0", r"^h step must be > 0, got 0 in '0.1:1:0'$")],
+)  # fmt: skip
+def test_parse_range_of_a_range_only_parameter(text, match):
+    """Where only a range is allowed, one value or two parts are refused with the range's
+    form, non-numbers ask for three numbers, and a zero step is refused."""
+    with pytest.raises(ValueError, match=match):
+        parse_range("h", text, single=False)
+
+
+def test_parse_range_rounds_to_the_start_and_step_digits():
+    """The values keep the decimals written in start and step (0.125 with a 0.5 step stays
+    0.125, 0.625), whatever the stop's."""
+    assert parse_range("h", "0.125:1:0.5").tolist() == [0.125, 0.625]
+    assert parse_range("h", "0.125:1:0.5", single=False).tolist() == [0.125, 0.625]
+
+
 def test_chunks_take_whole_trailing_dimensions_then_split_evenly():
     """Chunks cover whole K2 rows while they fit, then equal pieces, never a small remainder."""
     g = map_grid(500, K2=np.arange(100.0, 4000.1, 5.0), h=np.arange(10) / 10 + 0.1)

@@ -238,6 +238,29 @@ def test_section_grid_lies_on_the_energy_surface_and_the_search_uses_it():
     assert all(any(np.allclose(p.x, q.x) for q in more) for p in plain)
 
 
+def test_section_grid_is_the_lattice_over_the_sections_reach():
+    """The nine states: x1 at 1/4, 1/2, 3/4 between the roots of 1/2 K1 x^2 + M1 g x = E,
+    and at each v1 = -1/2, 0, +1/2 of sqrt(2 (E - 1/2 K1 x1^2 - M1 g x1) / M1); the foot at
+    the ground with the placeholder speed -1 that Newton replaces from the energy."""
+    import math
+
+    from bouncing.orbits.periodic import drop_energy
+    from bouncing.orbits.search import section_grid
+
+    s, h = TwoDOF(K2=3080.0, M1=12.0, K1=900.0), 0.4
+    e = drop_energy(s, h)
+    a, b, c = 0.5 * s.K1, s.M1 * s.g, -e
+    lo, hi = sorted(((-b - math.sqrt(b * b - 4 * a * c)) / (2 * a),
+                     (-b + math.sqrt(b * b - 4 * a * c)) / (2 * a)))  # fmt: skip
+    want = []
+    for f in (0.25, 0.5, 0.75):
+        x1 = lo + f * (hi - lo)
+        top = math.sqrt(2.0 * (e - 0.5 * s.K1 * x1**2 - s.M1 * s.g * x1) / s.M1)
+        want += [[x1, 0.0, fv * top, -1.0] for fv in (-0.5, 0.0, 0.5)]
+    np.testing.assert_allclose(np.array(section_grid(s, h)), np.array(want), rtol=1e-12,
+                               atol=1e-15)  # fmt: skip
+
+
 def test_touchdown_sequence_starts_at_the_drop():
     """The sequence starts at the drop's own touchdown and every row is on the section."""
     from bouncing.orbits.diagram import touchdown_sequence
