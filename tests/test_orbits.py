@@ -357,9 +357,26 @@ def test_island_orbit_of_a_chaotic_drop_is_none():
     assert island_orbit(TwoDOF(K2=1860.0), 0.5, _drop_section(1860.0, 0.5)) is None
 
 
+def test_island_orbit_found_at_a_multiple_period_comes_back_at_its_minimal_one():
+    """Asked for period 2 only, the 3080 N/m drop at 0.5 m gives its period-1 orbit (Newton
+    from the centres lands on it, which returns after one touchdown): touchdowns 1, the
+    state of the period-1 orbit found directly."""
+    from bouncing.orbits.search import island_orbit
+
+    section = _drop_section(3080.0, 0.5)
+    two = island_orbit(TwoDOF(K2=3080.0), 0.5, section, periods=(2,))
+    one = island_orbit(TwoDOF(K2=3080.0), 0.5, section, periods=(1,))
+    assert two.touchdowns == one.touchdowns == 1
+    np.testing.assert_allclose(np.concatenate([two.x, two.v]), np.concatenate([one.x, one.v]),
+                               atol=1e-9)  # fmt: skip
+    ten = island_orbit(TwoDOF(K2=3080.0), 0.5, section[:10], periods=(1,))  # 10 rows suffice
+    assert ten is None or ten.touchdowns == 1
+
+
 @pytest.mark.parametrize(
     "section, periods, match",
-    [(np.zeros((5, 2)), (1,), "section"), (np.zeros((20, 3)), (1,), "section"),
+    [(np.zeros((5, 2)), (1,), "^section"), (np.zeros(20), (1,), "^section"),
+     (np.zeros((20, 3)), (1,), "section"),
      (np.full((20, 2), np.nan), (1,), "section"), (np.zeros((20, 2)), (0, 1), "periods")],
 )  # fmt: skip
 def test_island_orbit_refuses_bad_input_by_name(section, periods, match):
