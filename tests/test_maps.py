@@ -230,8 +230,8 @@ def test_a_store_of_another_map_is_refused_unless_overwrite(tmp_path):
     _run(tmp_path)
     with pytest.raises(ValueError, match="another coords"):
         _run(tmp_path, K2=K2[:5])
-    with pytest.raises(ValueError, match="another duration"):
-        _run(tmp_path, duration=100.0)
+    with pytest.raises(ValueError, match=r"another duration \(200\.0, not 100\.0\)"):
+        _run(tmp_path, duration=100.0)  # the stored value, then the one asked for
     with pytest.raises(ValueError, match="another quantity"):
         compute_map("sum_std", tmp_path / "m.zarr", K2=K2, h=H, per_chunk=6, workers=1)
     with pytest.raises(ValueError, match="another chunks"):
