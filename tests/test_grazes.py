@@ -86,3 +86,48 @@ def test_bad_input_names_the_argument(flight_graze, change, match):
         args |= change
     with pytest.raises(ValueError, match=match):
         grazing_curve(**args)
+
+
+def test_at_height_interpolates_inside_and_gives_nan_outside(upward):
+    """At the last height the curve's last K2; halfway between two points their mean."""
+    assert upward.at_height(float(upward.h[-1])) == upward.K2[-1]
+    mid = 0.5 * (upward.h[1] + upward.h[2])
+    assert upward.at_height(float(mid)) == pytest.approx(0.5 * (upward.K2[1] + upward.K2[2]))
+    assert np.isnan(upward.at_height(0.49))
+
+
+def test_both_ways_in_order_and_a_high_end_followed_from_below():
+    """Followed both ways from 0.5 m the heights increase through the start. The stance
+    graze at the high end of the 386-3388 N/m branch keeps its orbits below it in K2."""
+    (branch,) = [b for b in branches(THESIS_TWO_DOF, 0.5, (300.0, 3500.0), 1)
+                 if any(abs(e.K2 - 3388.311) < 0.01 for e in b.ends)]  # fmt: skip
+    (end,) = [e for e in branch.ends if abs(e.K2 - 3388.311) < 0.01]
+    curve = grazing_curve(THESIS_TWO_DOF, branch, end, (0.495, 0.5), 0.005)
+    assert curve.kind == "grazing in stance" and np.all(np.diff(curve.h) > 0)
+    assert 0.5 in curve.h and np.all(curve.inner < curve.K2)
+
+
+def test_a_curve_that_cannot_leave_its_end_says_why():
+    """At 1 m the flight graze at 452.27 N/m: Newton from the orbit inside fails at every
+    step down to 1/8 of it, both ways; the curve is its own end, stopped by "newton"."""
+    (branch,) = [b for b in branches(THESIS_TWO_DOF, 1.0, (400.0, 4000.0), 1)
+                 if any(abs(e.K2 - 452.272) < 0.01 for e in b.ends)]  # fmt: skip
+    (end,) = [e for e in branch.ends if abs(e.K2 - 452.272) < 0.01]
+    curve = grazing_curve(THESIS_TWO_DOF, branch, end, (0.9, 1.1), 0.02)
+    assert curve.h.tolist() == [1.0] and curve.K2.tolist() == [end.K2]
+    assert curve.stops == ("newton", "newton")
+
+
+def test_messages_name_the_argument_in_full(flight_graze):
+    """The refusals' messages in full, and a range that starts at or below zero."""
+    branch, end = flight_graze
+    with pytest.raises(ValueError, match=r"^end must be one of the branch's ends \(OrbitBranch"
+                                         r"\.ends\)$"):  # fmt: skip
+        grazing_curve(THESIS_TWO_DOF, branch, end._replace(K2=1.0))
+    with pytest.raises(ValueError, match=r"^h_range\[0\] must be > 0"):
+        grazing_curve(THESIS_TWO_DOF, branch, end, (-0.1, 0.6))
+    other = end._replace(kind="lost")
+    bad = branch._replace(ends=(other, *branch.ends[1:]))
+    with pytest.raises(ValueError, match=r"^end must be a graze \(grazing in flight or grazing "
+                                         r"in stance\), got 'lost'$"):  # fmt: skip
+        grazing_curve(THESIS_TWO_DOF, bad, other)
