@@ -51,6 +51,14 @@ def orbit_states(system, orbit) -> np.ndarray:
     return np.array(out)
 
 
+def _reach(system, energy) -> tuple:
+    """The body positions between which the section holds states of this energy: the
+    roots of 1/2 K1 x1^2 + M1 g x1 = E (the body at rest, the foot's speed zero)."""
+    m1, k1, g = system.M1, system.K1, system.g
+    disc = math.sqrt((m1 * g) ** 2 + 2.0 * k1 * energy)
+    return (-m1 * g - disc) / k1, (-m1 * g + disc) / k1
+
+
 def section_grid(system, h) -> list:
     """A 3 x 3 grid of touchdown states over the section at the energy of a drop.
 
@@ -73,8 +81,7 @@ def section_grid(system, h) -> list:
     """
     energy = drop_energy(system, h)
     m1, k1, g = system.M1, system.K1, system.g
-    disc = math.sqrt((m1 * g) ** 2 + 2.0 * k1 * energy)
-    x_lo, x_hi = (-m1 * g - disc) / k1, (-m1 * g + disc) / k1
+    x_lo, x_hi = _reach(system, energy)
     grid = []
     for fx in (0.25, 0.5, 0.75):
         x1 = x_lo + fx * (x_hi - x_lo)
@@ -119,8 +126,7 @@ def section_portrait(system, h, grid: int = 8, n: int = 200) -> list:
             raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
     energy = drop_energy(system, h)
     m1, k1, g = system.M1, system.K1, system.g
-    disc = math.sqrt((m1 * g) ** 2 + 2.0 * k1 * energy)
-    x_lo, x_hi = (-m1 * g - disc) / k1, (-m1 * g + disc) / k1
+    x_lo, x_hi = _reach(system, energy)
     inner = (np.arange(grid) + 0.5) / grid  # the lattice's cells' centres in (0, 1)
     out = []
     for fx in inner:
