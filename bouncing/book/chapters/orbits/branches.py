@@ -20,7 +20,8 @@ from .diagrams import DIAGRAM_K2, HEIGHTS, circling, diagrams, page_cover
 
 __all__ = ["searched_branches", "followed_branches", "circling_followed", "island_orbits",
            "every_branch", "circling_every", "orbit_confusion_every", "named_circling",
-           "island_periods", "branch_counts", "uncircled_portraits", "landing_speeds",
+           "island_periods", "period_counts", "branch_counts", "uncircled_portraits",
+           "landing_speeds",
            "ISLAND_PERIODS", "CONTINUED", "PORTRAIT_CASES"]  # fmt: skip
 
 #: Periods of the island search (:func:`bouncing.orbits.search.island_orbit`).
@@ -181,6 +182,22 @@ def every_branch() -> list[dict]:
     return out
 
 
+def period_counts(found) -> list[int]:
+    """The number of branches of each period in CONTINUED.
+
+    Parameters
+    ----------
+    found : sequence of OrbitBranch
+        The branches at one height (``every_branch()[i]["branches"]``).
+
+    Returns
+    -------
+    list of int
+        In the order of CONTINUED.
+    """
+    return [sum(b.period == k for b in found) for k in CONTINUED]
+
+
 def branch_counts(found) -> str:
     """The number of branches of each period in CONTINUED, in words.
 
@@ -194,7 +211,7 @@ def branch_counts(found) -> str:
     str
         For example "8 of period 1, 1 of period 2, 1 of period 3 and 0 of period 4".
     """
-    words = [f"{sum(b.period == k for b in found)} of period {k}" for k in CONTINUED]
+    words = [f"{n} of period {k}" for n, k in zip(period_counts(found), CONTINUED, strict=True)]
     return ", ".join(words[:-1]) + " and " + words[-1]
 
 
