@@ -343,15 +343,26 @@ def test_records_that_rest_on_a_correction_say_so():
             assert any(d.startswith(("FFT-", "OCR-")) for d in c.depends_on), c.key
 
 
-@pytest.fixture
-def small_registry(monkeypatch):
-    """The summary page over two made-up sections (no page computed): a as printed,
-    an OCR difference and an alternative reading; a derived difference and a 0 Hz term."""
+def _summary_page(monkeypatch, regs):
+    """The summary page over made-up sections ``regs`` (name: records); no page computed."""
     import importlib
 
     from bouncing.book.comparisons.registry import Section
 
     sm = importlib.import_module("bouncing.book.comparisons.summary")
+    monkeypatch.setattr(sm, "collect", lambda name=None: regs[name] if name else
+                        [c for v in regs.values() for c in v])  # fmt: skip
+    monkeypatch.setattr(sm, "sections", lambda: list(regs))
+    monkeypatch.setattr(sm, "section", lambda name: Section(
+        name, f"Section {name.upper()}", f"page_{name}", f"tab-{name}", None))  # fmt: skip
+    monkeypatch.setattr(sm, "in_sample", lambda name=None: frozenset())
+    return sm.SummaryPage()
+
+
+@pytest.fixture
+def small_registry(monkeypatch):
+    """The summary page over two made-up sections (no page computed): a as printed,
+    an OCR difference and an alternative reading; a derived difference and a 0 Hz term."""
     regs = {
         "a": [Comparison("t1.a", "Table 1", "omega", "Hz", 1.5, 1.5, 0.01, "bin"),
               Comparison("t2.b", "Table 2", "area", "m^2/s", 2.0, 2.6, 0.01, "bin",
@@ -365,13 +376,28 @@ def small_registry(monkeypatch):
               Comparison("t3.e", "Figure 3", "dc", "Hz", 0.0, 0.0, 0.01, "bin",
                          evidence="trivial")],
     }  # fmt: skip
-    monkeypatch.setattr(sm, "collect", lambda name=None: regs[name] if name else
-                        [*regs["a"], *regs["b"]])  # fmt: skip
-    monkeypatch.setattr(sm, "sections", lambda: ["a", "b"])
-    monkeypatch.setattr(sm, "section", lambda name: Section(
-        name, f"Section {name.upper()}", f"page_{name}", f"tab-{name}", None))  # fmt: skip
-    monkeypatch.setattr(sm, "in_sample", lambda name=None: frozenset())
-    return sm.SummaryPage()
+    return _summary_page(monkeypatch, regs)
+
+
+def test_summary_differences_word_labels_lost_sources_and_the_0_hz_term(monkeypatch):
+    """A label's difference carries no unit; a derived record whose source is not in the
+    registry names none; a 0 Hz term that differs says so; each group's table shows four
+    decimals."""
+    regs = {"c": [
+        Comparison("v.a", "Figure 2.9", "verdict", "s", "chaotic", "regular", None, "label",
+                   note="the exponent", cause="OCR"),
+        Comparison("v.b", "Table 4", "period", "s", 0.4, 0.5, 0.01, "step", evidence="derived",
+                   derived_from="missing", cause="OCR", note="n"),
+        Comparison("v.c", "Table 5", "dc", "Hz", 0.0, 0.1234567, 0.01, "bin",
+                   evidence="trivial", cause="OCR", note="m"),
+    ]}  # fmt: skip
+    page = _summary_page(monkeypatch, regs)
+    assert page.differences() == (
+        "**OCR** (3)\n\n- verdict, Figure 2.9: thesis chaotic, this book regular. the exponent\n"
+        "- period, Table 4: thesis 0.4 s, this book 0.5 s. n\n"
+        "- dc, Table 5: thesis 0 Hz, this book 0 Hz; the 0 Hz term. m\n"  # as printed: 0 digits
+    )
+    assert page.groups[0][1].rows()[2][4] == "0.1235"
 
 
 def test_summary_page_counts_groups_and_lists_differences_by_cause(small_registry):
@@ -402,6 +428,24 @@ def test_summary_page_counts_groups_and_lists_differences_by_cause(small_registr
     assert page.headline().lines() == str(page).splitlines()[3:]
 
 
+def test_summary_page_markdown_is_the_differences_then_the_count_table(small_registry):
+    """The page's markdown, whole: the differences by cause, then the list-table of
+    counts with its name, header row and class, one row per section."""
+    rows = ["{ref}`Section A <tab-a>`", 2, 1, 0, 1, 0, "{ref}`Section B <tab-b>`", 2, 0, 0, 0, 2]
+    table = "".join(f"* - {v}\n" if isinstance(v, str) else f"  - {v}\n" for v in rows)
+    assert small_registry._repr_markdown_() == (
+        "## Every difference, with its cause\n\n**OCR** (1)\n\n- area, Table 2: thesis 2 m^2/s, "
+        "this book 3 m^2/s. the band differs\n\n**Discretisation** (1)\n\n- period, Figure 3: "
+        "thesis 0.4 s, this book 0.5 s; follows from Table 1. a step\n\n\n"
+        "## Every comparison, by section\n\nEach section's rows are shown once, on the page "
+        "that computes them; the first column links there.\n\n"
+        "```{list-table} Comparisons per section\n:name: summary-counts\n:header-rows: 1\n"
+        ":class: results\n\n* - section (linked to its table)\n  - rows\n"
+        "  - independent, as printed\n  - within tolerance only\n  - differ\n"
+        "  - derived or 0 Hz\n" + table + "```\n\n"
+    )
+
+
 def test_inference_table_writes_ranges_shares_and_choices():
     """An item's range prints its bounds (infinities as signs, 3 significant digits) or
     "none" when empty, shares as percentages, a held-out share as a dash when there is
@@ -413,8 +457,11 @@ def test_inference_table_writes_ranges_shares_and_choices():
         Inference("b", "window", "hann", 1.0, None, 0.125, 4, (2.0, 1.0)),
         Inference("c", "step", 1e-3, 0.5, 0.5, 0.5, 2, (0.5, float("inf"))),
         Inference("d", "none", 3, 1.0, None, 1.0, 1),
+        Inference("e", "gain", 2.0, 1.0, None, 1.0, 1, (1.0, 1.0)),  # one point: a range
     ]
     t = inference_table(items)
+    assert t.rows[4][1:6] == ["2", "100% of 1", "—", "100%", "1 to 1"]
+    t = inference_table(items[:4])
     assert [r[1:6] for r in t.rows] == [
         ["0.25", "80% of 8", "75%", "50%", "−∞ to 1.23"],
         ["hann", "100% of 4", "—", "12%", "none"],
@@ -422,6 +469,11 @@ def test_inference_table_writes_ranges_shares_and_choices():
         ["3", "100% of 1", "—", "100%", "—"],
     ]
     assert t.rows[0][6] == "by eye" and t.name == "summary-inference"
+    assert [r[0] for r in t.rows] == ["band", "window", "step", "none"] and t.rows[1][6] == ""
+    assert t.header == ["choice", "chosen", "in sample", "held out", "chance",
+                        "thesis allows", "how it was scored"]  # fmt: skip
+    assert t.caption == ("Choices fitted to the thesis's own answers or made for it, scored "
+                         "on answers left out of the fit where there are any")
 
 
 def _records():

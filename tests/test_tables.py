@@ -195,3 +195,172 @@ def test_comparison_table_text_and_html_rows():
     assert '<tr class="status-differs" title="bin"><td>b</td>' in page
     assert '<tr class="status-not-attempted" title=""><td>d</td>' in page
     assert page.endswith("not counted</p><ul><li><code>b</code>: bin</li></ul>")
+
+
+def test_comparison_table_text_and_html_whole():
+    """The text and HTML forms of six records, whole: aligned columns, the counts, the
+    notes by key; one HTML row per record with its status class and note title."""
+    from bouncing.book.comparisons.tables import ComparisonTable
+
+    t = ComparisonTable(_six(), 2)
+    assert str(t) == (
+        "key  where       quantity  thesis   book     unit  tolerance  status         as prin"
+        "ted     evidence\n"
+        "---  ----------  --------  -------  -------  ----  ---------  -------------  -------"
+        "------  -----------\n"
+        "a    Table 9.9   omega_1   1.50     1.50     Hz    0.05       reproduced     reprodu"
+        "ced     independent\n"
+        "b    Table 9.9   q         2.50     3.50     Hz    0.05       differs        differs"
+        "        independent\n"
+        "c    Figure 2.9  q         chaotic  regular        equal      differs        -      "
+        "        independent\n"
+        "d    Figure 2.9  q         1.50     —        Hz    0.05       not-attempted  not-att"
+        "empted  independent\n"
+        "e    Figure 2.9  q         1.50     1.60     Hz    0.2        reproduced     differs"
+        "        derived\n"
+        "f    Table 9.9   q         1.50     2.50     Hz    0.05       differs        differs"
+        "        alternative\n"
+        "5 comparisons: 1 as printed, 1 within the tolerance only, 2 differ; 1 of them derive"
+        "d from another; 1 alternative reading beside them, not counted\n"
+        "[b] bin"
+    )
+    assert t._repr_html_() == (
+        '<table class="comparison"><thead><tr><th>key</th><th>where</th><th>quantity</th><th>'
+        "thesis</th><th>book</th><th>unit</th><th>tolerance</th><th>status</th><th>as printed"
+        "</th><th>evidence</th></tr>"
+        '</thead><tbody><tr class="status-reproduced" title=""><td>a</td><td>Table 9.9</td><t'
+        "d>omega_1</td><td>1.50</td><td>1.50</td><td>Hz</td><td>0.05</td><td>reproduced</td><"
+        "td>reproduced</td><td>independent</td></tr>"
+        '<tr class="status-differs" title="bin"><td>b</td><td>Table 9.9</td><td>q</td><td>2.5'
+        "0</td><td>3.50</td><td>Hz</td><td>0.05</td><td>differs</td><td>differs</td><td>indep"
+        "endent</td></tr>"
+        '<tr class="status-differs" title=""><td>c</td><td>Figure 2.9</td><td>q</td><td>chaot'
+        "ic</td><td>regular</td><td></td><td>equal</td><td>differs</td><td>-</td><td>independ"
+        "ent</td></tr>"
+        '<tr class="status-not-attempted" title=""><td>d</td><td>Figure 2.9</td><td>q</td><td'
+        ">1.50</td><td>—</td><td>Hz</td><td>0.05</td><td>not-attempted</td><td>not-attempted<"
+        "/td><td>independent</td></tr>"
+        '<tr class="status-reproduced" title=""><td>e</td><td>Figure 2.9</td><td>q</td><td>1.'
+        "50</td><td>1.60</td><td>Hz</td><td>0.2</td><td>reproduced</td><td>differs</td><td>de"
+        "rived</td></tr>"
+        '<tr class="status-differs" title=""><td>f</td><td>Table 9.9</td><td>q</td><td>1.50</'
+        "td><td>2.50</td><td>Hz</td><td>0.05</td><td>differs</td><td>differs</td><td>alternat"
+        "ive</td></tr>"
+        "</tbody></table><p>5 comparisons: 1 as printed, 1 within the tolerance only, 2 diffe"
+        "r; 1 of them derived from another; 1 alternative reading beside them, not counted</p"
+        "><ul><li><code>b</code>: bin</li></ul>"
+    )
+
+
+def test_table_and_tabs_render_whole():
+    """A Table's text (caption, aligned header, rule, rows) and MyST (a dropdown round a
+    named list-table with its notes); without caption or name, neither; a TabSet's
+    tab-set with one tab-item per body."""
+    t = Table(
+        ["a", "b"],
+        [[1, "x"], [22, "y"]],
+        caption="cap",
+        name="tab-t",
+        collapse="more",
+        notes=("n1",),
+    )
+    assert str(t) == "cap\na   b\n--  -\n1   x\n22  y"
+    assert t.markdown() == (
+        "::::{dropdown} more\n"
+        "```{list-table} cap\n"
+        ":name: tab-t\n"
+        ":header-rows: 1\n"
+        ":class: results\n"
+        "\n"
+        "* - a\n"
+        "  - b\n"
+        "* - 1\n"
+        "  - x\n"
+        "* - 22\n"
+        "  - y\n"
+        "```\n"
+        "\n"
+        "1. n1\n"
+        "::::\n"
+    )
+    bare = Table(["a", "b"], [[1, "x"]])
+    assert str(bare) == "a  b\n-  -\n1  x"
+    assert bare.markdown() == (
+        "```{list-table}\n:header-rows: 1\n:class: results\n\n* - a\n  - b\n* - 1\n  - x\n```\n"
+    )
+    tabs = TabSet([("one", "body 1\n"), ("two", bare.markdown())])
+    assert tabs._repr_markdown_() == (
+        "::::::{tab-set}\n"
+        ":::::{tab-item} one\n"
+        "body 1\n"
+        ":::::\n"
+        ":::::{tab-item} two\n"
+        "```{list-table}\n"
+        ":header-rows: 1\n"
+        ":class: results\n"
+        "\n"
+        "* - a\n"
+        "  - b\n"
+        "* - 1\n"
+        "  - x\n"
+        "```\n"
+        ":::::\n"
+        "::::::\n"
+    )
+
+
+def test_numbered_table_of_one_group_with_places_exact_and_unitless_tolerances():
+    """Without groups: one table under the bare caption; records from two places get an
+    "in the thesis" column; a tolerance of 0 reads "exact", one without a unit has none;
+    a cause is named only where a record differs; two alternatives are "readings"."""
+    from bouncing.book.comparisons.tables import ComparisonTable
+
+    recs = [
+        _c(1.5, 1.5, key="a", where="Table 1", unit="", cause="OCR"),
+        _c(2.0, 2.0, 0.0, key="b", where="Table 2"),
+        _c(1.5, 2.5, key="c", where="Table 1", evidence="alternative", derived_from="a"),
+        _c(1.5, 3.5, key="d", where="Table 2", evidence="alternative", derived_from="a"),
+    ]
+    md = ComparisonTable(recs, 2).numbered("tab-y", "Cap")._repr_markdown_()
+    assert md == (
+        "(tab-y)=\n"
+        "\n"
+        "```{list-table} Cap\n"
+        ":header-rows: 1\n"
+        ":class: results\n"
+        "\n"
+        "* - in the thesis\n"
+        "  - quantity\n"
+        "  - thesis\n"
+        "  - this book\n"
+        "  - tolerance\n"
+        "  - status\n"
+        "* - Table 1\n"
+        "  - q\n"
+        "  - 1.5\n"
+        "  - 1.5\n"
+        "  - ± 0.05\n"
+        "  - ✓ as printed\n"
+        "* - Table 2\n"
+        "  - q\n"
+        "  - 2 Hz\n"
+        "  - 2 Hz\n"
+        "  - exact\n"
+        "  - ✓ as printed\n"
+        "* - Table 1\n"
+        "  - q\n"
+        "  - 1.5 Hz\n"
+        "  - 2.5 Hz\n"
+        "  - ± 0.05 Hz\n"
+        "  - ✗ differs (alternative reading)\n"
+        "* - Table 2\n"
+        "  - q\n"
+        "  - 1.5 Hz\n"
+        "  - 3.5 Hz\n"
+        "  - ± 0.05 Hz\n"
+        "  - ✗ differs (alternative reading)\n"
+        "```\n"
+        "\n"
+        "\n"
+        "2 comparisons: 2 as printed; 2 alternative readings beside them, not counted.\n"
+    )
