@@ -537,7 +537,43 @@ def test_picture_counts_independent_records_per_chapter_and_scales_gaps():
     assert p["gap_levels"] == ["as printed", "within tolerance", "differs", "differs", "differs"]
     assert p["gap_chapters"] == ["3", "2", "A", "4", "3"]
     assert p["gaps"] == pytest.approx([0.0, 0.6, 2.0, 2.0, 20.0])
+    twice = picture([*recs, recs[0]])  # a second as-printed record in chapter 3 adds one
+    assert twice["counts"]["as printed"] == [1, 2, 0, 0]
     assert thesis_chapter(Comparison("s", "Sections 3.4", "q", "", 1.0, 1.0, 0.1, "r")) == "3"
     assert thesis_chapter(Comparison("s", "Appendix B", "q", "", 1.0, 1.0, 0.1, "r")) == "B"
     with pytest.raises(ValueError, match=r"^s: cannot tell the thesis chapter from 'Page 9'$"):
         thesis_chapter(Comparison("s", "Page 9", "q", "", 1.0, 1.0, 0.1, "r"))
+
+
+def test_write_json_writes_the_records_and_inference_items_of_a_section(tmp_path, monkeypatch):
+    """write_json writes {"records", "inference"} as indented JSON ending in a newline for
+    the section asked for, and returns how many of each it wrote."""
+    import json
+
+    from bouncing.book.comparisons import Inference, registry
+
+    recs = [Comparison("a.b", "Table 1", "f", "Hz", 1.5, 1.5, 0.01, "bin")]
+    items = [Inference("g", "gravity", 9.81, 1.0, None, 0.5, 2, (9.0, float("inf")))]
+    asked = []
+    monkeypatch.setattr(registry, "records", lambda name=None: asked.append(name) or
+                        [c.record() for c in recs])  # fmt: skip
+    monkeypatch.setattr(registry, "inference", lambda name=None: asked.append(name) or items)
+    path = tmp_path / "out.json"
+    assert registry.write_json(path, "sec") == (1, 1) and asked == ["sec", "sec"]
+    text = path.read_text(encoding="utf-8")
+    assert text.endswith("}\n") and text.startswith('{\n "records": [\n  {\n')
+    data = json.loads(text)
+    assert list(data) == ["records", "inference"]
+    assert data["records"] == [recs[0].record()]
+    assert data["inference"] == [items[0].record()]
+    assert data["inference"][0]["consistent_range"] == [9.0, None]
+
+
+def test_section_refuses_an_unknown_name_listing_the_known_ones():
+    """An unknown section is a ValueError naming every registered section, comma-separated."""
+    from bouncing.book.comparisons import registry
+
+    names = registry.sections()
+    with pytest.raises(ValueError) as err:
+        registry.section("nope")
+    assert str(err.value) == f"section must be one of {', '.join(names)}, got 'nope'"

@@ -364,3 +364,27 @@ def test_numbered_table_of_one_group_with_places_exact_and_unitless_tolerances()
         "\n"
         "2 comparisons: 2 as printed; 2 alternative readings beside them, not counted.\n"
     )
+
+
+def test_thesis_table_row_missing_its_first_value_keeps_the_second():
+    """A row without its first column's value still shows the second (and its note, named
+    by the column's words before the unit); one value reads "1 value"."""
+    from bouncing.book.comparisons.thesis_tables import ThesisTable
+
+    a = _c(2.5, 2.5, key="a", note="window")
+    t = ThesisTable("3.8", "modes", ["K2 [N/m]"], ["flight mode [Hz]", "ground mode [Hz]"],
+                    [(["570"], {"ground mode [Hz]": a})])  # fmt: skip
+    assert t.table().rows == [["570", "", "", "2.5", "2.5 ✓", "ground mode: window"]]
+    assert t.summary() == "1 value: 1 as printed"
+
+
+def test_display_value_writes_labels_as_they_are_and_numbers_as_printed():
+    """A label is written as it is, and so is any value of a comparison whose thesis value
+    is a label; a number takes the thesis's printed decimals; None is an em dash."""
+    from bouncing.book.comparisons.format import display_value
+
+    label = _c("chaotic", "regular", None, unit="")
+    assert display_value(label, "regular") == "regular" and display_value(label, 0.5) == "0.5"
+    number = _c(1.50, 1.5, thesis_printed="1.50")
+    assert display_value(number, 1.234) == "1.23" and display_value(number, "n/a") == "n/a"
+    assert display_value(number, None) == "\u2014"
