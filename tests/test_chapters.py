@@ -93,6 +93,29 @@ def test_a_spring_reads_as_repeated_bouncing_exactly_when_its_drop_circles():
     assert g["n"] == 201 and 0 <= g["circling"] <= g["n"] and 0 <= g["regular"] <= g["n"]
 
 
+def test_the_circling_confusion_splits_every_drop_once_by_how_long_it_circles():
+    """Each drop of the diagrams falls in one column of the circling table: circles none;
+    circles over the diagrams' touchdowns only; for the exponent's whole run (a followed
+    branch's orbit or an island's). Only drops that circle are tested over the run, and
+    over more touchdowns than the diagrams show."""
+    from bouncing.book.chapters import orbits
+
+    me = orbits.orbit_confusion_every()
+    lab = np.concatenate([d["labels"] for d in orbits.diagrams()])
+    assert me.shape == (3, 4) and me.sum() == lab.size == 3 * orbits.DIAGRAM_K2.size
+    for row, name in zip(me, ("chaotic", "regular", "undecided"), strict=True):
+        assert row.sum() == np.sum(lab == name)
+    for c, t in zip(orbits.circling_every(), orbits.circling_horizon(), strict=True):
+        assert c["h"] == t["h"] and not np.any(t["throughout"] & ~c["circles"])
+        assert np.all(t["touchdowns"][c["circles"]] > orbits.DIAGRAM_TOUCHDOWNS)
+        assert np.all(t["touchdowns"][~c["circles"]] == 0)
+        assert np.all(np.isnan(c["state"][~c["circles"]]))
+        assert not np.any(np.isnan(c["state"][c["circles"]]))
+    assert me[1, 1:].sum() == sum(int(np.sum(c["circles"] & (d["labels"] == "regular")))
+                                  for c, d in zip(orbits.circling_every(), orbits.diagrams(),
+                                                  strict=True))  # fmt: skip
+
+
 def test_the_atlas_runs_the_search_at_every_height_and_marks_only_located_points():
     """The atlas covers ATLAS_H (the thesis's heights from the page's own search); its marks
     are the branches' grazing ends and bifurcations, each at its branch's height."""

@@ -472,8 +472,10 @@ def test_inference_table_writes_ranges_shares_and_choices():
     assert [r[0] for r in t.rows] == ["band", "window", "step", "none"] and t.rows[1][6] == ""
     assert t.header == ["choice", "chosen", "in sample", "held out", "chance",
                         "thesis allows", "how it was scored"]  # fmt: skip
-    assert t.caption == ("Choices fitted to the thesis's own answers or made for it, scored "
-                         "on answers left out of the fit where there are any")
+    assert t.caption == (
+        "Choices fitted to the thesis's own answers or made for it, scored "
+        "on answers left out of the fit where there are any"
+    )
 
 
 def _records():

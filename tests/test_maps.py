@@ -9,6 +9,7 @@ import subprocess
 import sys
 import time
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -416,3 +417,63 @@ def test_parse_range_round_trips(start, step, count, digits):
     again = f"{values[0]:.{digits}f}:{values[-1]:.{digits}f}:{s:.{digits}f}"
     assert np.array_equal(parse_range("K2", again), values)
     assert np.array_equal(parse_range("h", repr(float(values[0]))), values[:1])
+
+
+def test_map_run_summary_says_what_was_written_reused_and_how_fast():
+    """The summary line names the quantity, the drops and the grid, the store, the chunks
+    computed and reused, the time on the workers (singular for one), the simulated rate
+    when there is one, and the share of each label of a coded variable."""
+    import xarray as xr
+
+    from bouncing.maps.engine import MapRun
+
+    labels = xr.DataArray(np.array([[0, 1], [1, 2]], dtype=np.int8), dims=("K2", "h"))
+    ds = xr.Dataset({"exponent": labels * 0.1, "label": labels},
+                    attrs={"quantity": "lyapunov", "grid": "K2 2 x h 2"})  # fmt: skip
+    run = MapRun(Path("m.zarr"), ds, computed=3, reused=1, seconds=2.0, task_seconds=3.5,
+                 workers=2, trajectory_seconds=50.0)  # fmt: skip
+    assert run.summary() == (
+        "lyapunov: 4 drops (K2 2 x h 2) in m.zarr; 3 chunks computed, 1 reused, in 2.0 s on "
+        "2 workers (25 trajectory-s/s); chaotic 25%, regular 50%, undecided 25%"
+    )
+    one = MapRun(Path("b.zarr"), xr.Dataset({"bounces": labels}, attrs={
+        "quantity": "bounces", "grid": "g"}), 1, 0, 0.0, 0.0, 1, 0.0)  # fmt: skip
+    assert one.summary() == (
+        "bounces: 4 drops (g) in b.zarr; 1 chunks computed, 0 reused, in 0.0 s on 1 worker"
+    )
+
+
+def test_cached_map_is_one_store_per_code_version_and_name(tmp_path, monkeypatch):
+    """cached_map keeps its store at $BOUNCING_MAP_CACHE/<code fingerprint>/<name>.zarr,
+    equal to compute_map's; asked again it computes no chunk."""
+    from bouncing.diskcache import code_fingerprint
+    from bouncing.maps.engine import cached_map
+
+    monkeypatch.setenv("BOUNCING_MAP_CACHE", str(tmp_path / "maps"))
+    first = cached_map("small", "bounces", K2=[800.0, 1860.0], C2=[25.0], workers=1)
+    assert first.path == tmp_path / "maps" / code_fingerprint() / "small.zarr"
+    assert first.computed >= 1 and first.reused == 0
+    direct = compute_map("bounces", tmp_path / "d.zarr", K2=[800.0, 1860.0], C2=[25.0],
+                         workers=1).dataset  # fmt: skip
+    np.testing.assert_array_equal(first.dataset["bounces"].values, direct["bounces"].values)
+    again = cached_map("small", "bounces", K2=[800.0, 1860.0], C2=[25.0], workers=1)
+    assert again.computed == 0 and again.reused == first.computed
+
+
+@pytest.mark.parametrize(
+    "quantity, method, duration, dt, damped, seconds",
+    [("lyapunov", "exact", 1000.0, None, False, 4.4e-3),  # tangent dynamics, closed form
+     ("lyapunov", "exact", 1000.0, None, True, 0.4),  # with damping: QR at every switch
+     ("lyapunov", "rk4", 100.0, 1e-3, False, 7.4e-3),  # two trajectories, per RK4 step
+     ("sum_std", "rk4", 14.0, 1e-3, False, 5.74e-4), ("area", "rk4", 14.0, 2e-3, True, 2.87e-4),
+     ("bounces", "exact", 20.0, None, True, 1e-3 + 5.4e-3),
+     ("bounces", "rk4", 20.0, 1e-3, True, 1e-3 + 2.6e-3),
+     ("orbit", None, None, None, False, 3e-3), ("elliptic", None, None, None, False, 0.12)],
+)  # fmt: skip
+def test_each_quantity_carries_its_cost_model(quantity, method, duration, dt, damped, seconds):
+    """seconds_per_drop is the quantity's own cost model: per simulated second on the exact
+    flow, per step of RK4, a fixed cost per Newton solve."""
+    from bouncing.maps.quantities import map_settings
+
+    s = map_settings(quantity, method, duration, dt)
+    assert s.seconds_per_drop(damped) == pytest.approx(seconds, rel=1e-12)

@@ -373,6 +373,66 @@ def test_island_orbit_found_at_a_multiple_period_comes_back_at_its_minimal_one()
     assert ten is None or ten.touchdowns == 1
 
 
+def test_circles_any_needs_the_stride_of_the_islands():
+    """Touchdowns alternating between two rings circle their centres every second
+    touchdown, not every one: strides (2,) and (1, 2) accept them, (1,) does not."""
+    from bouncing.orbits.search import circles_any
+
+    t = 0.37 * np.arange(150)
+    ring = np.column_stack([np.cos(t), 2 * np.sin(t)])
+    sec = np.empty((300, 2))
+    sec[0::2], sec[1::2] = ring, ring + (10.0, 0.0)
+    centres = [(0.0, 0.0), (10.0, 0.0)]
+    assert circles_any(sec, centres, [2]) and circles_any(sec, centres, [1, 2])
+    assert not circles_any(sec, centres, [1])
+    assert not circles_any(sec, [(5.0, 30.0)], [2])  # a point neither ring encloses
+
+
+TEMPLATE = TwoDOF(K2=3080.0)  # a template: circled_orbit replaces its K2
+
+
+def _one_point_branch(k2, h):
+    """A branch of one point: the period-1 orbit Newton finds from the drop at (k2, h)."""
+    from types import SimpleNamespace
+
+    from bouncing.orbits.search import orbit_states
+
+    s = TwoDOF(K2=k2)
+    orbit = periodic_orbit(s, h)
+    return SimpleNamespace(K2=np.array([k2]), period=1, states=orbit_states(s, orbit)), orbit
+
+
+def test_circled_orbit_is_the_elliptic_orbit_the_drop_goes_round():
+    """The 3080 N/m drop at 0.5 m circles its branch's period-1 orbit: circled_orbit gives
+    that orbit (to 1e-9) and circles_branch says so; the chaotic 1860 N/m drop's
+    touchdowns do not circle it."""
+    from bouncing.orbits.search import circled_orbit, circles_branch
+
+    branch, orbit = _one_point_branch(3080.0, 0.5)
+    found = circled_orbit(TEMPLATE, 0.5, 3080.0, _drop_section(3080.0, 0.5), branch)
+    assert found.stability == "elliptic"
+    np.testing.assert_allclose(np.concatenate([found.x, found.v]),
+                               np.concatenate([orbit.x, orbit.v]), atol=1e-9)  # fmt: skip
+    assert circles_branch(TEMPLATE, 0.5, 3080.0, _drop_section(3080.0, 0.5), branch)
+    other = _drop_section(1860.0, 0.5)
+    assert circled_orbit(TEMPLATE, 0.5, 3080.0, other, branch) is None
+    assert not circles_branch(TEMPLATE, 0.5, 3080.0, other, branch)
+
+
+def test_touchdowns_within_are_the_drops_first_touchdowns():
+    """The touchdowns within 30 s are the first n of touchdown_sequence, bit for bit, and
+    a longer run has more; a duration of 0 or below is refused by name."""
+    from bouncing.orbits.diagram import touchdown_sequence, touchdowns_within
+
+    s = TwoDOF(K2=3080.0)
+    within = touchdowns_within(s, 0.5, 30.0)
+    assert 20 < within.shape[0] < touchdowns_within(s, 0.5, 60.0).shape[0]
+    np.testing.assert_array_equal(within, touchdown_sequence(s, 0.5, within.shape[0]))
+    assert np.all(np.abs(within[:, 1]) < 1e-12) and np.all(within[:, 3] < 0.0)  # it lands
+    with pytest.raises(ValueError, match="duration"):
+        touchdowns_within(s, 0.5, 0.0)
+
+
 @pytest.mark.parametrize(
     "section, periods, match",
     [(np.zeros((5, 2)), (1,), "^section"), (np.zeros(20), (1,), "^section"),
