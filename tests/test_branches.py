@@ -237,3 +237,31 @@ def test_an_orbit_found_at_its_graze_is_a_branch_of_one_point():
     one = continue_orbit(system, 0.5, orbit, (350.0, 450.0))
     assert one.K2.size >= 1 and one.K2.min() <= b.K2[i] <= one.K2.max()
     assert [e.kind for e in one.ends] == ["grazing in flight"] * 2
+
+
+def test_flip_seeds_try_both_sides_of_a_flip_and_find_the_doubled_orbit_past_it():
+    """Beside the flip of the 0.5 m period-1 branch near 812 N/m, 0.5 N/m to either side,
+    Newton starts from the period-1 orbit pushed +-0.02 along the eigenvector of the
+    multiplier -1: before the flip it falls back on the period-1 orbit, past it it finds
+    the period-2 orbit (its touchdowns 0.272 apart); the same with the parents searched
+    for; a seed at the interval's end is inside it, one beyond it is not."""
+    from bouncing.orbits.branches import _flip_seeds
+    from bouncing.orbits.search import orbit_states
+
+    t = TwoDOF(K2=800.0)
+    one = branches(t, 0.5, (790.0, 830.0), 1)
+    f = next(x.K2 for b in one for x in b.bifurcations if x.kind == "flip")
+    assert 812.0 < f < 812.1
+    seeds = list(_flip_seeds(t, 0.5, 2, 790.0, 830.0, one))
+    assert [s.K2 for s, _ in seeds] == [f - 0.5, f - 0.5, f + 0.5, f + 0.5]
+    gaps = [float(np.linalg.norm(np.diff(orbit_states(s, o), axis=0))) for s, o in seeds]
+    assert max(gaps[:2]) < 1e-9 and gaps[2:] == pytest.approx([0.27243] * 2, rel=1e-5)
+    assert all(o.touchdowns == 2 and o.stability == "elliptic" for _, o in seeds)
+    np.testing.assert_allclose([seeds[2][1].x[0], seeds[2][1].v[0]],
+                               [0.0143060118, -3.1469950164], atol=1e-8)  # fmt: skip
+    searched = list(_flip_seeds(t, 0.5, 2, 790.0, 830.0, None))
+    assert [(s.K2, o.x[0]) for s, o in searched] == [(s.K2, o.x[0]) for s, o in seeds]
+    ends = list(_flip_seeds(t, 0.5, 2, f - 0.5, f + 0.5, one))
+    assert [s.K2 for s, _ in ends] == [f - 0.5, f - 0.5, f + 0.5, f + 0.5]
+    assert [s.K2 for s, _ in _flip_seeds(t, 0.5, 2, f - 0.4, 830.0, one)] == [f + 0.5] * 2
+    assert [s.K2 for s, _ in _flip_seeds(t, 0.5, 2, 790.0, f + 0.4, one)] == [f - 0.5] * 2

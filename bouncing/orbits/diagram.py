@@ -2,7 +2,8 @@
 across them.
 
 :func:`touchdown_sequence` records the states at the first ``n`` foot
-touchdowns of a drop on the exact flow (the compiled event-driven solver);
+touchdowns of a drop on the exact flow (the compiled event-driven solver),
+:func:`touchdowns_within` those of its first seconds;
 :func:`orbit_diagram` does it for every K2 of a sweep. :func:`continue_branch`
 follows one period-1 orbit from K2 to its neighbours by Newton's method, each
 solve starting from the neighbour's solution, and records where its stability
@@ -17,6 +18,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .._parallel import ordered_map
+from .._validation import check_positive
 from ..models import THESIS_TWO_DOF, drop_state
 from ..solvers.exact import simulate_exact
 from .periodic import periodic_orbit
@@ -24,6 +26,7 @@ from .touchdown import interior_extrema
 
 __all__ = [
     "touchdown_sequence",
+    "touchdowns_within",
     "OrbitDiagram",
     "orbit_diagram",
     "Branch",
@@ -57,12 +60,39 @@ def touchdown_sequence(system, h: float, n: int = 300) -> np.ndarray:
     y0 = drop_state(system, h)
     duration = 1.5 * n
     while True:
-        run = simulate_exact(system, y0, duration, _SAMPLE)
-        down = run.event_states[run.event_states[:, 3] < 0.0]
-        states = np.vstack([y0[None, :], down])
+        states = _touchdowns(system, y0, duration)
         if states.shape[0] >= n:
             return states[:n].copy()
         duration *= 2
+
+
+def touchdowns_within(system, h: float, duration: float) -> np.ndarray:
+    """States at the foot touchdowns of a drop within its first ``duration`` s,
+    on the exact flow.
+
+    Parameters
+    ----------
+    system : TwoDOF
+        An undamped two-DOF system (the compiled exact solver).
+    h : float
+        Dropping height in m.
+    duration : float
+        Simulated time in s (> 0).
+
+    Returns
+    -------
+    ndarray
+        Shape (n, 4), rows ``(x1, x2, v1, v2)``; the drop's own start is the first.
+    """
+    duration = check_positive("duration", duration)
+    return _touchdowns(system, drop_state(system, h), duration)
+
+
+def _touchdowns(system, y0, duration) -> np.ndarray:
+    """``y0`` and the states at the touchdowns of the run from it (v2 < 0 at a switch)."""
+    run = simulate_exact(system, y0, duration, _SAMPLE)
+    down = run.event_states[run.event_states[:, 3] < 0.0]
+    return np.vstack([y0[None, :], down])
 
 
 class OrbitDiagram(NamedTuple):

@@ -20,6 +20,8 @@ __all__ = [
     "section_portrait",
     "find_orbits",
     "circles",
+    "circles_any",
+    "circled_orbit",
     "circles_branch",
     "island_orbit",
 ]
@@ -235,8 +237,35 @@ def circles(section, centre, share: float = 0.9, smooth: float = 0.05) -> bool:
     return bool(jump <= smooth)
 
 
-def circles_branch(template, h, k2, section, branch) -> bool:
-    """Whether a drop's touchdowns circle the elliptic orbit of ``branch`` at ``k2``.
+def circles_any(section, centres, strides) -> bool:
+    """Whether every ``k``-th touchdown, for some ``k`` in ``strides``, circles one
+    of an orbit's points.
+
+    A drop around an elliptic period-``p`` orbit visits its ``p`` islands in turn;
+    every ``k``-th touchdown, ``k`` a multiple of ``p``, stays round one of them.
+
+    Parameters
+    ----------
+    section : ndarray
+        Shape (n, 2): the drop's ``(x1, v1)`` at successive touchdowns.
+    centres : array_like
+        Shape (m, 2): the orbit's ``(x1, v1)`` at its touchdowns.
+    strides : iterable of int
+        The ``k`` to try, each at least 1.
+
+    Returns
+    -------
+    bool
+        True when some ``section[i::k]`` (``i < k``) circles some centre
+        (:func:`circles`).
+    """
+    sec = np.asarray(section, dtype=float)
+    pts = np.asarray(centres, dtype=float).reshape(-1, 2)
+    return any(circles(sec[i::k], c) for k in strides for i in range(k) for c in pts)
+
+
+def circled_orbit(template, h, k2, section, branch):
+    """The elliptic orbit of ``branch`` at ``k2`` that a drop's touchdowns circle.
 
     Parameters
     ----------
@@ -254,22 +283,37 @@ def circles_branch(template, h, k2, section, branch) -> bool:
 
     Returns
     -------
-    bool
-        True when Newton from the branch's nearest point finds an elliptic orbit
-        at ``k2`` and every ``period``-th touchdown of the drop circles one of its
-        points (:func:`circles`).
+    PeriodicOrbit or None
+        The orbit Newton finds at ``k2`` from the branch's nearest point, when it
+        is elliptic and every ``period``-th touchdown of the drop circles one of
+        its points (:func:`circles_any`); None otherwise.
     """
     near = int(np.argmin(np.abs(branch.K2 - k2)))
     system = dataclasses.replace(template, K2=float(k2))
     try:
         orbit = periodic_orbit(system, h, branch.period, branch.states[near], max_steps=15)
     except ValueError:
-        return False
+        return None
     if orbit.stability != "elliptic":
-        return False
+        return None
     centres = orbit_states(system, orbit)[:, [0, 2]]
-    k = branch.period
-    return any(circles(section[j::k], c) for j in range(k) for c in centres)
+    return orbit if circles_any(section, centres, [branch.period]) else None
+
+
+def circles_branch(template, h, k2, section, branch) -> bool:
+    """Whether a drop's touchdowns circle the elliptic orbit of ``branch`` at ``k2``.
+
+    Parameters
+    ----------
+    template, h, k2, section, branch
+        As for :func:`circled_orbit`.
+
+    Returns
+    -------
+    bool
+        Whether :func:`circled_orbit` finds the orbit.
+    """
+    return circled_orbit(template, h, k2, section, branch) is not None
 
 
 def island_orbit(system, h, section, periods=range(1, 7)):
@@ -323,7 +367,7 @@ def island_orbit(system, h, section, periods=range(1, 7)):
             if any(np.min(np.linalg.norm(t - states[0], axis=1)) < SAME for t in tested):
                 continue  # the same orbit from another island's centre
             tested.append(states)
-            if not any(circles(sec[i::k], c) for i in range(k) for c in states[:, [0, 2]]):
+            if not circles_any(sec, states[:, [0, 2]], [k]):
                 continue
             back = np.linalg.norm(states[1:] - states[0], axis=1) < SAME
             d = 1 + int(np.argmax(back)) if back.any() else k  # the minimal period

@@ -9,20 +9,29 @@ import dataclasses
 
 import numpy as np
 
+from ...._parallel import ordered_map
 from ....criteria import confusion
 from ....diskcache import persistent
+from ....lyapunov import DURATION as LYAPUNOV_DURATION
 from ....models import THESIS_TWO_DOF
-from ....orbits import branches
+from ....orbits import branches, periodic_orbit
 from ....orbits.branches import elliptic_cover
+from ....orbits.diagram import touchdowns_within
 from ....orbits.periodic import drop_energy
-from ....orbits.search import circles_branch, island_orbit, section_portrait
-from .diagrams import DIAGRAM_K2, HEIGHTS, circling, diagrams, page_cover
+from ....orbits.search import (
+    circled_orbit,
+    circles_any,
+    island_orbit,
+    orbit_states,
+    section_portrait,
+)
+from .diagrams import DIAGRAM_K2, DIAGRAM_TOUCHDOWNS, HEIGHTS, circling, diagrams, page_cover
 
 __all__ = ["searched_branches", "followed_branches", "circling_followed", "island_orbits",
-           "every_branch", "circling_every", "orbit_confusion_every", "named_circling",
-           "island_periods", "period_counts", "branch_counts", "uncircled_portraits",
-           "landing_speeds",
-           "ISLAND_PERIODS", "CONTINUED", "PORTRAIT_CASES"]  # fmt: skip
+           "every_branch", "circling_every", "circling_horizon", "orbit_confusion_every",
+           "named_circling", "island_periods", "period_counts", "branch_counts",
+           "uncircled_portraits", "landing_speeds",
+           "ISLAND_PERIODS", "CONTINUED", "PORTRAIT_CASES", "CIRCLING_RUN"]  # fmt: skip
 
 #: Periods of the island search (:func:`bouncing.orbits.search.island_orbit`).
 ISLAND_PERIODS = range(1, 7)
@@ -33,6 +42,9 @@ PORTRAIT_CASES = ((0.5, 3700.0), (0.2, 3000.0), (1.0, 950.0))
 #: into branches too (the periods the branch table and figures show); island
 #: orbits of longer period are counted, not followed.
 CONTINUED = (1, 2, 3, 4)
+#: The span (s) of the exponent's run, over which the circling is tested too
+#: (:func:`circling_horizon`): the two indicators judge the same touchdowns.
+CIRCLING_RUN = LYAPUNOV_DURATION
 
 
 @persistent
@@ -92,17 +104,19 @@ def followed_branches() -> list[dict]:
 
 def _circled(branch_sets) -> list[dict]:
     """Per height: the period of the elliptic orbit of these branches that each drop
-    circles (0: none), shorter periods tried first."""
+    circles (0: none), shorter periods tried first, and the orbit's touchdown (x1, v1)."""
     out = []
     for d, bs in zip(diagrams(), branch_sets, strict=True):
         period = np.zeros(DIAGRAM_K2.size, dtype=int)  # 0: circles none
+        state = np.full((DIAGRAM_K2.size, 2), np.nan)
         for b in sorted(bs, key=lambda b: b.period):
             cover = elliptic_cover([b], DIAGRAM_K2)
             for i in np.flatnonzero(cover & (period == 0)):
                 sec = np.column_stack([d["diagram"].x1[i], d["diagram"].v1[i]])
-                if circles_branch(THESIS_TWO_DOF, d["h"], float(DIAGRAM_K2[i]), sec, b):
-                    period[i] = b.period
-        out.append({"h": d["h"], "period": period})
+                orbit = circled_orbit(THESIS_TWO_DOF, d["h"], float(DIAGRAM_K2[i]), sec, b)
+                if orbit is not None:
+                    period[i], state[i] = b.period, (orbit.x[0], orbit.v[0])
+        out.append({"h": d["h"], "period": period, "state": state})
     return out
 
 
@@ -114,7 +128,8 @@ def circling_followed() -> list[dict]:
     Returns
     -------
     list of dict
-        Per height: ``h`` and ``period`` (per K2 of DIAGRAM_K2, 0 where none).
+        Per height: ``h``, ``period`` (per K2 of DIAGRAM_K2, 0 where none) and
+        ``state`` (per K2, the orbit's touchdown (x1, v1); NaN where none).
     """
     return _circled([e["branches"] for e in followed_branches()])
 
@@ -224,14 +239,58 @@ def circling_every() -> list[dict]:
     list of dict
         Per height: ``h``; ``circles`` (bool per K2 of DIAGRAM_K2); ``period`` (the
         circled orbit's period, 0 where none); ``island`` (True where the orbit was
-        found from the island's centre).
+        found from the island's centre); ``state`` (the orbit's touchdown (x1, v1),
+        NaN where none).
     """
     out = []
     for c, isl in zip(circling_followed(), island_orbits(), strict=True):
-        period = np.where(c["period"] > 0, c["period"], isl["period"])
+        followed = c["period"] > 0
+        period = np.where(followed, c["period"], isl["period"])
+        state = np.where(followed[:, None], c["state"], isl["state"])
         out.append({"h": c["h"], "circles": period > 0, "period": period,
-                    "island": isl["period"] > 0})  # fmt: skip
+                    "island": isl["period"] > 0, "state": state})  # fmt: skip
     return out
+
+
+@persistent
+def circling_horizon() -> list[dict]:
+    """Per drop of the diagrams that circles an elliptic orbit (:func:`circling_every`)
+    over its first DIAGRAM_TOUCHDOWNS touchdowns: whether it still circles it over
+    every touchdown of the exponent's run (CIRCLING_RUN s from the release).
+
+    The test is the island search's (:func:`bouncing.orbits.search.circles_any`):
+    every k-th touchdown, for some k that is a multiple of the orbit's period up to
+    the longest of ISLAND_PERIODS, circles one of the orbit's points.
+
+    Returns
+    -------
+    list of dict
+        Per height: ``h``; ``throughout`` (bool per K2 of DIAGRAM_K2, False where
+        the drop circles none); ``touchdowns`` (per K2, the touchdowns tested; 0
+        where none).
+    """
+    out = []
+    for c in circling_every():
+        h = c["h"]
+        at = np.flatnonzero(c["circles"])
+        jobs = [(float(DIAGRAM_K2[i]), int(c["period"][i]), c["state"][i]) for i in at]
+        res = ordered_map(lambda job, h=h: _throughout(h, *job), jobs)
+        throughout = np.zeros(DIAGRAM_K2.size, dtype=bool)
+        touchdowns = np.zeros(DIAGRAM_K2.size, dtype=int)
+        for i, (keeps, n) in zip(at, res, strict=True):
+            throughout[i], touchdowns[i] = keeps, n
+        out.append({"h": h, "throughout": throughout, "touchdowns": touchdowns})
+    return out
+
+
+def _throughout(h, k2, period, state) -> tuple[bool, int]:
+    """Whether the drop at (k2, h) circles its period-``period`` orbit through
+    ``state`` over the exponent's run, and the touchdowns tested."""
+    system = dataclasses.replace(THESIS_TWO_DOF, K2=k2)
+    orbit = periodic_orbit(system, h, period, [state[0], 0.0, state[1], -1.0], max_steps=15)
+    sec = touchdowns_within(system, h, CIRCLING_RUN)[:, [0, 2]]
+    strides = [k for k in ISLAND_PERIODS if k % period == 0]
+    return circles_any(sec, orbit_states(system, orbit)[:, [0, 2]], strides), len(sec)
 
 
 def orbit_confusion_every() -> np.ndarray:
@@ -241,21 +300,25 @@ def orbit_confusion_every() -> np.ndarray:
     -------
     ndarray
         Rows: Lyapunov chaotic, regular, undecided; columns: the drop circles no
-        elliptic orbit found; it circles one of a followed branch
-        (:func:`circling_followed`); it circles only one found from its island's
-        centre (:func:`island_orbits`).
+        elliptic orbit found; it circles one over its first DIAGRAM_TOUCHDOWNS
+        touchdowns but not over the exponent's run (:func:`circling_horizon`); it
+        circles one of a followed branch (:func:`circling_followed`) over the whole
+        run; it circles one found only from its island's centre
+        (:func:`island_orbits`) over the whole run.
     """
     lab = np.concatenate([d["labels"] for d in diagrams()])
     c = circling_every()
     island = np.concatenate([e["island"] for e in c])
     around = np.concatenate([e["circles"] for e in c])
+    keeps = np.concatenate([e["throughout"] for e in circling_horizon()])
     # confusion()'s first column counts the drops of each label where the flag is set
-    cols = [~around, around & ~island, island]
+    cols = [~around, around & ~keeps, keeps & ~island, keeps & island]
     return np.column_stack([confusion(flag, lab)[:, 0] for flag in cols])
 
 
 def island_periods(label: str = "regular") -> str:
-    """The periods of the orbits that the island search alone finds circled, in words.
+    """The periods of the orbits that the island search alone finds circled for the
+    exponent's whole run (:func:`circling_horizon`), in words.
 
     Parameters
     ----------
@@ -269,8 +332,9 @@ def island_periods(label: str = "regular") -> str:
     """
     lab = np.concatenate([d["labels"] for d in diagrams()])
     c = circling_every()
+    keeps = np.concatenate([t["throughout"] for t in circling_horizon()])
     period = np.concatenate([e["period"] for e in c])[
-        np.concatenate([e["island"] for e in c]) & (lab == label)]  # fmt: skip
+        np.concatenate([e["island"] for e in c]) & keeps & (lab == label)]  # fmt: skip
     ks, counts = np.unique(period, return_counts=True)
     words = [f"period {k} ({n}{' drops' if j == 0 else ''})"
              for j, (k, n) in enumerate(zip(ks, counts, strict=True))]  # fmt: skip
@@ -290,24 +354,33 @@ def named_circling() -> dict:
     -------
     dict
         ``named_575`` and ``named_3670``: the drop's exact-flow label and the
-        elliptic orbit it circles, if any; ``chaos_circling``: where the chaotic
-        drops that circle one are.
+        elliptic orbit it circles, if any, and for how long (:func:`circling_horizon`);
+        ``chaos_circling``: where the chaotic drops that circle one for the whole
+        run are; ``chaos_leaving``: where those that circle one and then leave it are.
     """
-    where = [f"{int(np.sum(m))} at h = {d['h']:g} m, {_span(d['diagram'].K2[m])} N/m"
-             for d, c in zip(diagrams(), circling_every(), strict=True)
-             if (m := (d["labels"] == "chaotic") & c["circles"]).any()]  # fmt: skip
-    out = {"chaos_circling": "; ".join(where) or "none"}
+    every, horizon = circling_every(), circling_horizon()
+    out = {}
+    for key, keeps in (("chaos_circling", True), ("chaos_leaving", False)):
+        where = [f"{int(np.sum(m))} at h = {d['h']:g} m, {_span(d['diagram'].K2[m])} N/m"
+                 for d, c, t in zip(diagrams(), every, horizon, strict=True)
+                 if (m := (d["labels"] == "chaotic") & c["circles"]
+                     & (t["throughout"] == keeps)).any()]  # fmt: skip
+        out[key] = "; ".join(where) or "none"
     i_h = HEIGHTS.index(0.2)
-    d, c = diagrams()[i_h], circling_every()[i_h]
+    d, c, t = diagrams()[i_h], every[i_h], horizon[i_h]
     for k2 in (575.0, 3670.0):
         i = int(np.argmin(np.abs(DIAGRAM_K2 - k2)))
         period = int(c["period"][i])
         how = " (found from its island's centre)" if c["island"][i] else ""
-        what = (f"circles an elliptic period-{period} orbit{how}" if period
-                else "circles no elliptic orbit of period 1-6 found")  # fmt: skip
         page = " (the diagrams' branch's own)" if period == 1 and circling(d)[i] else ""
-        out[f"named_{k2:g}"] = (f"{k2:g} N/m at h = 0.2 m has a {d['labels'][i]} exponent and "
-                                f"{what}{page}")  # fmt: skip
+        keeps = (f"keeps circling it for all {t['touchdowns'][i]} touchdowns of the "
+                 f"exponent's {CIRCLING_RUN:g} s" if t["throughout"][i] else
+                 f"leaves it within the {t['touchdowns'][i]} touchdowns of the exponent's "
+                 f"{CIRCLING_RUN:g} s")  # fmt: skip
+        what = (f"circles an elliptic period-{period} orbit{how}{page} over its first "
+                f"{DIAGRAM_TOUCHDOWNS} touchdowns and {keeps}" if period
+                else "circles no elliptic orbit of period 1-6 found")  # fmt: skip
+        out[f"named_{k2:g}"] = f"{k2:g} N/m at h = 0.2 m has a {d['labels'][i]} exponent and {what}"
     return out
 
 

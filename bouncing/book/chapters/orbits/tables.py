@@ -8,8 +8,8 @@ import numpy as np
 from ....criteria import PREDICTIONS
 from ....lyapunov import LABELS
 from ...comparisons import Table
-from .branches import CONTINUED, ISLAND_PERIODS
-from .diagrams import case_orbits, page_cover
+from .branches import CIRCLING_RUN, CONTINUED, ISLAND_PERIODS
+from .diagrams import DIAGRAM_TOUCHDOWNS, case_orbits, page_cover
 
 __all__ = [
     "checks_table",
@@ -252,7 +252,8 @@ def circling_table(mo) -> Table:
 
 
 def circling_every_table(me) -> Table:
-    """Circling an elliptic orbit against the Lyapunov labels: of a followed branch,
+    """Circling an elliptic orbit against the Lyapunov labels: not at all, only over
+    the diagrams' touchdowns, or over the exponent's whole run, of a followed branch
     or only of the island search.
 
     Parameters
@@ -264,11 +265,16 @@ def circling_every_table(me) -> Table:
     -------
     Table
     """
+    run = f"{CIRCLING_RUN:g} s"
     return _by_label(
         me, ["circles no elliptic orbit found",
-             f"a followed branch's (period {min(CONTINUED)}-{max(CONTINUED)})",
-             f"only an island's centre's (period {min(ISLAND_PERIODS)}-{max(ISLAND_PERIODS)})"],
+             f"circles one for {DIAGRAM_TOUCHDOWNS} touchdowns, leaves it within {run}",
+             f"a followed branch's (period {min(CONTINUED)}-{max(CONTINUED)}) for {run}",
+             f"only an island centre's (period {min(ISLAND_PERIODS)}-{max(ISLAND_PERIODS)}) "
+             f"for {run}"],
         "Circling an elliptic orbit against the Lyapunov labels, the same drops: of a branch "
         "followed from the search or the curves, or else of the orbit Newton finds from "
-        "the centre of the island the drop circles", "tab-orbit-circling-every",
+        f"the centre of the island the drop circles; over the first {DIAGRAM_TOUCHDOWNS} "
+        f"touchdowns (as the orbit diagrams show them) and over the exponent's {run}",
+        "tab-orbit-circling-every",
     )  # fmt: skip
