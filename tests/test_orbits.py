@@ -305,6 +305,54 @@ def test_branch_finds_the_period_doubling():
     assert b.trace[i - 1] > -2.0 > b.trace[i]
 
 
+def test_branch_records_each_orbit_and_ends_where_newton_fails_at_its_graze():
+    """Continued up from 3310 N/m at h = 0.5 m on a 10 N/m grid, the period-1 branch keeps
+    its orbits' traces, foot's lowest points, periods and touchdown states (to 1e-7),
+    elliptic throughout; it grazes in stance at 3380 N/m and Newton fails at 3390 N/m,
+    which ends it; downward it reaches the grid's end. A first step through trace -2
+    is a change too, at the interpolated crossing."""
+    from bouncing.orbits.diagram import continue_branch
+
+    b = continue_branch(np.arange(3300.0, 3421.0, 10.0), 0.5, 3310.0)
+    np.testing.assert_array_equal(b.K2, np.arange(3300.0, 3381.0, 10.0))
+    assert b.ends[0] == "end of the range"
+    assert b.ends[1].startswith("Newton fails at 3390 N/m: Newton left the energy surface")
+    assert b.grazes == [3380.0] and b.changes == [] and set(b.stability) == {"elliptic"}
+    expected = {"trace": [1.77694951, 1.75776005, 1.73156643],
+                "lowest": [-0.1731393, -0.17395103, -0.1745366],
+                "period": [1.07459634, 1.07259563, 1.07047103],
+                "x1": [-0.01257169, -0.01503009, -0.01744281],
+                "v1": [-3.04496249, -3.02497481, -3.00600833]}  # fmt: skip
+    for name, values in expected.items():
+        np.testing.assert_allclose(getattr(b, name)[[0, 4, 8]], values, atol=1e-7, err_msg=name)
+    c = continue_branch(np.array([810.0, 815.0]), 0.5, 810.0)
+    assert [(s1, s2) for _, s1, s2 in c.changes] == [("elliptic", "flip")]
+    a, z = abs(c.trace[0]) - 2.0, abs(c.trace[1]) - 2.0
+    assert c.changes[0][0] == pytest.approx(810.0 + 5.0 * a / (a - z), abs=1e-9)
+    assert 812.0 < c.changes[0][0] < 812.2
+
+
+def test_interior_extrema_find_the_foots_turning_points_inside_each_phase():
+    """On the 0.5 m period-1 orbits: at 3080 N/m the foot turns once in stance, 2.5 cm
+    below the ground, and nowhere in flight (+inf); at 3380 N/m, next to the stance graze,
+    it turns 0.6 mm below the ground in stance and 0.44 m above it in flight; the samples
+    set the resolution; an orbit of the 380-420 N/m branch turns in neither (-inf, +inf)."""
+    from bouncing.orbits import branches
+    from bouncing.orbits.search import orbit_states
+    from bouncing.orbits.touchdown import interior_extrema
+
+    def at(k2, samples=200):
+        s = TwoDOF(K2=k2)
+        return interior_extrema(s, orbit_states(s, periodic_orbit(s, 0.5))[0], samples)
+
+    assert at(3080.0) == (pytest.approx(-0.0249389224, abs=1e-9), np.inf)
+    assert at(3080.0, 50)[0] == pytest.approx(-0.0258499688, abs=1e-9)
+    assert at(3380.0) == pytest.approx((-0.0006411404, 0.4435562174), abs=1e-9)
+    b = branches(TwoDOF(K2=400.0), 0.5, (380.0, 420.0), 1)[0]
+    i = len(b.K2) // 2
+    assert interior_extrema(TwoDOF(K2=float(b.K2[i])), b.states[i]) == (-np.inf, np.inf)
+
+
 def test_circles_a_curve_not_a_cloud():
     """Points on a closed curve circle its centre; a cloud around it does not."""
     from bouncing.orbits.search import circles
