@@ -86,3 +86,36 @@ def _map_workers_in_process_for_mutation_stats():
     patch.setattr(distributed, "LocalCluster", in_process)
     yield
     patch.undo()
+
+
+#: The fixture scopes whose one value several tests of a module check.
+_SHARED_SCOPES = ("module", "class")
+
+
+def pytest_sessionfinish(session):
+    """While mutmut records which tests reach which function (MUTANT_UNDER_TEST is
+    "stats"), a test that shares a module- or class-scoped fixture with a test that
+    reached a function is recorded as reaching it too. The fixture runs in the setup
+    of the first test that asks for it, so mutmut credits that test alone with every
+    call the fixture made, and the later tests that check the fixture's results would
+    never run against those functions' mutants."""
+    if os.environ.get("MUTANT_UNDER_TEST") != "stats":
+        return
+    from collections import defaultdict
+
+    from mutmut.state import state
+
+    def node(item):
+        return item.nodeid.removeprefix("mutants/")
+
+    sharing = defaultdict(set)  # (module, fixture) -> the tests that use it
+    for item in session.items:
+        for name, defs in item._fixtureinfo.name2fixturedefs.items():
+            if defs and defs[-1].scope in _SHARED_SCOPES:
+                sharing[(item.path, name)].add(node(item))
+    partners = defaultdict(set)
+    for tests in sharing.values():
+        for t in tests:
+            partners[t] |= tests
+    for tests in state().tests_by_mangled_function_name.values():
+        tests |= {p for t in list(tests) for p in partners.get(t, ())}
