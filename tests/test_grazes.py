@@ -131,3 +131,15 @@ def test_messages_name_the_argument_in_full(flight_graze):
     with pytest.raises(ValueError, match=r"^end must be a graze \(grazing in flight or grazing "
                                          r"in stance\), got 'lost'$"):  # fmt: skip
         grazing_curve(THESIS_TWO_DOF, bad, other)
+    with pytest.raises(ValueError, match=r"^h_range must be a pair \(low, high\) in m, got "):
+        grazing_curve(THESIS_TWO_DOF, branch, end, (0.5,))
+
+
+def test_steps_are_whole_steps_up_and_down_and_the_range_ends_are_reached(flight_graze):
+    """From 0.5 m in steps of 0.05 m both ways within 0.4-0.6 m: a whole step where Newton
+    did not fail, half steps where it did, both ends of the range included."""
+    branch, end = flight_graze
+    curve = grazing_curve(THESIS_TWO_DOF, branch, end, (0.4, 0.6), 0.05)
+    assert curve.h[0] == pytest.approx(0.4) and curve.h[-1] == pytest.approx(0.6)
+    assert curve.stops == ("range", "range")
+    assert np.round(curve.h, 9).tolist() == [0.4, 0.425, 0.45, 0.5, 0.525, 0.55, 0.575, 0.6]
