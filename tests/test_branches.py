@@ -265,3 +265,33 @@ def test_flip_seeds_try_both_sides_of_a_flip_and_find_the_doubled_orbit_past_it(
     assert [s.K2 for s, _ in ends] == [f - 0.5, f - 0.5, f + 0.5, f + 0.5]
     assert [s.K2 for s, _ in _flip_seeds(t, 0.5, 2, f - 0.4, 830.0, one)] == [f + 0.5] * 2
     assert [s.K2 for s, _ in _flip_seeds(t, 0.5, 2, 790.0, f + 0.4, one)] == [f - 0.5] * 2
+
+
+def _fake_branch(k2, stability, bifurcations=()):
+    """A branch of only the fields elliptic_cover reads."""
+    from types import SimpleNamespace
+
+    from bouncing.orbits._continuation import Bifurcation
+
+    return SimpleNamespace(
+        K2=np.asarray(k2, dtype=float),
+        stability=tuple(stability),
+        bifurcations=tuple(Bifurcation(k, "flip") for k in bifurcations),
+    )
+
+
+def test_elliptic_cover_spans_consecutive_elliptic_points_without_a_bifurcation_between():
+    """Between two consecutive elliptic points the grid is covered, ends included; a
+    bifurcation strictly between them uncovers that stretch, one at a point does not; the
+    cover of two branches is their union, in either order along K2."""
+    from bouncing.orbits import elliptic_cover
+
+    grid = np.arange(0.0, 10.5, 1.0)
+    a = _fake_branch([2.0, 4.0, 6.0, 8.0], ["elliptic", "elliptic", "flip", "elliptic"])
+    assert np.flatnonzero(elliptic_cover([a], grid)).tolist() == [2, 3, 4]
+    b = _fake_branch([9.0, 7.0], ["elliptic", "elliptic"])  # folded back: K2 decreasing
+    assert np.flatnonzero(elliptic_cover([a, b], grid)).tolist() == [2, 3, 4, 7, 8, 9]
+    cut = _fake_branch([2.0, 4.0, 6.0], ["elliptic"] * 3, bifurcations=[3.0])
+    assert np.flatnonzero(elliptic_cover([cut], grid)).tolist() == [4, 5, 6]
+    at = _fake_branch([2.0, 4.0, 6.0], ["elliptic"] * 3, bifurcations=[4.0, 2.0])
+    assert np.flatnonzero(elliptic_cover([at], grid)).tolist() == [2, 3, 4, 5, 6]

@@ -242,6 +242,7 @@ def test_a_store_of_another_map_is_refused_unless_overwrite(tmp_path):
     (tmp_path / "plain").mkdir()
     with pytest.raises(ValueError, match="not a bouncing map store"):
         _run(tmp_path, "plain")
+    assert not any((tmp_path / "plain").iterdir())  # only read: nothing written there
 
 
 def test_a_resumed_store_computes_nothing_again(tmp_path):
@@ -477,3 +478,13 @@ def test_each_quantity_carries_its_cost_model(quantity, method, duration, dt, da
 
     s = map_settings(quantity, method, duration, dt)
     assert s.seconds_per_drop(damped) == pytest.approx(seconds, rel=1e-12)
+
+
+def test_a_mismatch_message_shortens_long_values_to_80_characters():
+    """A stored value and the one asked for are written as JSON, cut to 77 characters and
+    "..." when longer than 80; a value of 80 characters is kept whole."""
+    from bouncing.maps.store import _short
+
+    assert _short("a" * 78) == '"' + "a" * 78 + '"'  # 80 characters with the quotes
+    assert _short("a" * 79) == '"' + "a" * 76 + "..."
+    assert _short([1, 2]) == "[1, 2]" and _short(None) == "null"
