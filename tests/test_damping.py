@@ -309,3 +309,22 @@ def test_tradeoff_damping_column_is_float_from_integers():
     """C2 given as integers comes back as a float column beside the counts."""
     out = tradeoff([0, 25], duration=2.0)
     assert out["C2"].dtype == np.float64 and list(out["C2"]) == [0.0, 25.0]
+
+
+def test_step_error_and_tradeoff_default_to_the_damping_studys_drop():
+    """Both default to the drop of Section 4.3's damping sweep (its K2 and h); step_error
+    to 3 s runs of a 25 N s/m foot against a 1 us reference, tradeoff to 30 s runs of the
+    linear law."""
+    import inspect
+
+    from bouncing.book import thesis
+
+    sweep = thesis.values()["chapter_4_damping_study"]["sweep"]
+    for f in (step_error, tradeoff):
+        p = inspect.signature(f).parameters
+        assert p["K2"].default == float(sweep["K2_N_per_m"])
+        assert p["h"].default == float(sweep["h_m"])
+    p = inspect.signature(step_error).parameters
+    assert (p["C2"].default, p["duration"].default, p["reference"].default) == (25.0, 3.0, 1e-6)
+    p = inspect.signature(tradeoff).parameters
+    assert (p["law"].default, p["duration"].default) == ("linear", 30.0)

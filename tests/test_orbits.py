@@ -170,8 +170,20 @@ def test_compiled_touchdown_map_is_the_general_path(k2, h):
 def test_touchdown_map_refuses_a_foot_that_never_lifts_off(compiled):
     """A touchdown too slow to lift the foot again is refused on both paths, by name."""
     s = TwoDOF(K2=3080.0)
-    with pytest.raises(ValueError, match="does not lift off within 60 s"):
+    with pytest.raises(ValueError, match="^the foot does not lift off within 60 s"):
         touchdown_map(s, [0.0, 0.0, -1e-6, -1e-6], compiled=compiled)
+
+
+@pytest.mark.parametrize("compiled", [True, False])
+def test_touchdown_map_refuses_a_flight_that_never_ends(compiled):
+    """A touchdown at 400 m/s throws the foot up for longer than 60 s: refused on both
+    paths, saying the foot does not touch down and the state is not on a bouncing orbit."""
+    with pytest.raises(
+        ValueError,
+        match=r"^the foot does not touch down within 60 s of the "
+        r"state \[.*\]: the state is not on a bouncing orbit$",
+    ):
+        touchdown_map(TwoDOF(K2=3080.0), [0.0, 0.0, -400.0, -400.0], compiled=compiled)
 
 
 def test_touchdown_map_refuses_off_section_states():
