@@ -4,6 +4,13 @@ Killed mutants (a test failed, a timeout or a crash: the change did not pass
 unnoticed) over the mutants that were run; mutants no test reaches count as
 survivors, and ones not yet run are listed apart. Usage, after `mutmut run`:
 ``python tests/mutation_report.py [--survivors]``.
+
+Survivors judged equivalent (no test can tell them from the code: a ``strict=``
+of a zip whose lengths agree by construction, ``float("INF")`` for
+``float("inf")``) are listed with the reason in ``mutation_equivalent.txt``
+beside this file, one ``name | reason`` per line; the report scores the run
+with and without them, and ``--survivors`` prints each survivor's reason or
+"-" where none is written.
 """
 
 from __future__ import annotations
@@ -17,6 +24,21 @@ from pathlib import Path
 from mutmut.stats import status_by_exit_code
 
 CAUGHT = {"killed", "timeout", "segfault", "caught by type check"}
+#: The survivors judged equivalent, with the reason: "name | reason" per line.
+EQUIVALENT = Path(__file__).with_name("mutation_equivalent.txt")
+
+
+def equivalent(path: Path | None = None) -> dict[str, str]:
+    """Mutant name to the reason it is equivalent ("#" starts a comment line)."""
+    path = EQUIVALENT if path is None else path
+    if not path.exists():
+        return {}
+    out = {}
+    for line in path.read_text(encoding="utf-8").splitlines():
+        if line.strip() and not line.startswith("#"):
+            name, _, reason = line.partition("|")
+            out[name.strip()] = reason.strip()
+    return out
 
 
 def statuses(root: Path) -> dict[str, dict[str, str]]:
@@ -40,22 +62,28 @@ def main(argv=None) -> int:
     if not table:
         print(f"no mutmut results under {args.root}/: run `make mutation` first")
         return 1
+    same = equivalent()
     total = Counter()
-    print(f"{'module':46} {'run':>6} {'killed':>7} {'score':>7} {'not run':>8}")
+    print(f"{'module':46} {'run':>6} {'killed':>7} {'score':>7} {'equiv':>6} {'not run':>8}")
     for module, by_name in table.items():
         counts = Counter(by_name.values())
         run = sum(n for status, n in counts.items() if status != "not checked")
         caught = sum(counts[s] for s in CAUGHT)
-        total.update(run=run, caught=caught, pending=counts["not checked"])
+        equiv = sum(n in same for n, s in by_name.items() if s not in CAUGHT | {"not checked"})
+        total.update(run=run, caught=caught, equiv=equiv, pending=counts["not checked"])
         score = f"{100 * caught / run:.1f} %" if run else "-"
-        print(f"{module:46} {run:6d} {caught:7d} {score:>7} {counts['not checked']:8d}")
+        print(f"{module:46} {run:6d} {caught:7d} {score:>7} {equiv:6d} {counts['not checked']:8d}")
     score = f"{100 * total['caught'] / total['run']:.1f} %" if total["run"] else "-"
-    print(f"{'all':46} {total['run']:6d} {total['caught']:7d} {score:>7} {total['pending']:8d}")
+    print(f"{'all':46} {total['run']:6d} {total['caught']:7d} {score:>7} {total['equiv']:6d} "
+          f"{total['pending']:8d}")  # fmt: skip
+    if total["run"] > total["equiv"]:
+        print(f"score without the equivalent survivors: "
+              f"{100 * total['caught'] / (total['run'] - total['equiv']):.1f} %")  # fmt: skip
     if args.survivors:
         for by_name in table.values():
             for name, status in by_name.items():
                 if status not in CAUGHT and status != "not checked":
-                    print(f"{status:12} {name}")
+                    print(f"{status:12} {name} | {same.get(name, '-')}")
     return 0
 
 

@@ -2,7 +2,8 @@
 orbit diagrams over K2, every branch found and the 0-1 test.
 
 One import for the page; its parts are :mod:`.diagrams` (the drops and the
-page's branch), :mod:`.branches` (every branch), :mod:`.chart` (the (K2, h)
+page's branch), :mod:`.branches` (every branch), :mod:`.circling` (the
+drops against the orbits they circle), :mod:`.chart` (the (K2, h)
 chart), :mod:`.grazing` (its grazing curves), :mod:`.selection` (Section 4.2's
 springs, the page's comparisons) and :mod:`.tables`.
 """
@@ -11,6 +12,8 @@ from .branches import *  # noqa: F403
 from .branches import __all__ as _branches
 from .chart import *  # noqa: F403
 from .chart import __all__ as _chart
+from .circling import *  # noqa: F403
+from .circling import __all__ as _circling
 from .diagrams import *  # noqa: F403
 from .diagrams import __all__ as _diagrams
 from .grazing import *  # noqa: F403
@@ -20,4 +23,4 @@ from .selection import __all__ as _selection
 from .tables import *  # noqa: F403
 from .tables import __all__ as _tables
 
-__all__ = [*_diagrams, *_branches, *_chart, *_grazing, *_selection, *_tables]
+__all__ = [*_diagrams, *_branches, *_circling, *_chart, *_grazing, *_selection, *_tables]

@@ -1,7 +1,8 @@
 """The orbits page's every branch: the branches of period 1 to 4 found at each
 height (by the branch search, from where the chart's bifurcation curves cross the
 height on an orbit the search missed, and from the centres of the islands that
-the drops circle), and which elliptic orbit each drop circles."""
+the drops circle), and which elliptic orbit each drop circles over the orbit
+diagrams' touchdowns (:mod:`.circling` puts that against the exponent)."""
 
 from __future__ import annotations
 
@@ -9,42 +10,23 @@ import dataclasses
 
 import numpy as np
 
-from ...._parallel import ordered_map
-from ....criteria import confusion
 from ....diskcache import persistent
-from ....lyapunov import DURATION as LYAPUNOV_DURATION
 from ....models import THESIS_TWO_DOF
-from ....orbits import branches, periodic_orbit
+from ....orbits import branches
 from ....orbits.branches import elliptic_cover
-from ....orbits.diagram import touchdowns_within
-from ....orbits.periodic import drop_energy
-from ....orbits.search import (
-    circled_orbit,
-    circles_any,
-    island_orbit,
-    orbit_states,
-    section_portrait,
-)
-from .diagrams import DIAGRAM_K2, DIAGRAM_TOUCHDOWNS, HEIGHTS, circling, diagrams, page_cover
+from ....orbits.search import circled_orbit, island_orbit
+from .diagrams import DIAGRAM_K2, HEIGHTS, diagrams, page_cover
 
 __all__ = ["searched_branches", "followed_branches", "circling_followed", "island_orbits",
-           "every_branch", "circling_every", "circling_horizon", "orbit_confusion_every",
-           "named_circling", "island_periods", "period_counts", "branch_counts",
-           "uncircled_portraits", "landing_speeds",
-           "ISLAND_PERIODS", "CONTINUED", "PORTRAIT_CASES", "CIRCLING_RUN"]  # fmt: skip
+           "every_branch", "period_counts", "branch_counts", "ISLAND_PERIODS",
+           "CONTINUED"]  # fmt: skip
 
 #: Periods of the island search (:func:`bouncing.orbits.search.island_orbit`).
 ISLAND_PERIODS = range(1, 7)
-#: Regular drops that circle no elliptic orbit found (h in m, K2 in N/m), drawn
-#: over the touchdown map's phase portrait at their spring.
-PORTRAIT_CASES = ((0.5, 3700.0), (0.2, 3000.0), (1.0, 950.0))
 #: The periods searched for at each height, whose island orbits are continued
 #: into branches too (the periods the branch table and figures show); island
 #: orbits of longer period are counted, not followed.
 CONTINUED = (1, 2, 3, 4)
-#: The span (s) of the exponent's run, over which the circling is tested too
-#: (:func:`circling_horizon`): the two indicators judge the same touchdowns.
-CIRCLING_RUN = LYAPUNOV_DURATION
 
 
 @persistent
@@ -228,212 +210,3 @@ def branch_counts(found) -> str:
     """
     words = [f"{n} of period {k}" for n, k in zip(period_counts(found), CONTINUED, strict=True)]
     return ", ".join(words[:-1]) + " and " + words[-1]
-
-
-def circling_every() -> list[dict]:
-    """Per drop of the diagrams: the elliptic orbit it circles, of a followed branch
-    (:func:`circling_followed`) or found from its island's centre (:func:`island_orbits`).
-
-    Returns
-    -------
-    list of dict
-        Per height: ``h``; ``circles`` (bool per K2 of DIAGRAM_K2); ``period`` (the
-        circled orbit's period, 0 where none); ``island`` (True where the orbit was
-        found from the island's centre); ``state`` (the orbit's touchdown (x1, v1),
-        NaN where none).
-    """
-    out = []
-    for c, isl in zip(circling_followed(), island_orbits(), strict=True):
-        followed = c["period"] > 0
-        period = np.where(followed, c["period"], isl["period"])
-        state = np.where(followed[:, None], c["state"], isl["state"])
-        out.append({"h": c["h"], "circles": period > 0, "period": period,
-                    "island": isl["period"] > 0, "state": state})  # fmt: skip
-    return out
-
-
-@persistent
-def circling_horizon() -> list[dict]:
-    """Per drop of the diagrams that circles an elliptic orbit (:func:`circling_every`)
-    over its first DIAGRAM_TOUCHDOWNS touchdowns: whether it still circles it over
-    every touchdown of the exponent's run (CIRCLING_RUN s from the release).
-
-    The test is the island search's (:func:`bouncing.orbits.search.circles_any`):
-    every k-th touchdown, for some k that is a multiple of the orbit's period up to
-    the longest of ISLAND_PERIODS, circles one of the orbit's points.
-
-    Returns
-    -------
-    list of dict
-        Per height: ``h``; ``throughout`` (bool per K2 of DIAGRAM_K2, False where
-        the drop circles none); ``touchdowns`` (per K2, the touchdowns tested; 0
-        where none).
-    """
-    out = []
-    for c in circling_every():
-        h = c["h"]
-        at = np.flatnonzero(c["circles"])
-        jobs = [(float(DIAGRAM_K2[i]), int(c["period"][i]), c["state"][i]) for i in at]
-        res = ordered_map(lambda job, h=h: _throughout(h, *job), jobs)
-        throughout = np.zeros(DIAGRAM_K2.size, dtype=bool)
-        touchdowns = np.zeros(DIAGRAM_K2.size, dtype=int)
-        for i, (keeps, n) in zip(at, res, strict=True):
-            throughout[i], touchdowns[i] = keeps, n
-        out.append({"h": h, "throughout": throughout, "touchdowns": touchdowns})
-    return out
-
-
-def _throughout(h, k2, period, state) -> tuple[bool, int]:
-    """Whether the drop at (k2, h) circles its period-``period`` orbit through
-    ``state`` over the exponent's run, and the touchdowns tested."""
-    system = dataclasses.replace(THESIS_TWO_DOF, K2=k2)
-    orbit = periodic_orbit(system, h, period, [state[0], 0.0, state[1], -1.0], max_steps=15)
-    sec = touchdowns_within(system, h, CIRCLING_RUN)[:, [0, 2]]
-    strides = [k for k in ISLAND_PERIODS if k % period == 0]
-    return circles_any(sec, orbit_states(system, orbit)[:, [0, 2]], strides), len(sec)
-
-
-def orbit_confusion_every() -> np.ndarray:
-    """Circling an elliptic orbit against the Lyapunov labels, all heights.
-
-    Returns
-    -------
-    ndarray
-        Rows: Lyapunov chaotic, regular, undecided; columns: the drop circles no
-        elliptic orbit found; it circles one over its first DIAGRAM_TOUCHDOWNS
-        touchdowns but not over the exponent's run (:func:`circling_horizon`); it
-        circles one of a followed branch (:func:`circling_followed`) over the whole
-        run; it circles one found only from its island's centre
-        (:func:`island_orbits`) over the whole run.
-    """
-    lab = np.concatenate([d["labels"] for d in diagrams()])
-    c = circling_every()
-    island = np.concatenate([e["island"] for e in c])
-    around = np.concatenate([e["circles"] for e in c])
-    keeps = np.concatenate([e["throughout"] for e in circling_horizon()])
-    # confusion()'s first column counts the drops of each label where the flag is set
-    cols = [~around, around & ~keeps, keeps & ~island, keeps & island]
-    return np.column_stack([confusion(flag, lab)[:, 0] for flag in cols])
-
-
-def island_periods(label: str = "regular") -> str:
-    """The periods of the orbits that the island search alone finds circled for the
-    exponent's whole run (:func:`circling_horizon`), in words.
-
-    Parameters
-    ----------
-    label : str, optional
-        The drops' exact-flow Lyapunov label.
-
-    Returns
-    -------
-    str
-        For example "period 1 (307 drops), period 3 (21)"; "none" when there are none.
-    """
-    lab = np.concatenate([d["labels"] for d in diagrams()])
-    c = circling_every()
-    keeps = np.concatenate([t["throughout"] for t in circling_horizon()])
-    period = np.concatenate([e["period"] for e in c])[
-        np.concatenate([e["island"] for e in c]) & keeps & (lab == label)]  # fmt: skip
-    ks, counts = np.unique(period, return_counts=True)
-    words = [f"period {k} ({n}{' drops' if j == 0 else ''})"
-             for j, (k, n) in enumerate(zip(ks, counts, strict=True))]  # fmt: skip
-    return ", ".join(words) or "none"
-
-
-def _span(k2) -> str:
-    """The range "lo-hi" of stiffnesses, or its one value."""
-    lo, hi = float(np.min(k2)), float(np.max(k2))
-    return f"{lo:g}" if lo == hi else f"{lo:g}-{hi:g}"
-
-
-def named_circling() -> dict:
-    """What every branch says of the cases where the indicators disagreed, in words.
-
-    Returns
-    -------
-    dict
-        ``named_575`` and ``named_3670``: the drop's exact-flow label and the
-        elliptic orbit it circles, if any, and for how long (:func:`circling_horizon`);
-        ``chaos_circling``: where the chaotic drops that circle one for the whole
-        run are; ``chaos_leaving``: where those that circle one and then leave it are.
-    """
-    every, horizon = circling_every(), circling_horizon()
-    out = {}
-    for key, keeps in (("chaos_circling", True), ("chaos_leaving", False)):
-        where = [f"{int(np.sum(m))} at h = {d['h']:g} m, {_span(d['diagram'].K2[m])} N/m"
-                 for d, c, t in zip(diagrams(), every, horizon, strict=True)
-                 if (m := (d["labels"] == "chaotic") & c["circles"]
-                     & (t["throughout"] == keeps)).any()]  # fmt: skip
-        out[key] = "; ".join(where) or "none"
-    i_h = HEIGHTS.index(0.2)
-    d, c, t = diagrams()[i_h], every[i_h], horizon[i_h]
-    for k2 in (575.0, 3670.0):
-        i = int(np.argmin(np.abs(DIAGRAM_K2 - k2)))
-        period = int(c["period"][i])
-        how = " (found from its island's centre)" if c["island"][i] else ""
-        page = " (the diagrams' branch's own)" if period == 1 and circling(d)[i] else ""
-        keeps = (f"keeps circling it for all {t['touchdowns'][i]} touchdowns of the "
-                 f"exponent's {CIRCLING_RUN:g} s" if t["throughout"][i] else
-                 f"leaves it within the {t['touchdowns'][i]} touchdowns of the exponent's "
-                 f"{CIRCLING_RUN:g} s")  # fmt: skip
-        what = (f"circles an elliptic period-{period} orbit{how}{page} over its first "
-                f"{DIAGRAM_TOUCHDOWNS} touchdowns and {keeps}" if period
-                else "circles no elliptic orbit of period 1-6 found")  # fmt: skip
-        out[f"named_{k2:g}"] = f"{k2:g} N/m at h = 0.2 m has a {d['labels'][i]} exponent and {what}"
-    return out
-
-
-def uncircled_portraits() -> list[dict]:
-    """The drops of PORTRAIT_CASES over the touchdown map's phase portrait.
-
-    Returns
-    -------
-    list of dict
-        Per case: ``h``, ``K2``, the drop's exact-flow ``label``, ``period`` (of
-        the elliptic orbit it circles, 0 for none), ``drop`` (its (x1, v1) at
-        each touchdown of the orbit diagram) and ``portrait``
-        (:func:`bouncing.orbits.search.section_portrait` from a 12 x 12 grid, 300
-        touchdowns each).
-    """
-    out = []
-    for h, k2 in PORTRAIT_CASES:
-        i_h = HEIGHTS.index(h)
-        d, c = diagrams()[i_h], circling_every()[i_h]
-        i = int(np.argmin(np.abs(DIAGRAM_K2 - k2)))
-        system = dataclasses.replace(THESIS_TWO_DOF, K2=float(DIAGRAM_K2[i]))
-        out.append({
-            "h": h, "K2": float(DIAGRAM_K2[i]), "label": str(d["labels"][i]),
-            "period": int(c["period"][i]),
-            "drop": np.column_stack([d["diagram"].x1[i], d["diagram"].v1[i]]),
-            "portrait": section_portrait(system, h, grid=12, n=300),
-        })  # fmt: skip
-    return out
-
-
-def landing_speeds() -> dict:
-    """How slowly the foot lands, by what the drops circle.
-
-    For each drop of the diagrams, the 2nd percentile of the foot's landing speed
-    over its touchdowns (from the energy: the speed the body's position and
-    velocity leave it), over the speed of the release.
-
-    Returns
-    -------
-    dict
-        The median of that share over the regular drops that circle an elliptic
-        orbit (``circling``), the regular drops that circle none (``none``) and the
-        chaotic drops (``chaotic``).
-    """
-    groups = {"circling": [], "none": [], "chaotic": []}
-    s = THESIS_TWO_DOF
-    for d, c in zip(diagrams(), circling_every(), strict=True):
-        x1, v1 = d["diagram"].x1, d["diagram"].v1
-        rest = drop_energy(s, d["h"]) - 0.5 * s.M1 * v1**2 - 0.5 * s.K1 * x1**2 - s.M1 * s.g * x1
-        foot = np.sqrt(np.maximum(2.0 * rest / s.M2, 0.0))
-        slow = np.quantile(foot, 0.02, axis=1) / np.sqrt(2.0 * s.g * d["h"])
-        regular = d["labels"] == "regular"
-        groups["circling"].append(slow[regular & c["circles"]])
-        groups["none"].append(slow[regular & ~c["circles"]])
-        groups["chaotic"].append(slow[d["labels"] == "chaotic"])
-    return {k: float(np.median(np.concatenate(v))) for k, v in groups.items()}

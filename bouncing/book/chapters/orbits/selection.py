@@ -1,6 +1,6 @@
 """Section 4.2's springs through the orbits: does the drop from each spring the
 thesis selects for repeated bouncing circle an elliptic periodic orbit of the
-branches found (:func:`.branches.circling_every`)?
+branches found (:func:`.circling.circling_every`)?
 
 This is the orbits page's answer to the thesis's question, put to the thesis's
 own answers, and the section ``orbits`` of the comparisons. A spring that
@@ -17,7 +17,8 @@ import numpy as np
 from ... import thesis
 from ...comparisons import Comparison, Inference, Table, register, register_inference
 from ...held_out import chance_agreement
-from .branches import ISLAND_PERIODS, circling_every
+from .branches import ISLAND_PERIODS
+from .circling import circling_every
 from .diagrams import DIAGRAM_K2, DIAGRAM_TOUCHDOWNS, diagrams
 
 __all__ = ["SELECTION_RULE", "selection_rows", "selection_range", "selection_table"]

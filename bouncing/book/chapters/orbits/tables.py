@@ -8,7 +8,8 @@ import numpy as np
 from ....criteria import PREDICTIONS
 from ....lyapunov import LABELS
 from ...comparisons import Table
-from .branches import CIRCLING_RUN, CONTINUED, ISLAND_PERIODS
+from .branches import CONTINUED, ISLAND_PERIODS
+from .circling import CIRCLING_RUN
 from .diagrams import DIAGRAM_TOUCHDOWNS, case_orbits, page_cover
 
 __all__ = [
@@ -259,7 +260,7 @@ def circling_every_table(me) -> Table:
     Parameters
     ----------
     me : ndarray
-        :func:`.branches.orbit_confusion_every`.
+        :func:`.circling.orbit_confusion_every`.
 
     Returns
     -------
