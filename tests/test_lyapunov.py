@@ -31,17 +31,26 @@ def test_damped_sum_is_the_contact_trace():
     assert r.spectrum.sum() == pytest.approx(-25.0 / 1.0 * r.contact_fraction, rel=1e-9)
 
 
-@pytest.mark.parametrize("law, c2", [("linear", 0.0), ("linear", 25.0), ("no-tension", 25.0)])
-def test_the_qr_spectrum_is_that_of_the_finite_difference_flow(law, c2):
+@pytest.mark.parametrize(
+    "law, c2, g",
+    [
+        ("linear", 0.0, 9.81),
+        ("linear", 25.0, 9.81),
+        ("no-tension", 25.0, 9.81),
+        ("linear", 25.0, 5.0),
+    ],
+)
+def test_the_qr_spectrum_is_that_of_the_finite_difference_flow(law, c2, g):
     """Over 1.5 s (a lift-off and a touchdown), the QR spectrum equals the one of the exact
     flow's Jacobian by finite differences, to 1e-3 1/s: the tangent flow and its saltations
     at both switches, for both contact laws (the no-tension touchdown had the lift-off's
-    switching gradient: 0.19 1/s off)."""
+    switching gradient: 0.19 1/s off), and under another gravity (the drop's speed is
+    the system's)."""
     from bouncing.lyapunov.tangent import fastest_rate
     from bouncing.models import drop_state
     from bouncing.solvers.exact import simulate_exact
 
-    system, h, duration, eps = TwoDOF(K2=1860.0, C2=c2, contact_law=law), 0.5, 1.5, 1e-7
+    system, h, duration, eps = TwoDOF(K2=1860.0, C2=c2, contact_law=law, g=g), 0.5, 1.5, 1e-7
     y0 = drop_state(system, h)
     assert len(simulate_exact(system, y0, duration, 1e-3).events) == 2
 

@@ -159,6 +159,12 @@ def test_bounce_and_orbit_maps_equal_their_functions(tmp_path):
         periodic_orbit(TwoDOF(K2=570.0), 0.2)
     orbit = periodic_orbit(TwoDOF(K2=1500.0), 0.2)
     assert o.period.values[1] == orbit.period and names[o.stability.values[1]] == orbit.stability
+    assert o.trace.values[1] == float(np.sum(orbit.multipliers).real)
+    assert o.lowest.values[1] == orbit.lowest
+    r = compute_map("bounces", tmp_path / "r.zarr", K2=[1860.0], C2=[25.0], method="rk4",
+                    dt=2e-3, workers=1).dataset  # fmt: skip
+    run = simulate(TwoDOF(K2=1860.0, C2=25.0), 0.5, 14.0, dt=2e-3, method="rk4")
+    assert r.bounces.values.ravel().tolist() == [count_bounces(run)]
 
 
 def test_elliptic_map_equals_the_orbit_search_and_the_circling_test(tmp_path):
@@ -488,3 +494,11 @@ def test_a_mismatch_message_shortens_long_values_to_80_characters():
     assert _short("a" * 78) == '"' + "a" * 78 + '"'  # 80 characters with the quotes
     assert _short("a" * 79) == '"' + "a" * 76 + "..."
     assert _short([1, 2]) == "[1, 2]" and _short(None) == "null"
+
+
+def test_decimals_as_written_with_either_exponent_letter():
+    """Digits after the point as written, less the exponent, never below 0."""
+    from bouncing.maps.grid import _decimals
+
+    assert [_decimals(t) for t in ("2.5e-3", "2.5E-3", " 1.25 ", "100", "1e2", "2.5e1")] == [
+        4, 4, 2, 0, 0, 0]  # fmt: skip
