@@ -104,7 +104,9 @@ def test_both_ways_in_order_and_a_high_end_followed_from_below():
     (end,) = [e for e in branch.ends if abs(e.K2 - 3388.311) < 0.01]
     curve = grazing_curve(THESIS_TWO_DOF, branch, end, (0.495, 0.5), 0.005)
     assert curve.kind == "grazing in stance" and np.all(np.diff(curve.h) > 0)
-    assert 0.5 in curve.h and np.all(curve.inner < curve.K2)
+    assert 0.5 in curve.h and np.all(
+        (0.0 < curve.K2 - curve.inner) & (curve.K2 - curve.inner < 2 * INSIDE)
+    )
 
 
 def test_a_curve_that_cannot_leave_its_end_says_why():

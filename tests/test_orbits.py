@@ -489,7 +489,7 @@ def test_touchdowns_within_are_the_drops_first_touchdowns():
     assert 20 < within.shape[0] < touchdowns_within(s, 0.5, 60.0).shape[0]
     np.testing.assert_array_equal(within, touchdown_sequence(s, 0.5, within.shape[0]))
     assert np.all(np.abs(within[:, 1]) < 1e-12) and np.all(within[:, 3] < 0.0)  # it lands
-    with pytest.raises(ValueError, match="duration"):
+    with pytest.raises(ValueError, match="^duration must be > 0"):
         touchdowns_within(s, 0.5, 0.0)
 
 
