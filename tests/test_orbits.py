@@ -21,6 +21,7 @@ REGULAR = [(3080.0, 0.5), (1900.0, 0.2), (550.0, 0.5), (3775.0, 1.0)]
         (TwoDOF(K2=3080.0), 0.5),  # regular
         (TwoDOF(K2=1860.0), 0.5),  # chaotic
         (TwoDOF(K2=1860.0, C2=25.0), 0.5),  # damped: the saltation matrix is not the identity
+        (TwoDOF(K2=1860.0, C2=25.0, contact_law="no-tension"), 0.5),  # lifts off at zero force
         (OneDOF(M=11.0, K=570.0, C=5.0), 0.2),
     ],
 )
