@@ -94,6 +94,9 @@ def test_one_dof_orbit_is_the_drop_itself_with_its_lowest_point():
     assert o.x.tolist() == [0.0] and o.v.shape == (1,)
     assert o.v[0] == pytest.approx(-math.sqrt(2.0 * s.g * h), rel=1e-15)
     assert o.touchdowns == 2 and o.steps == 0 and o.residual < 1e-12
+    y = drop_state(s, h)
+    back = touchdown_map(s, touchdown_map(s, y).state).state
+    assert o.residual == abs(back[1] - y[1]) / abs(y[1])  # the relative speed change
     one = analytic.ground_period(s, h) + analytic.flight_period(h)
     assert o.period == pytest.approx(2.0 * one, abs=1e-12)
     xe = -s.M * s.g / s.K
