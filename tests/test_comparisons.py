@@ -579,3 +579,11 @@ def test_section_refuses_an_unknown_name_listing_the_known_ones():
     with pytest.raises(ValueError) as err:
         registry.section("nope")
     assert str(err.value) == f"section must be one of {', '.join(names)}, got 'nope'"
+
+
+def test_summary_page_picture_is_the_evidence_picture_of_its_records(monkeypatch):
+    """The page's picture is evidence.picture of all its records."""
+    from bouncing.book.comparisons.evidence import picture
+
+    page = _summary_page(monkeypatch, {"a": _records()})
+    assert page.picture() == picture(_records()) and page.picture()["chapters"]

@@ -299,3 +299,9 @@ def test_ensemble_rejects_bad_nudges():
         lyapunov_ensemble(TwoDOF(K2=1860.0), 0.5, 10.0, nudges=(0.0,))
     (two,) = lyapunov_ensemble(TwoDOF(K2=1860.0), 0.5, 10.0, nudges=(0.0, 1e-9))
     assert two.exponents.size == 2
+
+
+def test_a_result_names_its_size_duration_and_method():
+    """The repr says how many drops, over how long and by which method."""
+    r = _batch([1860.0, 3080.0], 0.5, 5.0)
+    assert repr(r) == "LyapunovResult(n=2, duration=5.0 s, method='exact')"

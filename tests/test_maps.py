@@ -502,3 +502,11 @@ def test_decimals_as_written_with_either_exponent_letter():
 
     assert [_decimals(t) for t in ("2.5e-3", "2.5E-3", " 1.25 ", "100", "1e2", "2.5e1")] == [
         4, 4, 2, 0, 0, 0]  # fmt: skip
+
+
+def test_the_maps_package_lists_its_public_names():
+    """dir(bouncing.maps) holds every name of its __all__, sorted, before any is loaded."""
+    import bouncing.maps as maps
+
+    names = dir(maps)
+    assert names == sorted(names) and set(maps.__all__) <= set(names)

@@ -388,3 +388,19 @@ def test_display_value_writes_labels_as_they_are_and_numbers_as_printed():
     number = _c(1.50, 1.5, thesis_printed="1.50")
     assert display_value(number, 1.234) == "1.23" and display_value(number, "n/a") == "n/a"
     assert display_value(number, None) == "\u2014"
+
+
+def test_stack_shows_its_parts_one_after_another_and_tables_their_text():
+    """A Stack's text and MyST are its parts' joined by a blank line (MyST stripped and
+    ending in one newline); a thesis table and a numbered table print as their tables."""
+    from bouncing.book.comparisons.tables import ComparisonTable, Stack
+    from bouncing.book.comparisons.thesis_tables import ThesisTable
+
+    a, b = Table(["a"], [[1]]), Table(["b"], [[2]])
+    s = Stack([a, b])
+    assert str(s) == repr(s) == "a\n-\n1\n\nb\n-\n2"
+    assert s._repr_markdown_() == a.markdown().strip() + "\n\n" + b.markdown().strip() + "\n"
+    t = ThesisTable("3.8", "modes", ["K2 [N/m]"], ["f [Hz]"], [(["570"], {"f [Hz]": _c(1.5, 1.5)})])
+    assert str(t) == repr(t) == str(t.table())
+    n = ComparisonTable([_c(1.5, 1.5)]).numbered("tab-n", "Cap")
+    assert str(n) == repr(n) == str(n.table)

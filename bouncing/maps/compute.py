@@ -7,6 +7,8 @@ the tasks. :mod:`.quantities` ties each pair to its quantity.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from ..damping import count_bounces
@@ -25,6 +27,7 @@ __all__ = [
     "lyapunov_points",
     "lyapunov_cost",
     "measure_points",
+    "sweep_measure",
     "measure_cost",
     "bounces_points",
     "bounces_cost",
@@ -117,18 +120,35 @@ def measure_points(name):
     Returns
     -------
     callable
-        ``compute(points, settings, out)``, one sweep per fixed-parameter group.
+        ``compute(points, settings, out)``: :func:`sweep_measure` for ``name``.
     """
+    return functools.partial(sweep_measure, name)
 
-    def compute(points, settings, out):
-        for idx in _groups(points, ("M1", "M2", "K1", "h")):
-            h = float(points["h"][idx[0]])
-            result = sweep(points["K2"][idx], h, duration=settings.duration, dt=settings.dt,
-                           band=scaled_band(h), system=_system(points, idx[0]))  # fmt: skip
-            out[name][idx] = getattr(result, name)
-            out["grid_points"][idx] = round((result.band[1] - result.band[0]) / result.spacing)
 
-    return compute
+def sweep_measure(name, points, settings, out):
+    """A measure of every point, one sweep per fixed-parameter group.
+
+    Parameters
+    ----------
+    name : {"sum_std", "area"}
+        The measure.
+    points : dict
+        C2, K1, M2, M1, h and K2 as 1-D arrays, one entry per point.
+    settings : MapSettings
+        The quantity's settings.
+    out : dict
+        One array per variable, filled in place.
+
+    Returns
+    -------
+    None
+    """
+    for idx in _groups(points, ("M1", "M2", "K1", "h")):
+        h = float(points["h"][idx[0]])
+        result = sweep(points["K2"][idx], h, duration=settings.duration, dt=settings.dt,
+                       band=scaled_band(h), system=_system(points, idx[0]))  # fmt: skip
+        out[name][idx] = getattr(result, name)
+        out["grid_points"][idx] = round((result.band[1] - result.band[0]) / result.spacing)
 
 
 def measure_cost(settings, damped):
