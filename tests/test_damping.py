@@ -328,3 +328,15 @@ def test_step_error_and_tradeoff_default_to_the_damping_studys_drop():
     assert (p["C2"].default, p["duration"].default, p["reference"].default) == (25.0, 3.0, 1e-6)
     p = inspect.signature(tradeoff).parameters
     assert (p["law"].default, p["duration"].default) == ("linear", 30.0)
+
+
+def test_step_error_and_tradeoff_run_their_default_drop():
+    """Called with their defaults, both run the damping study's drop: the step errors of a
+    2 ms step and the bounces of 1 and 25 N s/m over 30 s (the 1 N s/m foot still
+    bounces at the end, once per second)."""
+    errors = step_error([2e-3])
+    assert errors[("linear", "stage")][0] == pytest.approx(0.0010781398, rel=1e-6)
+    assert errors[("no-tension", "step")][0] == pytest.approx(0.0047905580, rel=1e-6)
+    t = tradeoff([1.0, 25.0])
+    assert t["bounces"].tolist() == [30, 7] and t["visible"].tolist() == [30, 7]
+    assert np.isnan(t["settling"][0]) and t["settling"][1] == pytest.approx(14.606)

@@ -104,6 +104,12 @@ def test_both_ways_in_order_and_a_high_end_followed_from_below():
     (end,) = [e for e in branch.ends if abs(e.K2 - 3388.311) < 0.01]
     curve = grazing_curve(THESIS_TWO_DOF, branch, end, (0.495, 0.5), 0.005)
     assert curve.kind == "grazing in stance" and np.all(np.diff(curve.h) > 0)
+    # in steps of 0.025 m down: at 0.496875 m (1/8 of a step) the graze sits 22.2 N/m up,
+    # inside 0.9 of the 25 N/m window; below that, even 1/8 of a step down finds no graze
+    # of its kind within the window: "lost"
+    far = grazing_curve(THESIS_TWO_DOF, branch, end, (0.45, 0.5), 0.025)
+    assert far.h.tolist() == [0.496875, 0.5] and far.stops == ("lost", "range")
+    assert far.K2[0] == pytest.approx(3410.507, abs=1e-2) and far.K2[1] == end.K2
     assert 0.5 in curve.h and np.all(
         (0.0 < curve.K2 - curve.inner) & (curve.K2 - curve.inner < 2 * INSIDE)
     )
