@@ -510,3 +510,28 @@ def test_the_maps_package_lists_its_public_names():
 
     names = dir(maps)
     assert names == sorted(names) and set(maps.__all__) <= set(names)
+
+
+@pytest.mark.parametrize(
+    "drop, words",
+    [
+        ("code", r"another code \(\{\}, not "),
+        ("settings", r"another quantity \(null, not \"lyapunov\"\)"),
+    ],
+)
+def test_a_store_missing_part_of_its_description_is_refused_naming_it(tmp_path, drop, words):
+    """A store whose description lacks a part (an older or edited store) is refused,
+    naming the part with the stored value as missing."""
+    import zarr
+
+    from bouncing.maps.store import _consolidate
+
+    _run(tmp_path)
+    path = tmp_path / "m.zarr"
+    group = zarr.open_group(str(path), mode="r+")
+    spec = dict(group.attrs["bouncing_map"])
+    del spec[drop]
+    group.attrs["bouncing_map"] = spec
+    _consolidate(path)  # as the store writes it
+    with pytest.raises(ValueError, match=words):
+        _run(tmp_path)
