@@ -535,3 +535,31 @@ def test_a_store_missing_part_of_its_description_is_refused_naming_it(tmp_path, 
     _consolidate(path)  # as the store writes it
     with pytest.raises(ValueError, match=words):
         _run(tmp_path)
+
+
+def test_a_grid_describes_itself_and_reads_back_float_coordinates():
+    """describe() names each dimension's size in order ("1 point" with none); from_json
+    reads coordinates as floats, whatever JSON wrote; to_json and from_json round-trip."""
+    from bouncing.maps.grid import MapGrid
+
+    g = MapGrid.from_json({"dims": ["h", "K2"], "coords": {"h": [1, 2, 3], "K2": [100, 200]},
+                           "fixed": {"M1": 10.0}, "chunks": [1, 2]})  # fmt: skip
+    assert g.describe() == "3 h x 2 K2"
+    assert g.coords["h"].dtype == np.float64 and g.coords["K2"].tolist() == [100.0, 200.0]
+    assert MapGrid.from_json(g.to_json()).to_json() == g.to_json()
+    none = MapGrid.from_json({"dims": [], "coords": {}, "fixed": {"K2": 1.0}, "chunks": []})
+    assert none.describe() == "1 point"
+
+
+def test_a_step_is_passed_on_only_where_the_method_has_one_and_provenance_names_the_version():
+    """A positive dt is the call's step, 0 means none (the exact flow); the provenance
+    carries the installed package's version."""
+    from importlib import metadata
+
+    from bouncing.maps.compute import _step
+    from bouncing.maps.engine import provenance
+    from bouncing.maps.quantities import map_settings
+
+    assert _step(map_settings("bounces", "rk4", 20.0, 2e-3)) == 2e-3
+    assert _step(map_settings("bounces", "exact", 20.0)) is None
+    assert provenance()["bouncing_version"] == metadata.version("bouncing")
