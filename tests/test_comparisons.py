@@ -587,3 +587,33 @@ def test_summary_page_picture_is_the_evidence_picture_of_its_records(monkeypatch
 
     page = _summary_page(monkeypatch, {"a": _records()})
     assert page.picture() == picture(_records()) and page.picture()["chapters"]
+
+
+def test_summary_page_counts_levels_and_heads_with_its_records(monkeypatch):
+    """Over the seven made-up records: the count row has 2 as printed, 1 within the
+    tolerance only, 1 differing and 2 derived or 0 Hz of 6 (the alternative left out); the
+    headline is the one of these records; digits set the group tables' decimals."""
+    import importlib
+
+    sm = importlib.import_module("bouncing.book.comparisons.summary")
+    page = _summary_page(monkeypatch, {"a": _records()})
+    assert page._repr_markdown_().endswith(
+        "* - {ref}`Section A <tab-a>`\n  - 6\n  - 2\n  - 1\n  - 1\n  - 2\n```\n\n"
+    )
+    lines = page.headline().lines()
+    assert lines[1].startswith("independent in all: 4 of 7 comparisons; 2 reproduced")
+    assert lines[-1] == "differences by cause: OCR 1, discretisation 1"
+    assert page.groups[0][1].rows()[0][3] == "1.5000"
+    assert sm.SummaryPage(2).groups[0][1].rows()[0][3] == "1.50"
+
+
+def test_inference_table_defaults_to_the_registrys_items(monkeypatch):
+    """Without items, the table is the one of every registered inference item."""
+    import importlib
+
+    from bouncing.book.comparisons import Inference
+
+    sm = importlib.import_module("bouncing.book.comparisons.summary")
+    items = [Inference("a", "band", 0.25, 0.8, 0.75, 0.5, 8, (0.0, 1.0), "by eye")]
+    monkeypatch.setattr(sm, "inference", lambda: items)
+    assert sm.inference_table().rows == sm.inference_table(items).rows

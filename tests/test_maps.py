@@ -132,6 +132,12 @@ def test_lyapunov_map_equals_the_direct_batch(tmp_path):
     assert ds.exponent.values.tobytes() == direct.exponent.tobytes()
     assert ds.exponent_half.values.tobytes() == direct.exponent_half.tobytes()
     assert set(np.unique(ds.label.values)) <= {0, 1, 2}
+    assert ds.contact_fraction.values.tobytes() == direct.contact_fraction.tobytes()
+    assert np.array_equal(ds.switches.values, direct.switches)
+    rk4 = compute_map("lyapunov", tmp_path / "rk4.zarr", K2=K2[:2], h=H[0], duration=20.0,
+                      method="rk4", dt=2e-3, workers=1).dataset  # fmt: skip
+    two = lyapunov_exponents(THESIS_TWO_DOF, H[0], 20.0, K2=K2[:2], method="rk4", dt=2e-3)
+    assert rk4.exponent.values.tobytes() == two.exponent.tobytes()
 
 
 def test_measure_maps_equal_sweep_with_the_scaled_band(tmp_path):
@@ -484,6 +490,8 @@ def test_each_quantity_carries_its_cost_model(quantity, method, duration, dt, da
 
     s = map_settings(quantity, method, duration, dt)
     assert s.seconds_per_drop(damped) == pytest.approx(seconds, rel=1e-12)
+    if not damped:  # undamped is the default
+        assert s.seconds_per_drop() == s.seconds_per_drop(False)
 
 
 def test_a_mismatch_message_shortens_long_values_to_80_characters():

@@ -404,3 +404,17 @@ def test_stack_shows_its_parts_one_after_another_and_tables_their_text():
     assert str(t) == repr(t) == str(t.table())
     n = ComparisonTable([_c(1.5, 1.5)]).numbered("tab-n", "Cap")
     assert str(n) == repr(n) == str(n.table)
+
+
+def test_text_keeps_an_empty_first_cell_and_html_lists_notes_only_when_there_are_some():
+    """A row starting with an empty cell keeps its indent; the HTML lists every note, one
+    item each, and has no list when there is none."""
+    from bouncing.book.comparisons.tables import ComparisonTable
+
+    assert str(Table(["a", "b"], [["", "x"]])).splitlines()[-1] == "   x"
+    two = ComparisonTable([_c(1.5, 2.5, key="p", note="n1", cause="OCR"),
+                           _c(1.5, 2.5, key="q", note="n2", cause="OCR")])  # fmt: skip
+    assert two._repr_html_().endswith(
+        "<ul><li><code>p</code>: n1</li><li><code>q</code>: n2</li></ul>"
+    )
+    assert ComparisonTable([_c(1.5, 1.5)])._repr_html_().endswith("</p>")
