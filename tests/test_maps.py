@@ -194,6 +194,9 @@ def test_elliptic_map_equals_the_orbit_search_and_the_circling_test(tmp_path):
         assert e.circled.values[i] == any(circles(sec, (o.x[0], o.v[0])) for o in stable)
     # the thesis's repeated-bouncing spring circles its orbit; its chaotic one does not
     assert e.circled.values.tolist() == [1, 0]
+    none = compute_map("elliptic", tmp_path / "n.zarr", K2=[100.0], h=0.2, workers=1).dataset
+    assert int(none.found) == 0 and int(none.circled) == 0
+    assert np.isnan(float(none.trace))  # no orbit: no trace
 
 
 def test_dataset_carries_units_definition_and_provenance(tmp_path):
