@@ -617,3 +617,16 @@ def test_inference_table_defaults_to_the_registrys_items(monkeypatch):
     items = [Inference("a", "band", 0.25, 0.8, 0.75, 0.5, 8, (0.0, 1.0), "by eye")]
     monkeypatch.setattr(sm, "inference", lambda: items)
     assert sm.inference_table().rows == sm.inference_table(items).rows
+
+
+def test_summary_headline_leaves_out_the_records_a_choice_was_fitted_on(monkeypatch):
+    """A record some choice was fitted on is not counted as out of sample in the headline."""
+    import importlib
+
+    sm = importlib.import_module("bouncing.book.comparisons.summary")
+    page = _summary_page(monkeypatch, {"a": _records()})
+    assert page.headline().lines()[0].startswith("independent and out of sample (no choice "
+                                                 "fitted on them): 4;")  # fmt: skip
+    monkeypatch.setattr(sm, "in_sample", lambda name=None: frozenset({"r1"}))
+    assert page.headline().lines()[0].startswith("independent and out of sample (no choice "
+                                                 "fitted on them): 3;")  # fmt: skip

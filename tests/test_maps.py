@@ -574,3 +574,14 @@ def test_a_step_is_passed_on_only_where_the_method_has_one_and_provenance_names_
     assert _step(map_settings("bounces", "rk4", 20.0, 2e-3)) == 2e-3
     assert _step(map_settings("bounces", "exact", 20.0)) is None
     assert provenance()["bouncing_version"] == metadata.version("bouncing")
+
+
+def test_measure_maps_pass_on_their_duration_step_and_fixed_parameters(tmp_path):
+    """A measure map of one K2 at two heights (a group of one point per height), with a
+    heavier body, 5 s drops and a 2 ms step, equals sweep() with the same settings."""
+    ds = compute_map("sum_std", tmp_path / "s.zarr", K2=[3080.0], h=[0.2, 0.5], M1=[12.0],
+                     duration=5.0, dt=2e-3, workers=1).dataset  # fmt: skip
+    for i, h in enumerate([0.2, 0.5]):
+        direct = sweep([3080.0], h, duration=5.0, dt=2e-3, band=scaled_band(h),
+                       system=TwoDOF(K2=3080.0, M1=12.0))  # fmt: skip
+        assert ds.sum_std.values.ravel()[i] == direct.sum_std[0]

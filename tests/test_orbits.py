@@ -190,6 +190,14 @@ def test_touchdown_map_refuses_a_flight_that_never_ends(compiled):
         touchdown_map(TwoDOF(K2=3080.0), [0.0, 0.0, -400.0, -400.0], compiled=compiled)
 
 
+def test_difference_jacobian_of_an_integer_state_is_that_of_its_floats():
+    """A state given as integers is read as floats (its steps would round to 0 otherwise)."""
+    s = TwoDOF(K2=3080.0)
+    as_int = difference_jacobian(s, [0, 0, -3, -3])
+    np.testing.assert_array_equal(as_int, difference_jacobian(s, [0.0, 0.0, -3.0, -3.0]))
+    assert np.all(np.isfinite(as_int))
+
+
 def test_touchdown_map_refuses_off_section_states():
     """A state that is not at a touchdown is refused by name."""
     with pytest.raises(ValueError, match="touchdown section"):
@@ -576,6 +584,8 @@ def test_section_portrait_steps_the_map_from_a_lattice_on_the_energy_surface():
         assert np.all(body < energy + 1e-9)  # the foot's share is what is left
     again = section_portrait(s, h, grid=2, n=20)
     assert all(np.array_equal(a, b) for a, b in zip(portrait, again, strict=True))
+    default = section_portrait(s, h)  # an 8 x 8 lattice, 200 touchdowns from each start
+    assert len(default) == 64 and all(p.shape == (200, 2) for p in default)
 
 
 @pytest.mark.parametrize(
