@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import csv
 import os
 import sys
@@ -128,6 +129,30 @@ def _inference_line(item) -> str:
     )
 
 
+#: What numba's first compile in a process imports and the sweep's kernels never use:
+#: its typing of cffi (cffi's C parser, about 0.1 s) and SciPy's BLAS wrappers, which
+#: it loads only to see whether np.dot can be compiled (scipy.linalg, about 0.15 s).
+UNUSED_BY_THE_SWEEP = ("cffi", "scipy.linalg.cython_blas")
+
+
+@contextlib.contextmanager
+def _without(names):
+    """Run with the modules ``names`` unimportable, unless they are imported already.
+
+    An import of one of them raises ImportError meanwhile (numba then leaves that
+    support out); afterwards each can be imported again.
+    """
+    blocked = [n for n in names if n not in sys.modules]
+    for name in blocked:
+        sys.modules[name] = None
+    try:
+        yield
+    finally:
+        for name in blocked:
+            if name in sys.modules and sys.modules[name] is None:
+                del sys.modules[name]
+
+
 def _sweep(args) -> int:
     from .sweep import sweep  # noqa: PLC0415
 
@@ -135,7 +160,8 @@ def _sweep(args) -> int:
         k2 = parse_range(args.k2)
         _check_writable("out", args.out)
         step = {} if args.dt is None else {"dt": args.dt}  # None: the thesis's step
-        result = sweep(k2, args.h, duration=args.duration, **step, **_batching(k2, args))
+        with _without(UNUSED_BY_THE_SWEEP):
+            result = sweep(k2, args.h, duration=args.duration, **step, **_batching(k2, args))
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

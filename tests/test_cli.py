@@ -188,3 +188,37 @@ def test_branches_rejects_a_bad_interval(k2, tmp_path, capsys):
     assert main(["branches", "--h", "0.5", "--k2", k2]) == 2
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and err.startswith("error:") and "k2" in err.lower()
+
+
+def test_sweep_command_values_are_the_librarys():
+    """The command's CSV holds the library's sweep, each value to 10 significant digits
+    (the command runs numba without its cffi and BLAS support, which the kernels never use)."""
+    import tempfile
+    from pathlib import Path
+
+    from bouncing.sweep import sweep
+
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "s.csv"
+        proc = _run("sweep", "--h", "0.5", "--k2", "1800:1900:50", "--out", str(out),
+                    "--duration", "3")  # fmt: skip
+        assert proc.returncode == 0, proc.stderr
+        rows = list(csv.reader(out.open()))[1:]
+    lib = sweep([1800.0, 1850.0, 1900.0], 0.5, duration=3.0)
+    assert [r[1] for r in rows] == [f"{v:.10g}" for v in lib.sum_std]
+    assert [r[2] for r in rows] == [f"{v:.10g}" for v in lib.area]
+
+
+def test_without_blocks_modules_only_while_it_runs():
+    """Inside _without a module not yet imported cannot be imported; after it, it can; a
+    module imported already is left alone."""
+    import importlib
+
+    from bouncing.cli import _without
+
+    name = "bouncing_test_never_imported_module"
+    with _without([name, "csv"]):
+        with pytest.raises(ImportError):
+            importlib.import_module(name)
+        assert sys.modules["csv"] is csv  # imported already: untouched
+    assert name not in sys.modules and sys.modules["csv"] is csv
