@@ -151,3 +151,5 @@ def test_steps_are_whole_steps_up_and_down_and_the_range_ends_are_reached(flight
     assert curve.h[0] == pytest.approx(0.4) and curve.h[-1] == pytest.approx(0.6)
     assert curve.stops == ("range", "range")
     assert np.round(curve.h, 9).tolist() == [0.4, 0.425, 0.45, 0.5, 0.525, 0.55, 0.575, 0.6]
+    default = grazing_curve(THESIS_TWO_DOF, branch, end, (0.48, 0.52))  # steps of 0.02 m
+    assert np.round(default.h, 9).tolist() == [0.48, 0.5, 0.52]
