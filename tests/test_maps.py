@@ -585,3 +585,15 @@ def test_measure_maps_pass_on_their_duration_step_and_fixed_parameters(tmp_path)
         direct = sweep([3080.0], h, duration=5.0, dt=2e-3, band=scaled_band(h),
                        system=TwoDOF(K2=3080.0, M1=12.0))  # fmt: skip
         assert ds.sum_std.values.ravel()[i] == direct.sum_std[0]
+
+
+def test_a_measures_compute_function_is_sweep_measure_for_its_name():
+    """measure_points(name) is sweep_measure with the measure's name bound, and it is what
+    the sum_std and area quantities compute with."""
+    from bouncing.maps.compute import measure_points, sweep_measure
+    from bouncing.maps.quantities import QUANTITIES
+
+    for name in ("sum_std", "area"):
+        f = measure_points(name)
+        assert f.func is sweep_measure and f.args == (name,) and not f.keywords
+        assert QUANTITIES[name].compute.args == (name,)
