@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import contextlib
 import csv
 import os
 import sys
@@ -11,9 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
-# Each command imports what it uses when it runs (PLC0415 below), so `--help`
-# and a bad argument answer at once, and `sweep` never loads the map engine
-# or the book.
+# Each command imports what it uses when it runs (PLC0415 below), so `--help` and a
+# bad argument answer at once, and `sweep` never loads the map engine or the book.
 
 __all__ = ["main", "parse_range", "text_progress"]
 
@@ -129,38 +127,15 @@ def _inference_line(item) -> str:
     )
 
 
-#: What numba's first compile in a process imports and the sweep's kernels never use:
-#: its typing of cffi (cffi's C parser, about 0.1 s) and SciPy's BLAS wrappers, which
-#: it loads only to see whether np.dot can be compiled (scipy.linalg, about 0.15 s).
-UNUSED_BY_THE_SWEEP = ("cffi", "scipy.linalg.cython_blas")
-
-
-@contextlib.contextmanager
-def _without(names):
-    """Run with the modules ``names`` unimportable, unless they are imported already.
-
-    An import of one of them raises ImportError meanwhile (numba then leaves that
-    support out); afterwards each can be imported again.
-    """
-    blocked = [n for n in names if n not in sys.modules]
-    for name in blocked:
-        sys.modules[name] = None
-    try:
-        yield
-    finally:
-        for name in blocked:
-            if name in sys.modules and sys.modules[name] is None:
-                del sys.modules[name]
-
-
 def _sweep(args) -> int:
+    from ._imports import NUMBA_EXTRAS, without  # noqa: PLC0415
     from .sweep import sweep  # noqa: PLC0415
 
     try:
         k2 = parse_range(args.k2)
         _check_writable("out", args.out)
         step = {} if args.dt is None else {"dt": args.dt}  # None: the thesis's step
-        with _without(UNUSED_BY_THE_SWEEP):
+        with without(NUMBA_EXTRAS):  # the sweep's kernels use neither
             result = sweep(k2, args.h, duration=args.duration, **step, **_batching(k2, args))
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -217,9 +192,7 @@ def _orbit(args) -> int:
     from .orbits import periodic_orbit  # noqa: PLC0415
 
     try:
-        guess = None
-        if args.guess is not None:
-            guess = [float(v) for v in args.guess.split(",")]
+        guess = None if args.guess is None else [float(v) for v in args.guess.split(",")]
         orbit = periodic_orbit(TwoDOF(K2=args.k2, C2=args.c2), args.h, args.touchdowns, guess)
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -210,14 +210,14 @@ def test_sweep_command_values_are_the_librarys():
 
 
 def test_without_blocks_modules_only_while_it_runs():
-    """Inside _without a module not yet imported cannot be imported; after it, it can; a
+    """Inside without() a module not yet imported cannot be imported; after it, it can; a
     module imported already is left alone."""
     import importlib
 
-    from bouncing.cli import _without
+    from bouncing._imports import without
 
     name = "bouncing_test_never_imported_module"
-    with _without([name, "csv"]):
+    with without([name, "csv"]):
         with pytest.raises(ImportError):
             importlib.import_module(name)
         assert sys.modules["csv"] is csv  # imported already: untouched

@@ -14,7 +14,7 @@ MODULES = sorted(p for p in PACKAGE.rglob("*.py"))
 #: Layers from the bottom; a module may import its own layer and those below.
 #: The library is every layer below ``book``: none of it imports the book.
 LAYERS = [
-    {"_validation", "_parallel", "diskcache"},
+    {"_validation", "_parallel", "_imports", "diskcache"},
     {"models"},
     {"modal"},
     {"trajectory"},
