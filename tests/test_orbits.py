@@ -227,6 +227,34 @@ def test_zero_one_on_known_sequences():
         zero_one_k(np.ones(10))
 
 
+def _zero_one_by_definition(phi, frequencies):
+    """Gottwald and Melbourne's K written out: loops over c and n, no FFT."""
+    n_total = phi.size
+    j = np.arange(1, n_total + 1)
+    lags = np.arange(1, n_total // 10 + 1)
+    kcs = []
+    for c in frequencies:
+        p, q = np.cumsum(phi * np.cos(j * c)), np.cumsum(phi * np.sin(j * c))
+        m = np.array([np.mean((p[n:] - p[:-n]) ** 2 + (q[n:] - q[:-n]) ** 2) for n in lags])
+        d = m - phi.mean() ** 2 * (1.0 - np.cos(lags * c)) / (1.0 - np.cos(c))
+        kcs.append(np.corrcoef(lags, d)[0, 1])
+    return float(np.median(kcs))
+
+
+@pytest.mark.parametrize("n, seed", [(200, 3), (517, 4)])
+def test_zero_one_equals_its_definition(n, seed):
+    """K equals the test written out by its definition (mean square displacement by
+    loops, the oscillatory correction, the correlation with n, the median over c) to
+    1e-9, on a random walk and on noise with a mean; the label is chaotic above 0.5 only."""
+    from bouncing.orbits.zero_one import FREQUENCIES, zero_one_k, zero_one_label
+
+    rng = np.random.default_rng(seed)
+    for phi in (np.cumsum(rng.standard_normal(n)) / 10.0, 2.0 + rng.standard_normal(n)):
+        assert zero_one_k(phi) == pytest.approx(_zero_one_by_definition(phi, FREQUENCIES),
+                                                abs=1e-9)  # fmt: skip
+    assert zero_one_label(0.5) == "regular" and zero_one_label(0.5000001) == "chaotic"
+
+
 def test_zero_one_phases_are_computed_once_and_give_the_same_bits():
     """The cached cos(jc), sin(jc) give K bit for bit as computed afresh, per length and c."""
     from bouncing.orbits import zero_one
