@@ -635,3 +635,39 @@ def test_section_portrait_refuses_bad_input_by_name(kwargs, match):
     args = {"system": TwoDOF(K2=3700.0), "h": 0.5, "grid": 2, "n": 2} | kwargs
     with pytest.raises(ValueError, match=match):
         section_portrait(**args)
+
+
+def test_stability_is_named_by_the_trace_with_its_slack():
+    """|trace| below 2 - tol is elliptic; at or above it, hyperbolic for a positive trace
+    and flip for a negative one; no multipliers is neutral (the one-DOF orbit)."""
+    from bouncing.orbits.periodic import stability_of
+
+    def pair(trace):
+        return [trace / 2 + 0j, trace / 2 + 0j]  # two multipliers with this sum
+
+    assert stability_of([]) == "neutral"
+    assert stability_of(pair(1.0)) == stability_of(pair(-1.9999)) == "elliptic"
+    assert stability_of(pair(2.0 - 1e-7)) == "hyperbolic"  # at the slack: not elliptic
+    assert stability_of(pair(-(2.0 - 1e-7))) == "flip"
+    assert stability_of(pair(2.0 - 1e-7), tol=1e-8) == "elliptic"  # less slack
+    assert stability_of(pair(2.5)) == "hyperbolic" and stability_of(pair(-2.5)) == "flip"
+
+
+def test_the_embedding_is_the_derivative_of_the_touchdown_state_on_the_energy_surface():
+    """d y / d (x1, v1) of the touchdown state at the drop's energy (v2 following from it)
+    equals central differences to 1e-7; where no foot speed is left, there is none."""
+    from bouncing.orbits.periodic import _embedding, _foot_speed, _state, drop_energy
+
+    s = TwoDOF(K2=3080.0)
+    energy = drop_energy(s, 0.5)
+    w = np.array([0.01, -2.5])
+    y = _state(s, energy, w)
+    eps = 1e-6
+    fd = np.column_stack([(_state(s, energy, w + e) - _state(s, energy, w - e)) / (2 * eps)
+                          for e in np.eye(2) * eps])  # fmt: skip
+    np.testing.assert_allclose(_embedding(s, w, y), fd, atol=1e-7)
+    body = 0.5 * s.M1 * w[1] ** 2 + 0.5 * s.K1 * w[0] ** 2 + s.M1 * s.g * w[0]
+    assert _foot_speed(s, body + 0.5 * s.M2 * 4.0, *w) == pytest.approx(-2.0, rel=1e-12)
+    assert _foot_speed(s, body, *w) is None  # exactly no energy left for the foot
+    with pytest.raises(ValueError, match="^Newton left the energy surface"):
+        _state(s, body - 1.0, w)
