@@ -290,22 +290,9 @@ def test_table_and_tabs_render_whole():
     )
     tabs = TabSet([("one", "body 1\n"), ("two", bare.markdown())])
     assert tabs._repr_markdown_() == (
-        "::::::{tab-set}\n"
-        ":::::{tab-item} one\n"
-        "body 1\n"
-        ":::::\n"
-        ":::::{tab-item} two\n"
-        "```{list-table}\n"
-        ":header-rows: 1\n"
-        ":class: results\n"
-        "\n"
-        "* - a\n"
-        "  - b\n"
-        "* - 1\n"
-        "  - x\n"
-        "```\n"
-        ":::::\n"
-        "::::::\n"
+        "::::::{tab-set}\n:::::{tab-item} one\nbody 1\n:::::\n:::::{tab-item} two\n"
+        + bare.markdown()  # compared in full just above
+        + ":::::\n::::::\n"
     )
 
 
