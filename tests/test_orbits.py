@@ -255,6 +255,44 @@ def test_zero_one_equals_its_definition(n, seed):
     assert zero_one_label(0.5) == "regular" and zero_one_label(0.5000001) == "chaotic"
 
 
+def test_zero_one_of_a_constant_zero_sequence_is_zero_without_warnings():
+    """All-zero input (no displacement, zero correlation norm) gives K = 0 exactly and
+    no division warning."""
+    import warnings
+
+    from bouncing.orbits.zero_one import zero_one_k
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert zero_one_k(np.zeros(300)) == 0.0
+
+
+def test_zero_one_does_not_depend_on_the_sequence_scale():
+    """K is a correlation: scaling the sequence by 1e-4 (tiny norms) leaves it unchanged."""
+    from bouncing.orbits.zero_one import zero_one_k
+
+    phi = 2.0 + np.random.default_rng(5).standard_normal(400)
+    assert zero_one_k(1e-4 * phi) == pytest.approx(zero_one_k(phi), abs=1e-9)
+    assert zero_one_k(phi) > 0.9  # noise: far from the 0 that a tiny norm would give
+
+
+def test_zero_one_reads_frequencies_in_double_precision():
+    """Single-precision frequencies give K bit for bit as their double-precision values."""
+    from bouncing.orbits.zero_one import FREQUENCIES, zero_one_k
+
+    phi = np.random.default_rng(6).standard_normal(300)
+    single = FREQUENCIES.astype(np.float32)
+    assert zero_one_k(phi, single) == zero_one_k(phi, single.astype(float))
+
+
+def test_zero_one_names_a_short_sequence():
+    """Too short a sequence is refused naming phi and the 100 values it needs."""
+    from bouncing.orbits.zero_one import zero_one_k
+
+    with pytest.raises(ValueError, match=r"^phi must hold at least 100 values, got 99$"):
+        zero_one_k(np.ones(99))
+
+
 def test_zero_one_phases_are_computed_once_and_give_the_same_bits():
     """The cached cos(jc), sin(jc) give K bit for bit as computed afresh, per length and c."""
     from bouncing.orbits import zero_one
