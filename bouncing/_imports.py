@@ -5,7 +5,7 @@ from __future__ import annotations
 import contextlib
 import sys
 
-__all__ = ["NUMBA_EXTRAS", "without"]
+__all__ = ["NUMBA_EXTRAS", "without", "cached_kernels", "quick_kernels"]
 
 #: What numba's first compile in a process imports for support that compiled code
 #: without cffi calls or BLAS never uses: its typing of cffi (cffi's C parser,
@@ -37,3 +37,56 @@ def without(names):
         for name in blocked:
             if name in sys.modules and sys.modules[name] is None:
                 del sys.modules[name]
+
+
+@contextlib.contextmanager
+def cached_kernels():
+    """Run with numba loading a cached kernel without first loading every
+    implementation it can compile.
+
+    Before it reads a kernel from its disk cache, numba loads the registries of
+    every function it knows how to compile (numpy's linear algebra, random
+    generators, typed containers, ...: about 0.2 s of imports, once per process).
+    Loading finished machine code needs none of them, only numba's runtime for
+    the kernels' arrays. A kernel not in the cache compiles as before: numba's
+    compiler loads the registries itself. With a numba whose cache lacks the
+    methods used here, nothing changes.
+
+    Yields
+    ------
+    None
+    """
+    try:
+        from numba.core.caching import Cache  # noqa: PLC0415
+        from numba.core.runtime import rtsys  # noqa: PLC0415
+
+        real = Cache.load_overload
+        guard, read = Cache._guard_against_spurious_io_errors, Cache._load_overload
+    except (ImportError, AttributeError):  # another numba: load as it does
+        yield
+        return
+
+    def load_overload(self, sig, target_context):
+        rtsys.initialize(target_context)  # compiled code allocates through numba's runtime
+        with guard(self):
+            return read(self, sig, target_context)
+        # None if the guard swallowed a read error: the kernel compiles
+
+    Cache.load_overload = load_overload
+    try:
+        yield
+    finally:
+        Cache.load_overload = real
+
+
+@contextlib.contextmanager
+def quick_kernels():
+    """Run cached numba kernels with the least start-up: :func:`cached_kernels`
+    with :data:`NUMBA_EXTRAS` kept out (:func:`without`).
+
+    Yields
+    ------
+    None
+    """
+    with without(NUMBA_EXTRAS), cached_kernels():
+        yield

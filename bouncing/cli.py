@@ -128,14 +128,14 @@ def _inference_line(item) -> str:
 
 
 def _sweep(args) -> int:
-    from ._imports import NUMBA_EXTRAS, without  # noqa: PLC0415
+    from ._imports import quick_kernels  # noqa: PLC0415
     from .sweep import sweep  # noqa: PLC0415
 
     try:
         k2 = parse_range(args.k2)
         _check_writable("out", args.out)
         step = {} if args.dt is None else {"dt": args.dt}  # None: the thesis's step
-        with without(NUMBA_EXTRAS):  # the sweep's kernels use neither
+        with quick_kernels():  # the sweep's kernels need no cffi, BLAS or compiler
             result = sweep(k2, args.h, duration=args.duration, **step, **_batching(k2, args))
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -3,6 +3,7 @@
 import csv
 import subprocess
 import sys
+import textwrap
 
 import pytest
 
@@ -207,6 +208,36 @@ def test_sweep_command_values_are_the_librarys():
     lib = sweep([1800.0, 1850.0, 1900.0], 0.5, duration=3.0)
     assert [r[1] for r in rows] == [f"{v:.10g}" for v in lib.sum_std]
     assert [r[2] for r in rows] == [f"{v:.10g}" for v in lib.area]
+
+
+def test_cached_kernels_load_without_the_compile_registries_and_give_the_same_bits():
+    """In a fresh process, a sweep run inside cached_kernels() loads its cached kernels
+    without numba's compile registries (numba.np.linalg stays unimported) and gives the
+    bits that a process loading them as numba does gives; an uncached kernel compiles."""
+    run = textwrap.dedent("""
+        import sys, numpy as np, numba
+        from bouncing.sweep import sweep
+        from bouncing._imports import cached_kernels
+        def bits():
+            r = sweep([1800.0, 2900.0], 0.5, duration=2.0)
+            return (r.sum_std.tobytes() + r.area.tobytes()).hex()
+    """)
+    plain = run + "print(bits())"
+    light = run + textwrap.dedent("""
+        with cached_kernels():
+            print(bits())
+            print("registries", "numba.np.linalg" in sys.modules)
+            print("compiled", numba.njit(lambda x: np.empty(x).size)(3))  # not cached
+    """)
+
+    def lines(code):
+        proc = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True,
+                              text=True)  # fmt: skip
+        return proc.stdout.split("\n")
+
+    outs = [lines(c) for c in (plain, plain, light)]
+    assert outs[2][0] == outs[1][0]  # the second plain run read the kernels from the cache
+    assert outs[2][1:3] == ["registries False", "compiled 3"]
 
 
 def test_without_blocks_modules_only_while_it_runs():
