@@ -96,24 +96,33 @@ def test_a_spring_reads_as_repeated_bouncing_exactly_when_its_drop_circles():
 def test_the_circling_confusion_splits_every_drop_once_by_how_long_it_circles():
     """Each drop of the diagrams falls in one column of the circling table: circles none;
     circles over the diagrams' touchdowns only; for the exponent's whole run (a followed
-    branch's orbit or an island's). Only drops that circle are tested over the run, and
-    over more touchdowns than the diagrams show."""
+    branch's orbit, an island's, or one found where its touchdowns return). Only drops that
+    circle are tested over the run, over more touchdowns than the diagrams show; the long
+    search runs only where the drop does not circle for the whole run."""
     from bouncing.book.chapters import orbits
 
     me = orbits.orbit_confusion_every()
     lab = np.concatenate([d["labels"] for d in orbits.diagrams()])
-    assert me.shape == (3, 4) and me.sum() == lab.size == 3 * orbits.DIAGRAM_K2.size
+    assert me.shape == (3, 5) and me.sum() == lab.size == 3 * orbits.DIAGRAM_K2.size
     for row, name in zip(me, ("chaotic", "regular", "undecided"), strict=True):
         assert row.sum() == np.sum(lab == name)
-    for c, t in zip(orbits.circling_every(), orbits.circling_horizon(), strict=True):
-        assert c["h"] == t["h"] and not np.any(t["throughout"] & ~c["circles"])
+    every, horizon, long = orbits.circling_every(), orbits.circling_horizon(), orbits.long_islands()
+    for c, t, g in zip(every, horizon, long, strict=True):
+        assert c["h"] == t["h"] == g["h"] and not np.any(t["throughout"] & ~c["circles"])
         assert np.all(t["touchdowns"][c["circles"]] > orbits.DIAGRAM_TOUCHDOWNS)
         assert np.all(t["touchdowns"][~c["circles"]] == 0)
         assert np.all(np.isnan(c["state"][~c["circles"]]))
         assert not np.any(np.isnan(c["state"][c["circles"]]))
-    assert me[1, 1:].sum() == sum(int(np.sum(c["circles"] & (d["labels"] == "regular")))
-                                  for c, d in zip(orbits.circling_every(), orbits.diagrams(),
-                                                  strict=True))  # fmt: skip
+        assert not np.any(t["throughout"] & (g["period"] > 0))
+        assert np.array_equal(g["period"] > 0, g["stride"] > 0)
+        assert np.all(g["stride"][g["period"] > 0] % g["period"][g["period"] > 0] == 0)
+        assert np.all(g["stride"] <= orbits.LONGEST_STRIDE)
+    long_flag = np.concatenate([g["period"] for g in long]) > 0
+    assert me[:, 4].sum() == long_flag.sum()
+    assert me[1, 1:4].sum() == sum(int(np.sum(c["circles"] & (d["labels"] == "regular")
+                                              & (g["period"] == 0)))
+                                   for c, d, g in zip(every, orbits.diagrams(), long,
+                                                      strict=True))  # fmt: skip
 
 
 def test_the_atlas_runs_the_search_at_every_height_and_marks_only_located_points():
@@ -136,3 +145,23 @@ def test_the_atlas_runs_the_search_at_every_height_and_marks_only_located_points
     curves = orbits.chart_curves()
     assert len(curves["seeds"]) == len(curves["curves"])
     assert {c.period for c in curves["curves"]} == {1, 2}
+
+
+def test_a_page_packages_parts_export_no_name_twice():
+    """The parts of a page package (star-imported into it) export disjoint names, so no
+    part's constant hides another's (the grazing NEAR once hid the returns' one)."""
+    import importlib
+    import pkgutil
+
+    import bouncing.book.chapters as chapters
+
+    for pkg in pkgutil.iter_modules(chapters.__path__):
+        if not pkg.ispkg:
+            continue
+        package = importlib.import_module(f"bouncing.book.chapters.{pkg.name}")
+        names = []
+        for part in pkgutil.iter_modules(package.__path__):
+            names += getattr(importlib.import_module(f"{package.__name__}.{part.name}"),
+                             "__all__", [])  # fmt: skip
+        twice = sorted({n for n in names if names.count(n) > 1})
+        assert not twice, (pkg.name, twice)

@@ -511,6 +511,69 @@ def test_island_orbit_found_at_a_multiple_period_comes_back_at_its_minimal_one()
     assert ten is None or ten.touchdowns == 1
 
 
+def test_return_distances_of_a_rotation_vanish_at_its_period_only():
+    """Points turned by 3/7 of a turn each step come back exactly every 7 steps: the scaled
+    distance is 2 sqrt(2) |sin(3 pi k / 7)|, zero at k = 7 and 14 only, so those are the
+    strides returned (7 first); noise returns at no stride."""
+    from bouncing.orbits.returns import return_distances, return_strides
+
+    j = np.arange(
+        700
+    )  # whole periods: each coordinate's spread is exactly 1/sqrt(2) of its amplitude
+    ring = np.column_stack([np.cos(2 * np.pi * 3 * j / 7), 5.0 * np.sin(2 * np.pi * 3 * j / 7)])
+    k = np.arange(1, 21)
+    expected = 2 * np.sqrt(2) * np.abs(np.sin(3 * np.pi * k / 7))
+    np.testing.assert_allclose(return_distances(ring, 20), expected, atol=1e-9)
+    assert return_strides(ring, 20) == [7, 14]
+    assert return_strides(ring, 20, most=1) == [7]
+    assert return_strides(np.random.default_rng(2).standard_normal((400, 2))) == []
+
+
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda f: f.return_distances(np.zeros((10, 2)), 10), "more than longest = 10"),
+        (lambda f: f.return_distances(np.zeros((30, 3)), 10), r"section must be \(x1, v1\)"),
+        (lambda f: f.return_distances(np.zeros((30, 2)), 0), "longest must be an integer >= 1"),
+        (lambda f: f.return_distances(np.zeros((30, 2)), True), "longest must be an integer"),
+        (lambda f: f.return_strides(np.zeros((30, 2)), 5, near=0.0), "near must be > 0"),
+        (lambda f: f.return_strides(np.zeros((30, 2)), 5, most=0), "most must be an integer"),
+    ],
+)
+def test_return_strides_refuse_bad_input_by_name(call, match):
+    """Too few touchdowns, other columns, a stride below 1, a non-positive distance or
+    count: ValueError naming the parameter."""
+    from bouncing.orbits import returns
+
+    with pytest.raises(ValueError, match=match):
+        call(returns)
+
+
+def test_long_island_orbit_finds_a_period_thirteen_island():
+    """The regular drop at 135 N/m, 1 m circles no elliptic orbit of period 1-6 over the
+    exponent's 1000 s, but returns every 13 touchdowns: the orbit found there is elliptic
+    of minimal period 13, closes on the exact flow to 1e-10, and the drop circles it every
+    13 touchdowns; a chaotic drop (1860 N/m, 0.5 m) returns at no stride."""
+    from bouncing.orbits.diagram import touchdowns_within
+    from bouncing.orbits.returns import long_island_orbit, return_strides
+    from bouncing.orbits.search import circles_any, island_orbit, orbit_states
+
+    s = TwoDOF(K2=135.0)
+    sec = touchdowns_within(s, 1.0, 1000.0)[:, [0, 2]]
+    assert island_orbit(s, 1.0, sec) is None
+    assert return_strides(sec)[0] == 13
+    orbit, stride = long_island_orbit(s, 1.0, sec)
+    assert (orbit.touchdowns, stride, orbit.stability) == (13, 13, "elliptic")
+    states = orbit_states(s, orbit)
+    assert np.min(np.linalg.norm(states[1:] - states[0], axis=1)) > 1e-3  # not shorter
+    assert np.max(np.abs(touchdown_map(s, states[-1]).state - states[0])) < 1e-10
+    assert circles_any(sec, states[:, [0, 2]], [13]) and not circles_any(
+        sec, states[:, [0, 2]], [1]
+    )
+    chaotic = touchdowns_within(TwoDOF(K2=1860.0), 0.5, 1000.0)[:, [0, 2]]
+    assert long_island_orbit(TwoDOF(K2=1860.0), 0.5, chaotic) == (None, 0)
+
+
 def test_circles_any_needs_the_stride_of_the_islands():
     """Touchdowns alternating between two rings circle their centres every second
     touchdown, not every one: strides (2,) and (1, 2) accept them, (1,) does not."""

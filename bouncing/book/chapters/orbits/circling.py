@@ -17,13 +17,16 @@ from ....models import THESIS_TWO_DOF
 from ....orbits import periodic_orbit
 from ....orbits.diagram import touchdowns_within
 from ....orbits.periodic import drop_energy
+from ....orbits.returns import LONGEST_STRIDE, long_island_orbit
+from ....orbits.returns import NEAR as RETURN_NEAR
 from ....orbits.search import circles_any, orbit_states, section_portrait
 from .branches import ISLAND_PERIODS, circling_followed, island_orbits
 from .diagrams import DIAGRAM_K2, DIAGRAM_TOUCHDOWNS, HEIGHTS, circling, diagrams
 
-__all__ = ["circling_every", "circling_horizon", "orbit_confusion_every", "named_circling",
-           "island_periods", "uncircled_portraits", "landing_speeds", "PORTRAIT_CASES",
-           "CIRCLING_RUN"]  # fmt: skip
+__all__ = ["circling_every", "circling_horizon", "long_islands", "orbit_confusion_every",
+           "named_circling", "island_periods", "long_periods", "uncircled_portraits",
+           "landing_speeds", "PORTRAIT_CASES", "CIRCLING_RUN", "LONGEST_STRIDE",
+           "RETURN_NEAR"]  # fmt: skip
 
 #: Regular drops that circle no elliptic orbit found (h in m, K2 in N/m), drawn
 #: over the touchdown map's phase portrait at their spring.
@@ -97,26 +100,65 @@ def _throughout(h, k2, period, state) -> tuple[bool, int]:
     return circles_any(sec, orbit_states(system, orbit)[:, [0, 2]], strides), len(sec)
 
 
+@persistent
+def long_islands() -> list[dict]:
+    """Per drop of the diagrams that does not circle an elliptic orbit for the
+    exponent's whole run (:func:`circling_horizon`), whatever its label: the elliptic
+    orbit it circles for that run at a stride where its touchdowns return, up to
+    LONGEST_STRIDE (:func:`bouncing.orbits.returns.long_island_orbit`).
+
+    Returns
+    -------
+    list of dict
+        Per height: ``h``; ``period`` (per K2 of DIAGRAM_K2, the orbit's minimal
+        period; 0 where none or not searched); ``stride`` (the stride at which the
+        drop circles it; 0 where none).
+    """
+    out = []
+    for hz in circling_horizon():
+        h = hz["h"]
+        at = np.flatnonzero(~hz["throughout"])
+        res = ordered_map(lambda k2, h=h: _long(h, k2), [float(DIAGRAM_K2[i]) for i in at])
+        period = np.zeros(DIAGRAM_K2.size, dtype=int)
+        stride = np.zeros(DIAGRAM_K2.size, dtype=int)
+        for i, (p, k) in zip(at, res, strict=True):
+            period[i], stride[i] = p, k
+        out.append({"h": h, "period": period, "stride": stride})
+    return out
+
+
+def _long(h, k2) -> tuple[int, int]:
+    """The minimal period and stride of the orbit :func:`long_islands` finds for the
+    drop at (k2, h) over the exponent's run, (0, 0) for none."""
+    system = dataclasses.replace(THESIS_TWO_DOF, K2=k2)
+    sec = touchdowns_within(system, h, CIRCLING_RUN)[:, [0, 2]]
+    orbit, stride = long_island_orbit(system, h, sec)
+    return (0, 0) if orbit is None else (orbit.touchdowns, stride)
+
+
 def orbit_confusion_every() -> np.ndarray:
     """Circling an elliptic orbit against the Lyapunov labels, all heights.
 
     Returns
     -------
     ndarray
-        Rows: Lyapunov chaotic, regular, undecided; columns: the drop circles no
-        elliptic orbit found; it circles one over its first DIAGRAM_TOUCHDOWNS
-        touchdowns but not over the exponent's run (:func:`circling_horizon`); it
-        circles one of a followed branch (:func:`.branches.circling_followed`) over the
-        whole run; it circles one found only from its island's centre
-        (:func:`.branches.island_orbits`) over the whole run.
+        Rows: Lyapunov chaotic, regular, undecided; columns (each drop in one): the
+        drop circles no elliptic orbit found; it circles one over its first
+        DIAGRAM_TOUCHDOWNS touchdowns but not over the exponent's run
+        (:func:`circling_horizon`) and no other is found; it circles one of a
+        followed branch (:func:`.branches.circling_followed`) over the whole run;
+        one found only from its island's centre (:func:`.branches.island_orbits`)
+        over the whole run; one found only at a stride where its touchdowns return
+        (:func:`long_islands`) over the whole run.
     """
     lab = np.concatenate([d["labels"] for d in diagrams()])
     c = circling_every()
     island = np.concatenate([e["island"] for e in c])
     around = np.concatenate([e["circles"] for e in c])
     keeps = np.concatenate([e["throughout"] for e in circling_horizon()])
+    long = np.concatenate([e["period"] for e in long_islands()]) > 0
     # confusion()'s first column counts the drops of each label where the flag is set
-    cols = [~around, around & ~keeps, keeps & ~island, keeps & island]
+    cols = [~around & ~long, around & ~keeps & ~long, keeps & ~island, keeps & island, long]
     return np.column_stack([confusion(flag, lab)[:, 0] for flag in cols])
 
 
@@ -145,6 +187,31 @@ def island_periods(label: str = "regular") -> str:
     return ", ".join(words) or "none"
 
 
+def long_periods(label: str = "regular") -> str:
+    """The minimal periods of the orbits found only at a stride where the drops
+    return (:func:`long_islands`), in words, shortest first.
+
+    Parameters
+    ----------
+    label : str, optional
+        The drops' exact-flow Lyapunov label.
+
+    Returns
+    -------
+    str
+        For example "the commonest periods 7 (17 drops), 9 (7), 12 (9); the other 50
+        have periods from 1 to 60"; "none" when there are none.
+    """
+    lab = np.concatenate([d["labels"] for d in diagrams()])
+    period = np.concatenate([e["period"] for e in long_islands()])
+    ks, counts = np.unique(period[(period > 0) & (lab == label)], return_counts=True)
+    top = sorted(np.argsort(-counts, kind="stable")[:3])
+    words = [f"{ks[j]} ({counts[j]}{' drops' if n == 0 else ''})" for n, j in enumerate(top)]
+    rest = int(counts.sum() - counts[top].sum())
+    more = f"; the other {rest} have periods from {ks.min()} to {ks.max()}" if rest else ""
+    return "the commonest periods " + ", ".join(words) + more if words else "none"
+
+
 def _span(k2) -> str:
     """The range "lo-hi" of stiffnesses, or its one value."""
     lo, hi = float(np.min(k2)), float(np.max(k2))
@@ -171,7 +238,7 @@ def named_circling() -> dict:
                      & (t["throughout"] == keeps)).any()]  # fmt: skip
         out[key] = "; ".join(where) or "none"
     i_h = HEIGHTS.index(0.2)
-    d, c, t = diagrams()[i_h], every[i_h], horizon[i_h]
+    d, c, t, g = diagrams()[i_h], every[i_h], horizon[i_h], long_islands()[i_h]
     for k2 in (575.0, 3670.0):
         i = int(np.argmin(np.abs(DIAGRAM_K2 - k2)))
         period = int(c["period"][i])
@@ -181,9 +248,15 @@ def named_circling() -> dict:
                  f"exponent's {CIRCLING_RUN:g} s" if t["throughout"][i] else
                  f"leaves it within the {t['touchdowns'][i]} touchdowns of the exponent's "
                  f"{CIRCLING_RUN:g} s")  # fmt: skip
+        late = (f"circles an elliptic period-{g['period'][i]} orbit for the whole run, "
+                f"found where its touchdowns return every {g['stride'][i]}" if g["period"][i]
+                else "circles no elliptic orbit found at the strides where its touchdowns "
+                f"return (up to {LONGEST_STRIDE})")  # fmt: skip
         what = (f"circles an elliptic period-{period} orbit{how}{page} over its first "
                 f"{DIAGRAM_TOUCHDOWNS} touchdowns and {keeps}" if period
                 else "circles no elliptic orbit of period 1-6 found")  # fmt: skip
+        if not t["throughout"][i]:
+            what += f"; it {late}"
         out[f"named_{k2:g}"] = f"{k2:g} N/m at h = 0.2 m has a {d['labels'][i]} exponent and {what}"
     return out
 
@@ -226,18 +299,19 @@ def landing_speeds() -> dict:
     -------
     dict
         The median of that share over the regular drops that circle an elliptic
-        orbit (``circling``), the regular drops that circle none (``none``) and the
+        orbit (``circling``), the regular drops that circle none, not even at a long
+        stride (``none``, :func:`long_islands`) and the
         chaotic drops (``chaotic``).
     """
     groups = {"circling": [], "none": [], "chaotic": []}
     s = THESIS_TWO_DOF
-    for d, c in zip(diagrams(), circling_every(), strict=True):
+    for d, c, g in zip(diagrams(), circling_every(), long_islands(), strict=True):
         x1, v1 = d["diagram"].x1, d["diagram"].v1
         rest = drop_energy(s, d["h"]) - 0.5 * s.M1 * v1**2 - 0.5 * s.K1 * x1**2 - s.M1 * s.g * x1
         foot = np.sqrt(np.maximum(2.0 * rest / s.M2, 0.0))
         slow = np.quantile(foot, 0.02, axis=1) / np.sqrt(2.0 * s.g * d["h"])
         regular = d["labels"] == "regular"
         groups["circling"].append(slow[regular & c["circles"]])
-        groups["none"].append(slow[regular & ~c["circles"]])
+        groups["none"].append(slow[regular & ~c["circles"] & (g["period"] == 0)])
         groups["chaotic"].append(slow[d["labels"] == "chaotic"])
     return {k: float(np.median(np.concatenate(v))) for k, v in groups.items()}

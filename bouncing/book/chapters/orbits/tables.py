@@ -9,7 +9,7 @@ from ....criteria import PREDICTIONS
 from ....lyapunov import LABELS
 from ...comparisons import Table
 from .branches import CONTINUED, ISLAND_PERIODS
-from .circling import CIRCLING_RUN
+from .circling import CIRCLING_RUN, LONGEST_STRIDE
 from .diagrams import DIAGRAM_TOUCHDOWNS, case_orbits, page_cover
 
 __all__ = [
@@ -272,10 +272,14 @@ def circling_every_table(me) -> Table:
              f"circles one for {DIAGRAM_TOUCHDOWNS} touchdowns, leaves it within {run}",
              f"a followed branch's (period {min(CONTINUED)}-{max(CONTINUED)}) for {run}",
              f"only an island centre's (period {min(ISLAND_PERIODS)}-{max(ISLAND_PERIODS)}) "
+             f"for {run}",
+             f"only one found where its touchdowns return (every 1-{LONGEST_STRIDE}) "
              f"for {run}"],
-        "Circling an elliptic orbit against the Lyapunov labels, the same drops: of a branch "
-        "followed from the search or the curves, or else of the orbit Newton finds from "
-        f"the centre of the island the drop circles; over the first {DIAGRAM_TOUCHDOWNS} "
-        f"touchdowns (as the orbit diagrams show them) and over the exponent's {run}",
+        "Circling an elliptic orbit against the Lyapunov labels, the same drops, each in "
+        "one column: of a branch followed from the search or the curves, or else of the "
+        "orbit Newton finds from the centre of the island the drop circles, or else of one "
+        "Newton finds from the island centres at a stride where the drop's touchdowns "
+        f"return; over the first {DIAGRAM_TOUCHDOWNS} touchdowns (as the orbit diagrams "
+        f"show them) and over the exponent's {run}",
         "tab-orbit-circling-every",
     )  # fmt: skip
