@@ -197,6 +197,12 @@ def test_elliptic_map_equals_the_orbit_search_and_the_circling_test(tmp_path):
     none = compute_map("elliptic", tmp_path / "n.zarr", K2=[100.0], h=0.2, workers=1).dataset
     assert int(none.found) == 0 and int(none.circled) == 0
     assert np.isnan(float(none.trace))  # no orbit: no trace
+    # at 1500 N/m, 1 m a flip-unstable orbit (trace -2.015) and an elliptic one (1.213):
+    # the trace kept is the one nearest 0, not the smallest
+    two = compute_map("elliptic", tmp_path / "t.zarr", K2=[1500.0], h=1.0, workers=1).dataset
+    found = find_orbits(TwoDOF(K2=1500.0), 1.0, (1,), seeds=4, max_steps=15, grid=True)
+    traces = [float(np.sum(o.multipliers).real) for o in found]
+    assert min(traces) < -2.0 < 0.0 < float(two.trace) == min(traces, key=abs)
 
 
 def test_dataset_carries_units_definition_and_provenance(tmp_path):

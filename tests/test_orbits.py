@@ -717,6 +717,48 @@ def test_section_portrait_steps_the_map_from_a_lattice_on_the_energy_surface():
     assert len(default) == 64 and all(p.shape == (200, 2) for p in default)
 
 
+def test_section_portrait_keeps_a_start_whose_map_fails_and_goes_on(monkeypatch):
+    """A start whose touchdown map fails after m steps keeps its m touchdowns and the
+    portrait goes on with the next start; a start that fails at once is left out."""
+    from bouncing.orbits import search
+
+    real, calls = search.touchdown_map, []
+
+    def failing(system, y):
+        calls.append(1)
+        if len(calls) in (3, 4):  # the first start's third step; the second start's first
+            raise ValueError("no touchdown")
+        return real(system, y)
+
+    monkeypatch.setattr(search, "touchdown_map", failing)
+    portrait = search.section_portrait(TwoDOF(K2=3700.0), 0.5, grid=2, n=18)
+    assert [p.shape for p in portrait] == [(2, 2), (18, 2), (18, 2)]
+
+
+def test_difference_jacobian_steps_relative_above_one_absolute_below(monkeypatch):
+    """Each coordinate is stepped by eps * max(1, |y_i|): relative for |y_i| > 1 (v1 of
+    -3.1 m/s), absolute for |y_i| < 1 (x1 of 0.02 m), as its docstring says."""
+    from bouncing.orbits import touchdown
+
+    s = TwoDOF(K2=3080.0)
+    orbit = periodic_orbit(s, 0.5)
+    y = np.concatenate([orbit.x, orbit.v])
+    real, seen = touchdown.touchdown_map, []
+
+    def spy(system, state, *args, **kwargs):
+        seen.append(np.array(state, dtype=float))
+        return real(system, state, *args, **kwargs)
+
+    monkeypatch.setattr(touchdown, "touchdown_map", spy)
+    touchdown.difference_jacobian(s, y, eps=1e-6)
+    free = touchdown.section_coordinates(s)
+    steps = [np.abs(seen[2 * n] - y) for n in range(len(free))]
+    for n, i in enumerate(free):
+        assert steps[n][i] == pytest.approx(1e-6 * max(1.0, abs(y[i])), rel=1e-9)
+        assert np.count_nonzero(steps[n]) == 1
+    assert abs(y[free[0]]) < 1.0 < abs(y[free[1]])  # one step of each kind
+
+
 @pytest.mark.parametrize(
     "kwargs, match",
     [
