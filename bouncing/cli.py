@@ -313,10 +313,11 @@ def _range_arguments(parser, duration):
 
 
 def _batching(k2, args) -> dict:
-    """Chunks of about 5 % and a progress bar on a terminal (unless --quiet)."""
+    """On a terminal (unless --quiet) chunks of about 5 % and a progress bar; else one
+    batch, which the cores share evenly."""
     show = sys.stderr.isatty() and not args.quiet
     return {
-        "chunk": max(1, min(64, k2.size // 20 or 1)),
+        "chunk": max(1, min(64, k2.size // 20 or 1)) if show else None,
         "progress": text_progress(sys.stderr) if show else None,
     }
 

@@ -2,7 +2,8 @@
 
 :func:`sweep` runs one drop per foot stiffness and returns the phase-plane
 measures of each (:mod:`bouncing.measures`). The batch is split across the
-machine's cores by numba; every trajectory runs the very same scalar RK4 code
+machine's cores by numba, each thread stepping up to LANES drops in lockstep;
+every trajectory runs the very same scalar RK4 code
 as :func:`~bouncing.solvers.drop.simulate` and the very same measure code as
 :func:`bouncing.measures.phase_plane_measures`, with no reduction across the
 batch, so a value's result is bit-identical whether it runs alone or in a
@@ -23,7 +24,7 @@ from ._validation import check_array, check_choice, check_positive
 from .measures import SPACING, section_measures, thesis_band, velocity_grid
 from .models import THESIS_TWO_DOF, TwoDOF, release_velocity
 from .solvers import MODE_SELECTIONS, THESIS_DT, get_solver
-from .solvers._rk4_kernels import rk4_two_dof_into
+from .solvers._rk4_kernels import rk4_two_dof_lanes_into
 
 __all__ = [
     "SweepResult",
@@ -81,27 +82,44 @@ class SweepResult:
         )
 
 
+#: Drops stepped in lockstep by one thread: the processor overlaps their dependency
+#: chains (a lone drop waits on its own divisions), each keeps its own arithmetic.
+LANES = 16
+#: The most bytes of samples one thread holds at once (fewer lanes for long drops).
+LANE_BYTES = 64 * 2**20
+
+
 @njit(cache=True, parallel=True)
 def _sweep_kernel(
-    k2s, M1, M2, K1, g, v0, dt, n_steps, per_stage, lo, spacing, n_grid, split, out_std, out_area
-):
-    for j in prange(k2s.shape[0]):
-        buf = np.empty((n_steps + 1, 4))
-        rk4_two_dof_into(
-            buf, M1, M2, K1, k2s[j], 0.0, g, 0.0, 0.0, v0, v0, dt, n_steps, per_stage, False, 1
-        )
-        ground = buf[:, 1] <= 0.0
-        s, a = section_measures(
-            np.ascontiguousarray(buf[:, 0]),
-            np.ascontiguousarray(buf[:, 2]),
-            ground,
-            lo,
-            spacing,
-            n_grid,
-            split,
-        )
-        out_std[j] = s
-        out_area[j] = a
+    k2s, M1, M2, K1, g, v0, dt, n_steps, per_stage, lo, spacing, n_grid, split, lanes,
+    out_std, out_area,
+):  # fmt: skip
+    n = k2s.shape[0]
+    for b in prange((n + lanes - 1) // lanes):
+        j0 = b * lanes
+        m = min(lanes, n - j0)
+        params = np.empty((m, 6))
+        start = np.zeros((m, 4))
+        for r in range(m):
+            params[r, 0], params[r, 1], params[r, 2] = M1, M2, K1
+            params[r, 3], params[r, 4], params[r, 5] = k2s[j0 + r], 0.0, g
+            start[r, 2] = v0
+            start[r, 3] = v0
+        buf = np.empty((m, n_steps + 1, 4))
+        rk4_two_dof_lanes_into(buf, params, start, dt, n_steps, per_stage, False)
+        for r in range(m):
+            ground = buf[r, :, 1] <= 0.0
+            s, a = section_measures(
+                np.ascontiguousarray(buf[r, :, 0]),
+                np.ascontiguousarray(buf[r, :, 2]),
+                ground,
+                lo,
+                spacing,
+                n_grid,
+                split,
+            )
+            out_std[j0 + r] = s
+            out_area[j0 + r] = a
 
 
 def sweep(
@@ -166,6 +184,7 @@ def sweep(
     v0 = -release_velocity(h, stiffest.g)
     chunk = k2.size if chunk is None else int(check_positive("chunk", chunk))
     per_stage = mode_selection == "stage"
+    lanes = max(1, min(LANES, LANE_BYTES // (32 * (n_steps + 1))))
     for start in range(0, k2.size, chunk):
         stop = min(start + chunk, k2.size)
         _sweep_kernel(
@@ -182,6 +201,7 @@ def sweep(
             spacing,
             n_grid,
             bool(split_branches),
+            lanes,
             out_std[start:stop],
             out_area[start:stop],
         )

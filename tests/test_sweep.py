@@ -27,6 +27,26 @@ def test_batch_order_and_chunking_do_not_matter():
     assert np.array_equal(a.sum_std, b.sum_std[::-1]) and np.array_equal(a.area, b.area[::-1])
 
 
+def test_lanes_change_no_bit_and_long_drops_get_fewer(monkeypatch):
+    """Drops stepped in lockstep (16 lanes, 3 lanes, one at a time) give the same bits,
+    and each of 20 drops equals its own simulate + measures run; the lanes a thread holds
+    shrink to fit LANE_BYTES of samples."""
+    from bouncing import sweep as sweep_module
+
+    k2 = np.arange(300.0, 4000.0, 185.0)  # 20 drops: one block of 16 and one of 4
+    a = sweep(k2, 0.5, duration=2.0)
+    steps = 2000 + 1  # 2 s at the thesis's 1 ms, and the start
+    monkeypatch.setattr(sweep_module, "LANE_BYTES", 32 * steps * 3)  # room for 3 drops
+    b = sweep(k2, 0.5, duration=2.0)
+    monkeypatch.setattr(sweep_module, "LANE_BYTES", 1)  # less than one drop: one at a time
+    c = sweep(k2, 0.5, duration=2.0)
+    for r in (b, c):
+        assert np.array_equal(a.sum_std, r.sum_std) and np.array_equal(a.area, r.area)
+    for j in (0, 15, 16, 19):  # the ends of both blocks
+        alone = phase_plane_measures(simulate(TwoDOF(K2=k2[j]), 0.5, 2.0))
+        assert (a.sum_std[j], a.area[j]) == (alone.sum_std, alone.area)
+
+
 def test_sweep_uses_the_thesis_band_by_default():
     """The default band follows the dropping height."""
     assert sweep([1000.0], 0.2, duration=1.0).band == (-1.0, 1.0)

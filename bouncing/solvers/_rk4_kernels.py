@@ -200,6 +200,27 @@ def rk4_two_dof_lanes(params, states, dt, n_steps, per_stage, no_tension):
 
 
 @njit(cache=True)
+def rk4_two_dof_lanes_into(out, params, start, dt, n_steps, per_stage, no_tension):
+    """:func:`rk4_two_dof_lanes` writing every step: row ``r`` of ``start`` (x1, x2,
+    v1, v2) is stepped with the system in row ``r`` of ``params`` and its samples go
+    to ``out[r]`` (n_steps + 1, 4); each row gets the bits of a run of its own."""
+    half = 0.5 * dt
+    sixth = dt / 6.0
+    for r in range(start.shape[0]):
+        for c in range(4):
+            out[r, 0, c] = start[r, c]
+    for i in range(n_steps):
+        for r in range(start.shape[0]):
+            out[r, i + 1, 0], out[r, i + 1, 1], out[r, i + 1, 2], out[r, i + 1, 3] = (
+                _step_two_dof(
+                    out[r, i, 0], out[r, i, 1], out[r, i, 2], out[r, i, 3],
+                    params[r, 0], params[r, 1], params[r, 2], params[r, 3], params[r, 4],
+                    params[r, 5], dt, half, sixth, per_stage, no_tension,
+                )
+            )  # fmt: skip
+
+
+@njit(cache=True)
 def rk4_two_dof(
     M1,
     M2,
