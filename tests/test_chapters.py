@@ -165,3 +165,30 @@ def test_a_page_packages_parts_export_no_name_twice():
                              "__all__", [])  # fmt: skip
         twice = sorted({n for n in names if names.count(n) > 1})
         assert not twice, (pkg.name, twice)
+
+
+def test_longer_runs_follow_exactly_the_drops_that_circle_for_the_whole_run():
+    """The longer runs take every chaotic drop that circles for the exponent's whole run
+    (and only those): each circles over that run, as circling_horizon says, and has an
+    exponent and a label per span; the regular count is that of the regular such drops."""
+    import importlib
+
+    from bouncing.lyapunov import LABELS
+
+    circ = importlib.import_module("bouncing.book.chapters.orbits.circling")
+    longer = importlib.import_module("bouncing.book.chapters.orbits.longer")
+    runs = longer.longer_runs()
+    want = [(d["h"], float(k)) for d, t in zip(circ.diagrams(), circ.circling_horizon(),
+                                               strict=True)
+            for k in circ.DIAGRAM_K2[(d["labels"] == "chaotic") & t["throughout"]]]  # fmt: skip
+    assert [(c["h"], c["K2"]) for c in runs["chaotic"]] == want
+    for c in runs["chaotic"]:
+        assert len(c["exponent"]) == len(c["label"]) == len(c["circles"]) == 1 + len(longer.LONGER)
+        assert c["circles"][0] and c["label"][0] == "chaotic" and set(c["label"]) <= set(LABELS)
+    regular = runs["regular"]
+    assert regular["n"] == sum(int(np.sum((d["labels"] == "regular") & t["throughout"]))
+                               for d, t in zip(circ.diagrams(), circ.circling_horizon(),
+                                               strict=True))  # fmt: skip
+    assert 0 <= regular["regular"][1] <= regular["n"] and regular["regular"][0] == regular["n"]
+    summary = longer.longer_summary()
+    assert summary["n_sticky"] == len(want) and summary["long_1"] == "4000 s"

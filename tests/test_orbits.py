@@ -549,6 +549,50 @@ def test_return_strides_refuse_bad_input_by_name(call, match):
         call(returns)
 
 
+def test_return_strides_order_ties_by_stride_and_keep_the_default_four():
+    """Touchdowns alternating between two points return exactly at every even stride:
+    tied strides come smallest first, at most four by default, the count must be an
+    integer, and one stride suffices as the longest."""
+    from bouncing.orbits.returns import return_distances, return_strides
+
+    j = np.arange(200)
+    two = np.column_stack([j % 2 * 1.0, j % 2 * 2.0])
+    assert return_strides(two) == [2, 4, 6, 8]
+    assert return_strides(two, most=30) == list(range(2, 61, 2))
+    assert return_distances(two, 1).shape == (1,)
+    for most in (2.5, True):
+        with pytest.raises(ValueError, match="most must be an integer"):
+            return_strides(two, most=most)
+
+
+def test_return_distances_of_a_constant_coordinate_count_the_other_only():
+    """A coordinate that never changes (spread 0) adds nothing: the distances are those
+    of the other coordinate alone, finite; a distance equal to near is not a return."""
+    from bouncing.orbits.returns import return_distances, return_strides
+
+    j = np.arange(700)
+    v = np.cos(2 * np.pi * 3 * j / 7)
+    flat = np.column_stack([np.full(j.size, 0.3), v])
+    d = return_distances(flat, 20)
+    alone = [np.median(np.abs(v[k:] - v[:-k])) / np.std(v) for k in range(1, 21)]
+    np.testing.assert_allclose(d, alone, rtol=1e-12, atol=1e-12)
+    assert np.all(np.isfinite(d)) and d[6] < 1e-12 < d[0]
+    assert 1 not in return_strides(flat, 20, near=d[0], most=20)
+    assert 1 in return_strides(flat, 20, near=np.nextafter(d[0], np.inf), most=20)
+
+
+def test_returns_name_the_section_they_refuse():
+    """Text, or a section of one dimension, is refused naming section."""
+    from bouncing.orbits.returns import long_island_orbit, return_distances
+
+    with pytest.raises(ValueError, match=r"^section must be a number"):
+        return_distances(["a"] * 40, 5)
+    with pytest.raises(ValueError, match=r"^section must be 2-dimensional"):
+        return_distances(np.zeros(40), 5)
+    with pytest.raises(ValueError, match=r"^section must be a number"):
+        long_island_orbit(TwoDOF(K2=135.0), 1.0, ["a"] * 40)
+
+
 def test_long_island_orbit_finds_a_period_thirteen_island():
     """The regular drop at 135 N/m, 1 m circles no elliptic orbit of period 1-6 over the
     exponent's 1000 s, but returns every 13 touchdowns: the orbit found there is elliptic
@@ -572,6 +616,7 @@ def test_long_island_orbit_finds_a_period_thirteen_island():
     )
     chaotic = touchdowns_within(TwoDOF(K2=1860.0), 0.5, 1000.0)[:, [0, 2]]
     assert long_island_orbit(TwoDOF(K2=1860.0), 0.5, chaotic) == (None, 0)
+    assert long_island_orbit(s, 1.0, sec, near=1e-9) == (None, 0)  # no return that close
 
 
 def test_circles_any_needs_the_stride_of_the_islands():

@@ -1,0 +1,110 @@
+"""The orbits page's drops that circle an elliptic orbit for the exponent's whole
+run, run several times as long: whether they keep circling it, and what their
+exponents become."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from ....diskcache import persistent
+from ....lyapunov import labels, lyapunov_exponents
+from ....models import THESIS_TWO_DOF
+from ....orbits import periodic_orbit
+from ....orbits.diagram import touchdowns_within
+from ....orbits.search import circles_any, orbit_states
+from .branches import ISLAND_PERIODS
+from .circling import CIRCLING_RUN, circling_every, circling_horizon
+from .diagrams import DIAGRAM_K2, diagrams
+
+__all__ = ["longer_runs", "longer_summary", "LONGER"]
+
+#: How many times the exponent's run the drops that circle for all of it are run
+#: again (:func:`longer_runs`).
+LONGER = (4, 16)
+
+
+@persistent
+def longer_runs() -> dict:
+    """The drops that circle an elliptic orbit for the exponent's whole run
+    (:func:`circling_horizon`), run LONGER times as long.
+
+    Returns
+    -------
+    dict
+        ``chaotic``: per chaotic such drop, ``h``, ``K2``, ``exponent`` and ``label``
+        (the exponent and its label over CIRCLING_RUN and each LONGER multiple of
+        it) and ``circles`` (whether every k-th touchdown still circles the orbit
+        over each of those spans, as in :func:`circling_horizon`); ``regular``: the
+        median exponent of the regular such drops over CIRCLING_RUN and over
+        LONGER[0] times it, and how many of them are labelled regular there.
+    """
+    spans = [CIRCLING_RUN * m for m in (1, *LONGER)]
+    chaotic, regular = [], {"median": [], "regular": [], "n": 0}
+    for d, c, t in zip(diagrams(), circling_every(), circling_horizon(), strict=True):
+        h = d["h"]
+        chaos = np.flatnonzero((d["labels"] == "chaotic") & t["throughout"])
+        runs = [lyapunov_exponents(THESIS_TWO_DOF, h, T, K2=DIAGRAM_K2[chaos])
+                for T in spans] if chaos.size else []  # fmt: skip
+        for j, i in enumerate(chaos):
+            k2, period, state = float(DIAGRAM_K2[i]), int(c["period"][i]), c["state"][i]
+            chaotic.append({
+                "h": h, "K2": k2, "exponent": [float(r.exponent[j]) for r in runs],
+                "label": [str(labels(r.exponent[j], r.exponent_half[j])) for r in runs],
+                "circles": _circles_over(h, k2, period, state, spans),
+            })  # fmt: skip
+        keep = np.flatnonzero((d["labels"] == "regular") & t["throughout"])
+        regular["n"] += keep.size
+        for T in spans[:2]:
+            r = lyapunov_exponents(THESIS_TWO_DOF, h, T, K2=DIAGRAM_K2[keep])
+            regular["median"].append(r.exponent)
+            regular["regular"].append(labels(r.exponent, r.exponent_half) == "regular")
+    # the lists hold (run, 4x run) per height: gather each span over the heights
+    regular["median"] = [float(np.median(np.concatenate(regular["median"][j::2])))
+                         for j in range(2)]  # fmt: skip
+    regular["regular"] = [int(np.sum(np.concatenate(regular["regular"][j::2])))
+                          for j in range(2)]  # fmt: skip
+    return {"chaotic": chaotic, "regular": regular}
+
+
+def longer_summary() -> dict:
+    """:func:`longer_runs` in the numbers the page quotes.
+
+    Returns
+    -------
+    dict
+        ``n_sticky`` (chaotic drops that circle for the exponent's whole run),
+        ``sticky_leave`` (how many of them no longer circle over LONGER[0] times it),
+        ``sticky_chaotic`` (how many are labelled chaotic over the longest run),
+        ``sticky_exp`` (the range of their exponents there, text), ``long_1`` and
+        ``long_2`` (the two longer spans, text), ``reg_n``, ``reg_med_1``,
+        ``reg_med_2`` (the regular drops' median exponent over the run and over
+        LONGER[0] times it, 1/s) and ``reg_still`` (how many are labelled regular there).
+    """
+    runs = longer_runs()
+    chaotic, regular = runs["chaotic"], runs["regular"]
+    last = [c["exponent"][-1] for c in chaotic]
+    return {
+        "n_sticky": len(chaotic),
+        "sticky_leave": sum(not c["circles"][1] for c in chaotic),
+        "sticky_chaotic": sum(c["label"][-1] == "chaotic" for c in chaotic),
+        "sticky_exp": f"{min(last):.2f}-{max(last):.2f}" if last else "none",
+        "long_1": f"{CIRCLING_RUN * LONGER[0]:g} s", "long_2": f"{CIRCLING_RUN * LONGER[1]:g} s",
+        "reg_n": regular["n"], "reg_med_1": regular["median"][0],
+        "reg_med_2": regular["median"][1], "reg_still": regular["regular"][1],
+    }  # fmt: skip
+
+
+def _circles_over(h, k2, period, state, spans) -> list[bool]:
+    """Whether the drop at (k2, h) circles its period-``period`` orbit through ``state``
+    over each span (s) from the release, tested as :func:`circling_horizon` does."""
+    system = dataclasses.replace(THESIS_TWO_DOF, K2=k2)
+    orbit = periodic_orbit(system, h, period, [state[0], 0.0, state[1], -1.0], max_steps=15)
+    centres = orbit_states(system, orbit)[:, [0, 2]]
+    strides = [k for k in ISLAND_PERIODS if k % period == 0]
+    out = []
+    for T in spans:
+        sec = touchdowns_within(system, h, T)[:, [0, 2]]
+        out.append(bool(circles_any(sec, centres, strides)))
+    return out
