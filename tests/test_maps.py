@@ -205,6 +205,41 @@ def test_elliptic_map_equals_the_orbit_search_and_the_circling_test(tmp_path):
     assert min(traces) < -2.0 < 0.0 < float(two.trace) == min(traces, key=abs)
 
 
+def test_bounce_and_elliptic_points_pass_their_settings_and_centres_on(monkeypatch):
+    """A bounce count simulates with the settings' method and step (RK4 at 0.5 ms here,
+    not the default 1 ms); the circling test gets each elliptic orbit's (x1, v1)."""
+    from bouncing.maps import compute
+    from bouncing.maps.quantities import MapSettings
+    from bouncing.orbits.search import find_orbits
+
+    point = {"C2": np.array([5.0]), "K1": np.array([1000.0]), "M2": np.array([1.0]),
+             "M1": np.array([10.0]), "h": np.array([0.5]), "K2": np.array([3080.0])}  # fmt: skip
+    calls, real_simulate = [], compute.simulate
+
+    def spy_simulate(*args, **kwargs):
+        calls.append(kwargs)
+        return real_simulate(*args, **kwargs)
+
+    monkeypatch.setattr(compute, "simulate", spy_simulate)
+    out = {"bounces": np.zeros(1, dtype=int)}
+    compute.bounces_points(point, MapSettings("bounces", "rk4", 3.0, 5e-4), out)
+    assert calls == [{"dt": 5e-4, "method": "rk4"}] and out["bounces"][0] > 0
+    centres, real_circles = [], compute.circles
+
+    def spy_circles(section, centre, *args, **kwargs):
+        centres.append(tuple(centre))
+        return real_circles(section, centre, *args, **kwargs)
+
+    monkeypatch.setattr(compute, "circles", spy_circles)
+    point["C2"] = np.array([0.0])
+    out = {k: np.zeros(1) for k in ("found", "elliptic", "trace", "circled")}
+    compute.elliptic_points(point, MapSettings("elliptic", "exact", 0.0, 0.0), out)
+    stable = [o for o in find_orbits(TwoDOF(K2=3080.0), 0.5, (1,), seeds=4, max_steps=15,
+                                     grid=True) if o.stability == "elliptic"]  # fmt: skip
+    assert centres and set(centres) <= {(o.x[0], o.v[0]) for o in stable}
+    assert all(x1 != 0.0 for x1, _ in centres)  # the body's x1, not the foot's x2 = 0
+
+
 def test_dataset_carries_units_definition_and_provenance(tmp_path):
     """Every variable and coordinate has units; the attributes say what, how and by which code."""
     ds = _run(tmp_path).dataset
