@@ -153,3 +153,28 @@ def test_steps_are_whole_steps_up_and_down_and_the_range_ends_are_reached(flight
     assert np.round(curve.h, 9).tolist() == [0.4, 0.425, 0.45, 0.5, 0.525, 0.55, 0.575, 0.6]
     default = grazing_curve(THESIS_TWO_DOF, branch, end, (0.48, 0.52))  # steps of 0.02 m
     assert np.round(default.h, 9).tolist() == [0.48, 0.5, 0.52]
+
+
+def test_next_takes_the_nearest_end_of_its_kind_strictly_inside_the_window(monkeypatch):
+    """Of two grazes of the kind near K2 the nearer is taken (not the lower, not the first
+    listed), with the branch's point INSIDE from it; an end exactly 0.9 WINDOW away is
+    outside, so the end is lost."""
+    import types
+
+    from bouncing.orbits import BranchEnd, grazes, periodic_orbit
+
+    s = TwoDOF(K2=3080.0)
+    orbit = periodic_orbit(s, 0.5)
+    y = np.concatenate([orbit.x, orbit.v])
+    kind = "grazing in flight"
+    k2s = np.array([3060.0, 3070.0, 3080.0, 3093.0, 3100.0])
+    fake = {"ends": []}
+
+    def continued(system, h, orbit, interval):
+        return types.SimpleNamespace(ends=fake["ends"], K2=k2s, states=np.arange(5.0))
+
+    monkeypatch.setattr(grazes, "continue_orbit", continued)
+    fake["ends"] = [BranchEnd(3070.0, kind), BranchEnd(3085.0, "fold"), BranchEnd(3085.0, kind)]
+    assert grazes._next(s, 1, kind, +1, 0.5, 3080.0, y) == (3085.0, 3093.0, 3.0)
+    fake["ends"] = [BranchEnd(3080.0 + 0.9 * grazes.WINDOW, kind)]
+    assert grazes._next(s, 1, kind, +1, 0.5, 3080.0, y) == "lost"
