@@ -28,7 +28,7 @@ LONGER = (4, 16)
 @persistent
 def longer_runs() -> dict:
     """The drops that circle an elliptic orbit for the exponent's whole run
-    (:func:`circling_horizon`), run LONGER times as long.
+    (:func:`.circling.circling_horizon`), run LONGER times as long.
 
     Returns
     -------
@@ -36,9 +36,10 @@ def longer_runs() -> dict:
         ``chaotic``: per chaotic such drop, ``h``, ``K2``, ``exponent`` and ``label``
         (the exponent and its label over CIRCLING_RUN and each LONGER multiple of
         it) and ``circles`` (whether every k-th touchdown still circles the orbit
-        over each of those spans, as in :func:`circling_horizon`); ``regular``: the
-        median exponent of the regular such drops over CIRCLING_RUN and over
-        LONGER[0] times it, and how many of them are labelled regular there.
+        over each of those spans, as in :func:`.circling.circling_horizon`);
+        ``regular``: the median exponent of the regular such drops over
+        CIRCLING_RUN and over LONGER[0] times it, and how many of them are
+        labelled regular there.
     """
     spans = [CIRCLING_RUN * m for m in (1, *LONGER)]
     chaotic, regular = [], {"median": [], "regular": [], "n": 0}
@@ -98,7 +99,8 @@ def longer_summary() -> dict:
 
 def _circles_over(h, k2, period, state, spans) -> list[bool]:
     """Whether the drop at (k2, h) circles its period-``period`` orbit through ``state``
-    over each span (s) from the release, tested as :func:`circling_horizon` does."""
+    over each span (s) from the release, tested as
+    :func:`.circling.circling_horizon` does."""
     system = dataclasses.replace(THESIS_TWO_DOF, K2=k2)
     orbit = periodic_orbit(system, h, period, [state[0], 0.0, state[1], -1.0], max_steps=15)
     centres = orbit_states(system, orbit)[:, [0, 2]]
