@@ -51,5 +51,6 @@ parts:
           - file: book/api/chapters_3
           - file: book/api/chapters_beyond
           - file: book/api/chapters_orbits
+          - file: book/api/chapters_orbits_drops
       - file: book/exec_stats
       - file: book/references
