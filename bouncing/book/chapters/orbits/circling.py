@@ -23,10 +23,10 @@ from ....orbits.search import circles_any, orbit_states, section_portrait
 from .branches import ISLAND_PERIODS, circling_followed, island_orbits
 from .diagrams import DIAGRAM_K2, DIAGRAM_TOUCHDOWNS, HEIGHTS, circling, diagrams
 
-__all__ = ["circling_every", "circling_horizon", "long_islands", "orbit_confusion_every",
-           "named_circling", "island_periods", "long_periods", "uncircled_portraits",
-           "landing_speeds", "PORTRAIT_CASES", "CIRCLING_RUN", "LONGEST_STRIDE",
-           "RETURN_NEAR"]  # fmt: skip
+__all__ = ["circling_every", "circling_horizon", "circles_over", "long_islands",
+           "orbit_confusion_every", "named_circling", "island_periods", "long_periods",
+           "uncircled_portraits", "landing_speeds", "PORTRAIT_CASES", "CIRCLING_RUN",
+           "LONGEST_STRIDE", "RETURN_NEAR"]  # fmt: skip
 
 #: Regular drops that circle no elliptic orbit found (h in m, K2 in N/m), drawn
 #: over the touchdown map's phase portrait at their spring.
@@ -93,11 +93,38 @@ def circling_horizon() -> list[dict]:
 def _throughout(h, k2, period, state) -> tuple[bool, int]:
     """Whether the drop at (k2, h) circles its period-``period`` orbit through
     ``state`` over the exponent's run, and the touchdowns tested."""
+    return circles_over(h, k2, period, state, [CIRCLING_RUN])[0]
+
+
+def circles_over(h, k2, period, state, spans) -> list[tuple[bool, int]]:
+    """Whether the drop at (k2, h) circles its elliptic period-``period`` orbit through
+    ``state`` over each span from the release, tested as :func:`circling_horizon` does.
+
+    Parameters
+    ----------
+    h, k2 : float
+        Dropping height (m) and foot stiffness (N/m) of the drop.
+    period : int
+        The orbit's period (touchdowns).
+    state : array_like
+        The orbit's ``(x1, v1)`` at a touchdown.
+    spans : iterable of float
+        Simulated times (s) from the release.
+
+    Returns
+    -------
+    list of (bool, int)
+        Per span: whether it circles the orbit, and the touchdowns tested.
+    """
     system = dataclasses.replace(THESIS_TWO_DOF, K2=k2)
     orbit = periodic_orbit(system, h, period, [state[0], 0.0, state[1], -1.0], max_steps=15)
-    sec = touchdowns_within(system, h, CIRCLING_RUN)[:, [0, 2]]
+    centres = orbit_states(system, orbit)[:, [0, 2]]
     strides = [k for k in ISLAND_PERIODS if k % period == 0]
-    return circles_any(sec, orbit_states(system, orbit)[:, [0, 2]], strides), len(sec)
+    out = []
+    for span in spans:
+        sec = touchdowns_within(system, h, span)[:, [0, 2]]
+        out.append((bool(circles_any(sec, centres, strides)), len(sec)))
+    return out
 
 
 @persistent

@@ -4,18 +4,12 @@ exponents become."""
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 
 from ....diskcache import persistent
 from ....lyapunov import labels, lyapunov_exponents
 from ....models import THESIS_TWO_DOF
-from ....orbits import periodic_orbit
-from ....orbits.diagram import touchdowns_within
-from ....orbits.search import circles_any, orbit_states
-from .branches import ISLAND_PERIODS
-from .circling import CIRCLING_RUN, circling_every, circling_horizon
+from .circling import CIRCLING_RUN, circles_over, circling_every, circling_horizon
 from .diagrams import DIAGRAM_K2, diagrams
 
 __all__ = ["longer_runs", "longer_summary", "LONGER"]
@@ -53,7 +47,7 @@ def longer_runs() -> dict:
             chaotic.append({
                 "h": h, "K2": k2, "exponent": [float(r.exponent[j]) for r in runs],
                 "label": [str(labels(r.exponent[j], r.exponent_half[j])) for r in runs],
-                "circles": _circles_over(h, k2, period, state, spans),
+                "circles": [c for c, _ in circles_over(h, k2, period, state, spans)],
             })  # fmt: skip
         keep = np.flatnonzero((d["labels"] == "regular") & t["throughout"])
         regular["n"] += keep.size
@@ -95,18 +89,3 @@ def longer_summary() -> dict:
         "reg_n": regular["n"], "reg_med_1": regular["median"][0],
         "reg_med_2": regular["median"][1], "reg_still": regular["regular"][1],
     }  # fmt: skip
-
-
-def _circles_over(h, k2, period, state, spans) -> list[bool]:
-    """Whether the drop at (k2, h) circles its period-``period`` orbit through ``state``
-    over each span (s) from the release, tested as
-    :func:`.circling.circling_horizon` does."""
-    system = dataclasses.replace(THESIS_TWO_DOF, K2=k2)
-    orbit = periodic_orbit(system, h, period, [state[0], 0.0, state[1], -1.0], max_steps=15)
-    centres = orbit_states(system, orbit)[:, [0, 2]]
-    strides = [k for k in ISLAND_PERIODS if k % period == 0]
-    out = []
-    for T in spans:
-        sec = touchdowns_within(system, h, T)[:, [0, 2]]
-        out.append(bool(circles_any(sec, centres, strides)))
-    return out
