@@ -89,9 +89,13 @@ test: venv lint
 # works in mutants/ and remembers what it has done, so a second run resumes.
 # `$(BIN)/mutmut results` lists the survivors, `mutmut show NAME` one of them.
 MUTMUT := mutmut==3.8.1
+# Resumable across machines: the results committed in tests/mutation_state.json
+# are put back first, and saved again when mutmut stops, even when interrupted.
 mutation: venv
 	$(BIN)/python -m pip install --quiet "$(MUTMUT)"
-	$(BIN)/mutmut run --max-children $(or $(MUTATION_CHILDREN),2)
+	$(BIN)/python tests/mutation_state.py restore
+	-$(BIN)/mutmut run --max-children $(or $(MUTATION_CHILDREN),2)
+	$(BIN)/python tests/mutation_state.py save
 	$(BIN)/python tests/mutation_report.py
 
 lint: venv

@@ -1,0 +1,85 @@
+"""Tests of tests/mutation_state.py: `make mutation`'s results saved and restored."""
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
+
+import mutation_state  # noqa: E402
+
+
+def _meta(root, codes, hashes):
+    """Write one mutmut meta file of bouncing/m.py under root."""
+    meta = root / "bouncing" / "m.py.meta"
+    meta.parent.mkdir(parents=True, exist_ok=True)
+    meta.write_text(json.dumps({"exit_code_by_key": codes, "hash_by_function_name": hashes,
+                                "type_check_error_by_key": {}, "durations_by_key": {"x": 1.0},
+                                "estimated_durations_by_key": {}}))  # fmt: skip
+    return meta
+
+
+@pytest.fixture
+def tests_dir(tmp_path):
+    """A tests directory of one test file."""
+    tests = tmp_path / "tests"
+    tests.mkdir()
+    (tests / "test_a.py").write_text("def test_a():\n    assert 1\n")
+    return tests
+
+
+def test_a_saved_state_restores_every_result_run_and_no_pending_one(tmp_path, tests_dir):
+    """Save then restore under the same tests gives back every exit code that was run
+    (killed 1, timeout -24, survived 0) and the function hashes; not-run ones stay out."""
+    codes = {"m.x_f__mutmut_1": 1, "m.x_f__mutmut_2": -24, "m.x_f__mutmut_3": 0,
+             "m.x_f__mutmut_4": None}  # fmt: skip
+    _meta(tmp_path / "a", codes, {"f": "abc"})
+    state = tmp_path / "state.json"
+    assert mutation_state.save(tmp_path / "a", state, tests_dir) == 3
+    assert mutation_state.restore(tmp_path / "b", state, tests_dir) == 3
+    back = json.loads((tmp_path / "b" / "bouncing" / "m.py.meta").read_text())
+    assert back["exit_code_by_key"] == {k: v for k, v in codes.items() if v is not None}
+    assert back["hash_by_function_name"] == {"f": "abc"}
+    assert set(back) == {"exit_code_by_key", "hash_by_function_name", "type_check_error_by_key",
+                         "durations_by_key", "estimated_durations_by_key"}  # fmt: skip
+
+
+def test_under_changed_tests_the_survivors_are_dropped_and_the_caught_kept(tmp_path, tests_dir):
+    """A test file edited after the save: the survivor is dropped (it runs again), the
+    killed mutant and the timeout are restored."""
+    _meta(tmp_path / "a", {"m.x_f__mutmut_1": 1, "m.x_f__mutmut_2": -24,
+                           "m.x_f__mutmut_3": 0}, {"f": "abc"})  # fmt: skip
+    state = tmp_path / "state.json"
+    mutation_state.save(tmp_path / "a", state, tests_dir)
+    (tests_dir / "test_a.py").write_text("def test_a():\n    assert 2\n")
+    assert mutation_state.restore(tmp_path / "b", state, tests_dir) == 2
+    back = json.loads((tmp_path / "b" / "bouncing" / "m.py.meta").read_text())
+    assert back["exit_code_by_key"] == {"m.x_f__mutmut_1": 1, "m.x_f__mutmut_2": -24}
+
+
+def test_the_tests_hash_sees_test_files_and_conftest_only(tests_dir):
+    """Editing a test file or conftest.py changes the hash; another file does not."""
+    first = mutation_state.tests_hash(tests_dir)
+    (tests_dir / "helper.txt").write_text("x")
+    assert mutation_state.tests_hash(tests_dir) == first
+    (tests_dir / "conftest.py").write_text("")
+    assert mutation_state.tests_hash(tests_dir) != first
+
+
+def test_restore_keeps_results_already_in_place(tmp_path, tests_dir, capsys):
+    """A mutants/ that already holds results is newer than the state: restore refuses,
+    and the command says so and leaves the file as it was."""
+    meta = _meta(tmp_path / "a", {"m.x_f__mutmut_1": 1}, {"f": "abc"})
+    state = tmp_path / "state.json"
+    mutation_state.save(tmp_path / "a", state, tests_dir)
+    with pytest.raises(FileExistsError, match="already holds mutmut results"):
+        mutation_state.restore(tmp_path / "a", state, tests_dir)
+    before = meta.read_text()
+    assert mutation_state.main(["restore", "--root", str(tmp_path / "a"),
+                                "--state", str(state)]) == 0  # fmt: skip
+    assert "kept the results in place" in capsys.readouterr().out
+    assert meta.read_text() == before
+    assert mutation_state.main(["restore", "--state", str(tmp_path / "none.json")]) == 0
+    assert "every mutant runs" in capsys.readouterr().out
