@@ -61,6 +61,32 @@ def test_a_period_two_branch_has_no_tangent_at_its_birth():
     assert [x for x in born[0].bifurcations if abs(x.K2 - flip) <= 1e-3] == []
 
 
+def test_every_crossing_of_the_trace_between_two_points_is_located():
+    """Along every branch of periods 1 and 2 at 0.5 m, each pair of neighbouring points
+    whose trace lies on both sides of -2 has a flip between them, and of +2 a fold or
+    a tangent (but at a flip end, where the doubled orbit's trace is +2 by birth):
+    among them the period-2 tangent near 623.78 N/m, which a bracket along the
+    tangent at the first point lost (its far end landed off the second point)."""
+    found = branches(THESIS_TWO_DOF, 0.5, (100.0, 4000.0), 1)
+    found += branches(THESIS_TWO_DOF, 0.5, (100.0, 4000.0), 2, seeds=0, parents=found)
+    tangents = []
+    for b in found:
+        flips = [e.K2 for e in b.ends if e.kind == "flip"]
+        for i in range(len(b.K2) - 1):
+            lo, hi = sorted(b.K2[i : i + 2])
+            for level, kinds in ((-2.0, ("flip",)), (2.0, ("fold", "tangent"))):
+                if (b.trace[i] - level) * (b.trace[i + 1] - level) > 0.0:
+                    continue
+                if level > 0 and any(lo - 1e-3 <= f <= hi + 1e-3 for f in flips):
+                    continue
+                # a fold is located at the turn, which may lie just beyond both points
+                slack = 1.0 if level > 0 else 1e-6
+                assert any(x.kind in kinds and lo - slack <= x.K2 <= hi + slack
+                           for x in b.bifurcations), (b.period, lo, hi, b.bifurcations)  # fmt: skip
+        tangents += [x.K2 for x in b.bifurcations if x.kind == "tangent" and b.period == 2]
+    assert any(abs(k - 623.78) < 0.01 for k in tangents), tangents
+
+
 def test_a_period_three_branch_never_runs_onto_the_tripled_period_one_orbit():
     """Every point of every period-3 branch at 0.5 m is of minimal period 3: one touchdown
     moves the orbit's state by more than 1e-6 (a period-3 walk used to cross into the

@@ -36,6 +36,10 @@ WALK_MIN = 0.05
 #: Newton from a branch point must land within this (scaled) to be the same branch.
 CLOSE = 0.1
 CORRECTOR_STEPS, CORRECTOR_TOL = 8, 1e-11
+#: Corrector steps of a point being located: at trace +2, J - I is singular and
+#: the K2 column (a central difference) decides the step, so Newton converges
+#: only linearly there (by about 4 a step, seen at 624 N/m, 0.5 m, period 2).
+LOCATE_STEPS = 4 * CORRECTOR_STEPS
 #: Two touchdown states closer than this (m and m/s) are the same point.
 SAME = 1e-6
 
@@ -123,10 +127,11 @@ def tangent(p: Point, previous=None) -> np.ndarray:
     return t
 
 
-def correct(template, energy, k, zp, t):
-    """Newton on F = 0 and t . (z - zp) = 0 from the predictor ``zp``."""
+def correct(template, energy, k, zp, t, most=CORRECTOR_STEPS):
+    """Newton on F = 0 and t . (z - zp) = 0 from the predictor ``zp``, at most
+    ``most`` steps."""
     z = zp.copy()
-    for steps in range(1, CORRECTOR_STEPS + 1):
+    for steps in range(1, most + 1):
         f, p = evaluate(template, energy, k, z)
         if np.linalg.norm(f) <= CORRECTOR_TOL * max(np.linalg.norm(z[:2] * SCALE[:2]), 1e-3):
             return p, steps
@@ -342,19 +347,44 @@ def end_of(template, energy, k, points) -> BranchEnd:
     return BranchEnd(float(at), kind)
 
 
-def locate(template, energy, k, a: Point, b: Point, t, g):
-    """The point between ``a`` and ``b`` (on the arc from ``a`` along ``t``)
-    where ``g(point)`` changes sign."""
+def locate(template, energy, k, a: Point, b: Point, g):
+    """The point between ``a`` and ``b`` where ``g(point)`` changes sign, by bisection.
+
+    Each trial point is corrected on the plane normal to the chord from ``a`` to
+    ``b``, so the bracket's far end is ``b`` itself and keeps ``g(b)``'s sign (along
+    the tangent at ``a`` it landed off ``b`` on a curved branch, the bracket failed,
+    and which crossings were lost depended on the last bits of the walk's points).
+    Near a branch point (trace +2 without a fold, where F's Jacobian loses rank)
+    the corrector can fail, or land on another branch (farther from its predictor
+    than the chord is long): a failed midpoint is tried at a quarter and three
+    quarters of the bracket, and where all three fail the bisection stops, the end
+    of the bracket nearer the sign change standing for the point (located then to
+    the bracket's width, not to BIFURCATION_TOL)."""
     length = float(np.linalg.norm(b.z - a.z))
-    if t @ (b.z - a.z) < 0.0:
-        t = -t
-
-    def at(s):
-        return correct(template, energy, k, a.z + s * t, t)[0]
-
-    s = brentq(lambda s: g(at(s)) if s > 0 else g(a), 0.0, length,
-               xtol=BIFURCATION_TOL / SCALE[2] / 10, rtol=1e-15)  # fmt: skip
-    return at(s)
+    if length == 0.0:
+        raise ValueError("the two points coincide")
+    t = (b.z - a.z) / length
+    lo, hi, s_lo, s_hi = a, b, 0.0, length
+    g_lo, g_hi = g(a), g(b)
+    if g_lo * g_hi > 0.0:
+        raise ValueError("g has the same sign at both points")
+    while s_hi - s_lo > BIFURCATION_TOL / SCALE[2] / 10:
+        for share in (0.5, 0.25, 0.75):
+            s = s_lo + share * (s_hi - s_lo)
+            try:
+                p = correct(template, energy, k, a.z + s * t, t, LOCATE_STEPS)[0]
+            except ValueError:
+                continue
+            if np.linalg.norm(p.z - (a.z + s * t)) <= length:  # not another branch
+                break
+        else:
+            break
+        g_p = g(p)
+        if g_p * g_lo > 0.0:
+            lo, s_lo, g_lo = p, s, g_p
+        else:
+            hi, s_hi, g_hi = p, s, g_p
+    return lo if abs(g_lo) <= abs(g_hi) else hi
 
 
 def bifurcations_between(template, energy, k, points, tangents):
@@ -368,10 +398,10 @@ def bifurcations_between(template, energy, k, points, tangents):
                 continue
             try:
                 if kind == "plus" and fold:
-                    at = locate(template, energy, k, a, b, tangents[i - 1],
-                                 lambda p, ti=tangents[i - 1]: tangent(p, ti)[2])  # fmt: skip
+                    at = locate(template, energy, k, a, b,
+                                lambda p, ti=tangents[i - 1]: tangent(p, ti)[2])  # fmt: skip
                 else:
-                    at = locate(template, energy, k, a, b, tangents[i - 1], g)
+                    at = locate(template, energy, k, a, b, g)
             except ValueError:
                 continue
             name = kind if kind == "flip" else ("fold" if fold else "tangent")
