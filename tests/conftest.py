@@ -21,6 +21,57 @@ settings.register_profile(
 )
 settings.load_profile("bouncing")
 
+#: The mimetype of a value that a notebook glues into its page's text.
+GLUED = "application/papermill.record/text/plain"
+
+
+def glued_as_compared(text: str) -> str:
+    """A glued number as nbval compares it: 6 significant digits, and below 1e-9 in
+    size (a rounding-level check, such as an energy error) only that it is below.
+
+    Glued values are stored at full precision, and the last bits of a float differ
+    between processors (numba compiles for the one it runs on; numpy and OpenBLAS pick
+    kernels by it): 2.147477888583481 against 2.14747788858348. The pages show these
+    values with 0-4 digits. A rounding-level value is noise in all its digits (9e-14
+    on one processor, 1e-13 on another). Text that is not a float is compared as it
+    is.
+    """
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        return text
+    if text.strip().lstrip("-").isdigit() or value == 0.0 or value != value:
+        return text
+    return "below 1e-9" if abs(value) < 1e-9 else f"{value:.6g}"
+
+
+def _compare_glued_as_shown():
+    """Make nbval compare glued floats by glued_as_compared (nbval has no per-mimetype
+    sanitizer; this runs wherever the tests are collected, as `make test` does)."""
+    try:
+        from nbformat import from_dict
+        from nbval.plugin import IPyNbCell
+    except ImportError:
+        return
+    compare = IPyNbCell.compare_outputs
+
+    def compare_outputs(self, test, ref, skip_compare=None):
+        def rounded(outputs):
+            out = []
+            for o in outputs:
+                if GLUED in o.get("data", {}):
+                    data = {**o["data"], GLUED: glued_as_compared(o["data"][GLUED])}
+                    o = from_dict({**o, "data": data})  # nbval reads outputs' attributes
+                out.append(o)
+            return out
+
+        return compare(self, rounded(test), rounded(ref), skip_compare)
+
+    IPyNbCell.compare_outputs = compare_outputs
+
+
+_compare_glued_as_shown()
+
 #: Under `make mutation` a mutant is tested by its own module's test files (issue
 #: 21): the registry's and the CLI's tests run the whole book (20-90 s a mutant)
 #: and would check a library function only through the thesis's numbers.

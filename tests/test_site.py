@@ -245,6 +245,7 @@ READER_TEXT = (
 #: What must not reach a reader outside code: Python reprs, internal keys, raw TeX.
 LEAKS = {
     "a Python list or tuple": re.compile(r"\[\(['\"]|\[\d+, \d+\]"),
+    "a numpy scalar's repr": re.compile(r"\bnp\.(float|int|bool|str)\w*\("),
     "True/False": re.compile(r"\b(True|False)\b"),
     "nan/inf": re.compile(r"(?<![\w-])(nan|inf|-inf)(?![\w-])"),
     "a negative zero": re.compile(r"(?<![\w.])-0\.0+(?![\d])"),
