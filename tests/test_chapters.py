@@ -125,6 +125,21 @@ def test_the_circling_confusion_splits_every_drop_once_by_how_long_it_circles():
                                                       strict=True))  # fmt: skip
 
 
+def test_the_portraits_show_regular_drops_that_circle_no_orbit_found_at_any_stride():
+    """Every drop drawn over the phase portrait is regular and circles no elliptic orbit
+    of period 1-6 nor one found at a long stride, one per height, at that height."""
+    from bouncing.book.chapters import orbits
+
+    cases = orbits.portrait_cases()
+    assert [h for h, _ in cases] == sorted({h for h, _ in cases})
+    for p in orbits.uncircled_portraits():
+        i_h = orbits.HEIGHTS.index(p["h"])
+        i = int(np.flatnonzero(orbits.DIAGRAM_K2 == p["K2"])[0])
+        assert orbits.diagrams()[i_h]["labels"][i] == p["label"] == "regular"
+        assert not orbits.circling_every()[i_h]["circles"][i]
+        assert orbits.long_islands()[i_h]["period"][i] == p["period"] == 0
+
+
 def test_the_atlas_runs_the_search_at_every_height_and_marks_only_located_points():
     """The atlas covers ATLAS_H (the thesis's heights from the page's own search); its marks
     are the branches' grazing ends and bifurcations, each at its branch's height."""

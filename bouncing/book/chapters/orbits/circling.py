@@ -25,12 +25,9 @@ from .diagrams import DIAGRAM_K2, DIAGRAM_TOUCHDOWNS, HEIGHTS, circling, diagram
 
 __all__ = ["circling_every", "circling_horizon", "circles_over", "long_islands",
            "orbit_confusion_every", "named_circling", "island_periods", "long_periods",
-           "uncircled_portraits", "landing_speeds", "PORTRAIT_CASES", "CIRCLING_RUN",
+           "uncircled_portraits", "portrait_cases", "landing_speeds", "CIRCLING_RUN",
            "LONGEST_STRIDE", "RETURN_NEAR"]  # fmt: skip
 
-#: Regular drops that circle no elliptic orbit found (h in m, K2 in N/m), drawn
-#: over the touchdown map's phase portrait at their spring.
-PORTRAIT_CASES = ((0.5, 3700.0), (0.2, 3000.0), (1.0, 950.0))
 #: The span (s) of the exponent's run, over which the circling is tested too
 #: (:func:`circling_horizon`): the two indicators judge the same touchdowns.
 CIRCLING_RUN = LYAPUNOV_DURATION
@@ -288,27 +285,48 @@ def named_circling() -> dict:
     return out
 
 
+def portrait_cases() -> list[tuple[float, float]]:
+    """The drops drawn over the touchdown map's phase portrait: per height, one of
+    the regular drops that circle no elliptic orbit found, not at a long stride
+    either (:func:`long_islands`), the one at the median of their stiffnesses
+    (the lower middle one of an even count). Chosen by rule, not by hand, so the
+    figure shows such a drop whatever the searches find.
+
+    Returns
+    -------
+    list of (float, float)
+        (h in m, K2 in N/m) per height that has such drops, heights in order.
+    """
+    out = []
+    for d, c, g in zip(diagrams(), circling_every(), long_islands(), strict=True):
+        at = np.flatnonzero((d["labels"] == "regular") & ~c["circles"] & (g["period"] == 0))
+        if at.size:
+            out.append((d["h"], float(DIAGRAM_K2[at[(at.size - 1) // 2]])))
+    return out
+
+
 def uncircled_portraits() -> list[dict]:
-    """The drops of PORTRAIT_CASES over the touchdown map's phase portrait.
+    """The drops of :func:`portrait_cases` over the touchdown map's phase portrait.
 
     Returns
     -------
     list of dict
         Per case: ``h``, ``K2``, the drop's exact-flow ``label``, ``period`` (of
-        the elliptic orbit it circles, 0 for none), ``drop`` (its (x1, v1) at
-        each touchdown of the orbit diagram) and ``portrait``
+        the elliptic orbit it circles, of period 1-6 over the orbit diagram or at
+        a long stride (:func:`long_islands`), 0 for none), ``drop`` (its (x1, v1)
+        at each touchdown of the orbit diagram) and ``portrait``
         (:func:`bouncing.orbits.search.section_portrait` from a 12 x 12 grid, 300
         touchdowns each).
     """
     out = []
-    for h, k2 in PORTRAIT_CASES:
+    for h, k2 in portrait_cases():
         i_h = HEIGHTS.index(h)
-        d, c = diagrams()[i_h], circling_every()[i_h]
+        d, c, g = diagrams()[i_h], circling_every()[i_h], long_islands()[i_h]
         i = int(np.argmin(np.abs(DIAGRAM_K2 - k2)))
         system = dataclasses.replace(THESIS_TWO_DOF, K2=float(DIAGRAM_K2[i]))
         out.append({
             "h": h, "K2": float(DIAGRAM_K2[i]), "label": str(d["labels"][i]),
-            "period": int(c["period"][i]),
+            "period": int(c["period"][i] or g["period"][i]),
             "drop": np.column_stack([d["diagram"].x1[i], d["diagram"].v1[i]]),
             "portrait": section_portrait(system, h, grid=12, n=300),
         })  # fmt: skip

@@ -115,7 +115,10 @@ def damped_bounces() -> list[dict]:
     list of dict
         Per damping with a thesis count: ``C2``, ``thesis`` (its bouncing
         cycles), ``map_bounces`` (touchdowns the map carries on to a lift-off),
-        ``contraction`` (geometric mean of det J per bounce), ``radius``
+        ``contraction`` (geometric mean of the phase-volume factor per bounce, by
+        Liouville's formula: det J itself falls below the rounding of its own
+        entries once the damping is strong, 1e-26 at 100 N s/m, and is then a
+        different number on every processor), ``radius``
         (the largest absolute multiplier of the product of the Jacobians), ``dets``
         and ``liouville`` (per bounce, det J and its prediction from Liouville's
         formula) and ``speeds`` (the foot's touchdown speeds, m/s).
@@ -146,7 +149,7 @@ def damped_bounces() -> list[dict]:
             speeds.append(float(-y[3]))
         rows.append({
             "C2": s.C2, "thesis": int(case["bouncing_cycles"]), "map_bounces": len(dets),
-            "contraction": float(np.exp(np.mean(np.log(np.abs(dets))))) if dets else float("nan"),
+            "contraction": float(np.exp(np.mean(np.log(liouville)))) if dets else float("nan"),
             "dets": dets, "liouville": liouville,
             "radius": float(np.max(np.abs(np.linalg.eigvals(jac)))), "speeds": speeds,
         })  # fmt: skip
