@@ -36,9 +36,8 @@ WALK_MIN = 0.05
 #: Newton from a branch point must land within this (scaled) to be the same branch.
 CLOSE = 0.1
 CORRECTOR_STEPS, CORRECTOR_TOL = 8, 1e-11
-#: Corrector steps of a point being located: at trace +2, J - I is singular and
-#: the K2 column (a central difference) decides the step, so Newton converges
-#: only linearly there (by about 4 a step, seen at 624 N/m, 0.5 m, period 2).
+#: Corrector steps of a point being located: at trace +2, J - I is singular and Newton
+#: converges only linearly (by about 4 a step at 624 N/m, 0.5 m, period 2).
 LOCATE_STEPS = 4 * CORRECTOR_STEPS
 #: Two touchdown states closer than this (m and m/s) are the same point.
 SAME = 1e-6
@@ -350,22 +349,15 @@ def end_of(template, energy, k, points) -> BranchEnd:
 def locate(template, energy, k, a: Point, b: Point, g):
     """The point between ``a`` and ``b`` where ``g(point)`` changes sign, by bisection.
 
-    Each trial point is corrected on the plane normal to the chord from ``a`` to
-    ``b``, so the bracket's far end is ``b`` itself and keeps ``g(b)``'s sign (along
-    the tangent at ``a`` it landed off ``b`` on a curved branch, the bracket failed,
-    and which crossings were lost depended on the last bits of the walk's points).
-    Near a branch point (trace +2 without a fold, where F's Jacobian loses rank)
-    the corrector can fail, or land on another branch (farther from its predictor
-    than the chord is long): a failed midpoint is tried at a quarter and three
-    quarters of the bracket, and where all three fail the bisection stops, the end
-    of the bracket nearer the sign change standing for the point (located then to
-    the bracket's width, not to BIFURCATION_TOL)."""
+    Trial points are corrected on planes normal to the chord, so the bracket's far end
+    is ``b`` itself (along ``a``'s tangent it landed off ``b``, and crossings were lost).
+    Near a branch point (trace +2, no fold) the corrector may fail or land on another
+    branch: the quarters are tried, then the end nearer the sign change stands."""
     length = float(np.linalg.norm(b.z - a.z))
     if length == 0.0:
         raise ValueError("the two points coincide")
     t = (b.z - a.z) / length
-    lo, hi, s_lo, s_hi = a, b, 0.0, length
-    g_lo, g_hi = g(a), g(b)
+    lo, hi, s_lo, s_hi, g_lo, g_hi = a, b, 0.0, length, g(a), g(b)
     if g_lo * g_hi > 0.0:
         raise ValueError("g has the same sign at both points")
     while s_hi - s_lo > BIFURCATION_TOL / SCALE[2] / 10:
@@ -379,8 +371,7 @@ def locate(template, energy, k, a: Point, b: Point, g):
                 break
         else:
             break
-        g_p = g(p)
-        if g_p * g_lo > 0.0:
+        if (g_p := g(p)) * g_lo > 0.0:
             lo, s_lo, g_lo = p, s, g_p
         else:
             hi, s_hi, g_hi = p, s, g_p
