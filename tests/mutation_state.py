@@ -10,7 +10,10 @@ mutmut itself runs again every mutant whose function's source changed since (it
 compares the hashes), so a restored result stands only for unchanged code. The
 state also records a hash of the test files it was run with: restored under other
 tests, the survivors are dropped, so they run again against the new tests, while
-killed mutants and timeouts stay caught. Usage:
+killed mutants stay killed. Timeouts are always dropped: a mutant's time limit is
+a multiple of its tests' time, and a busy machine turns slow tests into timeouts
+(252 of the first 982 results here, with notebooks on both cores), so they run
+again. Usage:
 ``python tests/mutation_state.py save|restore [--root mutants] [--state FILE]``.
 """
 
@@ -27,6 +30,9 @@ STATE = Path(__file__).with_name("mutation_state.json")
 TESTS = Path(__file__).parent
 #: mutmut's exit code of a mutant that no test caught
 SURVIVED = 0
+#: mutmut's exit codes that a restore keeps whatever the tests: killed by a failing
+#: test (1, 3), a crash (-11, -9), caught by the type check (37)
+KEPT = {1, 3, -11, -9, 37}
 
 
 def tests_hash(tests: Path = TESTS) -> str:
@@ -54,8 +60,9 @@ def save(root: Path, state: Path = STATE, tests: Path = TESTS) -> int:
 
 
 def restore(root: Path, state: Path = STATE, tests: Path = TESTS) -> int:
-    """Write ``state``'s results into ``root`` as mutmut's meta files, survivors
-    dropped if the tests changed; return the number of results restored.
+    """Write ``state``'s results into ``root`` as mutmut's meta files: the caught
+    ones of KEPT, and the survivors if the tests are unchanged; return the number of
+    results restored.
 
     Raises
     ------
@@ -69,7 +76,7 @@ def restore(root: Path, state: Path = STATE, tests: Path = TESTS) -> int:
     n = 0
     for path, data in saved["files"].items():
         codes = {k: v for k, v in data["exit_code_by_key"].items()
-                 if same_tests or v != SURVIVED}  # fmt: skip
+                 if v in KEPT or (same_tests and v == SURVIVED)}  # fmt: skip
         n += len(codes)
         meta = root / (path + ".meta")
         meta.parent.mkdir(parents=True, exist_ok=True)

@@ -30,33 +30,33 @@ def tests_dir(tmp_path):
     return tests
 
 
-def test_a_saved_state_restores_every_result_run_and_no_pending_one(tmp_path, tests_dir):
-    """Save then restore under the same tests gives back every exit code that was run
-    (killed 1, timeout -24, survived 0) and the function hashes; not-run ones stay out."""
+def test_a_saved_state_restores_the_killed_and_the_survivors_not_timeouts(tmp_path, tests_dir):
+    """Save then restore under the same tests gives back the killed (1) and surviving (0)
+    mutants and the function hashes; a timeout (-24) and the not-run stay out."""
     codes = {"m.x_f__mutmut_1": 1, "m.x_f__mutmut_2": -24, "m.x_f__mutmut_3": 0,
              "m.x_f__mutmut_4": None}  # fmt: skip
     _meta(tmp_path / "a", codes, {"f": "abc"})
     state = tmp_path / "state.json"
     assert mutation_state.save(tmp_path / "a", state, tests_dir) == 3
-    assert mutation_state.restore(tmp_path / "b", state, tests_dir) == 3
+    assert mutation_state.restore(tmp_path / "b", state, tests_dir) == 2
     back = json.loads((tmp_path / "b" / "bouncing" / "m.py.meta").read_text())
-    assert back["exit_code_by_key"] == {k: v for k, v in codes.items() if v is not None}
+    assert back["exit_code_by_key"] == {"m.x_f__mutmut_1": 1, "m.x_f__mutmut_3": 0}
     assert back["hash_by_function_name"] == {"f": "abc"}
     assert set(back) == {"exit_code_by_key", "hash_by_function_name", "type_check_error_by_key",
                          "durations_by_key", "estimated_durations_by_key"}  # fmt: skip
 
 
-def test_under_changed_tests_the_survivors_are_dropped_and_the_caught_kept(tmp_path, tests_dir):
-    """A test file edited after the save: the survivor is dropped (it runs again), the
-    killed mutant and the timeout are restored."""
+def test_under_changed_tests_the_survivors_are_dropped_and_the_killed_kept(tmp_path, tests_dir):
+    """A test file edited after the save: the survivor and the timeout are dropped (they
+    run again), the killed mutants (1 and a crash, -11) are restored."""
     _meta(tmp_path / "a", {"m.x_f__mutmut_1": 1, "m.x_f__mutmut_2": -24,
-                           "m.x_f__mutmut_3": 0}, {"f": "abc"})  # fmt: skip
+                           "m.x_f__mutmut_3": 0, "m.x_f__mutmut_4": -11}, {"f": "abc"})  # fmt: skip
     state = tmp_path / "state.json"
     mutation_state.save(tmp_path / "a", state, tests_dir)
     (tests_dir / "test_a.py").write_text("def test_a():\n    assert 2\n")
     assert mutation_state.restore(tmp_path / "b", state, tests_dir) == 2
     back = json.loads((tmp_path / "b" / "bouncing" / "m.py.meta").read_text())
-    assert back["exit_code_by_key"] == {"m.x_f__mutmut_1": 1, "m.x_f__mutmut_2": -24}
+    assert back["exit_code_by_key"] == {"m.x_f__mutmut_1": 1, "m.x_f__mutmut_4": -11}
 
 
 def test_the_tests_hash_sees_test_files_and_conftest_only(tests_dir):
