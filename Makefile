@@ -17,6 +17,14 @@ export BOUNCING_MAP_CACHE ?= $(BOUNCING_CACHE)/maps
 # with OpenBLAS's default threads on this 2-core machine while a kernel ran, and
 # 0.1 ms on one. (numba's own threads, NUMBA_NUM_THREADS, are not affected.)
 export OPENBLAS_NUM_THREADS ?= 1
+# One set of OpenBLAS kernels and numpy loops on every x86-64 machine. OpenBLAS
+# picks its kernels by processor (Haswell's on AVX2, SkylakeX's on AVX-512) and
+# LAPACK's last bits differ between them; the modal decompositions of the Python
+# exact path feed chaotic trajectories, and Beyond's 400 s QR spectra moved by up
+# to 10 % between an AMD and an Intel machine (0.346 against 0.308 1/s at
+# 1860 N/m). numpy's AVX-512 loops are switched off for the same reason.
+export OPENBLAS_CORETYPE ?= Haswell
+export NPY_DISABLE_CPU_FEATURES ?= X86_V4 AVX512_ICL AVX512_SPR
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed

@@ -1,5 +1,10 @@
 import os
 
+# before numpy loads (matplotlib imports it): the kernels the Makefile pins, so a
+# bare `pytest` computes the same bits as `make test` on any x86-64 processor
+os.environ.setdefault("OPENBLAS_CORETYPE", "Haswell")
+os.environ.setdefault("NPY_DISABLE_CPU_FEATURES", "X86_V4 AVX512_ICL AVX512_SPR")
+
 import matplotlib
 
 matplotlib.use("Agg")  # tests never open a window
