@@ -1,9 +1,13 @@
 """The mutation score of `make mutation`, per module: what mutmut recorded in mutants/.
 
-Killed mutants (a test failed, a timeout or a crash: the change did not pass
-unnoticed) over the mutants that were run; mutants no test reaches count as
-survivors, and ones not yet run are listed apart. Usage, after `mutmut run`:
-``python tests/mutation_report.py [--survivors]``.
+Killed mutants (a test failed, a crash, or the type check refused it: the change
+did not pass unnoticed) over the mutants run to a verdict; mutants no test reaches
+count as survivors. Timeouts are listed apart and left out of the score: a
+mutant's CPU limit is a few times its tests' time in mutmut's first pass, where a
+session's earlier tests had already filled the results cache, so a mutant whose
+tests must compute the comparison registry afresh (3 min here, against a 7 s
+limit) times out whatever it changed. Mutants not yet run are listed apart too.
+Usage, after `mutmut run`: ``python tests/mutation_report.py [--survivors]``.
 
 Survivors judged equivalent (no test can tell them from the code: a ``strict=``
 of a zip whose lengths agree by construction, ``float("INF")`` for
@@ -23,7 +27,10 @@ from pathlib import Path
 
 from mutmut.stats import status_by_exit_code
 
-CAUGHT = {"killed", "timeout", "segfault", "caught by type check"}
+#: mutmut's statuses of a mutant that a test or a check caught
+CAUGHT = {"killed", "segfault", "caught by type check"}
+#: statuses that are no verdict: not run yet, or stopped at the time limit
+OPEN = {"not checked", "timeout"}
 #: The survivors judged equivalent, with the reason: "name | reason" per line.
 EQUIVALENT = Path(__file__).with_name("mutation_equivalent.txt")
 
@@ -64,25 +71,28 @@ def main(argv=None) -> int:
         return 1
     same = equivalent()
     total = Counter()
-    print(f"{'module':46} {'run':>6} {'killed':>7} {'score':>7} {'equiv':>6} {'not run':>8}")
+    print(f"{'module':46} {'run':>6} {'killed':>7} {'score':>7} {'equiv':>6} {'timeout':>8} "
+          f"{'not run':>8}")  # fmt: skip
     for module, by_name in table.items():
         counts = Counter(by_name.values())
-        run = sum(n for status, n in counts.items() if status != "not checked")
+        run = sum(n for status, n in counts.items() if status not in OPEN)
         caught = sum(counts[s] for s in CAUGHT)
-        equiv = sum(n in same for n, s in by_name.items() if s not in CAUGHT | {"not checked"})
-        total.update(run=run, caught=caught, equiv=equiv, pending=counts["not checked"])
+        equiv = sum(n in same for n, s in by_name.items() if s not in CAUGHT | OPEN)
+        total.update(run=run, caught=caught, equiv=equiv, timeout=counts["timeout"],
+                     pending=counts["not checked"])  # fmt: skip
         score = f"{100 * caught / run:.1f} %" if run else "-"
-        print(f"{module:46} {run:6d} {caught:7d} {score:>7} {equiv:6d} {counts['not checked']:8d}")
+        print(f"{module:46} {run:6d} {caught:7d} {score:>7} {equiv:6d} {counts['timeout']:8d} "
+              f"{counts['not checked']:8d}")  # fmt: skip
     score = f"{100 * total['caught'] / total['run']:.1f} %" if total["run"] else "-"
     print(f"{'all':46} {total['run']:6d} {total['caught']:7d} {score:>7} {total['equiv']:6d} "
-          f"{total['pending']:8d}")  # fmt: skip
+          f"{total['timeout']:8d} {total['pending']:8d}")  # fmt: skip
     if total["run"] > total["equiv"]:
         print(f"score without the equivalent survivors: "
               f"{100 * total['caught'] / (total['run'] - total['equiv']):.1f} %")  # fmt: skip
     if args.survivors:
         for by_name in table.values():
             for name, status in by_name.items():
-                if status not in CAUGHT and status != "not checked":
+                if status not in CAUGHT | OPEN:
                     print(f"{status:12} {name} | {same.get(name, '-')}")
     return 0
 

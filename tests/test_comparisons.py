@@ -1,6 +1,7 @@
 """Tests of bouncing.book.comparisons: records, statuses, the registry and the CLI."""
 
 import json
+import math
 import re
 import subprocess
 import sys
@@ -605,6 +606,25 @@ def test_summary_page_counts_levels_and_heads_with_its_records(monkeypatch):
     assert lines[-1] == "differences by cause: OCR 1, discretisation 1"
     assert page.groups[0][1].rows()[0][3] == "1.5000"
     assert sm.SummaryPage(2).groups[0][1].rows()[0][3] == "1.50"
+
+
+def test_inference_record_is_json_ready_with_an_infinite_bound_as_none():
+    """An item's record holds every field, fitted_on and the range as lists, an infinite
+    bound as None (JSON has no infinity), and no range as None."""
+    from bouncing.book.comparisons import Inference
+
+    item = Inference("cut", "the cut-off", 0.1, 1.0, 0.75, 0.5, 8, (0.05, math.inf), "scan",
+                     ["a", "b"])  # fmt: skip
+    assert item.fitted_on == ("a", "b")
+    assert item.record() == {
+        "name": "cut", "question": "the cut-off", "chosen": 0.1, "in_sample": 1.0,
+        "held_out": 0.75, "chance": 0.5, "n": 8, "consistent_range": [0.05, None],
+        "detail": "scan", "fitted_on": ["a", "b"],
+    }  # fmt: skip
+    assert type(item.record()["fitted_on"]) is list
+    assert type(item.record()["consistent_range"]) is list
+    assert json.loads(json.dumps(item.record(), allow_nan=False)) == item.record()
+    assert Inference("c", "q", "x", 1.0, None, 0.5, 2).record()["consistent_range"] is None
 
 
 def test_inference_table_defaults_to_the_registrys_items(monkeypatch):

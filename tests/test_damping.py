@@ -244,11 +244,13 @@ def test_critical_damping_messages_name_the_argument_and_unit():
         critical_damping(TwoDOF(K2=445.0), 0.5, bracket=5.0)
 
 
-def test_bounce_summary_counts_each_flight_and_its_clearance():
-    """Every lift-off of a damped drop has one clearance, the foot's highest point in that
-    flight; visible hops are those clearing the threshold (inclusive); the settling time is
+@pytest.mark.parametrize("c2", [25.0, 0.0])
+def test_bounce_summary_counts_each_flight_and_its_clearance(c2):
+    """Every lift-off has one clearance, the foot's highest point in that flight (the
+    undamped drop's later hops can be higher, so a flight cut at the wrong landing shows);
+    visible hops are those clearing the threshold (inclusive); the settling time is
     settling_time's."""
-    s = bounce_summary(TwoDOF(K2=1860.0, C2=25.0), 0.5, duration=10.0)
+    s = bounce_summary(TwoDOF(K2=1860.0, C2=c2), 0.5, duration=10.0)
     run = s["trajectory"]
     assert s["bounces"] == count_bounces(run) == s["clearances"].size > 2
     # the flights, from the contact flags: runs of False after the first touchdown
@@ -258,7 +260,7 @@ def test_bounce_summary_counts_each_flight_and_its_clearance():
     assert np.array_equal(s["clearances"], [f.max() for f in flights])
     assert np.all(s["clearances"] > 0.0)
     k = int(np.argsort(s["clearances"])[len(flights) // 2])
-    at = bounce_summary(TwoDOF(K2=1860.0, C2=25.0), 0.5, 10.0, visible_hop=s["clearances"][k])
+    at = bounce_summary(TwoDOF(K2=1860.0, C2=c2), 0.5, 10.0, visible_hop=s["clearances"][k])
     assert at["visible"] == int(np.sum(s["clearances"] >= s["clearances"][k]))
     np.testing.assert_equal(s["settling"], settling_time(run))
 

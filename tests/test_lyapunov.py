@@ -242,13 +242,17 @@ def test_labels_of_no_drops_missing_exponents_and_a_longer_half_run():
 
 
 def test_ensemble_members_are_the_single_drops():
-    """Each ensemble member equals the single drop from its nudged height (bit for bit)."""
+    """Each ensemble member equals the single drop from its nudged height (bit for bit), and
+    the ensemble's medians and extremes are those of its members."""
     from bouncing import TwoDOF, lyapunov_ensemble, lyapunov_exponents
 
     (ens,) = lyapunov_ensemble(TwoDOF(K2=1860.0), 0.5, 50.0, nudges=(0.0, 1e-9, 1e-6))
-    for d, lam in zip((0.0, 1e-9, 1e-6), ens.exponents, strict=True):
-        assert lam == lyapunov_exponents(TwoDOF(K2=1860.0), 0.5 + d, 50.0).exponent
-    assert ens.low <= ens.median <= ens.high
+    for d, lam, half in zip((0.0, 1e-9, 1e-6), ens.exponents, ens.halves, strict=True):
+        single = lyapunov_exponents(TwoDOF(K2=1860.0), 0.5 + d, 50.0)
+        assert lam == single.exponent and half == single.exponent_half
+    assert ens.median == float(np.median(ens.exponents))
+    assert ens.median_half == float(np.median(ens.halves))
+    assert (ens.low, ens.high) == (ens.exponents.min(), ens.exponents.max())
 
 
 @pytest.mark.parametrize("by_k2", [False, True])

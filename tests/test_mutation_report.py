@@ -17,8 +17,8 @@ def test_report_scores_each_module_with_and_without_the_equivalent_survivors(
     tmp_path, capsys, monkeypatch
 ):
     """Two killed, one timeout, two survivors (one documented as equivalent) and one not
-    run: 3 of 5 caught (60 %), 3 of 4 without the equivalent one (75 %); --survivors
-    prints each survivor with its reason or "-"."""
+    run: the timeout is no verdict, so 2 of 4 caught (50 %), 2 of 3 without the
+    equivalent one (66.7 %); --survivors prints each survivor with its reason or "-"."""
     meta = tmp_path / "mutants" / "bouncing" / "m.py.meta"
     meta.parent.mkdir(parents=True)
     codes = {"m.x_f__mutmut_1": 1, "m.x_f__mutmut_2": 1, "m.x_f__mutmut_3": -24,
@@ -30,8 +30,8 @@ def test_report_scores_each_module_with_and_without_the_equivalent_survivors(
     monkeypatch.setattr(mutation_report, "EQUIVALENT", same)
     assert mutation_report.main(["--root", str(tmp_path / "mutants"), "--survivors"]) == 0
     out = capsys.readouterr().out.splitlines()
-    assert out[1].split() == ["bouncing/m.py", "5", "3", "60.0", "%", "1", "1"]
-    assert out[3] == "score without the equivalent survivors: 75.0 %"
+    assert out[1].split() == ["bouncing/m.py", "4", "2", "50.0", "%", "1", "1", "1"]
+    assert out[3] == "score without the equivalent survivors: 66.7 %"
     assert out[4:] == ["survived     m.x_f__mutmut_4 | -",
                        "survived     m.x_f__mutmut_5 | zip lengths agree"]  # fmt: skip
     assert mutation_report.equivalent(tmp_path / "none.txt") == {}
