@@ -3,10 +3,11 @@
 Killed mutants (a test failed, a crash, or the type check refused it: the change
 did not pass unnoticed) over the mutants run to a verdict; mutants no test reaches
 count as survivors. Timeouts are listed apart and left out of the score: a
-mutant's CPU limit is a few times its tests' time in mutmut's first pass, where a
-session's earlier tests had already filled the results cache, so a mutant whose
-tests must compute the comparison registry afresh (3 min here, against a 7 s
-limit) times out whatever it changed. Mutants not yet run are listed apart too.
+mutant's limit is a few times its tests' time in mutmut's first pass (plus
+pyproject's ``timeout_constant``), where earlier tests had already filled the
+results cache, so a mutant whose tests must compute the comparison registry
+afresh (3 min here) times out whatever it changed. Mutants not yet run are listed
+apart too.
 Usage, after `mutmut run`: ``python tests/mutation_report.py [--survivors]``.
 
 Survivors judged equivalent (no test can tell them from the code: a ``strict=``
