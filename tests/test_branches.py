@@ -321,3 +321,18 @@ def test_elliptic_cover_spans_consecutive_elliptic_points_without_a_bifurcation_
     assert np.flatnonzero(elliptic_cover([cut], grid)).tolist() == [4, 5, 6]
     at = _fake_branch([2.0, 4.0, 6.0], ["elliptic"] * 3, bifurcations=[4.0, 2.0])
     assert np.flatnonzero(elliptic_cover([at], grid)).tolist() == [2, 3, 4, 5, 6]
+
+
+def test_a_walk_that_comes_back_round_a_closed_curve_stops_there():
+    """At h = 1.35 m the period-1 branch through 414 N/m meets, at 398.824 N/m, a closed
+    curve of period-1 orbits at one K2 (trace +2 along it); the walk goes round it once
+    and ends "closed" there, in under 200 points (it went round 70 times, 20000 points)."""
+    s = TwoDOF(K2=414.0)
+    orbit = periodic_orbit(s, 1.35, 1, [-5.3758e-4, 0.0, -5.30055, -3.24103])
+    b = continue_orbit(s, 1.35, orbit, K2=(390.0, 430.0))
+    assert [e.kind for e in b.ends] == ["closed", "end of the interval"]
+    assert b.ends[0].K2 == pytest.approx(398.823959, abs=1e-5)
+    assert len(b.K2) < 200
+    loop = b.K2 < 398.83
+    assert np.ptp(b.K2[loop]) < 1e-5 and np.ptp(b.states[loop, 0]) > 0.1  # x1 round it
+    assert np.all(np.abs(b.trace[loop] - 2.0) < 1e-6)

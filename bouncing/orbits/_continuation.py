@@ -2,9 +2,9 @@
 
 The machinery behind :mod:`bouncing.orbits.branches`: a point of a branch
 (:class:`Point`: the unknowns ``z = (x1, v1, K2) / SCALE``, the Jacobians of
-``F(w, K2) = P^k(w) - w``), the predictor-corrector walk along the branch, the
-location of its ends (bisection in K2, then the graze's margin extrapolated to
-zero) and of its bifurcations (root-finding along the arc).
+``F(w, K2) = P^k(w) - w``), the predictor-corrector walk along the branch and
+the location of its ends (bisection in K2, then the graze's margin extrapolated
+to zero); its bifurcations are located in :mod:`._bifurcations`.
 """
 
 from __future__ import annotations
@@ -54,7 +54,8 @@ class BranchEnd(NamedTuple):
         "grazing in flight", "grazing in stance", "end of the interval", "flip"
         (a branch of even period, born at a flip of the half period), "lower
         period" (a period-k branch that runs into an orbit of period d with
-        k / d >= 3, tupled) or "lost".
+        k / d >= 3, tupled), "closed" (the walk came back to a point it had
+        passed: the branch closes on itself) or "lost".
     """
 
     K2: float
@@ -207,9 +208,22 @@ def walk(template, energy, k, start: Point, direction: float, bounds):
             lower[d] = now
         t = tangent(p, p.z - last.z)
         points.append(p)
+        if _returned(points, ds):
+            return points, BranchEnd(p.k2, "closed")
         if steps <= 3:
             ds = min(1.5 * ds, DS_MAX)
     return points, BranchEnd(points[-1].k2, "lost")
+
+
+def _returned(points, ds) -> bool:
+    """Whether the last point is back within half a step of a point the walk passed
+    before its last few: the branch closes on itself, and the walk would go round it
+    again and again (at h = 1.35 m, 70 times round a closed curve of period-1 orbits at
+    one K2, 398.824 N/m, until its 20000 steps ran out)."""
+    if len(points) < 5:
+        return False
+    passed = np.array([q.z for q in points[:-4]])
+    return bool(np.min(np.linalg.norm(passed - points[-1].z, axis=1)) < 0.5 * ds)
 
 
 def flip_at_collapse(template, energy, k, last: Point):
@@ -344,57 +358,3 @@ def end_of(template, energy, k, points) -> BranchEnd:
             if abs(root - k2) <= 10.0 * max(abs(k2 - k1), END_TOL):
                 at = root
     return BranchEnd(float(at), kind)
-
-
-def locate(template, energy, k, a: Point, b: Point, g):
-    """The point between ``a`` and ``b`` where ``g(point)`` changes sign, by bisection.
-
-    Trial points are corrected on planes normal to the chord, so the bracket's far end
-    is ``b`` itself (along ``a``'s tangent it landed off ``b``, and crossings were lost).
-    Near a branch point (trace +2, no fold) the corrector may fail or land on another
-    branch: the quarters are tried, then the end nearer the sign change stands."""
-    length = float(np.linalg.norm(b.z - a.z))
-    if length == 0.0:
-        raise ValueError("the two points coincide")
-    t = (b.z - a.z) / length
-    lo, hi, s_lo, s_hi, g_lo, g_hi = a, b, 0.0, length, g(a), g(b)
-    if g_lo * g_hi > 0.0:
-        raise ValueError("g has the same sign at both points")
-    while s_hi - s_lo > BIFURCATION_TOL / SCALE[2] / 10:
-        for share in (0.5, 0.25, 0.75):
-            s = s_lo + share * (s_hi - s_lo)
-            try:
-                p = correct(template, energy, k, a.z + s * t, t, LOCATE_STEPS)[0]
-            except ValueError:
-                continue
-            if np.linalg.norm(p.z - (a.z + s * t)) <= length:  # not another branch
-                break
-        else:
-            break
-        if (g_p := g(p)) * g_lo > 0.0:
-            lo, s_lo, g_lo = p, s, g_p
-        else:
-            hi, s_hi, g_hi = p, s, g_p
-    return lo if abs(g_lo) <= abs(g_hi) else hi
-
-
-def bifurcations_between(template, energy, k, points, tangents):
-    """Flips, folds and tangent bifurcations between the points, located."""
-    out = []
-    for i in range(1, len(points)):
-        a, b = points[i - 1], points[i]
-        fold = tangents[i - 1][2] * tangents[i][2] < 0.0
-        for kind, g in (("flip", lambda p: p.trace + 2.0), ("plus", lambda p: p.trace - 2.0)):
-            if g(a) * g(b) > 0.0 and not (kind == "plus" and fold):
-                continue
-            try:
-                if kind == "plus" and fold:
-                    at = locate(template, energy, k, a, b,
-                                lambda p, ti=tangents[i - 1]: tangent(p, ti)[2])  # fmt: skip
-                else:
-                    at = locate(template, energy, k, a, b, g)
-            except ValueError:
-                continue
-            name = kind if kind == "flip" else ("fold" if fold else "tangent")
-            out.append((i, Bifurcation(at.k2, name), at))
-    return out

@@ -19,7 +19,8 @@ branch records
   surface), located to ``END_TOL`` (1e-3 N/m) in ``K2``; a branch of even period
   born at a flip of the half period ends there: "flip"; a period-``k`` branch that
   runs into an orbit of period ``d`` (``k / d >= 3``, the islands shrinking onto
-  it) ends at its last point before it: "lower period";
+  it) ends at its last point before it: "lower period"; a walk that comes back
+  to a point it passed stops there: "closed";
 * its **bifurcations**: "flip" (the trace of the Jacobian passes -2: a
   period-``2k`` branch is born), "fold" (the branch turns back in ``K2``; the
   trace passes +2 there) and "tangent" (the trace passes +2 without a fold),
@@ -36,6 +37,7 @@ import numpy as np
 
 from .._validation import check_interval, check_positive, check_real
 from ..models import TwoDOF, check_system
+from ._bifurcations import bifurcations_between
 from ._continuation import (
     BIFURCATION_TOL,
     END_TOL,
@@ -43,7 +45,6 @@ from ._continuation import (
     SCALE,
     Bifurcation,
     BranchEnd,
-    bifurcations_between,
     evaluate,
     solve_at,
     tangent,

@@ -175,7 +175,8 @@ def branch_table(every, collapse: str | None = None) -> Table:
     """
     short = {"grazing in flight": "grazes in flight", "grazing in stance": "grazes in stance",
              "end of the interval": "interval's end", "flip": "born at a flip",
-             "lower period": "meets a lower period", "lost": "lost"}  # fmt: skip
+             "lower period": "meets a lower period", "closed": "closes on itself",
+             "lost": "lost"}  # fmt: skip
     rows = []
     for e in every:
         for b in e["branches"]:
