@@ -859,3 +859,99 @@ def test_the_embedding_is_the_derivative_of_the_touchdown_state_on_the_energy_su
     assert _foot_speed(s, body, *w) is None  # exactly no energy left for the foot
     with pytest.raises(ValueError, match="^Newton left the energy surface"):
         _state(s, body - 1.0, w)
+
+
+@pytest.mark.parametrize("k2, h", [(3080.0, 0.5), (1860.0, 0.5), (430.0, 1.0)])
+def test_compiled_touchdowns_are_the_steps_one_by_one(k2, h):
+    """Seven touchdowns in one compiled call give the seven single steps' states and
+    times bit for bit, and their Jacobians' product to 1e-12 (relative)."""
+    from bouncing.orbits.touchdown import touchdown_steps
+
+    s = TwoDOF(K2=k2)
+    y = touchdown_map(s, drop_state(s, h)).state
+    state, jac, time, lowest = touchdown_steps(s, y, 7)
+    z, product, total, low = y.copy(), np.eye(4), 0.0, np.inf
+    for _ in range(7):
+        step = touchdown_map(s, z)
+        product = step.jacobian @ product
+        total += step.ground_time + step.flight_time
+        low = min(low, step.lowest)
+        z = step.state
+    assert np.array_equal(state, z)
+    assert (time, lowest) == (total, low)
+    assert np.max(np.abs(jac - product)) <= 1e-12 * np.max(np.abs(product))
+    assert np.max(np.abs(jac - product)) > 0.0 or k2 == 430.0  # summed in its own order
+
+
+@pytest.mark.parametrize(
+    "y, message",
+    [
+        ([0.0, 0.0, -1e-6, -1e-6], "^the foot does not lift off within 60 s"),
+        ([0.0, 0.0, -400.0, -400.0], "^the foot does not touch down within 60 s"),
+        ([0.0, 1e-6, -1.0, -1.0], "^y must lie on the touchdown section"),
+        ([0.0, 0.0, -1.0, 1.0], "^y must lie on the touchdown section"),
+        ([np.nan, 0.0, -1.0, -1.0], "^y must be finite"),
+    ],
+)
+def test_compiled_touchdowns_refuse_what_one_step_refuses(y, message):
+    """A start that one touchdown map refuses is refused by the compiled k steps with
+    the same error."""
+    from bouncing.orbits.touchdown import touchdown_steps
+
+    s = TwoDOF(K2=3080.0)
+    with pytest.raises(ValueError, match=message):
+        touchdown_map(s, y)
+    with pytest.raises(ValueError, match=message):
+        touchdown_steps(s, np.array(y, dtype=float), 3)
+
+
+def _numpy_turns(sec, centre, share=0.9):
+    """The turning test of ``circles`` as numpy computes it (before it was compiled)."""
+    d = sec - np.asarray(centre, dtype=float)
+    scale = np.std(sec, axis=0)
+    scale[scale == 0.0] = 1.0
+    ang = np.unwrap(np.arctan2(d[:, 1] / scale[1], d[:, 0] / scale[0]))
+    step = np.diff(ang)
+    same = max(np.mean(step > 0), np.mean(step < 0))
+    return bool(same >= share and abs(ang[-1] - ang[0]) >= 2 * np.pi), scale
+
+
+@pytest.mark.parametrize("k2, h", [(3080.0, 0.5), (1860.0, 0.5), (970.0, 1.0), (3670.0, 0.2)])
+def test_compiled_turning_test_is_numpys(k2, h):
+    """The compiled turning test of ``circles`` gives numpy's verdict, for every
+    interleaved subsequence of a drop's touchdowns (strides 1-5) about its own mean
+    and about an offset point, and numpy's column spreads bit for bit where numpy
+    sums row by row (a C-ordered array; over a column of a Fortran-ordered one numpy
+    sums pairwise, so its bits depended on the layout, and the kernel's do not)."""
+    from bouncing.orbits._circling_kernel import column_scale, turns
+
+    sec = _drop_section(k2, h)
+    assert sec.flags.f_contiguous  # as the searches pass it: the columns of a run
+    verdicts = []
+    for k in range(1, 6):
+        for j in range(k):
+            sub = sec[j::k]
+            rows = np.ascontiguousarray(sub)
+            for c in (sub.mean(axis=0), sub[0] + 0.01):
+                expected, scale = _numpy_turns(rows, c)
+                assert np.array_equal(column_scale(sub), scale)
+                assert np.array_equal(column_scale(rows), scale)
+                assert turns(sub, float(c[0]), float(c[1]), 0.9) == expected
+                assert _numpy_turns(sub, c)[0] == expected
+                verdicts.append(expected)
+    assert len(verdicts) == 30
+
+
+def test_compiled_turning_test_at_its_edges():
+    """Fewer than two points never turn; a constant column is scaled by 1 (numpy's
+    verdict); a ring turned exactly once counts, a ring short of it does not."""
+    from bouncing.orbits._circling_kernel import turns
+
+    assert not turns(np.zeros((1, 2)), 0.0, 0.0, 0.9)
+    flat = np.column_stack([np.linspace(-1.0, 1.0, 50), np.zeros(50)])
+    assert turns(flat, 0.0, 0.5, 0.9) == _numpy_turns(flat, (0.0, 0.5))[0]
+    for n, expected in ((400, True), (300, False)):
+        t = 2 * np.pi * np.arange(n) / 360.0  # 1 degree a step: 399 or 299 degrees
+        ring = np.column_stack([np.cos(t), np.sin(t)])
+        ring = np.vstack([ring, ring[:1]]) if expected else ring
+        assert turns(ring, 0.0, 0.0, 0.9) == _numpy_turns(ring, (0.0, 0.0))[0]

@@ -18,11 +18,14 @@ from numba import njit
 
 from ..solvers._exact_kernels import advance, coefficients, next_switch
 
-__all__ = ["touchdown_step"]
+__all__ = ["touchdown_step", "touchdown_steps"]
 
 #: Points of the ground phase at which the foot's lowest point is taken (as the
 #: general path does).
 LOWEST_SAMPLES = 64
+#: A state farther than this from the section (m) is not at a touchdown (as the
+#: general path checks).
+ON_SECTION = 1e-9
 
 
 @njit(cache=True)
@@ -105,3 +108,39 @@ def touchdown_step(M1, M2, K1, K2, g, y, horizon, state, jacobian):
         proj[i, 1] -= f_t[i] / f_t[1]
     jacobian[:, :] = _matmul(proj, phi)
     return t_g, t_f, lowest, 0
+
+
+@njit(cache=True)
+def touchdown_steps(M1, M2, K1, K2, g, y, k, horizon, state, jacobian):
+    """``k`` touchdown maps from ``y``: the last state into ``state`` and the
+    product of the ``k`` Jacobians (the latest on the left) into ``jacobian``, as
+    ``k`` calls of :func:`touchdown_step` with the contact coordinate set to 0 at
+    each touchdown; returns ``(time, lowest, status)``: the total time, the foot's
+    lowest point, and status 0, or that of the step that failed (3: its start is
+    not on the section), whose start is then left in ``state``."""
+    cur = y.copy()
+    jac = np.zeros((4, 4))
+    for i in range(4):
+        jac[i, i] = 1.0
+    step_state = np.empty(4)
+    step_jac = np.empty((4, 4))
+    time, lowest = 0.0, np.inf
+    for _ in range(k):
+        finite = np.isfinite(cur[0]) and np.isfinite(cur[2]) and np.isfinite(cur[3])
+        if not finite or abs(cur[1]) > ON_SECTION or cur[3] >= 0.0:
+            state[:] = cur
+            return time, lowest, 3
+        cur[1] = 0.0
+        t_g, t_f, low, status = touchdown_step(
+            M1, M2, K1, K2, g, cur, horizon, step_state, step_jac
+        )
+        if status:
+            state[:] = cur
+            return time, lowest, status
+        jac = _matmul(step_jac, jac)
+        time += t_g + t_f
+        lowest = min(lowest, low)
+        cur[:] = step_state
+    state[:] = cur
+    jacobian[:, :] = jac
+    return time, lowest, 0

@@ -20,7 +20,7 @@ import numpy as np
 
 from .._validation import check_array, check_positive
 from ..models import OneDOF, check_system, drop_state
-from .touchdown import touchdown_map
+from .touchdown import has_kernel, touchdown_map, touchdown_steps
 
 __all__ = ["PeriodicOrbit", "periodic_orbit", "drop_energy", "stability_of", "TOLERANCE"]
 
@@ -124,6 +124,8 @@ def stability_of(multipliers, tol: float = 1e-7) -> str:
 
 def _compose(system, y, k):
     """P^k from y: the end state, the Jacobian product, the period and the lowest foot."""
+    if has_kernel(system):  # one compiled call: the k steps' Python overhead was 3/4 of it
+        return touchdown_steps(system, y, k)
     jac = np.eye(y.size)
     period, lowest = 0.0, math.inf
     for _ in range(k):

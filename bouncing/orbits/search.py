@@ -10,6 +10,7 @@ import numpy as np
 
 from .._validation import check_array, check_positive
 from ..models import TwoDOF
+from ._circling_kernel import turns
 from .diagram import touchdown_sequence
 from .periodic import _foot_speed, drop_energy, periodic_orbit
 from .touchdown import touchdown_map
@@ -223,14 +224,13 @@ def circles(section, centre, share: float = 0.9, smooth: float = 0.05) -> bool:
         by angle trace a curve.
     """
     sec = np.asarray(section, dtype=float)
-    d = sec - np.asarray(centre, dtype=float)
+    c = np.asarray(centre, dtype=float)
+    if not turns(sec, float(c[0]), float(c[1]), float(share)):
+        return False  # the curve test below is the costly part: only when it matters
+    d = sec - c
     scale = np.std(sec, axis=0)
     scale[scale == 0.0] = 1.0
     ang = np.unwrap(np.arctan2(d[:, 1] / scale[1], d[:, 0] / scale[0]))
-    step = np.diff(ang)
-    same = max(np.mean(step > 0), np.mean(step < 0))
-    if not (same >= share and abs(ang[-1] - ang[0]) >= 2 * np.pi):
-        return False  # the curve test below is the costly part: only when it matters
     radius = np.hypot(d[:, 0] / scale[0], d[:, 1] / scale[1])
     order = np.argsort(np.mod(ang, 2 * np.pi))
     jump = np.median(np.abs(np.diff(radius[order]))) / np.median(radius)

@@ -163,7 +163,7 @@ def touchdown_map(system, y, compiled: bool = True) -> TouchdownStep:
         )
     y = y.copy()
     y[dof - 1] = 0.0  # on the section exactly
-    if compiled and isinstance(system, TwoDOF) and system.C2 == 0.0:  # the kernel's case
+    if compiled and has_kernel(system):
         return _compiled(system, y)
     scan = scan_spacing(system)
     a_g, b_g = _field(system, True)
@@ -183,6 +183,53 @@ def touchdown_map(system, y, compiled: bool = True) -> TouchdownStep:
     f_t = a_f @ y_t + b_f
     proj = np.eye(2 * dof) - np.outer(f_t, grad_t) / (grad_t @ f_t)
     return TouchdownStep(y_t, proj @ phi, t_g, t_f, lowest)
+
+
+def has_kernel(system) -> bool:
+    """Whether the compiled touchdown map applies: the undamped two-DOF system.
+
+    Parameters
+    ----------
+    system : OneDOF or TwoDOF
+        The bouncing system.
+
+    Returns
+    -------
+    bool
+    """
+    return isinstance(system, TwoDOF) and system.C2 == 0.0
+
+
+def touchdown_steps(system, y, k: int) -> tuple:
+    """``k`` touchdown maps from ``y`` in one compiled call (:func:`has_kernel`
+    systems): what ``k`` calls of :func:`touchdown_map` give, without their
+    checks and their Python overhead on each step.
+
+    Parameters
+    ----------
+    system : TwoDOF
+        An undamped two-DOF system.
+    y : ndarray
+        A state at touchdown (as for :func:`touchdown_map`).
+    k : int
+        Touchdowns, at least 1.
+
+    Returns
+    -------
+    tuple
+        ``(state, jacobian, time, lowest)``: the state after ``k`` touchdowns, the
+        product of the steps' Jacobians, the total time (s) and the foot's lowest
+        point (m).
+    """
+    s = system
+    state, jac = np.empty(4), np.empty((4, 4))
+    time, lowest, status = _touchdown_kernel.touchdown_steps(
+        s.M1, s.M2, s.K1, s.K2, s.g, np.asarray(y, dtype=float), int(k), HORIZON, state, jac
+    )
+    if status:
+        touchdown_map(system, state)  # raises the failing step's own error
+        raise ValueError(f"the touchdown map failed from the state {list(map(float, state))}")
+    return state, jac, time, lowest
 
 
 def _compiled(system, y) -> TouchdownStep:
