@@ -955,3 +955,17 @@ def test_compiled_turning_test_at_its_edges():
         ring = np.column_stack([np.cos(t), np.sin(t)])
         ring = np.vstack([ring, ring[:1]]) if expected else ring
         assert turns(ring, 0.0, 0.0, 0.9) == _numpy_turns(ring, (0.0, 0.0))[0]
+
+
+def test_compiled_touchdowns_at_another_foot_stiffness_are_that_systems():
+    """The K2 given in place of the system's gives that system's touchdowns bit for bit,
+    and a K2 that is not positive and finite is refused by name."""
+    from bouncing.orbits.touchdown import touchdown_steps
+
+    y = touchdown_map(TwoDOF(K2=1860.0), drop_state(TwoDOF(K2=1860.0), 0.5)).state
+    moved = touchdown_steps(TwoDOF(K2=3080.0), y, 4, K2=1860.0)
+    own = touchdown_steps(TwoDOF(K2=1860.0), y, 4)
+    assert all(np.array_equal(a, b) for a, b in zip(moved, own, strict=True))
+    for bad in (0.0, -5.0, np.nan, np.inf):
+        with pytest.raises(ValueError, match="^K2 must be"):
+            touchdown_steps(TwoDOF(K2=3080.0), y, 4, K2=bad)

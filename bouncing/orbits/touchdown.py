@@ -22,13 +22,14 @@ the section along the arriving flow,
 
 from __future__ import annotations
 
+import dataclasses
 from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
 from scipy.linalg import expm
 
-from .._validation import check_array
+from .._validation import check_array, check_positive
 from ..models import TwoDOF, check_system, mode_matrix
 from ..solvers.modes import ModeFlow
 from ..solvers.switches import contact_parts, next_switch, scan_spacing
@@ -200,7 +201,7 @@ def has_kernel(system) -> bool:
     return isinstance(system, TwoDOF) and system.C2 == 0.0
 
 
-def touchdown_steps(system, y, k: int) -> tuple:
+def touchdown_steps(system, y, k: int, K2: float | None = None) -> tuple:
     """``k`` touchdown maps from ``y`` in one compiled call (:func:`has_kernel`
     systems): what ``k`` calls of :func:`touchdown_map` give, without their
     checks and their Python overhead on each step.
@@ -213,6 +214,9 @@ def touchdown_steps(system, y, k: int) -> tuple:
         A state at touchdown (as for :func:`touchdown_map`).
     k : int
         Touchdowns, at least 1.
+    K2 : float, optional
+        Foot stiffness (N/m, > 0) in place of ``system.K2``: a continuation in K2
+        evaluates many without building a system for each.
 
     Returns
     -------
@@ -222,12 +226,13 @@ def touchdown_steps(system, y, k: int) -> tuple:
         point (m).
     """
     s = system
+    k2 = s.K2 if K2 is None else check_positive("K2", K2)
     state, jac = np.empty(4), np.empty((4, 4))
     time, lowest, status = _touchdown_kernel.touchdown_steps(
-        s.M1, s.M2, s.K1, s.K2, s.g, np.asarray(y, dtype=float), int(k), HORIZON, state, jac
+        s.M1, s.M2, s.K1, k2, s.g, np.asarray(y, dtype=float), int(k), HORIZON, state, jac
     )
-    if status:
-        touchdown_map(system, state)  # raises the failing step's own error
+    if status:  # the failing step's own error
+        touchdown_map(dataclasses.replace(system, K2=k2), state)
         raise ValueError(f"the touchdown map failed from the state {list(map(float, state))}")
     return state, jac, time, lowest
 
