@@ -323,16 +323,31 @@ def test_elliptic_cover_spans_consecutive_elliptic_points_without_a_bifurcation_
     assert np.flatnonzero(elliptic_cover([at], grid)).tolist() == [2, 3, 4, 5, 6]
 
 
-def test_a_walk_that_comes_back_round_a_closed_curve_stops_there():
+def test_a_walk_round_a_closed_curve_of_orbits_goes_past_it():
     """At h = 1.35 m the period-1 branch through 414 N/m meets, at 398.824 N/m, a closed
-    curve of period-1 orbits at one K2 (trace +2 along it); the walk goes round it once
-    and ends "closed" there, in under 200 points (it went round 70 times, 20000 points)."""
+    curve of period-1 orbits at one K2 (trace +2 along it). The walk goes round it once
+    (it went round 70 times, 20000 points) and on below it, to the graze at 226.35 N/m
+    past the tangent bifurcation at 252.749 N/m; with the interval ending at 390 N/m it
+    stops at that end."""
     s = TwoDOF(K2=414.0)
     orbit = periodic_orbit(s, 1.35, 1, [-5.3758e-4, 0.0, -5.30055, -3.24103])
-    b = continue_orbit(s, 1.35, orbit, K2=(390.0, 430.0))
-    assert [e.kind for e in b.ends] == ["closed", "end of the interval"]
-    assert b.ends[0].K2 == pytest.approx(398.823959, abs=1e-5)
-    assert len(b.K2) < 200
-    loop = b.K2 < 398.83
-    assert np.ptp(b.K2[loop]) < 1e-5 and np.ptp(b.states[loop, 0]) > 0.1  # x1 round it
+    b = continue_orbit(s, 1.35, orbit, K2=(200.0, 430.0))
+    assert [e.kind for e in b.ends] == ["grazing in flight", "end of the interval"]
+    assert b.ends[0].K2 == pytest.approx(226.352, abs=1e-2)
+    assert any(x.kind == "tangent" and abs(x.K2 - 252.749) < 1e-3 for x in b.bifurcations)
+    assert len(b.K2) < 300
+    loop = np.abs(b.K2 - 398.823959) < 1e-3
+    assert np.ptp(b.K2[loop]) < 1e-4 and np.ptp(b.states[loop, 0]) > 0.1  # x1 round it
     assert np.all(np.abs(b.trace[loop] - 2.0) < 1e-6)
+    short = continue_orbit(s, 1.35, orbit, K2=(390.0, 430.0))
+    assert [e.kind for e in short.ends] == ["end of the interval", "end of the interval"]
+
+
+def test_a_walk_that_began_on_a_closed_curve_stops_when_it_is_back():
+    """A walk started on the closed curve of period-1 orbits at 398.824 N/m, h = 1.35 m,
+    has no side to go on to: it goes round once and ends "closed"."""
+    s = TwoDOF(K2=398.8239588)
+    orbit = periodic_orbit(s, 1.35, 1, [0.049063, 0.0, -4.806875, -6.947165])
+    b = continue_orbit(s, 1.35, orbit, K2=(390.0, 430.0))
+    assert "closed" in [e.kind for e in b.ends]
+    assert len(b.K2) < 300

@@ -42,6 +42,8 @@ CORRECTOR_STEPS, CORRECTOR_TOL = 8, 1e-11
 LOCATE_STEPS = 4 * CORRECTOR_STEPS
 #: Two touchdown states closer than this (m and m/s) are the same point.
 SAME = 1e-6
+#: Closed curves of orbits at one K2 that a walk goes past before it stops there.
+PASSES = 2
 
 
 class BranchEnd(NamedTuple):
@@ -171,6 +173,7 @@ def walk(template, energy, k, start: Point, direction: float, bounds):
     # periods d with k / d >= 3: a period-k branch can run into the k/d-tupled
     # period-d orbit (the islands shrink onto it, or pass through it for k/d = 3)
     lower = {d: gap(template, d, start) for d in range(1, k) if k % d == 0 and k // d >= 3}
+    passes = 0  # closed curves of orbits at one K2 passed (_past_loop)
     for _ in range(20000):
         last = points[-1]
         try:
@@ -213,7 +216,13 @@ def walk(template, energy, k, start: Point, direction: float, bounds):
         t = tangent(p, p.z - last.z)
         points.append(p)
         if _returned(points, ds):
-            return points, BranchEnd(p.k2, "closed")
+            past = _past_loop(template, energy, k, points) if passes < PASSES else None
+            if past is None:
+                return points, BranchEnd(p.k2, "closed")
+            passes += 1
+            t = tangent(past, past.z - p.z)
+            points.append(past)
+            steps, ds = CORRECTOR_STEPS, DS_FIRST
         if steps <= 3:
             ds = min(1.5 * ds, DS_MAX)
     return points, BranchEnd(points[-1].k2, "lost")
@@ -228,6 +237,26 @@ def _returned(points, ds) -> bool:
         return False
     passed = np.array([q.z for q in points[:-4]])
     return bool(np.min(np.linalg.norm(passed - points[-1].z, axis=1)) < 0.5 * ds)
+
+
+def _past_loop(template, energy, k, points):
+    """Where a walk that came back round a closed curve of orbits at one K2 goes on:
+    Newton a little past that K2, on the side away from where the walk came from,
+    from points spread round the curve (each must land within CLOSE of its start);
+    the first point found, or None (also when the walk began on the curve)."""
+    here = points[-1].k2
+    before = next((i for i in range(len(points) - 1, -1, -1)
+                   if abs(points[i].k2 - here) > END_TOL), None)  # fmt: skip
+    if before is None:
+        return None
+    side = math.copysign(1.0, here - points[before].k2)
+    loop = points[before + 1 :]
+    for q in loop[:: max(1, len(loop) // 8)]:
+        for width in (0.5, 2.0):
+            p = try_at(template, energy, k, q, here + side * width)
+            if p is not None:
+                return p
+    return None
 
 
 def flip_at_collapse(template, energy, k, last: Point):
