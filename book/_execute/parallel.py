@@ -62,13 +62,13 @@ from bouncing.diskcache import locked
 
 ROOT = Path(__file__).resolve().parents[2]
 
-# Seconds each notebook took on the 2-core machine (fresh clone, December
-# 2026). Used only to start the longest first, so the processes finish
+# Seconds each notebook took on the 2-core machine (fresh clone, session 38,
+# December 2026). Used only to start the longest first, so the processes finish
 # together; a notebook missing here starts last.
 SECONDS = {
-    "orbits": 420, "beyond": 395, "chapter2": 50, "spring_selection": 48, "chapter3": 46,
-    "appendix_a": 30, "damping_study": 27, "summary": 20, "thesis_index": 15,
-    "appendix_b": 13, "explorer": 13, "intro": 6,
+    "orbits": 369, "beyond": 288, "spring_selection": 35, "chapter3": 20, "chapter2": 18,
+    "appendix_a": 16, "damping_study": 12, "summary": 10, "thesis_index": 7,
+    "appendix_b": 7, "explorer": 7, "intro": 3,
 }  # fmt: skip
 
 
