@@ -342,3 +342,10 @@ def test_step_error_and_tradeoff_run_their_default_drop():
     t = tradeoff([1.0, 25.0])
     assert t["bounces"].tolist() == [30, 7] and t["visible"].tolist() == [30, 7]
     assert np.isnan(t["settling"][0]) and t["settling"][1] == pytest.approx(14.606)
+
+
+def test_critical_damping_runs_its_trials_at_the_given_step():
+    """Each trial runs at the step given: one too coarse for the fastest mode of the
+    3080 N/m system (RK4 is unstable above 0.0441 s) is refused by the solver, naming dt."""
+    with pytest.raises(ValueError, match=r"^dt = 0\.05 s is too coarse for the fastest mode"):
+        critical_damping(TwoDOF(K2=3080.0), 0.5, dt=0.05)
