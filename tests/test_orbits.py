@@ -6,6 +6,7 @@ import pytest
 from bouncing import OneDOF, TwoDOF, analytic, integrate
 from bouncing.models import drop_state
 from bouncing.orbits import (
+    continue_orbit,
     difference_jacobian,
     periodic_orbit,
     section_coordinates,
@@ -969,3 +970,22 @@ def test_compiled_touchdowns_at_another_foot_stiffness_are_that_systems():
     for bad in (0.0, -5.0, np.nan, np.inf):
         with pytest.raises(ValueError, match="^K2 must be"):
             touchdown_steps(TwoDOF(K2=3080.0), y, 4, K2=bad)
+
+
+def test_circled_orbit_starts_from_the_branchs_nearest_point_at_the_drops_stiffness():
+    """On the branch through 3080 N/m (0.5 m, followed over 2900-3300 N/m) the drop at
+    3150 N/m circles the orbit that Newton finds at 3150 N/m from the branch's nearest
+    point: the same bits and Newton steps (from the branch's first point it takes 6
+    steps, not 4), whatever the template's own K2."""
+    from bouncing.orbits.search import circled_orbit
+
+    s = TwoDOF(K2=3080.0)
+    branch = continue_orbit(s, 0.5, periodic_orbit(s, 0.5), K2=(2900.0, 3300.0))
+    found = circled_orbit(TwoDOF(K2=1000.0), 0.5, 3150.0, _drop_section(3150.0, 0.5), branch)
+    near = int(np.argmin(np.abs(branch.K2 - 3150.0)))
+    expected = periodic_orbit(TwoDOF(K2=3150.0), 0.5, 1, branch.states[near], max_steps=15)
+    assert near not in (0, len(branch.K2) - 1)
+    assert np.array_equal(np.r_[found.x, found.v], np.r_[expected.x, expected.v])
+    assert (found.steps, found.period) == (expected.steps, expected.period)
+    first = periodic_orbit(TwoDOF(K2=3150.0), 0.5, 1, branch.states[0], max_steps=15)
+    assert first.steps != expected.steps
