@@ -104,7 +104,7 @@ def residual(template, energy, k, w, k2):
     """F(w, K2), dP^k/dw on the energy surface, and the orbit's state, period and lowest."""
     k2 = check_positive("K2", k2)
     y = _state(template, energy, w)  # at a touchdown the foot spring holds no energy
-    if has_kernel(template):  # K2 to the kernel alone: a third of the time went on systems
+    if has_kernel(template):  # K2 to the kernel alone: a quarter of the time went on systems
         end, jac, period, lowest = touchdown_steps(template, y, k, K2=k2)
     else:
         end, jac, period, lowest = _compose(dataclasses.replace(template, K2=k2), y, k)
