@@ -1,4 +1,6 @@
+import contextlib
 import os
+import signal
 
 # before numpy loads (matplotlib imports it): the kernels the Makefile pins, so a
 # bare `pytest` computes the same bits as `make test` on any x86-64 processor
@@ -25,6 +27,24 @@ settings.register_profile(
     print_blob=True,
 )
 settings.load_profile("bouncing")
+
+
+@contextlib.contextmanager
+def time_limit(seconds: int):
+    """Fail the test instead of hanging (a cluster that does not answer, a walk that
+    never ends): a TimeoutError after ``seconds``."""
+
+    def stop(signum, frame):
+        raise TimeoutError(f"test took longer than {seconds} s")
+
+    old = signal.signal(signal.SIGALRM, stop)
+    signal.alarm(seconds)
+    try:
+        yield
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)
+
 
 #: The mimetype of a value that a notebook glues into its page's text.
 GLUED = "application/papermill.record/text/plain"

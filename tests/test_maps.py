@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import time_limit
 
 from bouncing import THESIS_TWO_DOF, TwoDOF, lyapunov_exponents, periodic_orbit, simulate
 from bouncing.cli import main
@@ -24,22 +25,6 @@ from bouncing.sweep import sweep
 
 K2 = np.arange(500.0, 2000.0, 100.0)  # 15 springs, chaotic and regular drops among them
 H = [0.2, 0.5]
-
-
-@contextlib.contextmanager
-def time_limit(seconds: int):
-    """Fail the test instead of hanging when a cluster does not answer."""
-
-    def stop(signum, frame):
-        raise TimeoutError(f"test took longer than {seconds} s")
-
-    old = signal.signal(signal.SIGALRM, stop)
-    signal.alarm(seconds)
-    try:
-        yield
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, old)
 
 
 def _run(tmp_path, name="m.zarr", **kw):
@@ -277,6 +262,25 @@ def test_two_worker_cluster_equals_serial(tmp_path):
                        scheduler=cluster.scheduler_address)  # fmt: skip
     assert run.workers == 2 and run.computed == 6
     _same(serial, run.dataset)
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_a_maps_own_cluster_starts_without_a_warning_with_port_8787_taken(workers):
+    """With port 8787 taken (another cluster's HTTP server, as when two notebooks of a
+    parallel build compute maps), a map's own cluster starts with nothing on stderr."""
+    import socket
+
+    from bouncing.maps.engine import _client
+
+    with socket.socket() as taken:
+        with contextlib.suppress(OSError):  # taken already: the same test
+            taken.bind(("127.0.0.1", 8787))
+            taken.listen()
+        with warnings.catch_warnings(), time_limit(120):
+            warnings.simplefilter("error")
+            client, cluster = _client(None, workers)
+        client.close()
+        cluster.close()
 
 
 # the store ----------------------------------------------------------------

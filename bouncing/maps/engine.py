@@ -165,8 +165,16 @@ def _client(scheduler, workers):
         return client, None
     # one worker: a thread of this process (no start-up); more: one process each, on loopback
     where = {"processes": True, "host": "127.0.0.1"} if workers > 1 else {"processes": False}
+    # no dashboard, but the scheduler's HTTP server (health and metrics routes) still
+    # starts, on port 8787 unless told: with a second cluster running (two notebooks
+    # of a parallel build) it warned "Port 8787 is already in use" on stderr. The
+    # workers log only CRITICAL: a worker whose heartbeat is in flight
+    # when the cluster closes logs "Failed to communicate with scheduler during
+    # heartbeat" at ERROR (a known race of distributed's shutdown), which reached a
+    # notebook cell's stderr; a failing chunk still raises in _gather
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, dashboard_address=None,
-                           silence_logs=logging.ERROR, **where)  # fmt: skip
+                           scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
+                           silence_logs=logging.CRITICAL, **where)  # fmt: skip
     return Client(cluster), cluster
 
 
