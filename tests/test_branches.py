@@ -2,6 +2,7 @@
 its ends and its bifurcations."""
 
 import dataclasses
+from typing import NamedTuple
 
 import numpy as np
 import pytest
@@ -327,14 +328,19 @@ def test_a_walk_round_a_closed_curve_of_orbits_goes_past_it():
     """At h = 1.35 m the period-1 branch through 414 N/m meets, at 398.824 N/m, a closed
     curve of period-1 orbits at one K2 (trace +2 along it). The walk goes round it once
     (it went round 70 times, 20000 points) and on below it, to the graze at 226.35 N/m
-    past the tangent bifurcation at 252.749 N/m; with the interval ending at 390 N/m it
-    stops at that end."""
+    past the tangent bifurcation at 252.749 N/m; the trace passes +2 across the curve
+    (hyperbolic below, elliptic above), one tangent bifurcation there (the rounding round
+    it gave a fold and three tangents); with the interval ending at 390 N/m it stops at
+    that end."""
     s = TwoDOF(K2=414.0)
     orbit = periodic_orbit(s, 1.35, 1, [-5.3758e-4, 0.0, -5.30055, -3.24103])
     b = continue_orbit(s, 1.35, orbit, K2=(200.0, 430.0))
     assert [e.kind for e in b.ends] == ["grazing in flight", "end of the interval"]
     assert b.ends[0].K2 == pytest.approx(226.352, abs=1e-2)
     assert any(x.kind == "tangent" and abs(x.K2 - 252.749) < 1e-3 for x in b.bifurcations)
+    at_curve = [x for x in b.bifurcations if abs(x.K2 - 398.824) < 0.1]
+    assert [x.kind for x in at_curve] == ["tangent"]
+    assert at_curve[0].K2 == pytest.approx(398.8239588, abs=1e-5)
     assert len(b.K2) < 300
     loop = np.abs(b.K2 - 398.823959) < 1e-3
     assert np.ptp(b.K2[loop]) < 1e-4 and np.ptp(b.states[loop, 0]) > 0.1  # x1 round it
@@ -351,3 +357,87 @@ def test_a_walk_that_began_on_a_closed_curve_stops_when_it_is_back():
     b = continue_orbit(s, 1.35, orbit, K2=(390.0, 430.0))
     assert "closed" in [e.kind for e in b.ends]
     assert len(b.K2) < 300
+    assert b.bifurcations == ()  # trace +2 all round: no crossing to report
+
+
+class _AtK2(NamedTuple):
+    """A stand-in for a continuation point: the loop's helpers read only its K2."""
+
+    k2: float
+
+
+@pytest.mark.parametrize(
+    "k2s, first",
+    [
+        ([398.8241, 398.824, 398.8239, 398.824], None),  # began on the curve
+        ([400.0, 398.824, 398.8241, 398.824], 1),  # the only point off it is the first
+        ([400.0, 399.0, 398.824, 398.8241, 398.824], 2),  # the last off it, an odd way back
+        ([398.8252, 398.8245, 398.824], 1),  # 1.2e-3 off the last point: off the curve
+        ([0.001, 0.0, 0.0], None),  # exactly END_TOL off: on it
+    ],
+)
+def test_a_loop_starts_after_the_last_point_more_than_end_tol_from_the_last(k2s, first):
+    """The closed curve the walk came back round starts after its last point more than
+    END_TOL (1e-3 N/m) in K2 from the walk's last point (None: the walk began on it)."""
+    from bouncing.orbits._walk import _loop_start
+
+    assert _loop_start([_AtK2(k) for k in k2s]) == first
+
+
+@pytest.mark.parametrize("n", [8, 16, 18])
+def test_past_a_loop_newton_is_tried_at_half_and_two_n_per_m_from_spread_points(monkeypatch, n):
+    """Past a closed curve at one K2 the walk tries 0.5 and then 2 N/m beyond it, on the side
+    away from the point it arrived from (not the one before, which lay on the other side),
+    from every (n // 8)-th of the curve's n points in order, and goes on from the first that
+    lands; None if none does."""
+    from bouncing.orbits import _walk
+
+    tried = []
+
+    def try_at(template, energy, k, good, k2):
+        tried.append((good.k2, round(k2 - 398.824, 9)))
+        return None
+
+    monkeypatch.setattr(_walk, "try_at", try_at)
+    loop = [398.824 - 1e-5 * i for i in range(n - 1)]  # round the curve, then back
+    points = [_AtK2(k) for k in (398.0, 399.0, *loop, 398.824)]  # came down from 399 N/m
+    assert _walk._past_loop(None, None, 1, points, 2) is None
+    starts = [q.k2 for q in points[2 :: max(1, n // 8)]]
+    assert tried == [(s, w) for s in starts for w in (-0.5, -2.0)]
+    monkeypatch.setattr(_walk, "try_at", lambda *a: a[3] if a[4] < 398.0 else None)
+    assert _walk._past_loop(None, None, 1, points, 2) == points[2]  # lands at 2 N/m on
+
+
+class _OnBranch(NamedTuple):
+    """A stand-in for a continuation point: K2 and the trace are what the loop reads."""
+
+    k2: float
+    trace: float
+
+
+def test_the_bifurcations_at_a_closed_curve_are_one_where_the_trace_passes_two():
+    """Bifurcations located on a closed curve of orbits at one K2, or between it and the
+    points either side, are dropped; one stands at the curve's median K2 where the trace
+    passes +2 across it: "tangent" if the branch goes on past it, "fold" if it comes back
+    on its own side, none if the trace stays on one side; those elsewhere stay, in order.
+    A curve the walk began on (its first point) stands for nothing."""
+    from bouncing.orbits._continuation import Bifurcation
+    from bouncing.orbits.branches import _through_loops
+
+    def branch(after_k2, after_trace):
+        ks = [396.0, 397.0, 398.0, 398.824, 398.82401, 398.82399, 398.824, after_k2, 401.0]
+        trace = [2.2, 2.1, 2.05, 2.0, 2.0, 2.0, 2.0, after_trace, 1.9]
+        return [_OnBranch(k, t) for k, t in zip(ks, trace, strict=True)]
+
+    found = [(1, Bifurcation(396.5, "flip"), None), (4, Bifurcation(398.8241, "fold"), None),
+             (6, Bifurcation(398.8239, "tangent"), None), (7, Bifurcation(399.0, "tangent"), None),
+             (8, Bifurcation(400.5, "flip"), None)]  # fmt: skip
+    out = _through_loops(branch(399.5, 1.95), [(3, 6)], found)
+    assert out == [Bifurcation(396.5, "flip"), Bifurcation(398.824, "tangent"),
+                   Bifurcation(400.5, "flip")]  # fmt: skip
+    back = _through_loops(branch(398.0, 1.95), [(3, 6)], found)  # back below the curve
+    assert [b.kind for b in back] == ["flip", "fold", "flip"]
+    same = _through_loops(branch(399.5, 2.05), [(3, 6)], found)  # the trace stays above 2
+    assert same == [Bifurcation(396.5, "flip"), Bifurcation(400.5, "flip")]
+    began = _through_loops(branch(399.5, 1.95), [(0, 6)], found)
+    assert began == [Bifurcation(400.5, "flip")]

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from bouncing import OneDOF, TwoDOF, analytic, integrate
-from bouncing.models import drop_state
+from bouncing.models import THESIS_TWO_DOF, drop_state
 from bouncing.orbits import (
     continue_orbit,
     difference_jacobian,
@@ -423,6 +423,75 @@ def test_branch_records_each_orbit_and_ends_where_newton_fails_at_its_graze():
     assert 812.0 < c.changes[0][0] < 812.2
 
 
+def test_branch_starts_at_its_start_and_grazes_at_each_orbits_own_spring():
+    """Continued from 3775 N/m at h = 1 m over 3000-4000 N/m, the branch runs from 3250 N/m
+    (Newton fails at 3225) to the grid's end, its orbit at 3775 N/m the drop's own; from
+    550 N/m at 0.5 m down to 380 N/m it grazes nowhere on the 10 N/m grid (the foot's
+    turning points read at each orbit's own spring: at the template's 1000 N/m, 510 N/m
+    would graze)."""
+    from bouncing.orbits.diagram import continue_branch
+
+    b = continue_branch(np.arange(3000.0, 4001.0, 25.0), 1.0, 3775.0)
+    assert b.K2[0] == 3250.0 and b.K2[-1] == 4000.0
+    assert b.ends[0].startswith("Newton fails at 3225 N/m") and b.ends[1] == "end of the range"
+    own = periodic_orbit(TwoDOF(K2=3775.0), 1.0)
+    i = int(np.flatnonzero(b.K2 == 3775.0)[0])
+    assert (b.x1[i], b.v1[i]) == pytest.approx((own.x[0], own.v[0]), abs=1e-12)
+    c = continue_branch(np.arange(380.0, 561.0, 10.0), 0.5, 550.0)
+    assert c.K2[0] == 390.0 and c.grazes == []
+    ints = continue_branch(np.arange(3300, 3321, 10), 0.5, 3310)  # an integer grid
+    assert ints.K2.dtype == np.float64 and ints.K2.tolist() == [3300.0, 3310.0, 3320.0]
+
+
+def test_walk_follows_its_seed_where_newton_from_the_drop_fails():
+    """Seeded on the elliptic period-1 orbit at 675 N/m, h = 1 m (x1 = -0.176 m at touchdown),
+    the walk over 675-775 N/m stays on that branch, each orbit from the last; Newton from the
+    drop's own first touchdown finds no orbit there."""
+    from bouncing.orbits.diagram import _walk
+
+    seed = periodic_orbit(TwoDOF(K2=675.0), 1.0, 1, [-0.17629124, 0.0, 1.04970539, -14.43298052])
+    with pytest.raises(ValueError):
+        periodic_orbit(TwoDOF(K2=700.0), 1.0)
+    out, reason = _walk(THESIS_TWO_DOF, 1.0, np.arange(675.0, 776.0, 25.0),
+                        np.concatenate([seed.x, seed.v]))  # fmt: skip
+    assert reason == "end of the range" and [k for k, _ in out] == [
+        675.0,
+        700.0,
+        725.0,
+        750.0,
+        775.0,
+    ]
+    x1 = np.array([o.x[0] for _, o in out])
+    assert x1[0] == pytest.approx(seed.x[0], abs=1e-12)
+    assert np.all(np.abs(np.diff(x1)) < 0.02) and np.all(x1 < -0.1)  # 0.01 m per 25 N/m
+
+
+@pytest.mark.parametrize(
+    "periods, stop",
+    [
+        ([20.0, 20.2, 20.0], None),  # 1 % a step: the same branch
+        ([20.0, 21.0, 20.0], None),  # exactly 5 %: still the same
+        ([20.0, 22.0, 20.0], 1),  # 10 %: another branch, at the second spring
+    ],
+)
+def test_walk_stops_where_the_period_jumps_by_more_than_five_percent(monkeypatch, periods, stop):
+    """Along the grid the walk takes each orbit whose period is within 5 % of the last one's
+    (5 % itself included) and stops, naming the spring, where it jumps by more."""
+    import types
+
+    from bouncing.orbits import diagram
+
+    calls = iter(periods)
+    monkeypatch.setattr(diagram, "periodic_orbit", lambda *a, **k: types.SimpleNamespace(
+        period=next(calls), x=np.zeros(2), v=np.zeros(2)))  # fmt: skip
+    out, reason = diagram._walk(THESIS_TWO_DOF, 0.5, np.array([500.0, 510.0, 520.0]), None)
+    if stop is None:
+        assert [k for k, _ in out] == [500.0, 510.0, 520.0] and reason == "end of the range"
+    else:
+        assert [k for k, _ in out] == [500.0]
+        assert reason == "the orbit jumps to another branch at 510 N/m"
+
+
 def test_interior_extrema_find_the_foots_turning_points_inside_each_phase():
     """On the 0.5 m period-1 orbits: at 3080 N/m the foot turns once in stance, 2.5 cm
     below the ground, and nowhere in flight (+inf); at 3380 N/m, next to the stance graze,
@@ -664,6 +733,31 @@ def test_circled_orbit_is_the_elliptic_orbit_the_drop_goes_round():
     other = _drop_section(1860.0, 0.5)
     assert circled_orbit(TEMPLATE, 0.5, 3080.0, other, branch) is None
     assert not circles_branch(TEMPLATE, 0.5, 3080.0, other, branch)
+
+
+def test_circled_orbit_is_found_by_its_own_touchdown_far_from_the_origin():
+    """Touchdowns iterated from 2 mm off the elliptic period-1 orbit at 675 N/m, 1 m
+    (x1 = -0.176 m at touchdown) circle it: circled_orbit gives that orbit. Its island's
+    centre is its own (x1, v1), not (x2, v1) = (0, v1), which the touchdowns do not circle."""
+    from types import SimpleNamespace
+
+    from bouncing.orbits import touchdown_map
+    from bouncing.orbits.periodic import _state, drop_energy
+    from bouncing.orbits.search import circled_orbit
+
+    s = TwoDOF(K2=675.0)
+    orbit = periodic_orbit(s, 1.0, 1, [-0.17629124, 0.0, 1.04970539, -14.43298052])
+    assert orbit.stability == "elliptic"
+    y = np.concatenate([orbit.x, orbit.v])
+    branch = SimpleNamespace(K2=np.array([675.0]), period=1, states=y[None, :])
+    # a touchdown on the drop's energy surface 2 mm from the orbit's
+    z = _state(s, drop_energy(s, 1.0), np.array([orbit.x[0] + 0.002, orbit.v[0]]))
+    section = []
+    for _ in range(300):
+        section.append((z[0], z[2]))
+        z = touchdown_map(s, z).state
+    found = circled_orbit(TEMPLATE, 1.0, 675.0, np.array(section), branch)
+    assert found is not None and found.x[0] == pytest.approx(orbit.x[0], abs=1e-9)
 
 
 def test_touchdowns_within_are_the_drops_first_touchdowns():

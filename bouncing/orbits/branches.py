@@ -48,8 +48,8 @@ from ._continuation import (
     evaluate,
     solve_at,
     tangent,
-    walk,
 )
+from ._walk import walk
 from .diagram import touchdown_sequence
 from .periodic import drop_energy, periodic_orbit, stability_of
 from .search import orbit_states, section_grid
@@ -160,9 +160,11 @@ def continue_orbit(system, h, orbit, K2=(100.0, 4000.0)) -> OrbitBranch:
     k = int(orbit.touchdowns)
     z = np.array([orbit.x[0], orbit.v[0], system.K2]) / SCALE
     start = evaluate(template, energy, k, z)[1]
-    up, end_up = walk(template, energy, k, start, +1.0, (lo, hi))
-    down, end_down = walk(template, energy, k, start, -1.0, (lo, hi))
+    up, end_up, loops_up = walk(template, energy, k, start, +1.0, (lo, hi))
+    down, end_down, loops_down = walk(template, energy, k, start, -1.0, (lo, hi))
     points = down[::-1] + up[1:]
+    n = len(down) - 1  # the start's index in points
+    loops = [(n - b, n - a) for a, b in loops_down] + [(n + a, n + b) for a, b in loops_up]
     # each tangent points along the branch's order (towards the next point)
     chords = [b.z - a.z for a, b in zip(points[:-1], points[1:], strict=True)]
     if not chords:  # no step either way: the orbit grazes where it was found
@@ -173,7 +175,8 @@ def continue_orbit(system, h, orbit, K2=(100.0, 4000.0)) -> OrbitBranch:
     for i, c in ((0, chords[0]), (-1, chords[-1])):
         if np.linalg.norm(c) > 0.0:
             tangents[i] = c / np.linalg.norm(c)
-    bifs = [b for _, b, _ in bifurcations_between(template, energy, k, points, tangents)]
+    found = bifurcations_between(template, energy, k, points, tangents)
+    bifs = _through_loops(points, loops, found)
     # born at a flip, a period-2k branch is the doubled orbit, whose trace is +2 there by
     # construction: that is the branch's "flip" end, not a tangent bifurcation
     bifs = [b for b in bifs if not (b.kind == "tangent" and any(
@@ -183,6 +186,28 @@ def continue_orbit(system, h, orbit, K2=(100.0, 4000.0)) -> OrbitBranch:
     bifs = [b for i, b in enumerate(bifs) if not any(
         a.kind == b.kind and abs(a.K2 - b.K2) <= BIFURCATION_TOL for a in bifs[:i])]  # fmt: skip
     return _assemble(template, h, k, points, (end_down, end_up), bifs)
+
+
+def _through_loops(points, loops, found) -> list:
+    """The bifurcations, with those at a closed curve of orbits at one K2 made one.
+
+    Round the curve the trace is +2 at every point, so its rounding crosses +2 and the
+    K2 of the tangent turns back and forth: at h = 1.35 m, a fold and three tangents
+    within 6e-4 N/m of the curve at 398.824 N/m. Those located between two points of
+    the curve, or between it and the points either side, are dropped; where the walk
+    passed the curve, one bifurcation at the curve's K2 (the median of its points')
+    stands in for them when the trace passes +2 across it: "tangent", or "fold" if
+    the branch comes back on the side it arrived from."""
+    out = [(i, b) for i, b, _ in found if not any(a <= i <= e + 1 for a, e in loops)]
+    for a, e in loops:
+        if a == 0 or e + 1 >= len(points):  # the walk began on the curve: nothing passed
+            continue
+        here = float(np.median([p.k2 for p in points[a : e + 1]]))
+        before, after = points[a - 1], points[e + 1]
+        if (before.trace - 2.0) * (after.trace - 2.0) < 0.0:
+            fold = (before.k2 - here) * (after.k2 - here) > 0.0
+            out.append((a, Bifurcation(here, "fold" if fold else "tangent")))
+    return [b for _, b in sorted(out, key=lambda ib: ib[0])]
 
 
 def _check(system, h, K2):

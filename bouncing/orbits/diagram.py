@@ -242,12 +242,12 @@ def continue_branch(K2, h: float, start: float, template=THESIS_TWO_DOF) -> Bran
     return Branch(
         K2=ks, x1=np.array([o.x[0] for o in orbits]), v1=np.array([o.v[0] for o in orbits]),
         period=np.array([o.period for o in orbits]), trace=trace, stability=stab,
-        lowest=lowest, changes=changes, grazes=_grazes(template, h, ks, orbits),
+        lowest=lowest, changes=changes, grazes=_grazes(template, ks, orbits),
         ends=(why_down, why_up),
     )  # fmt: skip
 
 
-def _grazes(template, h, ks, orbits):
+def _grazes(template, ks, orbits):
     """K2 where the foot comes within GRAZE_MARGIN of the ground inside a phase."""
     out = []
     for k, o in zip(ks, orbits, strict=True):
