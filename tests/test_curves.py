@@ -4,6 +4,7 @@ import dataclasses
 
 import numpy as np
 import pytest
+from conftest import time_limit
 
 from bouncing import OneDOF
 from bouncing.models import THESIS_TWO_DOF
@@ -45,8 +46,9 @@ def curve(flip):
 def test_refine_lands_on_the_branch_flip(flip):
     """From a guess 3 N/m off, solved at the branch's height: the branch's flip to 1e-6 N/m."""
     k2, state = flip
-    found, _ = C.refine(THESIS_TWO_DOF, "flip", k2 + 3.0, H, state)
+    found, w = C.refine(THESIS_TWO_DOF, "flip", k2 + 3.0, H, state)
     assert abs(found - k2) < 1e-6
+    assert w.shape == (2,) and np.allclose(w, state[[0, 2]], atol=1e-2)  # (x1, v1) near it
 
 
 def test_every_point_of_the_curve_is_a_closed_orbit_with_trace_minus_two(curve):
@@ -123,6 +125,40 @@ def test_a_period_two_fold_curve_closes_after_two_touchdowns_with_trace_plus_two
         assert abs(np.trace(jw) - 2.0) < 1e-6
 
 
+def test_a_curve_walks_up_to_its_grazes_and_stops_there():
+    """The flip curve of period-2 orbits through 571.806 N/m at h = 1 m grazes at both ends:
+    each walk comes up to its graze (in flight near 520 N/m, 0.895 m; in stance near
+    630 N/m, 1.158 m) and stops at the first point within GRAZING (1 mm or 1 ms) of it,
+    the point before it within 4 GRAZING: never on the far side, nor a long step short."""
+    with time_limit(20):  # a walk whose steps never shrink would go on for ever (1 s here)
+        curve = bifurcation_curve(THESIS_TWO_DOF, "flip", 571.8058869, 1.0,
+                                  [0.03714932, -3.15273764], period=2)  # fmt: skip
+    assert curve.ends == ("grazing in flight", "grazing in stance")
+    assert curve.K2[0] == pytest.approx(520.03, abs=0.1) and curve.h[0] == pytest.approx(
+        0.8948, abs=1e-3
+    )
+    assert curve.K2[-1] == pytest.approx(629.70, abs=0.1) and curve.h[-1] == pytest.approx(
+        1.1584, abs=1e-3
+    )
+
+    def margin(i):
+        k2, h, w = float(curve.K2[i]), float(curve.h[i]), curve.states[i]
+        system = dataclasses.replace(THESIS_TWO_DOF, K2=k2)
+        orbit = periodic_orbit(system, h, 2, [w[0], 0.0, w[1], -1.0])
+        z = np.array([w[0], w[1], k2, h]) / C.SCALE
+        return C._margin(system, 2, z, np.concatenate([orbit.x, orbit.v]))
+
+    # its crossing of h = 1 m, refined as a period-2 flip: where it was started
+    ((k2, w),) = crossings(THESIS_TWO_DOF, curve, 1.0)
+    assert k2 == pytest.approx(571.8058869, abs=1e-6) and np.allclose(
+        w, [0.03714932, -3.15273764], atol=1e-7
+    )
+    for end, inner, kind in ((0, 1, "grazing in flight"), (-1, -2, "grazing in stance")):
+        (k_end, m_end), (k_in, m_in) = margin(end), margin(inner)
+        assert k_end == k_in == kind
+        assert 0.0 < m_end < C.GRAZING < m_in < 4.0 * C.GRAZING
+
+
 @pytest.mark.parametrize(
     "kwargs, words",
     [
@@ -145,6 +181,33 @@ def test_bad_arguments_are_refused_by_name(kwargs, words):
     ):
         bifurcation_curve(args.pop("system"), args.pop("kind"), args.pop("K2"), args.pop("h"),
                           args.pop("state"), args.pop("period"), box=args["box"])  # fmt: skip
+
+
+def test_a_curve_stops_at_max_points_and_says_lost(monkeypatch):
+    """With MAX_POINTS at 5, each walk of the flip curve through 2109 N/m at 0.5 m stops at
+    its 5th point, "lost" (the guard against a curve that circles for ever)."""
+    monkeypatch.setattr(C, "MAX_POINTS", 5)
+    curve = bifurcation_curve(THESIS_TWO_DOF, "flip", 2109.458, H, [0.0308, -3.1056], box=BOX)
+    assert curve.ends == ("lost", "lost") and len(curve.K2) == 2 * 5 - 1
+
+
+def test_refine_and_crossings_refuse_a_height_by_name():
+    """refine and crossings refuse a non-positive height with a ValueError naming h."""
+    w = np.array([[0.03, -3.1], [0.03, -3.1]])
+    curve = C.BifurcationCurve("flip", 1, np.array([2100.0, 2110.0]), np.array([0.4, 0.6]), w,
+                               ("lost", "lost"))  # fmt: skip
+    with pytest.raises(ValueError, match=r"^h must be > 0"):
+        C.refine(THESIS_TWO_DOF, "flip", 2109.0, -0.5, [0.03, -3.1])
+    with pytest.raises(ValueError, match=r"^h must be > 0"):
+        crossings(THESIS_TWO_DOF, curve, 0.0)
+
+
+def test_the_corrector_refuses_a_start_from_which_it_diverges():
+    """From (x1, v1) = (0, -1 m/s) at 500 N/m, h = 0.5 m, Newton for a period-1 flip at fixed h
+    diverges: a ValueError, not a point."""
+    z = np.array([0.0, -1.0, 500.0, 0.5]) / C.SCALE
+    with pytest.raises(ValueError, match="the corrector did not converge"):
+        C._correct(THESIS_TWO_DOF, 1, -2.0, z, None, fixed=z[3])
 
 
 def test_at_height_interpolates_each_crossing_once():

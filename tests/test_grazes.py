@@ -27,13 +27,13 @@ def upward(flight_graze):
 
 
 def test_a_curve_starts_at_the_branch_end_and_rises_with_the_height(upward, flight_graze):
-    """The curve's first point is the branch's own end; it reaches 0.6 m (halving the
-    step where Newton failed) with K2 rising, each point an end of its kind."""
+    """The curve's first point is the branch's own end; it reaches 0.6 m in whole steps
+    with K2 rising, each point an end of its kind."""
     _, end = flight_graze
     assert upward.h[0] == 0.5 and upward.K2[0] == end.K2 and upward.h[-1] == pytest.approx(0.6)
     assert np.all(np.diff(upward.h) > 0) and np.all(np.diff(upward.K2) > 0)
     assert upward.kind == "grazing in flight" and upward.period == 1
-    assert upward.stops == ("range", "range")
+    assert upward.stops == ("range", "range") and np.round(upward.h, 9).tolist() == [0.5, 0.55, 0.6]
     assert upward.at_height(0.5) == end.K2 and np.isnan(upward.at_height(0.7))
 
 
@@ -52,12 +52,12 @@ def test_following_back_down_returns_to_the_branch_end(upward, flight_graze):
 
 def test_each_point_keeps_an_orbit_inside_the_branch_that_closes(upward):
     """At every height the kept state is a period-1 orbit at its K2 (Newton from it
-    takes it back to itself to 1e-9), inside the graze by less than 2 INSIDE (16 N/m)."""
+    takes it back to itself to 1e-9), solved INSIDE (8 N/m) inside the graze."""
     for h, k2, inner, y in zip(upward.h, upward.K2, upward.inner, upward.states, strict=True):
         system = dataclasses.replace(THESIS_TWO_DOF, K2=float(inner))
         again = periodic_orbit(system, float(h), 1, y, max_steps=15)
         assert np.max(np.abs(np.concatenate([again.x, again.v]) - y)) < 1e-9
-        assert 0.0 < inner - k2 < 2 * INSIDE
+        assert inner - k2 == pytest.approx(INSIDE, abs=1e-9)
 
 
 @pytest.mark.parametrize(
@@ -104,26 +104,31 @@ def test_both_ways_in_order_and_a_high_end_followed_from_below():
     (end,) = [e for e in branch.ends if abs(e.K2 - 3388.311) < 0.01]
     curve = grazing_curve(THESIS_TWO_DOF, branch, end, (0.495, 0.5), 0.005)
     assert curve.kind == "grazing in stance" and np.all(np.diff(curve.h) > 0)
-    # in steps of 0.025 m down: at 0.496875 m (1/8 of a step) the graze sits 22.2 N/m up,
-    # inside 0.9 of the 25 N/m window; below that, even 1/8 of a step down finds no graze
-    # of its kind within the window: "lost"
+    # in steps of 0.025 m down the graze climbs 22 to 34 N/m per 1/8 step (3388 N/m at
+    # 0.5 m, 3821 N/m at 0.45 m): past the first step the secant predicts it within the
+    # 25 N/m window, where the last point alone found none of its kind ("lost") below
+    # 0.496875 m; a step once halved (here to 1/8) stays so
     far = grazing_curve(THESIS_TWO_DOF, branch, end, (0.45, 0.5), 0.025)
-    assert far.h.tolist() == [0.496875, 0.5] and far.stops == ("lost", "range")
-    assert far.K2[0] == pytest.approx(3410.507, abs=1e-2) and far.K2[1] == end.K2
+    assert far.stops == ("range", "range") and np.allclose(np.diff(far.h), 0.003125)
+    assert far.h[0] == pytest.approx(0.45) and far.K2[-1] == end.K2
+    assert far.K2[-2] == pytest.approx(3410.507, abs=1e-2)
+    assert far.K2[0] == pytest.approx(3820.99, abs=1e-1) and np.all(np.diff(far.K2) < 0)
     assert 0.5 in curve.h and np.all(
         (0.0 < curve.K2 - curve.inner) & (curve.K2 - curve.inner < 2 * INSIDE)
     )
 
 
 def test_a_curve_that_cannot_leave_its_end_says_why():
-    """At 1 m the flight graze at 452.27 N/m: Newton from the orbit inside fails at every
-    step down to 1/8 of it, both ways; the curve is its own end, stopped by "newton"."""
-    (branch,) = [b for b in branches(THESIS_TWO_DOF, 1.0, (400.0, 4000.0), 1)
-                 if any(abs(e.K2 - 452.272) < 0.01 for e in b.ends)]  # fmt: skip
-    (end,) = [e for e in branch.ends if abs(e.K2 - 452.272) < 0.01]
-    curve = grazing_curve(THESIS_TWO_DOF, branch, end, (0.9, 1.1), 0.02)
-    assert curve.h.tolist() == [1.0] and curve.K2.tolist() == [end.K2]
-    assert curve.stops == ("newton", "newton")
+    """At 0.2 m the stance graze at 3386.79 N/m: at every step down to 1/8 of it, the
+    branch a step lower has no graze of its kind within the window ("lost"), and a step
+    higher Newton finds no orbit inside it, however deep ("newton"); the curve is its own
+    end."""
+    (branch,) = [b for b in branches(THESIS_TWO_DOF, 0.2, (3000.0, 3500.0), 1)
+                 if any(abs(e.K2 - 3386.793) < 0.01 for e in b.ends)]  # fmt: skip
+    (end,) = [e for e in branch.ends if abs(e.K2 - 3386.793) < 0.01]
+    curve = grazing_curve(THESIS_TWO_DOF, branch, end, (0.15, 0.25), 0.02)
+    assert curve.h.tolist() == [0.2] and curve.K2.tolist() == [end.K2]
+    assert curve.stops == ("lost", "newton")
 
 
 def test_messages_name_the_argument_in_full(flight_graze):
@@ -144,21 +149,24 @@ def test_messages_name_the_argument_in_full(flight_graze):
 
 
 def test_steps_are_whole_steps_up_and_down_and_the_range_ends_are_reached(flight_graze):
-    """From 0.5 m in steps of 0.05 m both ways within 0.4-0.6 m: a whole step where Newton
-    did not fail, half steps where it did, both ends of the range included."""
+    """From 0.5 m in steps of 0.05 m both ways within 0.4-0.6 m: whole steps up, where
+    Newton did not fail, half steps down from where it did (a step once halved stays so),
+    both ends of the range included."""
     branch, end = flight_graze
     curve = grazing_curve(THESIS_TWO_DOF, branch, end, (0.4, 0.6), 0.05)
     assert curve.h[0] == pytest.approx(0.4) and curve.h[-1] == pytest.approx(0.6)
     assert curve.stops == ("range", "range")
-    assert np.round(curve.h, 9).tolist() == [0.4, 0.425, 0.45, 0.5, 0.525, 0.55, 0.575, 0.6]
+    assert np.round(curve.h, 9).tolist() == [0.4, 0.425, 0.45, 0.475, 0.5, 0.55, 0.6]
     default = grazing_curve(THESIS_TWO_DOF, branch, end, (0.48, 0.52))  # steps of 0.02 m
     assert np.round(default.h, 9).tolist() == [0.48, 0.5, 0.52]
 
 
 def test_next_takes_the_nearest_end_of_its_kind_strictly_inside_the_window(monkeypatch):
-    """Of two grazes of the kind near K2 the nearer is taken (not the lower, not the first
-    listed), with the branch's point INSIDE from it; an end exactly 0.9 WINDOW away is
-    outside, so the end is lost."""
+    """Of two grazes of the kind near the predicted K2 the nearer is taken (not the lower,
+    not the first listed), with the branch's point nearest INSIDE from it among those at
+    least INSIDE / 2 inside (where Newton cannot solve the orbit at INSIDE itself); the
+    branch is continued over the window about both the prediction and Newton's start; an
+    end exactly 0.9 WINDOW away is outside, so the end is lost."""
     import types
 
     from bouncing.orbits import BranchEnd, grazes, periodic_orbit
@@ -167,14 +175,79 @@ def test_next_takes_the_nearest_end_of_its_kind_strictly_inside_the_window(monke
     orbit = periodic_orbit(s, 0.5)
     y = np.concatenate([orbit.x, orbit.v])
     kind = "grazing in flight"
-    k2s = np.array([3060.0, 3070.0, 3080.0, 3093.0, 3100.0])
-    fake = {"ends": []}
+    k2s = np.array([3060.0, 3070.0, 3080.0, 3088.0, 3100.0])
+    fake, intervals = {"ends": []}, []
 
     def continued(system, h, orbit, interval):
-        return types.SimpleNamespace(ends=fake["ends"], K2=k2s, states=np.arange(5.0))
+        intervals.append(interval)
+        # scalar "states": Newton at INSIDE from one of them fails, so the point stands
+        return types.SimpleNamespace(ends=fake["ends"], K2=k2s, states=np.arange(5.0), h=h,
+                                     period=1)  # fmt: skip
 
     monkeypatch.setattr(grazes, "continue_orbit", continued)
     fake["ends"] = [BranchEnd(3070.0, kind), BranchEnd(3085.0, "fold"), BranchEnd(3085.0, kind)]
-    assert grazes._next(s, 1, kind, +1, 0.5, 3080.0, y) == (3085.0, 3093.0, 3.0)
+    # 3088 N/m is nearer 3093 but only 3 N/m inside 3085: 3100 N/m
+    assert grazes._next(s, 1, kind, +1, 0.5, 3080.0, y, 3088.0) == (3085.0, 3100.0, 4.0)
+    assert intervals == [(3080.0 - grazes.WINDOW, 3088.0 + grazes.WINDOW)]
     fake["ends"] = [BranchEnd(3080.0 + 0.9 * grazes.WINDOW, kind)]
-    assert grazes._next(s, 1, kind, +1, 0.5, 3080.0, y) == "lost"
+    assert grazes._next(s, 1, kind, +1, 0.5, 3080.0, y, 3080.0) == "lost"
+
+
+def test_a_steep_graze_is_followed_from_an_orbit_inside_it_not_at_its_edge():
+    """The stance graze at 3240.44 N/m at 1 m climbs 12-13 N/m per 3 mm down: followed from
+    the orbit solved INSIDE (8 N/m) inside it (the branch's nearest point lies 0.9 N/m
+    inside, and Newton from there diverged at the first step), it reaches 0.95 m, 3434.9
+    N/m; up, Newton finds no orbit at any depth tried."""
+    (branch,) = [b for b in branches(THESIS_TWO_DOF, 1.0, (3000.0, 3600.0), 1)
+                 if any(abs(e.K2 - 3240.437) < 0.01 for e in b.ends)]  # fmt: skip
+    (end,) = [e for e in branch.ends if abs(e.K2 - 3240.437) < 0.01]
+    curve = grazing_curve(THESIS_TWO_DOF, branch, end, (0.95, 1.05), 0.025)
+    assert curve.stops == ("range", "newton") and curve.h[-1] == 1.0
+    assert curve.h[0] == pytest.approx(0.95) and curve.K2[0] == pytest.approx(3434.94, abs=0.05)
+    assert np.all(np.diff(curve.K2) < 0)
+
+
+@pytest.mark.parametrize(
+    "k2s, chosen",
+    [
+        ([3070.0, 3085.0, 3086.0, 3089.0, 3100.0], 3089.0),  # exactly INSIDE / 2 in: kept
+        ([3070.0, 3085.0, 3089.0, 3093.5, 3100.0], 3093.5),  # the nearest INSIDE in
+        ([3070.0, 3080.0, 3085.0, 3086.0, 3088.0], 3088.0),  # none INSIDE / 2 in: any point
+    ],
+)
+def test_the_inner_point_is_the_one_nearest_inside_at_least_half_of_it_in(k2s, chosen):
+    """Where Newton cannot solve the orbit INSIDE (8 N/m) from the end (here the states are
+    scalars), the branch's point nearest it stands, among those at least INSIDE / 2 inside
+    (exactly 4 N/m counts), or among all points where none is."""
+    import types
+
+    from bouncing.orbits import BranchEnd, grazes
+
+    branch = types.SimpleNamespace(K2=np.array(k2s), states=np.arange(5.0), h=0.5, period=1)
+    end = BranchEnd(3085.0, "grazing in flight")
+    k2, state = grazes._inner(TwoDOF(K2=3080.0), branch, end, +1.0)
+    assert k2 == chosen and state == k2s.index(chosen)
+
+
+def test_a_newton_start_that_lands_far_away_is_no_orbit(monkeypatch):
+    """An orbit Newton finds more than CLOSE (scaled: 1 cm in x1, 0.1 m/s in v1) from its
+    start is another branch's: _next answers "newton", as where Newton fails; at CLOSE
+    itself it is the same branch."""
+    import types
+
+    from bouncing.orbits import grazes
+
+    s = TwoDOF(K2=3080.0)
+    y = np.array([0.03, 0.0, -3.1, -1.0])
+
+    def landed(dx1, v1=-3.1):
+        monkeypatch.setattr(grazes, "periodic_orbit", lambda *a, **k: types.SimpleNamespace(
+            x=np.array([0.03 + dx1, 0.0]), v=np.array([v1, -1.0])))  # fmt: skip
+        monkeypatch.setattr(grazes, "continue_orbit", lambda *a: types.SimpleNamespace(
+            ends=(), K2=np.array([3080.0]), states=y[None, :], h=0.5, period=1))  # fmt: skip
+        return grazes._next(s, 1, "grazing in flight", +1, 0.5, 3080.0, y, 3088.0)
+
+    assert landed(0.011) == "newton"
+    assert landed(0.009) == "lost"  # close enough: the branch is continued (here no end)
+    y[2] = 0.0
+    assert landed(0.0, 0.1) == "lost"  # exactly CLOSE (0.1 m/s in v1) away: close enough

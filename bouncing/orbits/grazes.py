@@ -5,11 +5,13 @@ the foot touches the ground tangentially inside a flight, or nearly lifts off
 inside a stance. There the touchdown map is not smooth, and the flip and fold
 conditions of :mod:`bouncing.orbits.curves` do not apply. :func:`grazing_curve`
 follows one such end over the dropping height instead, by natural continuation
-in ``h``: at each new height Newton solves the orbit a little inside the branch
-(``INSIDE`` N/m from the last end, from the last orbit's state), the branch is
-continued from there over a window of ``WINDOW`` N/m
+in ``h``: at each new height Newton solves the orbit ``INSIDE`` N/m inside the last
+end (where it fails, deeper inside by ``DEEPER``) from the last orbit there, and
+where that fails, at the graze and inner orbit predicted along the secant of the
+last two points; the branch is continued from there over a window of ``WINDOW``
+N/m about the last end (or the prediction)
 (:func:`bouncing.orbits.branches.continue_orbit`), and its end of the same kind
-nearest the last one is the curve's next point, located to END_TOL (1e-3 N/m)
+nearest that is the curve's next point, located to END_TOL (1e-3 N/m)
 in K2 as every branch end is. A step that fails is halved, down to 1/8 of
 ``dh``; then the curve stops there. It also stops where it leaves ``h_range``,
 or where the branch at the new height has no end of that kind within the
@@ -25,10 +27,11 @@ import numpy as np
 
 from .._validation import check_interval, check_positive
 from ..models import TwoDOF
+from ._continuation import CLOSE, SCALE
 from .branches import BranchEnd, OrbitBranch, continue_orbit
 from .periodic import periodic_orbit
 
-__all__ = ["GrazingCurve", "grazing_curve", "GRAZE_KINDS", "INSIDE", "WINDOW"]
+__all__ = ["GrazingCurve", "grazing_curve", "GRAZE_KINDS", "INSIDE", "WINDOW", "DEEPER"]
 
 #: The kinds of branch end a grazing curve follows.
 GRAZE_KINDS = ("grazing in flight", "grazing in stance")
@@ -40,6 +43,10 @@ INSIDE = 8.0
 WINDOW = 25.0
 #: Smallest step in h, as a share of the first.
 SMALLEST = 1.0 / 8.0
+#: N/m further inside at which Newton is tried again where it failed at the last
+#: orbit's depth (a steep graze moves by more than INSIDE within the smallest step:
+#: 12.6 N/m in 3 mm at 1 m, 3240 N/m).
+DEEPER = (0.0, INSIDE, 3.0 * INSIDE)
 
 
 class GrazingCurve(NamedTuple):
@@ -98,23 +105,47 @@ def _inside(branch: OrbitBranch, end: BranchEnd) -> float:
     return 1.0 if abs(end.K2 - branch.K2.min()) <= abs(end.K2 - branch.K2.max()) else -1.0
 
 
-def _next(template, period, kind, side, h, k2, y):
-    """The end of this kind at height ``h`` near ``k2``, from the orbit state ``y``
-    inside it: ``(K2, the K2 and state of the branch's point INSIDE from it)``, or
-    the reason there is none."""
-    start = float(k2 + side * INSIDE)
-    system = dataclasses.replace(template, K2=start)
+def _next(template, period, kind, side, h, k2, y, start):
+    """The end of this kind at height ``h`` nearest ``k2`` (the predicted end), by Newton
+    at ``start`` (N/m) from the orbit state ``y``: ``(K2, the K2 and state of the
+    branch's point nearest INSIDE from it, at least INSIDE / 2 inside)``, or the reason
+    there is none."""
+    system = dataclasses.replace(template, K2=float(start))
     try:
         orbit = periodic_orbit(system, h, period, y, max_steps=15)
     except ValueError:
         return "newton"
-    branch = continue_orbit(system, h, orbit, (k2 - WINDOW, k2 + WINDOW))
+    # Newton that lands far from its start found another branch (from a start deeper
+    # inside, the flight graze at 117 N/m, 1 m, jumped to one 18 N/m away): no orbit here
+    if np.max(np.abs((np.array([orbit.x[0], orbit.v[0]]) - y[[0, 2]]) / SCALE[:2])) > CLOSE:
+        return "newton"
+    lo, hi = min(k2, start) - WINDOW, max(k2, start) + WINDOW
+    branch = continue_orbit(system, h, orbit, (lo, hi))
     near = [e for e in branch.ends if e.kind == kind and abs(e.K2 - k2) < 0.9 * WINDOW]
     if not near:
         return "lost"
     end = min(near, key=lambda e: abs(e.K2 - k2))
-    j = int(np.argmin(np.abs(branch.K2 - (end.K2 + side * INSIDE))))
-    return float(end.K2), float(branch.K2[j]), branch.states[j]
+    return (float(end.K2), *_inner(template, branch, end, side))
+
+
+def _inner(template, branch, end, side):
+    """The orbit INSIDE N/m inside the end: its K2 and state, solved from the branch's
+    point nearest it at least INSIDE / 2 inside (or that point, where Newton fails).
+
+    The next step's Newton starts from this state: from a point within a step of the
+    graze, where the map is not smooth, it diverged (at 1 m from the point 0.9 N/m
+    inside the stance graze at 3240 N/m), and secants through points at other depths
+    predicted a start outside the branch."""
+    deep = np.flatnonzero(side * (branch.K2 - end.K2) >= 0.5 * INSIDE)
+    pool = deep if deep.size else np.arange(branch.K2.size)
+    j = int(pool[np.argmin(np.abs(branch.K2[pool] - (end.K2 + side * INSIDE)))])
+    at = float(end.K2 + side * INSIDE)
+    try:
+        orbit = periodic_orbit(dataclasses.replace(template, K2=at), branch.h, branch.period,
+                               branch.states[j], max_steps=15)  # fmt: skip
+    except ValueError:
+        return float(branch.K2[j]), branch.states[j]
+    return at, np.concatenate([orbit.x, orbit.v])
 
 
 def grazing_curve(template, branch, end, h_range=(0.1, 1.5), dh: float = 0.02) -> GrazingCurve:
@@ -150,22 +181,42 @@ def grazing_curve(template, branch, end, h_range=(0.1, 1.5), dh: float = 0.02) -
     if not lo <= branch.h <= hi:
         raise ValueError(f"h_range must hold the branch's height {branch.h!r} m, got {h_range!r}")
     side = _inside(branch, end)
-    j = int(np.argmin(np.abs(branch.K2 - (end.K2 + side * INSIDE))))
-    own = (branch.h, end.K2, float(branch.K2[j]), branch.states[j])
+    own = (branch.h, end.K2, *_inner(template, branch, end, side))
     sides, stops = [], []
     for sign in (-1.0, 1.0):
-        h, k2, y, step, pts, stop = branch.h, end.K2, own[3], dh, [], "range"
+        h, k2, inner, y = own
+        step, pts, stop, before = dh, [], "range", None
         while True:
             h_new = round(h + sign * step, 12)  # on the grid of steps, not off it by rounding
             if not lo - 1e-12 <= h_new <= hi + 1e-12:
                 break
-            found = _next(template, branch.period, end.kind, side, h_new, k2, y)
+            # from the last point: Newton at the last orbit's depth from its state (where
+            # it fails, deeper inside: the graze may have moved past it), the window about
+            # the last end; where that fails, the graze, the inner point and its orbit
+            # predicted along the secant of the last two points (from the last orbit alone,
+            # Newton diverged within 20 N/m of a steep graze, and the window missed it).
+            # The secant comes second: where the curve turns in h it overshoots, and a
+            # curve led by it jumped to another graze (1 m, 117 N/m, at 0.85 m)
+            tries = [(k2, y, inner)]
+            if before is not None:
+                share = (h_new - h) / (h - before[0])
+                tries.append((k2 + share * (k2 - before[1]), y + share * (y - before[3]),
+                              inner + share * (inner - before[2])))  # fmt: skip
+            for ahead, guess, at in tries:
+                for depth in DEEPER:
+                    found = _next(template, branch.period, end.kind, side, h_new, ahead, guess,
+                                  at + side * depth)  # fmt: skip
+                    if found != "newton":
+                        break
+                if not isinstance(found, str):
+                    break
             if isinstance(found, str):
                 if step > dh * SMALLEST * (1.0 + 1e-9):
                     step *= 0.5
                     continue
                 stop = found
                 break
+            before = (h, k2, inner, y)
             h, (k2, inner, y) = h_new, found
             pts.append((h, k2, inner, y))
         sides.append(pts[::-1] if sign < 0 else pts)
