@@ -163,7 +163,8 @@ def test_elliptic_map_equals_the_orbit_search_and_the_circling_test(tmp_path):
     closest to elliptic and says whether the drop's 300 touchdowns circle one."""
     from bouncing.maps.compute import CIRCLE_TOUCHDOWNS
     from bouncing.orbits.diagram import touchdown_sequence
-    from bouncing.orbits.search import circles, find_orbits
+    from bouncing.orbits.islands import circles
+    from bouncing.orbits.search import find_orbits
 
     k2 = [3080.0, 1860.0]
     e = compute_map("elliptic", tmp_path / "e.zarr", K2=k2, h=0.5, workers=1).dataset
@@ -209,13 +210,14 @@ def test_bounce_and_elliptic_points_pass_their_settings_and_centres_on(monkeypat
     out = {"bounces": np.zeros(1, dtype=int)}
     compute.bounces_points(point, MapSettings("bounces", "rk4", 3.0, 5e-4), out)
     assert calls == [{"dt": 5e-4, "method": "rk4"}] and out["bounces"][0] > 0
-    centres, real_circles = [], compute.circles
+    centres, real_circles = [], compute.circles_any
 
-    def spy_circles(section, centre, *args, **kwargs):
-        centres.append(tuple(centre))
-        return real_circles(section, centre, *args, **kwargs)
+    def spy_circles(section, points, strides):
+        assert list(strides) == [1]  # a period-1 orbit: every touchdown
+        centres.extend(tuple(p) for p in points)
+        return real_circles(section, points, strides)
 
-    monkeypatch.setattr(compute, "circles", spy_circles)
+    monkeypatch.setattr(compute, "circles_any", spy_circles)
     point["C2"] = np.array([0.0])
     out = {k: np.zeros(1) for k in ("found", "elliptic", "trace", "circled")}
     compute.elliptic_points(point, MapSettings("elliptic", "exact", 0.0, 0.0), out)

@@ -515,7 +515,7 @@ def test_interior_extrema_find_the_foots_turning_points_inside_each_phase():
 
 def test_circles_a_curve_not_a_cloud():
     """Points on a closed curve circle its centre; a cloud around it does not."""
-    from bouncing.orbits.search import circles
+    from bouncing.orbits.islands import circles
 
     t = 0.37 * np.arange(300)
     ring = np.column_stack([np.cos(t), 2 * np.sin(t)])
@@ -669,8 +669,9 @@ def test_long_island_orbit_finds_a_period_thirteen_island():
     of minimal period 13, closes on the exact flow to 1e-10, and the drop circles it every
     13 touchdowns; a chaotic drop (1860 N/m, 0.5 m) returns at no stride."""
     from bouncing.orbits.diagram import touchdowns_within
+    from bouncing.orbits.islands import circles, circles_any
     from bouncing.orbits.returns import long_island_orbit, return_strides
-    from bouncing.orbits.search import circles_any, island_orbit, orbit_states
+    from bouncing.orbits.search import island_orbit, orbit_states
 
     s = TwoDOF(K2=135.0)
     sec = touchdowns_within(s, 1.0, 1000.0)[:, [0, 2]]
@@ -681,9 +682,8 @@ def test_long_island_orbit_finds_a_period_thirteen_island():
     states = orbit_states(s, orbit)
     assert np.min(np.linalg.norm(states[1:] - states[0], axis=1)) > 1e-3  # not shorter
     assert np.max(np.abs(touchdown_map(s, states[-1]).state - states[0])) < 1e-10
-    assert circles_any(sec, states[:, [0, 2]], [13]) and not circles_any(
-        sec, states[:, [0, 2]], [1]
-    )
+    assert circles_any(sec, states[:, [0, 2]], [13])
+    assert not circles(sec, states[0, [0, 2]])  # every touchdown: the 13 islands in turn
     chaotic = touchdowns_within(TwoDOF(K2=1860.0), 0.5, 1000.0)[:, [0, 2]]
     assert long_island_orbit(TwoDOF(K2=1860.0), 0.5, chaotic) == (None, 0)
     assert long_island_orbit(s, 1.0, sec, near=1e-9) == (None, 0)  # no return that close
@@ -691,8 +691,9 @@ def test_long_island_orbit_finds_a_period_thirteen_island():
 
 def test_circles_any_needs_the_stride_of_the_islands():
     """Touchdowns alternating between two rings circle their centres every second
-    touchdown, not every one: strides (2,) and (1, 2) accept them, (1,) does not."""
-    from bouncing.orbits.search import circles_any
+    touchdown, not every one: stride 2 accepts them, every touchdown does not circle
+    either centre, and stride 1 accepts them only through the island's returns."""
+    from bouncing.orbits.islands import circles, circles_any, island_returns
 
     t = 0.37 * np.arange(150)
     ring = np.column_stack([np.cos(t), 2 * np.sin(t)])
@@ -700,8 +701,75 @@ def test_circles_any_needs_the_stride_of_the_islands():
     sec[0::2], sec[1::2] = ring, ring + (10.0, 0.0)
     centres = [(0.0, 0.0), (10.0, 0.0)]
     assert circles_any(sec, centres, [2]) and circles_any(sec, centres, [1, 2])
-    assert not circles_any(sec, centres, [1])
+    assert not any(circles(sec, c) for c in centres)
+    np.testing.assert_array_equal(island_returns(sec, centres[0]), ring)
+    assert circles_any(sec, centres, [1])
     assert not circles_any(sec, [(5.0, 30.0)], [2])  # a point neither ring encloses
+
+
+def _cut_ring():
+    """200 touchdowns round (0, 0) and, after some of them (by a fixed rule that repeats
+    at no period), one or two on an arc beyond a gap: the ring's points and all of them
+    in order."""
+    t = 0.37 * np.arange(200)
+    ring = np.column_stack([np.cos(t), 2 * np.sin(t)])
+    rows = []
+    for i, p in enumerate(ring):
+        rows.append(p)
+        f = (i * 0.6180339887498949) % 1.0  # the golden ratio's turns: never periodic
+        for j in range(int(f < 0.35) + int(f < 0.5)):  # 0, 1 or 2 detours
+            a = 0.3 * (i + j)
+            rows.append((4.0 + 0.2 * np.cos(a), 6.0 + np.sin(a)))
+    return ring, np.array(rows)
+
+
+def test_island_returns_are_the_touchdowns_in_the_island_between_detours():
+    """A drop that circles a point but takes one or two touchdowns elsewhere on some
+    turns (a cut island) circles it at no stride 1-6; its returns to the island are
+    exactly the ring's touchdowns, in order, and circle the point (not with the strides
+    alone); a point between ring and arc is circled by neither, a cloud is no curve."""
+    from bouncing.orbits.islands import circles, circles_any, island_returns
+
+    ring, sec = _cut_ring()
+    assert sec.shape[0] > 300
+    assert not any(circles(sec[i::k], (0.0, 0.0)) for k in range(1, 7) for i in range(k))
+    np.testing.assert_array_equal(island_returns(sec, (0.0, 0.0)), ring)
+    assert circles_any(sec, [(0.0, 0.0)], [1])
+    assert not circles_any(sec, [(0.0, 0.0)], range(1, 7), returns=False)  # strides alone
+    assert not circles_any(sec, [(2.0, 3.0)], [1])  # between the ring and the arc
+    cloud = np.random.default_rng(1).normal(size=(400, 2))
+    assert not circles_any(cloud, [(0.0, 0.0)], range(1, 7))
+
+
+def test_island_returns_of_too_few_touchdowns_is_empty():
+    """Below 20 touchdowns (twice the least island, 10 points) no island is taken:
+    an empty (0, 2) array, and circles_any falls back on the strides alone."""
+    from bouncing.orbits.islands import circles_any, island_returns
+
+    ring, _ = _cut_ring()
+    assert island_returns(ring[:19], (0.0, 0.0)).shape == (0, 2)
+    assert island_returns(ring[:20], (0.0, 0.0)).shape[0] >= 10
+    assert circles_any(ring[:19], [(0.0, 0.0)], [1])  # a whole ring needs no island
+
+
+def test_the_drop_at_3045_n_per_m_circles_a_cut_period_one_island():
+    """At 0.2 m and 3045 N/m the drop circles the elliptic period-1 orbit near (-0.039 m,
+    -1.97 m/s) between detours of one to three touchdowns (two arcs near the section's
+    edge): no stride 1-6 circles it, the drop's returns to the island do, and they are
+    more than half of its touchdowns over 1000 s."""
+    from bouncing.orbits.diagram import touchdowns_within
+    from bouncing.orbits.islands import circles, circles_any, island_returns
+
+    s = TwoDOF(K2=3045.0)
+    orbit = periodic_orbit(s, 0.2, 1, [-0.039, 0.0, -1.97, -1.0], max_steps=15)
+    assert orbit.stability == "elliptic"
+    c = (orbit.x[0], orbit.v[0])
+    assert abs(c[0] + 0.039) < 1e-3 and abs(c[1] + 1.972) < 1e-3
+    sec = touchdowns_within(s, 0.2, 1000.0)[:, [0, 2]]
+    assert not any(circles(sec[i::k], c) for k in range(1, 7) for i in range(k))
+    isl = island_returns(sec, c)
+    assert 0.5 * len(sec) < len(isl) < 0.7 * len(sec)
+    assert circles(isl, c) and circles_any(sec, [c], [1])
 
 
 TEMPLATE = TwoDOF(K2=3080.0)  # a template: circled_orbit replaces its K2

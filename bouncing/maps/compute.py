@@ -17,7 +17,8 @@ from ..measures import scaled_band
 from ..models import TwoDOF
 from ..orbits import periodic_orbit
 from ..orbits.diagram import touchdown_sequence
-from ..orbits.search import circles, find_orbits
+from ..orbits.islands import circles_any
+from ..orbits.search import find_orbits
 from ..solvers import TANGENT, get_solver, simulate
 from ..sweep import sweep
 
@@ -283,7 +284,7 @@ def elliptic_points(points, settings, out):
         if stable:
             seq = touchdown_sequence(system, h, CIRCLE_TOUCHDOWNS)
             section = np.column_stack([seq[:, 0], seq[:, 2]])
-            out["circled"][i] = any(circles(section, (o.x[0], o.v[0])) for o in stable)
+            out["circled"][i] = any(circles_any(section, [(o.x[0], o.v[0])], [1]) for o in stable)
 
 
 def elliptic_cost(settings, damped):

@@ -301,7 +301,8 @@ QUANTITIES = {
                 "orbits (found), how many of them elliptic (|trace| < 2), the trace of the "
                 "one closest to elliptic (smallest |trace|), and whether the drop's first "
                 f"{CIRCLE_TOUCHDOWNS} touchdowns circle an elliptic one (circled; "
-                "bouncing.orbits.circles)."
+                "bouncing.orbits.islands.circles_any: every touchdown, or the returns to "
+                "its island)."
             ),
             variables=(
                 Variable("found", "1", "period-1 orbits found", "i2", -1),

@@ -1,4 +1,4 @@
-"""Compiled first test of :func:`bouncing.orbits.search.circles`: whether the
+"""Compiled first test of :func:`bouncing.orbits.islands.circles`: whether the
 touchdowns turn one way round a centre by at least one full turn.
 
 The island searches call it a million times a page on short sections, where

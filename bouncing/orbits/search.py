@@ -1,5 +1,6 @@
 """Every periodic orbit of low period that Newton finds from a drop's own
-touchdowns, and whether the drop circles an elliptic one."""
+touchdowns, and the elliptic one a drop circles (the circling test itself is
+:mod:`.islands`)."""
 
 from __future__ import annotations
 
@@ -10,8 +11,8 @@ import numpy as np
 
 from .._validation import check_array, check_positive
 from ..models import TwoDOF
-from ._circling_kernel import turns
 from .diagram import touchdown_sequence
+from .islands import circles_any
 from .periodic import _foot_speed, drop_energy, periodic_orbit
 from .touchdown import touchdown_map
 
@@ -20,8 +21,6 @@ __all__ = [
     "section_grid",
     "section_portrait",
     "find_orbits",
-    "circles",
-    "circles_any",
     "circled_orbit",
     "circles_branch",
     "island_orbit",
@@ -201,69 +200,6 @@ def find_orbits(
     return found
 
 
-def circles(section, centre, share: float = 0.9, smooth: float = 0.05) -> bool:
-    """Whether touchdown points lie on a closed curve around a centre.
-
-    Parameters
-    ----------
-    section : ndarray
-        Shape (n, 2): successive ``(x1, v1)`` at touchdown.
-    centre : array_like
-        ``(x1, v1)`` of the orbit.
-    share : float, optional
-        Share of the steps that must turn the same way.
-    smooth : float, optional
-        Largest median jump of the radius between neighbours in angle,
-        relative to the median radius: points on a curve, not a cloud.
-
-    Returns
-    -------
-    bool
-        True when at least ``share`` of the angular steps about the centre have
-        one sign, they add up to at least one full turn, and the points ordered
-        by angle trace a curve.
-    """
-    sec = np.asarray(section, dtype=float)
-    c = np.asarray(centre, dtype=float)
-    if not turns(sec, float(c[0]), float(c[1]), float(share)):
-        return False  # the curve test below is the costly part: only when it matters
-    d = sec - c
-    scale = np.std(sec, axis=0)
-    scale[scale == 0.0] = 1.0
-    ang = np.unwrap(np.arctan2(d[:, 1] / scale[1], d[:, 0] / scale[0]))
-    radius = np.hypot(d[:, 0] / scale[0], d[:, 1] / scale[1])
-    order = np.argsort(np.mod(ang, 2 * np.pi))
-    jump = np.median(np.abs(np.diff(radius[order]))) / np.median(radius)
-    return bool(jump <= smooth)
-
-
-def circles_any(section, centres, strides) -> bool:
-    """Whether every ``k``-th touchdown, for some ``k`` in ``strides``, circles one
-    of an orbit's points.
-
-    A drop around an elliptic period-``p`` orbit visits its ``p`` islands in turn;
-    every ``k``-th touchdown, ``k`` a multiple of ``p``, stays round one of them.
-
-    Parameters
-    ----------
-    section : ndarray
-        Shape (n, 2): the drop's ``(x1, v1)`` at successive touchdowns.
-    centres : array_like
-        Shape (m, 2): the orbit's ``(x1, v1)`` at its touchdowns.
-    strides : iterable of int
-        The ``k`` to try, each at least 1.
-
-    Returns
-    -------
-    bool
-        True when some ``section[i::k]`` (``i < k``) circles some centre
-        (:func:`circles`).
-    """
-    sec = np.asarray(section, dtype=float)
-    pts = np.asarray(centres, dtype=float).reshape(-1, 2)
-    return any(circles(sec[i::k], c) for k in strides for i in range(k) for c in pts)
-
-
 def circled_orbit(template, h, k2, section, branch):
     """The elliptic orbit of ``branch`` at ``k2`` that a drop's touchdowns circle.
 
@@ -285,8 +221,9 @@ def circled_orbit(template, h, k2, section, branch):
     -------
     PeriodicOrbit or None
         The orbit Newton finds at ``k2`` from the branch's nearest point, when it
-        is elliptic and every ``period``-th touchdown of the drop circles one of
-        its points (:func:`circles_any`); None otherwise.
+        is elliptic and the drop circles one of its points, every ``period``-th
+        touchdown or its returns to the point's island
+        (:func:`~bouncing.orbits.islands.circles_any`); None otherwise.
     """
     near = int(np.argmin(np.abs(branch.K2 - k2)))
     system = dataclasses.replace(template, K2=float(k2))
@@ -324,8 +261,9 @@ def island_orbit(system, h, section, periods=range(1, 7)):
     turn, so every ``k``-th touchdown goes round one of them and the mean of those
     touchdowns lies near its centre. For each ``k`` in ``periods`` (in order) and
     each of the ``k`` interleaved subsequences ``section[j::k]``, Newton starts from
-    that mean; the first elliptic orbit that the drop circles (:func:`circles`) is
-    returned at its minimal period. An orbit reached from two centres is tested once.
+    that mean; the first elliptic orbit that the drop circles
+    (:func:`~bouncing.orbits.islands.circles_any`) is returned at its minimal
+    period. An orbit reached from two centres is tested once.
 
     Parameters
     ----------
