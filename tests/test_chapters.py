@@ -182,10 +182,42 @@ def test_a_page_packages_parts_export_no_name_twice():
         assert not twice, (pkg.name, twice)
 
 
+def test_target_verdict_meets_the_target_share_inclusive():
+    """The circling target is met at exactly CIRCLING_TARGET % of the regular drops
+    circling for the whole run (the last three columns), and missed one drop below;
+    the first two columns (none, left within the run) do not count."""
+    import importlib
+
+    circ = importlib.import_module("bouncing.book.chapters.orbits.circling")
+    assert circ.CIRCLING_TARGET == 95.0
+    me = np.zeros((3, 5), dtype=int)
+    me[0] = [100, 0, 0, 0, 0]  # the chaotic row is not read
+    me[1] = [3, 2, 80, 10, 5]
+    assert circ.target_verdict(me) == "meets"
+    me[1] = [3, 3, 80, 10, 4]
+    assert circ.target_verdict(me) == "falls short of"
+
+
+def test_returns_only_counts_the_drops_circling_through_a_cut_island_alone():
+    """returns_only counts, per label, the drops that circle for the whole run but at no
+    stride alone: at most those that circle, and regular plus chaotic plus undecided
+    add up to every such drop."""
+    import importlib
+
+    circ = importlib.import_module("bouncing.book.chapters.orbits.circling")
+    hz = circ.circling_horizon()
+    keeps = np.concatenate([e["throughout"] for e in hz])
+    alone = np.concatenate([e["strided"] for e in hz])
+    assert not np.any(alone & ~keeps)  # the strides alone circle only where the test does
+    counts = [circ.returns_only(label) for label in ("regular", "chaotic", "undecided")]
+    assert sum(counts) == int(np.sum(keeps & ~alone)) and counts[0] > 0
+
+
 def test_longer_runs_follow_exactly_the_drops_that_circle_for_the_whole_run():
     """The longer runs take every chaotic drop that circles for the exponent's whole run
-    (and only those): each circles over that run, as circling_horizon says, and has an
-    exponent and a label per span; the regular count is that of the regular such drops."""
+    (and only those), of the branches and islands or at a long stride: each circles over
+    that run, a long-stride one at its stride, and has an exponent and a label per span;
+    the regular count is that of the regular such drops of circling_horizon."""
     import importlib
 
     from bouncing.lyapunov import LABELS
@@ -193,10 +225,15 @@ def test_longer_runs_follow_exactly_the_drops_that_circle_for_the_whole_run():
     circ = importlib.import_module("bouncing.book.chapters.orbits.circling")
     longer = importlib.import_module("bouncing.book.chapters.orbits.longer")
     runs = longer.longer_runs()
-    want = [(d["h"], float(k)) for d, t in zip(circ.diagrams(), circ.circling_horizon(),
-                                               strict=True)
-            for k in circ.DIAGRAM_K2[(d["labels"] == "chaotic") & t["throughout"]]]  # fmt: skip
-    assert [(c["h"], c["K2"]) for c in runs["chaotic"]] == want
+    every = zip(circ.diagrams(), circ.circling_horizon(), circ.long_islands(), strict=True)
+    want = [(d["h"], float(circ.DIAGRAM_K2[i]), int(g["stride"][i])) for d, t, g in every
+            for i in np.flatnonzero((d["labels"] == "chaotic")
+                                    & (t["throughout"] | (g["period"] > 0)))]  # fmt: skip
+    assert [(c["h"], c["K2"], c["stride"]) for c in runs["chaotic"]] == want
+    assert any(k > 0 for *_, k in want) == any(
+        np.any((d["labels"] == "chaotic") & (g["period"] > 0))
+        for d, g in zip(circ.diagrams(), circ.long_islands(), strict=True)
+    )
     for c in runs["chaotic"]:
         assert len(c["exponent"]) == len(c["label"]) == len(c["circles"]) == 1 + len(longer.LONGER)
         assert c["circles"][0] and c["label"][0] == "chaotic" and set(c["label"]) <= set(LABELS)

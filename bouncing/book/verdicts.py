@@ -12,8 +12,9 @@ case reads the same everywhere. The indicators, each a label "chaotic",
   drop and 8 nudged drops (``bouncing.lyapunov.classify``);
 - ``rk4``: the same exponent from two RK4 trajectories at the thesis's 1 ms;
 - ``orbit``: regular when the drop's touchdowns circle an elliptic periodic
-  orbit of period 1 to 6 (:func:`bouncing.orbits.search.circles`), chaotic
-  when they circle none;
+  orbit of period 1 to 6 (every k-th touchdown, or its returns to the orbit's
+  island: :func:`bouncing.orbits.islands.circles_any`), chaotic when they circle
+  none;
 - ``zero_one``: the 0-1 test on the touchdown sequence.
 
 :data:`RULE` states how they combine.
@@ -32,7 +33,8 @@ from ..lyapunov import DURATION as LYAPUNOV_DURATION
 from ..lyapunov import THESIS_WORDS, case_ensembles
 from ..models import TwoDOF
 from ..orbits.diagram import touchdown_sequence
-from ..orbits.search import circles, find_orbits
+from ..orbits.islands import circles_any
+from ..orbits.search import find_orbits
 from ..orbits.zero_one import zero_one_k, zero_one_label
 from . import thesis
 from .comparisons import Table
@@ -224,8 +226,8 @@ def _orbit(system, h, section) -> tuple:
         if o.stability != "elliptic":
             continue
         # a period-k orbit is a fixed point of the k-th iterate: every k-th touchdown
-        k = o.touchdowns
-        if any(circles(section[j::k], (o.x[0], o.v[0])) for j in range(k)):
+        # goes round it, or (its island cut by the grazing line) the returns to it
+        if circles_any(section, [(o.x[0], o.v[0])], [o.touchdowns]):
             return orbits, o
     return orbits, None
 

@@ -1,7 +1,8 @@
 """The orbits page's drops against the orbits they circle: which elliptic orbit
 each drop goes round over the orbit diagrams' touchdowns and over the exponent's
-whole run, the confusion with the Lyapunov labels, the cases where the
-indicators disagreed, and where the regular drops that circle none are."""
+whole run, the confusion with the Lyapunov labels and the cases where the
+indicators disagreed (where the regular drops that circle none are:
+:mod:`.uncircled`)."""
 
 from __future__ import annotations
 
@@ -16,21 +17,25 @@ from ....lyapunov import DURATION as LYAPUNOV_DURATION
 from ....models import THESIS_TWO_DOF
 from ....orbits import periodic_orbit
 from ....orbits.diagram import touchdowns_within
-from ....orbits.periodic import drop_energy
+from ....orbits.islands import circles_any
 from ....orbits.returns import LONGEST_STRIDE, long_island_orbit
 from ....orbits.returns import NEAR as RETURN_NEAR
-from ....orbits.search import circles_any, orbit_states, section_portrait
+from ....orbits.search import orbit_states
 from .branches import ISLAND_PERIODS, circling_followed, island_orbits
 from .diagrams import DIAGRAM_K2, DIAGRAM_TOUCHDOWNS, HEIGHTS, circling, diagrams
 
-__all__ = ["circling_every", "circling_horizon", "circles_over", "long_islands",
+__all__ = ["circling_every", "circling_horizon", "circles_over", "long_islands", "returns_only",
+           "target_verdict", "CIRCLING_TARGET",
            "orbit_confusion_every", "named_circling", "island_periods", "long_periods",
-           "uncircled_portraits", "portrait_cases", "landing_speeds", "CIRCLING_RUN",
+           "CIRCLING_RUN",
            "LONGEST_STRIDE", "RETURN_NEAR"]  # fmt: skip
 
 #: The span (s) of the exponent's run, over which the circling is tested too
 #: (:func:`circling_horizon`): the two indicators judge the same touchdowns.
 CIRCLING_RUN = LYAPUNOV_DURATION
+#: Share (%) of the regular drops that the issue set out to explain by an elliptic
+#: orbit they circle for the exponent's whole run.
+CIRCLING_TARGET = 95.0
 
 
 def circling_every() -> list[dict]:
@@ -62,16 +67,19 @@ def circling_horizon() -> list[dict]:
     over its first DIAGRAM_TOUCHDOWNS touchdowns: whether it still circles it over
     every touchdown of the exponent's run (CIRCLING_RUN s from the release).
 
-    The test is the island search's (:func:`bouncing.orbits.search.circles_any`):
+    The test is the island search's (:func:`bouncing.orbits.islands.circles_any`):
     every k-th touchdown, for some k that is a multiple of the orbit's period up to
-    the longest of ISLAND_PERIODS, circles one of the orbit's points.
+    the longest of ISLAND_PERIODS, or the drop's returns to an island
+    (:func:`bouncing.orbits.islands.island_returns`), circles one of the orbit's
+    points.
 
     Returns
     -------
     list of dict
         Per height: ``h``; ``throughout`` (bool per K2 of DIAGRAM_K2, False where
-        the drop circles none); ``touchdowns`` (per K2, the touchdowns tested; 0
-        where none).
+        the drop circles none); ``strided`` (per K2, whether every k-th touchdown
+        alone circles it, without the returns to an island); ``touchdowns`` (per
+        K2, the touchdowns tested; 0 where none).
     """
     out = []
     for c in circling_every():
@@ -80,20 +88,23 @@ def circling_horizon() -> list[dict]:
         jobs = [(float(DIAGRAM_K2[i]), int(c["period"][i]), c["state"][i]) for i in at]
         res = ordered_map(lambda job, h=h: _throughout(h, *job), jobs)
         throughout = np.zeros(DIAGRAM_K2.size, dtype=bool)
+        strided = np.zeros(DIAGRAM_K2.size, dtype=bool)
         touchdowns = np.zeros(DIAGRAM_K2.size, dtype=int)
-        for i, (keeps, n) in zip(at, res, strict=True):
-            throughout[i], touchdowns[i] = keeps, n
-        out.append({"h": h, "throughout": throughout, "touchdowns": touchdowns})
+        for i, (keeps, n, alone) in zip(at, res, strict=True):
+            throughout[i], touchdowns[i], strided[i] = keeps, n, alone
+        out.append({"h": h, "throughout": throughout, "strided": strided,
+                    "touchdowns": touchdowns})  # fmt: skip
     return out
 
 
-def _throughout(h, k2, period, state) -> tuple[bool, int]:
+def _throughout(h, k2, period, state) -> tuple[bool, int, bool]:
     """Whether the drop at (k2, h) circles its period-``period`` orbit through
-    ``state`` over the exponent's run, and the touchdowns tested."""
+    ``state`` over the exponent's run, the touchdowns tested, and whether it does
+    at the strides alone."""
     return circles_over(h, k2, period, state, [CIRCLING_RUN])[0]
 
 
-def circles_over(h, k2, period, state, spans) -> list[tuple[bool, int]]:
+def circles_over(h, k2, period, state, spans, strides=None) -> list[tuple[bool, int, bool]]:
     """Whether the drop at (k2, h) circles its elliptic period-``period`` orbit through
     ``state`` over each span from the release, tested as :func:`circling_horizon` does.
 
@@ -107,20 +118,27 @@ def circles_over(h, k2, period, state, spans) -> list[tuple[bool, int]]:
         The orbit's ``(x1, v1)`` at a touchdown.
     spans : iterable of float
         Simulated times (s) from the release.
+    strides : list of int, optional
+        The strides tried; by default the multiples of ``period`` in ISLAND_PERIODS
+        (an orbit of :func:`long_islands`: its stride).
 
     Returns
     -------
-    list of (bool, int)
-        Per span: whether it circles the orbit, and the touchdowns tested.
+    list of (bool, int, bool)
+        Per span: whether it circles the orbit, the touchdowns tested, and whether
+        it does at the strides alone (``returns=False`` of
+        :func:`bouncing.orbits.islands.circles_any`).
     """
     system = dataclasses.replace(THESIS_TWO_DOF, K2=k2)
     orbit = periodic_orbit(system, h, period, [state[0], 0.0, state[1], -1.0], max_steps=15)
     centres = orbit_states(system, orbit)[:, [0, 2]]
-    strides = [k for k in ISLAND_PERIODS if k % period == 0]
+    if strides is None:
+        strides = [k for k in ISLAND_PERIODS if k % period == 0]
     out = []
     for span in spans:
         sec = touchdowns_within(system, h, span)[:, [0, 2]]
-        out.append((bool(circles_any(sec, centres, strides)), len(sec)))
+        alone = circles_any(sec, centres, strides, returns=False)
+        out.append((alone or circles_any(sec, centres, strides), len(sec), alone))
     return out
 
 
@@ -136,7 +154,8 @@ def long_islands() -> list[dict]:
     list of dict
         Per height: ``h``; ``period`` (per K2 of DIAGRAM_K2, the orbit's minimal
         period; 0 where none or not searched); ``stride`` (the stride at which the
-        drop circles it; 0 where none).
+        drop circles it; 0 where none); ``state`` (per K2, the orbit's touchdown
+        (x1, v1); NaN where none).
     """
     out = []
     for hz in circling_horizon():
@@ -145,19 +164,23 @@ def long_islands() -> list[dict]:
         res = ordered_map(lambda k2, h=h: _long(h, k2), [float(DIAGRAM_K2[i]) for i in at])
         period = np.zeros(DIAGRAM_K2.size, dtype=int)
         stride = np.zeros(DIAGRAM_K2.size, dtype=int)
-        for i, (p, k) in zip(at, res, strict=True):
-            period[i], stride[i] = p, k
-        out.append({"h": h, "period": period, "stride": stride})
+        state = np.full((DIAGRAM_K2.size, 2), np.nan)
+        for i, (p, k, x) in zip(at, res, strict=True):
+            period[i], stride[i], state[i] = p, k, x
+        out.append({"h": h, "period": period, "stride": stride, "state": state})
     return out
 
 
-def _long(h, k2) -> tuple[int, int]:
-    """The minimal period and stride of the orbit :func:`long_islands` finds for the
-    drop at (k2, h) over the exponent's run, (0, 0) for none."""
+def _long(h, k2) -> tuple[int, int, tuple]:
+    """The minimal period, stride and touchdown (x1, v1) of the orbit
+    :func:`long_islands` finds for the drop at (k2, h) over the exponent's run,
+    (0, 0, NaNs) for none."""
     system = dataclasses.replace(THESIS_TWO_DOF, K2=k2)
     sec = touchdowns_within(system, h, CIRCLING_RUN)[:, [0, 2]]
     orbit, stride = long_island_orbit(system, h, sec)
-    return (0, 0) if orbit is None else (orbit.touchdowns, stride)
+    if orbit is None:
+        return 0, 0, (np.nan, np.nan)
+    return orbit.touchdowns, stride, (orbit.x[0], orbit.v[0])
 
 
 def orbit_confusion_every() -> np.ndarray:
@@ -184,6 +207,45 @@ def orbit_confusion_every() -> np.ndarray:
     # confusion()'s first column counts the drops of each label where the flag is set
     cols = [~around & ~long, around & ~keeps & ~long, keeps & ~island, keeps & island, long]
     return np.column_stack([confusion(flag, lab)[:, 0] for flag in cols])
+
+
+def returns_only(label: str = "regular") -> int:
+    """How many drops of a Lyapunov label circle an elliptic orbit for the exponent's
+    whole run (:func:`circling_horizon`) only through their returns to the orbit's
+    island, at no stride alone (a cut island: :func:`bouncing.orbits.islands.island_returns`).
+
+    Parameters
+    ----------
+    label : str, optional
+        The exponent's label of the drops counted.
+
+    Returns
+    -------
+    int
+    """
+    lab = np.concatenate([d["labels"] for d in diagrams()])
+    hz = circling_horizon()
+    keeps = np.concatenate([e["throughout"] for e in hz])
+    alone = np.concatenate([e["strided"] for e in hz])
+    return int(np.sum((lab == label) & keeps & ~alone))
+
+
+def target_verdict(confusion_every) -> str:
+    """Whether the regular drops that circle an elliptic orbit for the whole run reach
+    CIRCLING_TARGET: "meets" or "falls short of", for the page's sentence.
+
+    Parameters
+    ----------
+    confusion_every : ndarray
+        :func:`orbit_confusion_every`.
+
+    Returns
+    -------
+    str
+    """
+    regular = confusion_every[1]
+    share = 100.0 * regular[2:].sum() / regular.sum()
+    return "meets" if share >= CIRCLING_TARGET else "falls short of"
 
 
 def island_periods(label: str = "regular") -> str:
@@ -283,80 +345,3 @@ def named_circling() -> dict:
             what += f"; it {late}"
         out[f"named_{k2:g}"] = f"{k2:g} N/m at h = 0.2 m has a {d['labels'][i]} exponent and {what}"
     return out
-
-
-def portrait_cases() -> list[tuple[float, float]]:
-    """The drops drawn over the touchdown map's phase portrait: per height, one of
-    the regular drops that circle no elliptic orbit found, not at a long stride
-    either (:func:`long_islands`), the one at the median of their stiffnesses
-    (the lower middle one of an even count). Chosen by rule, not by hand, so the
-    figure shows such a drop whatever the searches find.
-
-    Returns
-    -------
-    list of (float, float)
-        (h in m, K2 in N/m) per height that has such drops, heights in order.
-    """
-    out = []
-    for d, c, g in zip(diagrams(), circling_every(), long_islands(), strict=True):
-        at = np.flatnonzero((d["labels"] == "regular") & ~c["circles"] & (g["period"] == 0))
-        if at.size:
-            out.append((d["h"], float(DIAGRAM_K2[at[(at.size - 1) // 2]])))
-    return out
-
-
-def uncircled_portraits() -> list[dict]:
-    """The drops of :func:`portrait_cases` over the touchdown map's phase portrait.
-
-    Returns
-    -------
-    list of dict
-        Per case: ``h``, ``K2``, the drop's exact-flow ``label``, ``period`` (of
-        the elliptic orbit it circles, of period 1-6 over the orbit diagram or at
-        a long stride (:func:`long_islands`), 0 for none), ``drop`` (its (x1, v1)
-        at each touchdown of the orbit diagram) and ``portrait``
-        (:func:`bouncing.orbits.search.section_portrait` from a 12 x 12 grid, 300
-        touchdowns each).
-    """
-    out = []
-    for h, k2 in portrait_cases():
-        i_h = HEIGHTS.index(h)
-        d, c, g = diagrams()[i_h], circling_every()[i_h], long_islands()[i_h]
-        i = int(np.argmin(np.abs(DIAGRAM_K2 - k2)))
-        system = dataclasses.replace(THESIS_TWO_DOF, K2=float(DIAGRAM_K2[i]))
-        out.append({
-            "h": h, "K2": float(DIAGRAM_K2[i]), "label": str(d["labels"][i]),
-            "period": int(c["period"][i] or g["period"][i]),
-            "drop": np.column_stack([d["diagram"].x1[i], d["diagram"].v1[i]]),
-            "portrait": section_portrait(system, h, grid=12, n=300),
-        })  # fmt: skip
-    return out
-
-
-def landing_speeds() -> dict:
-    """How slowly the foot lands, by what the drops circle.
-
-    For each drop of the diagrams, the 2nd percentile of the foot's landing speed
-    over its touchdowns (from the energy: the speed the body's position and
-    velocity leave it), over the speed of the release.
-
-    Returns
-    -------
-    dict
-        The median of that share over the regular drops that circle an elliptic
-        orbit (``circling``), the regular drops that circle none, not even at a long
-        stride (``none``, :func:`long_islands`) and the
-        chaotic drops (``chaotic``).
-    """
-    groups = {"circling": [], "none": [], "chaotic": []}
-    s = THESIS_TWO_DOF
-    for d, c, g in zip(diagrams(), circling_every(), long_islands(), strict=True):
-        x1, v1 = d["diagram"].x1, d["diagram"].v1
-        rest = drop_energy(s, d["h"]) - 0.5 * s.M1 * v1**2 - 0.5 * s.K1 * x1**2 - s.M1 * s.g * x1
-        foot = np.sqrt(np.maximum(2.0 * rest / s.M2, 0.0))
-        slow = np.quantile(foot, 0.02, axis=1) / np.sqrt(2.0 * s.g * d["h"])
-        regular = d["labels"] == "regular"
-        groups["circling"].append(slow[regular & c["circles"]])
-        groups["none"].append(slow[regular & ~c["circles"] & (g["period"] == 0)])
-        groups["chaotic"].append(slow[d["labels"] == "chaotic"])
-    return {k: float(np.median(np.concatenate(v))) for k, v in groups.items()}

@@ -16,7 +16,7 @@ from ....lyapunov import labels, lyapunov_exponents
 from ....models import THESIS_TWO_DOF, TwoDOF
 from ....orbits import periodic_orbit, touchdown_map
 from ....orbits.diagram import continue_branch, orbit_diagram, touchdown_sequence
-from ....orbits.search import circles
+from ....orbits.islands import circles_any
 from ....orbits.zero_one import zero_one_k, zero_one_label
 from ... import thesis
 from ...verdicts import SECTION_TOUCHDOWNS, ZERO_ONE_TOUCHDOWNS, case_verdicts
@@ -190,8 +190,8 @@ def circling(d) -> np.ndarray:
     where = {float(k): (x, v) for k, x, v, s in zip(b.K2, b.x1, b.v1, b.stability,
                                                     strict=True) if s == "elliptic"}  # fmt: skip
     dg = d["diagram"]
-    return np.array([float(k) in where and circles(np.column_stack([dg.x1[i], dg.v1[i]]),
-                     where[float(k)]) for i, k in enumerate(dg.K2)], dtype=bool)  # fmt: skip
+    return np.array([float(k) in where and circles_any(np.column_stack([dg.x1[i], dg.v1[i]]),
+                     [where[float(k)]], [1]) for i, k in enumerate(dg.K2)], dtype=bool)  # fmt: skip
 
 
 def orbit_confusion() -> np.ndarray:

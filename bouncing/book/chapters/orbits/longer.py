@@ -9,7 +9,7 @@ import numpy as np
 from ....diskcache import persistent
 from ....lyapunov import labels, lyapunov_exponents
 from ....models import THESIS_TWO_DOF
-from .circling import CIRCLING_RUN, circles_over, circling_every, circling_horizon
+from .circling import CIRCLING_RUN, circles_over, circling_every, circling_horizon, long_islands
 from .diagrams import DIAGRAM_K2, diagrams
 
 __all__ = ["longer_runs", "longer_summary", "LONGER"]
@@ -22,32 +22,40 @@ LONGER = (4, 16)
 @persistent
 def longer_runs() -> dict:
     """The drops that circle an elliptic orbit for the exponent's whole run
-    (:func:`.circling.circling_horizon`), run LONGER times as long.
+    (:func:`.circling.circling_horizon`; chaotic ones also at a stride where their
+    touchdowns return, :func:`.circling.long_islands`), run LONGER times as long.
 
     Returns
     -------
     dict
         ``chaotic``: per chaotic such drop, ``h``, ``K2``, ``exponent`` and ``label``
         (the exponent and its label over CIRCLING_RUN and each LONGER multiple of
-        it) and ``circles`` (whether every k-th touchdown still circles the orbit
-        over each of those spans, as in :func:`.circling.circling_horizon`);
+        it), ``period`` and ``stride`` (0 for an orbit of circling_horizon) and
+        ``circles`` (whether the drop still circles the orbit over each of
+        those spans, tested as in :func:`.circling.circling_horizon`);
         ``regular``: the median exponent of the regular such drops over
         CIRCLING_RUN and over LONGER[0] times it, and how many of them are
         labelled regular there.
     """
     spans = [CIRCLING_RUN * m for m in (1, *LONGER)]
     chaotic, regular = [], {"median": [], "regular": [], "n": 0}
-    for d, c, t in zip(diagrams(), circling_every(), circling_horizon(), strict=True):
+    every = zip(diagrams(), circling_every(), circling_horizon(), long_islands(), strict=True)
+    for d, c, t, g in every:
         h = d["h"]
-        chaos = np.flatnonzero((d["labels"] == "chaotic") & t["throughout"])
+        chaos = np.flatnonzero((d["labels"] == "chaotic") & (t["throughout"] | (g["period"] > 0)))
         runs = [lyapunov_exponents(THESIS_TWO_DOF, h, T, K2=DIAGRAM_K2[chaos])
                 for T in spans] if chaos.size else []  # fmt: skip
         for j, i in enumerate(chaos):
-            k2, period, state = float(DIAGRAM_K2[i]), int(c["period"][i]), c["state"][i]
+            k2, stride = float(DIAGRAM_K2[i]), int(g["stride"][i])
+            # an orbit at a stride where the touchdowns return is tested at that stride
+            period, state = (int(g["period"][i]), g["state"][i]) if stride else (
+                int(c["period"][i]), c["state"][i])  # fmt: skip
+            strides = [stride] if stride else None
             chaotic.append({
                 "h": h, "K2": k2, "exponent": [float(r.exponent[j]) for r in runs],
                 "label": [str(labels(r.exponent[j], r.exponent_half[j])) for r in runs],
-                "circles": [c for c, _ in circles_over(h, k2, period, state, spans)],
+                "period": period, "stride": stride,
+                "circles": [c for c, *_ in circles_over(h, k2, period, state, spans, strides)],
             })  # fmt: skip
         keep = np.flatnonzero((d["labels"] == "regular") & t["throughout"])
         regular["n"] += keep.size
