@@ -244,3 +244,5 @@ def test_longer_runs_follow_exactly_the_drops_that_circle_for_the_whole_run():
     assert 0 <= regular["regular"][1] <= regular["n"] and regular["regular"][0] == regular["n"]
     summary = longer.longer_summary()
     assert summary["n_sticky"] == len(want) and summary["long_1"] == "4000 s"
+    for key, span in (("sticky_leave", 1), ("sticky_leave_2", 2)):
+        assert summary[key] == sum(not c["circles"][span] for c in runs["chaotic"])

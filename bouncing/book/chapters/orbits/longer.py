@@ -78,7 +78,8 @@ def longer_summary() -> dict:
     -------
     dict
         ``n_sticky`` (chaotic drops that circle for the exponent's whole run),
-        ``sticky_leave`` (how many of them no longer circle over LONGER[0] times it),
+        ``sticky_leave`` and ``sticky_leave_2`` (how many of them no longer circle
+        over LONGER[0] and over LONGER[1] times it),
         ``sticky_chaotic`` (how many are labelled chaotic over the longest run),
         ``sticky_exp`` (the range of their exponents there, text), ``long_1`` and
         ``long_2`` (the two longer spans, text), ``reg_n``, ``reg_med_1``,
@@ -91,6 +92,7 @@ def longer_summary() -> dict:
     return {
         "n_sticky": len(chaotic),
         "sticky_leave": sum(not c["circles"][1] for c in chaotic),
+        "sticky_leave_2": sum(not c["circles"][2] for c in chaotic),
         "sticky_chaotic": sum(c["label"][-1] == "chaotic" for c in chaotic),
         "sticky_exp": f"{min(last):.2f}-{max(last):.2f}" if last else "none",
         "long_1": f"{CIRCLING_RUN * LONGER[0]:g} s", "long_2": f"{CIRCLING_RUN * LONGER[1]:g} s",

@@ -20,7 +20,7 @@ __all__ = ["uncircled_portraits", "portrait_cases", "landing_speeds"]
 def portrait_cases() -> list[tuple[float, float]]:
     """The drops drawn over the touchdown map's phase portrait: per height, one of
     the regular drops that circle no elliptic orbit found, not at a long stride
-    either (:func:`long_islands`), the one at the median of their stiffnesses
+    either (:func:`.circling.long_islands`), the one at the median of their stiffnesses
     (the lower middle one of an even count). Chosen by rule, not by hand, so the
     figure shows such a drop whatever the searches find.
 
@@ -45,7 +45,7 @@ def uncircled_portraits() -> list[dict]:
     list of dict
         Per case: ``h``, ``K2``, the drop's exact-flow ``label``, ``period`` (of
         the elliptic orbit it circles, of period 1-6 over the orbit diagram or at
-        a long stride (:func:`long_islands`), 0 for none), ``drop`` (its (x1, v1)
+        a long stride (:func:`.circling.long_islands`), 0 for none), ``drop`` (its (x1, v1)
         at each touchdown of the orbit diagram) and ``portrait``
         (:func:`bouncing.orbits.search.section_portrait` from a 12 x 12 grid, 300
         touchdowns each).
@@ -77,7 +77,7 @@ def landing_speeds() -> dict:
     dict
         The median of that share over the regular drops that circle an elliptic
         orbit (``circling``), the regular drops that circle none, not even at a long
-        stride (``none``, :func:`long_islands`) and the
+        stride (``none``, :func:`.circling.long_islands`) and the
         chaotic drops (``chaotic``).
     """
     groups = {"circling": [], "none": [], "chaotic": []}
