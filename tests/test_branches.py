@@ -441,3 +441,11 @@ def test_the_bifurcations_at_a_closed_curve_are_one_where_the_trace_passes_two()
     assert same == [Bifurcation(396.5, "flip"), Bifurcation(400.5, "flip")]
     began = _through_loops(branch(399.5, 1.95), [(0, 6)], found)
     assert began == [Bifurcation(400.5, "flip")]
+
+
+@pytest.mark.parametrize("name, guess", [("x1", (np.nan, 0.0)), ("v1", (0.0, np.inf))])
+def test_a_guess_that_is_not_finite_is_refused_by_its_coordinate(name, guess):
+    """A guess (K2, (x1, v1)) with a coordinate that is not finite is refused with a
+    ValueError naming that coordinate of the guesses."""
+    with pytest.raises(ValueError, match=rf"^guesses {name} must be finite"):
+        branches(TwoDOF(K2=1000.0), 0.5, (900.0, 1100.0), 1, seeds=0, guesses=[(1000.0, guess)])

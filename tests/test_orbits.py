@@ -329,6 +329,57 @@ def test_section_grid_lies_on_the_energy_surface_and_the_search_uses_it():
     assert all(any(np.allclose(p.x, q.x) for q in more) for p in plain)
 
 
+def test_find_orbits_keeps_each_orbit_once_at_its_minimal_period():
+    """At 1000 N/m, 0.5 m the drop's six starts and the grid find one orbit each of
+    period 1, 2 and 3, in that order, though most period-2 solves land on the period-1
+    orbit: each returns to its state after its period on the exact flow (1e-10) and not
+    before, no two share a touchdown state (asked for one period, the solves that land
+    on a lower period are dropped); with five Newton steps the period-3 orbit is not
+    reached, one seed is the release alone, and the defaults are six starts, ten steps,
+    periods 1-6, no grid."""
+    import inspect
+
+    from bouncing.orbits.search import find_orbits, orbit_states
+
+    s = TwoDOF(K2=1000.0)
+    found = find_orbits(s, 0.5, (1, 2, 3), grid=True)
+    assert [o.touchdowns for o in found] == [1, 2, 3]
+    states = [orbit_states(s, o) for o in found]
+    for ys in states:
+        assert np.max(np.abs(touchdown_map(s, ys[-1]).state - ys[0])) < 1e-10
+        assert len(ys) == 1 or np.min(np.linalg.norm(ys[1:] - ys[0], axis=1)) > 1e-3
+    every = np.vstack(states)
+    gaps = np.linalg.norm(every[:, None] - every[None], axis=2) + np.eye(len(every))
+    assert np.min(gaps) > 1e-3
+    assert [o.touchdowns for o in find_orbits(s, 0.5, (1, 2, 3), grid=True, max_steps=5)] == [1, 2]
+    # one period alone: the solves that land on an orbit of lower period are dropped
+    assert [o.touchdowns for o in find_orbits(s, 0.5, (2,), grid=True)] == [2]
+    assert find_orbits(s, 0.5, (4,), grid=True) == []  # period 4 lands on 1 and 2 only
+    # the drop's first touchdown alone reaches none; the second reaches the period-2 orbit
+    assert find_orbits(s, 0.5, (1, 2, 3), seeds=1) == []
+    assert [o.touchdowns for o in find_orbits(s, 0.5, (1, 2, 3), seeds=2)] == [2]
+    params = inspect.signature(find_orbits).parameters
+    assert {k: p.default for k, p in params.items() if k not in ("system", "h")} == {
+        "periods": range(1, 7),
+        "seeds": 6,
+        "max_steps": 10,
+        "grid": False,
+    }
+
+
+def test_find_orbits_starts_newton_from_the_drops_own_touchdowns():
+    """With one seed and no grid the only start is the drop's release state: the one
+    orbit found is, to the bit, Newton's from that state with the same steps."""
+    from bouncing.orbits.diagram import touchdown_sequence
+    from bouncing.orbits.search import find_orbits
+
+    s = TwoDOF(K2=3080.0)
+    (found,) = find_orbits(s, 0.5, (1,), seeds=1, max_steps=12)
+    start = touchdown_sequence(s, 0.5, 1)[0]
+    direct = periodic_orbit(s, 0.5, 1, start, max_steps=12)
+    assert np.array_equal(found.x, direct.x) and np.array_equal(found.v, direct.v)
+
+
 def test_section_grid_is_the_lattice_over_the_sections_reach():
     """The nine states: x1 at 1/4, 1/2, 3/4 between the roots of 1/2 K1 x^2 + M1 g x = E,
     and at each v1 = -1/2, 0, +1/2 of sqrt(2 (E - 1/2 K1 x1^2 - M1 g x1) / M1); the foot at
@@ -689,6 +740,25 @@ def test_long_island_orbit_finds_a_period_thirteen_island():
     assert long_island_orbit(s, 1.0, sec, near=1e-9) == (None, 0)  # no return that close
 
 
+def test_circles_needs_a_turning_curve_round_its_centre_wherever_it_lies():
+    """Round a centre as far from the origin as the ring is wide: a ring (an ellipse,
+    axes 1:2) circles its centre and a point inside it off the centre (the radius then
+    varies along the ring, so the curve test must order the points by angle), and still
+    does with its radius jittered by 5 %; jittered by 30 % it turns the same way but is
+    no curve, and is refused."""
+    from bouncing.orbits._circling_kernel import turns
+    from bouncing.orbits.islands import circles
+
+    c = np.array([2.0, 2.0])
+    t = 0.37 * np.arange(300)
+    shape = np.column_stack([np.cos(t), 2.0 * np.sin(t)])
+    assert circles(c + shape, c) and circles(c + shape, c + (0.3, 0.0))
+    u = np.random.default_rng(2).uniform(-1.0, 1.0, 300)[:, None]
+    assert circles(c + shape * (1.0 + 0.05 * u), c)
+    noisy = c + shape * (1.0 + 0.3 * u)
+    assert turns(noisy, c[0], c[1], 0.9) and not circles(noisy, c)
+
+
 def test_circles_any_needs_the_stride_of_the_islands():
     """Touchdowns alternating between two rings circle their centres every second
     touchdown, not every one: stride 2 accepts them, every touchdown does not circle
@@ -750,6 +820,56 @@ def test_island_returns_of_too_few_touchdowns_is_empty():
     assert island_returns(ring[:19], (0.0, 0.0)).shape == (0, 2)
     assert island_returns(ring[:20], (0.0, 0.0)).shape[0] >= 10
     assert circles_any(ring[:19], [(0.0, 0.0)], [1])  # a whole ring needs no island
+
+
+def test_island_returns_seeks_the_gap_past_the_nearest_five_percent():
+    """The widest gap is sought past the nearest ISLAND_LEAST of the touchdowns: 12 of
+    440 very near the centre (a gap of 10x to the ring) are not an island by themselves,
+    and the island is those 12 with the ring, up to the 5x gap before the far arc."""
+    from bouncing.orbits.islands import ISLAND_LEAST, island_returns
+
+    assert ISLAND_LEAST == 0.05
+    a = 2.1 * np.arange(12)
+    inner = 0.1 * np.column_stack([np.cos(a), np.sin(a)])
+    t = 7.3 * np.linspace(0.0, 2 * np.pi, 388, endpoint=False)
+    ring = np.column_stack([np.cos(t), np.sin(t)])
+    b = np.linspace(0.0, 0.5, 40)
+    arc = 5.0 * np.column_stack([np.cos(b), np.sin(b)])
+    sec = np.vstack([inner, ring, arc])
+    np.testing.assert_array_equal(island_returns(sec, (0.0, 0.0)), sec[:400])
+
+
+def test_island_returns_of_a_column_of_one_value_and_of_integers():
+    """A coordinate that does not vary keeps unit scale (no division by zero): touchdowns
+    on a line split at their gap; integer touchdowns come back as floats."""
+    from bouncing.orbits.islands import island_returns
+
+    y = np.r_[np.linspace(1.0, 2.0, 40), np.linspace(6.0, 7.0, 20)]
+    line = np.column_stack([np.zeros(60), y])
+    np.testing.assert_array_equal(island_returns(line, (0.0, 0.0)), line[:40])
+    a = 0.7 * np.arange(40)
+    ring = np.column_stack([np.round(10 * np.cos(a)), np.round(10 * np.sin(a))]).astype(int)
+    ints = np.vstack([ring, np.full((5, 2), 50)])
+    isl = island_returns(ints, (0, 0))
+    assert isl.dtype == np.float64 and np.array_equal(isl, ring)
+
+
+@pytest.mark.parametrize("k2, h, k", [(3080.0, 0.5, 2), (2500.0, 0.2, 3)])
+def test_island_orbit_returns_an_orbit_at_its_minimal_period(k2, h, k):
+    """The drops at 3080 N/m, 0.5 m and 2500 N/m, 0.2 m circle a period-1 orbit: searched
+    at period 2 or 3 alone, Newton from the island centres lands on it, and island_orbit
+    returns it as the period-1 orbit (one touchdown), the period-1 search's orbit."""
+    from bouncing.orbits.diagram import touchdowns_within
+    from bouncing.orbits.search import island_orbit
+
+    s = TwoDOF(K2=k2)
+    sec = touchdowns_within(s, h, 200.0)[:, [0, 2]]
+    one = island_orbit(s, h, sec, [1])
+    assert one is not None and one.touchdowns == 1 and one.stability == "elliptic"
+    orbit = island_orbit(s, h, sec, [k])
+    assert orbit.touchdowns == 1
+    np.testing.assert_allclose(orbit.x, one.x, atol=1e-9)
+    np.testing.assert_allclose(orbit.v, one.v, atol=1e-9)
 
 
 def test_the_drop_at_3045_n_per_m_circles_a_cut_period_one_island():
