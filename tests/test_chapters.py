@@ -213,6 +213,27 @@ def test_returns_only_counts_the_drops_circling_through_a_cut_island_alone():
     assert sum(counts) == int(np.sum(keeps & ~alone)) and counts[0] > 0
 
 
+def test_cut_island_case_is_the_median_drop_circling_through_returns_alone():
+    """The figure's drop circles its orbit for the whole run only through its returns to
+    the island, at the first height with such regular drops and the median of their
+    stiffnesses; its island is a part of its touchdowns, the returns to the orbit's
+    point."""
+    import importlib
+
+    from bouncing.orbits.islands import island_returns
+
+    circ = importlib.import_module("bouncing.book.chapters.orbits.circling")
+    case = circ.cut_island_case()
+    for d, hz in zip(circ.diagrams(), circ.circling_horizon(), strict=True):
+        at = np.flatnonzero((d["labels"] == "regular") & hz["throughout"] & ~hz["strided"])
+        if at.size:
+            break
+    assert case["h"] == d["h"] and case["K2"] == float(circ.DIAGRAM_K2[at[(at.size - 1) // 2]])
+    isl = case["island"]
+    assert 0 < isl.sum() < isl.size == len(case["drop"])
+    np.testing.assert_array_equal(case["drop"][isl], island_returns(case["drop"], case["centre"]))
+
+
 def test_longer_runs_follow_exactly_the_drops_that_circle_for_the_whole_run():
     """The longer runs take every chaotic drop that circles for the exponent's whole run
     (and only those), of the branches and islands or at a long stride: each circles over

@@ -112,3 +112,24 @@ def test_stability_chart_draws_the_regions_over_the_labels():
     drawn = [ln for ln in fig.axes[0].lines if ln.get_label() == "flip curve (period 1)"]
     assert drawn and list(drawn[0].get_xdata()) == [300.0, 400.0]
     assert fig.get_figwidth() <= 6.8
+
+
+def test_cut_island_figure_draws_the_returns_apart_from_the_detours():
+    """The returns to the island and the touchdowns between them are drawn in two
+    colours, each counted in its legend entry, with the orbit's point over the portrait."""
+    t = 0.37 * np.arange(60)
+    drop = np.column_stack([np.cos(t), np.sin(t)])
+    island = np.arange(60) % 3 != 0
+    drop[~island] += 5.0
+    case = {"h": 0.2, "K2": 3080.0, "period": 1, "centre": (0.0, 0.0), "drop": drop,
+            "island": island, "portrait": [np.zeros((4, 2)), np.ones((4, 2))]}  # fmt: skip
+    fig = plotting.cut_island_figure(case)
+    ax = fig.axes[0]
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert labels[:3] == ["its returns to the island (40)", "its touchdowns between them (20)",
+                          "the elliptic period-1 orbit"]  # fmt: skip
+    blue, orange = ax.lines[1], ax.lines[2]
+    assert np.array_equal(blue.get_xydata(), drop[island])
+    assert np.array_equal(orange.get_xydata(), drop[~island])
+    assert "3080 N/m" in ax.get_title()
+    plt.close(fig)

@@ -7,6 +7,7 @@ from .evidence import LEVEL_COLORS, evidence_figure
 from .measures import height_map_figure, measure_figure, tradeoff_figure
 from .orbits import (
     bifurcation_figure,
+    cut_island_figure,
     orbit_diagram_figure,
     section_portrait_figure,
     stability_chart_figure,
@@ -38,6 +39,7 @@ __all__ = [
     "orbit_diagram_figure",
     "bifurcation_figure",
     "section_portrait_figure",
+    "cut_island_figure",
     "stability_chart_figure",
     "LEVEL_COLORS",
     "FLIGHT_COLOR",

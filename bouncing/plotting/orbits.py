@@ -11,7 +11,7 @@ from matplotlib.colors import ListedColormap
 from .style import LABEL_COLORS, drawn
 
 __all__ = ["orbit_diagram_figure", "bifurcation_figure", "section_portrait_figure",
-           "stability_chart_figure"]  # fmt: skip
+           "cut_island_figure", "stability_chart_figure"]  # fmt: skip
 
 
 @drawn
@@ -181,6 +181,43 @@ def section_portrait_figure(cases):
     axes.flat[-1].legend(handles, ["the touchdown map from a\n12 x 12 grid of touchdowns",
                                    "the drop from rest"], loc="center", frameon=False,
                          fontsize=9)  # fmt: skip
+    fig.tight_layout()
+    return fig
+
+
+@drawn
+def cut_island_figure(case):
+    """A drop round a cut island over the touchdown map's phase portrait: its returns
+    to the island round the orbit's point, and its touchdowns elsewhere between them.
+
+    Parameters
+    ----------
+    case : dict
+        With ``h`` (m), ``K2`` (N/m), ``period`` (of the orbit), ``centre`` (the
+        orbit's (x1, v1)), ``drop`` (the drop's touchdowns' (x1, v1), shape (n, 2)),
+        ``island`` (bool per touchdown: in the island) and ``portrait``
+        (:func:`bouncing.orbits.search.section_portrait`).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, ax = plt.subplots(figsize=(6.8, 3.6))
+    grey = np.concatenate(case["portrait"])
+    ax.plot(grey[:, 0], grey[:, 1], ",", color="0.45", rasterized=True)
+    drop, isl = np.asarray(case["drop"]), np.asarray(case["island"], dtype=bool)
+    ax.plot(drop[isl, 0], drop[isl, 1], ".", color="#1f4e99", ms=3,
+            label=f"its returns to the island ({int(isl.sum())})")  # fmt: skip
+    ax.plot(drop[~isl, 0], drop[~isl, 1], ".", color="#d95f02", ms=3,
+            label=f"its touchdowns between them ({int((~isl).sum())})")  # fmt: skip
+    ax.plot(*case["centre"], "x", color="black", ms=8, mew=2,
+            label=f"the elliptic period-{case['period']} orbit")  # fmt: skip
+    ax.plot([], [], "s", color="0.45", ms=5, label="the touchdown map from a\n12 x 12 grid")
+    ax.set_title(f"h = {case['h']:g} m, $K_2$ = {case['K2']:g} N/m: the drop from rest",
+                 fontsize=9)  # fmt: skip
+    ax.set_xlabel("$x_1$ at touchdown [m]")
+    ax.set_ylabel("$\\dot x_1$ at touchdown [m/s]")
+    ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5), frameon=False, fontsize=9)
     fig.tight_layout()
     return fig
 

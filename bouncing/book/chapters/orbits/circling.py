@@ -17,15 +17,15 @@ from ....lyapunov import DURATION as LYAPUNOV_DURATION
 from ....models import THESIS_TWO_DOF
 from ....orbits import periodic_orbit
 from ....orbits.diagram import touchdowns_within
-from ....orbits.islands import circles_any
+from ....orbits.islands import circles_any, island_returns
 from ....orbits.returns import LONGEST_STRIDE, long_island_orbit
 from ....orbits.returns import NEAR as RETURN_NEAR
-from ....orbits.search import orbit_states
+from ....orbits.search import orbit_states, section_portrait
 from .branches import ISLAND_PERIODS, circling_followed, island_orbits
 from .diagrams import DIAGRAM_K2, DIAGRAM_TOUCHDOWNS, HEIGHTS, circling, diagrams
 
 __all__ = ["circling_every", "circling_horizon", "circles_over", "long_islands", "returns_only",
-           "target_verdict", "CIRCLING_TARGET",
+           "cut_island_case", "target_verdict", "CIRCLING_TARGET",
            "orbit_confusion_every", "named_circling", "island_periods", "long_periods",
            "CIRCLING_RUN",
            "LONGEST_STRIDE", "RETURN_NEAR"]  # fmt: skip
@@ -228,6 +228,36 @@ def returns_only(label: str = "regular") -> int:
     keeps = np.concatenate([e["throughout"] for e in hz])
     alone = np.concatenate([e["strided"] for e in hz])
     return int(np.sum((lab == label) & keeps & ~alone))
+
+
+def cut_island_case() -> dict:
+    """A drop that circles its orbit only through its returns to a cut island, for the
+    page's figure: at the first thesis height that has such regular drops
+    (:func:`returns_only`), the one at the median of their stiffnesses (the lower middle
+    of an even count). Chosen by rule, not by hand.
+
+    Returns
+    -------
+    dict
+        ``h``, ``K2``, ``period`` and ``centre`` (the circled orbit's (x1, v1)),
+        ``drop`` (its touchdowns' (x1, v1) over the orbit diagram), ``island`` (bool
+        per touchdown, :func:`bouncing.orbits.islands.island_returns`) and
+        ``portrait`` (:func:`bouncing.orbits.search.section_portrait`, 12 x 12
+        starts, 300 touchdowns each).
+    """
+    for d, c, hz in zip(diagrams(), circling_every(), circling_horizon(), strict=True):
+        at = np.flatnonzero((d["labels"] == "regular") & hz["throughout"] & ~hz["strided"])
+        if not at.size:
+            continue
+        i = int(at[(at.size - 1) // 2])
+        drop = np.column_stack([d["diagram"].x1[i], d["diagram"].v1[i]])
+        isl = island_returns(drop, c["state"][i])
+        system = dataclasses.replace(THESIS_TWO_DOF, K2=float(DIAGRAM_K2[i]))
+        return {"h": d["h"], "K2": float(DIAGRAM_K2[i]), "period": int(c["period"][i]),
+                "centre": tuple(c["state"][i]), "drop": drop,
+                "island": (drop[:, None] == isl[None]).all(axis=2).any(axis=1),
+                "portrait": section_portrait(system, d["h"], grid=12, n=300)}  # fmt: skip
+    raise ValueError("no regular drop circles its orbit through a cut island alone")
 
 
 def target_verdict(confusion_every) -> str:
