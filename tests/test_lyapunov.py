@@ -309,3 +309,13 @@ def test_a_result_names_its_size_duration_and_method():
     """The repr says how many drops, over how long and by which method."""
     r = _batch([1860.0, 3080.0], 0.5, 5.0)
     assert repr(r) == "LyapunovResult(n=2, duration=5.0 s, method='exact')"
+
+
+def test_the_rk4_half_run_exponent_is_a_rate_over_the_first_half():
+    """The two-trajectory estimate's exponent over the first half of the run is a rate
+    (log growth over the half's time) like the whole run's: for the chaotic drop at
+    1860 N/m, 0.5 m over 400 s both lie in the chaotic sea's 0.2-0.5 1/s and within 30 %
+    of each other."""
+    r = lyapunov_exponents(TwoDOF(K2=1860.0), 0.5, 400.0, method="rk4")
+    assert 0.2 < r.exponent < 0.5 and 0.2 < r.exponent_half < 0.5
+    assert abs(r.exponent_half - r.exponent) < 0.3 * r.exponent
