@@ -138,7 +138,8 @@ def circles_over(h, k2, period, state, spans, strides=None) -> list[tuple[bool, 
     for span in spans:
         sec = touchdowns_within(system, h, span)[:, [0, 2]]
         alone = circles_any(sec, centres, strides, returns=False)
-        out.append((alone or circles_any(sec, centres, strides), len(sec), alone))
+        # no strides: the islands' returns alone, the strides are tested already
+        out.append((alone or circles_any(sec, centres, ()), len(sec), alone))
     return out
 
 
