@@ -632,6 +632,87 @@ def test_island_orbit_found_at_a_multiple_period_comes_back_at_its_minimal_one()
     assert ten is None or ten.touchdowns == 1
 
 
+def test_island_orbit_found_at_twice_a_period_two_comes_back_at_period_two():
+    """The regular drop at 1000 N/m, 1 m circles an elliptic period-2 orbit; asked for
+    period 4 only, the search lands on it traversed twice and gives it at period 2,
+    from the same touchdown as asked for period 2 (to 1e-9 m, m/s)."""
+    from bouncing.orbits.search import island_orbit, orbit_states
+
+    s, section = TwoDOF(K2=1000.0), _drop_section(1000.0, 1.0)
+    two = island_orbit(s, 1.0, section, periods=(2,))
+    four = island_orbit(s, 1.0, section, periods=(4,))
+    assert two.touchdowns == four.touchdowns == 2 and four.stability == "elliptic"
+    np.testing.assert_allclose(np.concatenate([four.x, four.v]),
+                               np.concatenate([two.x, two.v]), atol=1e-9)  # fmt: skip
+    states = orbit_states(s, four)
+    assert np.linalg.norm(states[1] - states[0]) > 1e-3  # two distinct points
+
+
+def _period_three_at_690():
+    """The drop at 690 N/m, 0.5 m, its section, its period-1 and period-3 orbits."""
+    from bouncing.orbits.search import island_orbit
+
+    s, section = TwoDOF(K2=690.0), _drop_section(690.0, 0.5)
+    return s, section, periodic_orbit(s, 0.5), island_orbit(s, 0.5, section, periods=(3,))
+
+
+def test_island_orbit_goes_on_past_failed_unstable_repeated_and_uncircled_starts(monkeypatch):
+    """Of five centres, Newton fails from the first, lands on an unstable orbit from the
+    second, on an elliptic orbit the drop does not circle from the third and on that one
+    again from the fourth (not tested again), and on the circled one from the fifth:
+    the search goes on past each and returns the fifth's; every start has at most 15
+    Newton steps."""
+    from bouncing.orbits import search
+
+    s, section, one, three = _period_three_at_690()
+    assert one.stability == three.stability == "elliptic"
+    answers = [ValueError("no convergence"), one._replace(stability="hyperbolic"), one, one,
+               three]  # fmt: skip
+    steps, tested = [], []
+
+    def newton(system, h, k, guess, max_steps):
+        steps.append(max_steps)
+        answer = answers[len(steps) - 1]
+        if isinstance(answer, Exception):
+            raise answer
+        return answer
+
+    def circled(sec, centres, strides):
+        tested.append(len(centres))
+        return len(centres) == 3
+
+    monkeypatch.setattr(search, "periodic_orbit", newton)
+    monkeypatch.setattr(search, "circles_any", circled)
+    found = search.island_orbit(s, 0.5, section, periods=(5,))
+    assert found is three
+    assert steps == [15] * 5 and tested == [1, 3]
+
+
+def test_circled_orbit_of_a_period_three_branch(monkeypatch):
+    """A branch point of period 3 at 690 N/m, 0.5 m gives the drop's period-3 orbit, with
+    its three touchdowns from the drop's own system; Newton has at most 15 steps."""
+    import types
+
+    from bouncing.orbits import search
+
+    s, section, _, three = _period_three_at_690()
+    states = np.array([np.zeros(4), np.r_[three.x, three.v]])
+    branch = types.SimpleNamespace(K2=np.array([680.0, 690.0]), period=3, states=states)
+    found = search.circled_orbit(TwoDOF(K2=100.0), 0.5, 690.0, section, branch)
+    assert found.touchdowns == 3 and found.stability == "elliptic"
+    np.testing.assert_allclose(np.r_[found.x, found.v], np.r_[three.x, three.v], atol=1e-9)
+    steps = []
+    newton = search.periodic_orbit
+
+    def counted(*args, max_steps):
+        steps.append(max_steps)
+        return newton(*args, max_steps=max_steps)
+
+    monkeypatch.setattr(search, "periodic_orbit", counted)
+    assert search.circled_orbit(TwoDOF(K2=100.0), 0.5, 690.0, section, branch) is not None
+    assert steps == [15]
+
+
 def test_return_distances_of_a_rotation_vanish_at_its_period_only():
     """Points turned by 3/7 of a turn each step come back exactly every 7 steps: the scaled
     distance is 2 sqrt(2) |sin(3 pi k / 7)|, zero at k = 7 and 14 only, so those are the
@@ -744,8 +825,8 @@ def test_circles_needs_a_turning_curve_round_its_centre_wherever_it_lies():
     """Round a centre as far from the origin as the ring is wide: a ring (an ellipse,
     axes 1:2) circles its centre and a point inside it off the centre (the radius then
     varies along the ring, so the curve test must order the points by angle), and still
-    does with its radius jittered by 5 %; jittered by 30 % it turns the same way but is
-    no curve, and is refused."""
+    does with its radius jittered by 5 %; jittered by 10 % or 30 % it turns the same way
+    but is no curve (the median jump exceeds 5 % of the radius), and is refused."""
     from bouncing.orbits._circling_kernel import turns
     from bouncing.orbits.islands import circles
 
@@ -757,6 +838,8 @@ def test_circles_needs_a_turning_curve_round_its_centre_wherever_it_lies():
     assert circles(c + shape * (1.0 + 0.05 * u), c)
     noisy = c + shape * (1.0 + 0.3 * u)
     assert turns(noisy, c[0], c[1], 0.9) and not circles(noisy, c)
+    ten = c + shape * (1.0 + 0.1 * u)  # a median jump of 6 % of the radius: no curve
+    assert turns(ten, c[0], c[1], 0.9) and not circles(ten, c)
 
 
 def test_circles_any_needs_the_stride_of_the_islands():
@@ -852,6 +935,19 @@ def test_island_returns_of_a_column_of_one_value_and_of_integers():
     ints = np.vstack([ring, np.full((5, 2), 50)])
     isl = island_returns(ints, (0, 0))
     assert isl.dtype == np.float64 and np.array_equal(isl, ring)
+
+
+def test_island_returns_count_an_offset_along_a_constant_coordinate_in_its_own_units():
+    """Touchdowns at 0.02, 0.06 and 0.15 (30, 30, 40 of them) from the centre along v1,
+    x1 constant: from a centre on their line the widest ratio gap is the inner one (30
+    touchdowns); from a centre 0.3 off in x1 (unit scale, not the spread of zero) the
+    offset narrows the inner gap's ratio below the outer's (60)."""
+    from bouncing.orbits.islands import island_returns
+
+    v = np.r_[np.tile([0.02, -0.02], 15), np.tile([0.06, -0.06], 15), np.tile([0.15, -0.15], 20)]
+    sec = np.column_stack([np.zeros(v.size), v])
+    assert len(island_returns(sec, (0.0, 0.0))) == 30
+    np.testing.assert_array_equal(island_returns(sec, (0.3, 0.0)), sec[:60])
 
 
 @pytest.mark.parametrize("k2, h, k", [(3080.0, 0.5, 2), (2500.0, 0.2, 3)])

@@ -220,9 +220,9 @@ def circled_orbit(template, h, k2, section, branch):
     Returns
     -------
     PeriodicOrbit or None
-        The orbit Newton finds at ``k2`` from the branch's nearest point, when it
-        is elliptic and the drop circles one of its points, every ``period``-th
-        touchdown or its returns to the point's island
+        The orbit Newton finds at ``k2`` from the branch's nearest point (at most
+        15 steps), when it is elliptic and the drop circles one of its points, every
+        ``period``-th touchdown or its returns to the point's island
         (:func:`~bouncing.orbits.islands.circles_any`); None otherwise.
     """
     near = int(np.argmin(np.abs(branch.K2 - k2)))
@@ -261,7 +261,7 @@ def island_orbit(system, h, section, periods=range(1, 7)):
     turn, so every ``k``-th touchdown goes round one of them and the mean of those
     touchdowns lies near its centre. For each ``k`` in ``periods`` (in order) and
     each of the ``k`` interleaved subsequences ``section[j::k]``, Newton starts from
-    that mean; the first elliptic orbit that the drop circles
+    that mean (at most 15 steps); the first elliptic orbit that the drop circles
     (:func:`~bouncing.orbits.islands.circles_any`) is returned at its minimal
     period. An orbit reached from two centres is tested once.
 
