@@ -7,6 +7,7 @@ import os
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 import warnings
 from pathlib import Path
@@ -302,9 +303,14 @@ def test_a_store_of_another_map_is_refused_unless_overwrite(tmp_path):
     run = _run(tmp_path, K2=K2[:5], overwrite=True)
     assert run.computed == 2 and run.dataset.sizes["K2"] == 5
     (tmp_path / "plain").mkdir()
-    with pytest.raises(ValueError, match="not a bouncing map store"):
+    with pytest.raises(ValueError, match=r"plain is not a bouncing map store; refusing"):
         _run(tmp_path, "plain")
     assert not any((tmp_path / "plain").iterdir())  # only read: nothing written there
+    import zarr
+
+    zarr.open_group(str(tmp_path / "bare.zarr"), mode="w")  # a Zarr group, not a map's
+    with pytest.raises(ValueError, match=r"bare\.zarr is not a bouncing map store; refusing"):
+        _run(tmp_path, "bare.zarr")
 
 
 def test_a_resumed_store_computes_nothing_again(tmp_path):
@@ -504,6 +510,10 @@ def test_map_run_summary_says_what_was_written_reused_and_how_fast():
     assert one.summary() == (
         "bounces: 4 drops (g) in b.zarr; 1 chunks computed, 0 reused, in 0.0 s on 1 worker"
     )
+    fast = MapRun(Path("m.zarr"), ds, 1, 0, 0.5, 0.5, 1, 1.0)  # under a second: still a rate
+    assert "in 0.5 s on 1 worker (2 trajectory-s/s);" in fast.summary()
+    instant = MapRun(Path("m.zarr"), ds, 1, 0, 0.0, 0.0, 1, 1.0)  # no time measured: rate 0
+    assert "in 0.0 s on 1 worker (0 trajectory-s/s);" in instant.summary()
 
 
 def test_cached_map_is_one_store_per_code_version_and_name(tmp_path, monkeypatch):
@@ -521,6 +531,12 @@ def test_cached_map_is_one_store_per_code_version_and_name(tmp_path, monkeypatch
     np.testing.assert_array_equal(first.dataset["bounces"].values, direct["bounces"].values)
     again = cached_map("small", "bounces", K2=[800.0, 1860.0], C2=[25.0], workers=1)
     assert again.computed == 0 and again.reused == first.computed
+    for unset in (monkeypatch.delenv, lambda name: monkeypatch.setenv(name, "")):
+        unset("BOUNCING_MAP_CACHE")  # unset or empty: bouncing-maps in the temporary directory
+        monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "tmp"))
+        default = cached_map("small", "bounces", K2=[800.0], C2=[25.0], workers=1)
+        where = tmp_path / "tmp" / "bouncing-maps" / code_fingerprint()
+        assert default.path == where / "small.zarr"
 
 
 @pytest.mark.parametrize(
