@@ -251,3 +251,45 @@ def test_a_newton_start_that_lands_far_away_is_no_orbit(monkeypatch):
     assert landed(0.009) == "lost"  # close enough: the branch is continued (here no end)
     y[2] = 0.0
     assert landed(0.0, 0.1) == "lost"  # exactly CLOSE (0.1 m/s in v1) away: close enough
+
+
+def test_the_secant_prediction_lands_on_the_same_curve(flight_graze, monkeypatch):
+    """Where Newton from the last point fails, the graze, its orbit and the inner point
+    are predicted along the secant of the last two points: with every such first try
+    made to fail, each step's second try starts exactly on the secant and the curve is
+    the one followed from the last points (K2 to END_TOL, 1e-3 N/m, to which each end
+    is located); every Newton of the curve has at most 15 steps."""
+    from bouncing.orbits import grazes
+    from bouncing.orbits.branches import END_TOL
+
+    branch, end = flight_graze
+    plain = grazing_curve(THESIS_TWO_DOF, branch, end, (0.5, 0.6), 0.025)
+    real_next, real_newton = grazes._next, grazes.periodic_orbit
+    kept, calls, steps = [], [], []
+
+    def next_(template, period, kind, side, h, k2, y, start):
+        if any(k2 == k for k in kept):  # the try from the last point itself
+            return "newton"
+        calls.append((h, k2, y, start))
+        found = real_next(template, period, kind, side, h, k2, y, start)
+        kept.append(found[0])
+        return found
+
+    def newton(system, h, period, y, max_steps):
+        steps.append(max_steps)
+        return real_newton(system, h, period, y, max_steps=max_steps)
+
+    monkeypatch.setattr(grazes, "_next", next_)
+    monkeypatch.setattr(grazes, "periodic_orbit", newton)
+    curve = grazing_curve(THESIS_TWO_DOF, branch, end, (0.5, 0.6), 0.025)
+    np.testing.assert_allclose(curve.h, plain.h, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(curve.K2, plain.K2, rtol=0, atol=END_TOL)
+    assert len(curve.h) == 5 and len(calls) == 4 and steps and set(steps) == {15}
+    for i, (h, k2, y, start) in enumerate(calls[1:], start=2):  # each from two points
+        share = (curve.h[i] - curve.h[i - 1]) / (curve.h[i - 1] - curve.h[i - 2])
+        assert h == curve.h[i]
+        assert k2 == curve.K2[i - 1] + share * (curve.K2[i - 1] - curve.K2[i - 2])
+        np.testing.assert_array_equal(
+            y, curve.states[i - 1] + share * (curve.states[i - 1] - curve.states[i - 2])
+        )
+        assert start == curve.inner[i - 1] + share * (curve.inner[i - 1] - curve.inner[i - 2])
