@@ -265,6 +265,29 @@ def test_bounce_summary_counts_each_flight_and_its_clearance(c2):
     np.testing.assert_equal(s["settling"], settling_time(run))
 
 
+def test_bounce_summary_clearance_is_the_highest_sample_of_exactly_its_flight(monkeypatch):
+    """A run (made by hand) with a flight of one sample, one ground sample between two
+    flights, a flight highest at its first sample and one at its last: each clearance is
+    the highest foot position over exactly that flight's samples."""
+    import dataclasses
+
+    from bouncing import damping
+
+    contact = np.array([True] * 5 + [False, True] + [False] * 3 + [True] * 3 + [False] * 2
+                       + [True] * 5)  # fmt: skip
+    x2 = np.where(contact, -0.001, 0.0)
+    x2[[5, 7, 8, 9, 13, 14]] = [0.002, 0.005, 0.004, 0.001, 0.001, 0.003]
+    real = simulate(TwoDOF(K2=1860.0, C2=25.0), 0.5, 0.1)
+    run = dataclasses.replace(real, t=real.t[:20], x=np.column_stack([np.zeros(20), x2]),
+                              v=real.v[:20], contact=contact)  # fmt: skip
+    monkeypatch.setattr(damping, "simulate", lambda system, h, duration: run)
+    s = bounce_summary(TwoDOF(K2=1860.0, C2=25.0), 0.5, 0.1)
+    assert s["bounces"] == 3 and s["trajectory"] is run
+    np.testing.assert_array_equal(s["clearances"], [0.002, 0.005, 0.003])
+    assert s["visible"] == 3 and bounce_summary(TwoDOF(K2=1860.0, C2=25.0), 0.5, 0.1,
+                                                visible_hop=0.003)["visible"] == 2  # fmt: skip
+
+
 def test_tradeoff_is_bounce_summary_per_damping():
     """tradeoff gives, per C2, the bounces, visible hops and settling of bounce_summary with
     the stiffness, height, law and duration it is given."""
