@@ -1,6 +1,7 @@
 """Flip and fold curves over (K2, h): bouncing.orbits.curves against the one-parameter branches."""
 
 import dataclasses
+import re
 
 import numpy as np
 import pytest
@@ -166,19 +167,22 @@ def test_a_curve_walks_up_to_its_grazes_and_stops_there():
         ({"period": 0}, "period must be a positive integer"),
         ({"state": [np.nan, 1.0]}, "state"),
         ({"state": [0.03, -3.1, 0.0]}, "state must be (x1, v1) or a 4-state"),
-        ({"h": -0.5}, "h"),
+        ({"h": -0.5}, "h must be > 0 (allowed range (0, inf)), got -0.5"),
         ({"box": ((2300.0, 2000.0), (0.4, 0.6))}, "box[0] (K2) must have low < high"),
+        ({"box": ((2000.0, 2300.0),)}, "box must be ((K2 low, K2 high), (h low, h high)), got"),
+        ({"box": (5.0, (0.4, 0.6))}, "box[0] (K2) must be a pair (low, high) in N/m, got 5.0"),
+        ({"box": ((-1.0, 2300.0), (0.4, 0.6))}, "box[0] (K2)[0] must be >= 0"),
+        ({"box": ((2000.0, 2300.0), 0.5)}, "box[1] (h) must be a pair (low, high) in m, got 0.5"),
+        ({"box": ((2000.0, 2300.0), (-0.1, 0.6))}, "box[1] (h)[0] must be >= 0"),
         ({"system": OneDOF(M=10.0, K=1000.0)}, "system must be a TwoDOF"),
     ],
 )
 def test_bad_arguments_are_refused_by_name(kwargs, words):
-    """A bad kind, period, state, height, box or system is a ValueError naming it."""
+    """A bad kind, period, state, height, box (its shape, each range's pair, order and
+    sign, with its unit) or system is a ValueError whose message starts by naming it."""
     args = {"system": THESIS_TWO_DOF, "kind": "flip", "K2": 2109.0, "h": H,
             "state": [0.03, -3.1], "period": 1, "box": BOX} | kwargs  # fmt: skip
-    with pytest.raises(
-        ValueError,
-        match=words.replace("(", r"\(").replace(")", r"\)").replace("[", r"\[").replace("]", r"\]"),
-    ):
+    with pytest.raises(ValueError, match="^" + re.escape(words)):
         bifurcation_curve(args.pop("system"), args.pop("kind"), args.pop("K2"), args.pop("h"),
                           args.pop("state"), args.pop("period"), box=args["box"])  # fmt: skip
 
