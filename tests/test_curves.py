@@ -225,3 +225,26 @@ def test_at_height_interpolates_each_crossing_once():
     assert np.allclose(w_up, [0.5, -1.5]) and np.allclose(w_down, [1.5, -2.5])
     assert [k for k, _ in curve.at_height(0.6)] == [200.0]
     assert curve.at_height(0.7) == []
+
+
+def test_the_chord_corrector_evaluates_no_jacobian_and_lands_on_the_same_point(curve, monkeypatch):
+    """From a curve point moved off it, the corrector with a chord (the point's own
+    Jacobian) evaluates G once a step and no Jacobian, and lands on the point Newton
+    with fresh Jacobians finds (to 1e-8 scaled units); given no step at all it refuses
+    with its message."""
+    template, target, _ = C._check(THESIS_TWO_DOF, "flip", 1, curve.states[0])
+    i = len(curve.K2) // 2
+    z = np.array([*curve.states[i], curve.K2[i], curve.h[i]]) / C.SCALE
+    g0 = C._g(template, 1, target, z)[0]
+    jac = C._jacobian(template, 1, target, z, g0)
+    t = C._null(jac)
+    zp = z + 1e-4 * np.array([1.0, -1.0, 0.5, 0.0])
+    fresh = C._correct(template, 1, target, zp, t)[0]
+    calls = []
+    monkeypatch.setattr(C, "_jacobian", lambda *a: calls.append(a) or jac)
+    chord = C._correct(template, 1, target, zp, t, step_tol=C.WALK_TOL, chord=jac)[0]
+    assert calls == []
+    np.testing.assert_allclose(chord, fresh, rtol=0, atol=1e-8)
+    monkeypatch.setattr(C, "STEPS", 0)
+    with pytest.raises(ValueError, match="^the corrector did not converge$"):
+        C._correct(template, 1, target, zp, t)
