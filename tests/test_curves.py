@@ -248,3 +248,93 @@ def test_the_chord_corrector_evaluates_no_jacobian_and_lands_on_the_same_point(c
     monkeypatch.setattr(C, "STEPS", 0)
     with pytest.raises(ValueError, match="^the corrector did not converge$"):
         C._correct(template, 1, target, zp, t)
+
+
+def _walk_start(curve):
+    """A curve point's system, target trace, scaled unknowns and touchdown state."""
+    template, target, _ = C._check(THESIS_TWO_DOF, "flip", 1, curve.states[0])
+    i = len(curve.K2) // 2
+    z = np.array([*curve.states[i], curve.K2[i], curve.h[i]]) / C.SCALE
+    return template, target, z, C._g(template, 1, target, z)[1]
+
+
+def test_a_walk_step_tries_the_chord_then_newton_from_the_same_prediction(curve, monkeypatch):
+    """Each step first corrects with the last point's Jacobian as chord, along the walk's
+    tangent, to WALK_TOL; where that fails, Newton with fresh Jacobians from the same
+    prediction, along the same tangent, to WALK_TOL."""
+    template, target, z, y = _walk_start(curve)
+    real, calls = C._correct, []
+
+    def correct(template, k, target, zp, t, step_tol=C.STEP_TOL, chord=None):
+        calls.append((zp, t, step_tol, chord))
+        if chord is not None and len(calls) == 1:
+            raise ValueError("the chord fails once")
+        return real(template, k, target, zp, t, step_tol=step_tol, chord=chord)
+
+    monkeypatch.setattr(C, "_correct", correct)
+    monkeypatch.setattr(C, "MAX_POINTS", 3)
+    points, why = C._walk(template, 1, target, z, y, 1.0, BOX)
+    assert len(points) == 3 and why == "lost"
+    (zp0, t0, tol0, chord0), (zp1, t1, tol1, chord1), (_, t2, tol2, chord2) = calls[:3]
+    assert chord0 is not None and chord1 is None and chord2 is not None
+    assert t0 is not None and t1 is t0 and t2 is not None
+    assert tol0 == tol1 == tol2 == C.WALK_TOL and np.array_equal(zp0, zp1)
+    np.testing.assert_allclose(np.linalg.norm(zp0 - z), C.FIRST_STEP, rtol=1e-12)
+
+
+def test_a_walk_refuses_a_corrected_point_three_steps_away(curve, monkeypatch):
+    """A corrected point more than three steps from the last one (the corrector jumped to
+    another curve) is not kept: the step is halved and tried again."""
+    template, target, z, y = _walk_start(curve)
+    real, tries = C._correct, []
+
+    def correct(template, k, target, zp, t, step_tol=C.STEP_TOL, chord=None):
+        tries.append(zp)
+        zn, jac, yn = real(template, k, target, zp, t, step_tol=step_tol, chord=chord)
+        if len(tries) == 1:  # 3.5 steps out along the same line
+            return z + 3.5 * (zn - z), jac, yn
+        return zn, jac, yn
+
+    monkeypatch.setattr(C, "_correct", correct)
+    monkeypatch.setattr(C, "MAX_POINTS", 2)
+    points, _ = C._walk(template, 1, target, z, y, 1.0, BOX)
+    np.testing.assert_allclose(np.linalg.norm(tries[1] - z), C.FIRST_STEP / 2, rtol=1e-12)
+    assert np.linalg.norm(points[1] - z) < 1.5 * C.FIRST_STEP / 2
+
+
+def test_a_walk_whose_corrector_always_fails_is_lost_below_the_smallest_step(curve, monkeypatch):
+    """Where every correction fails, the step is halved from FIRST_STEP until it falls
+    below MIN_STEP (0.01 to 7.8e-5 in 7 halvings, chord and Newton at each): the walk
+    keeps its first point and says "lost"."""
+    template, target, z, y = _walk_start(curve)
+    steps = []
+
+    def fail(template, k, target, zp, t, step_tol=C.STEP_TOL, chord=None):
+        steps.append(float(np.linalg.norm(zp - z)))
+        raise ValueError("no convergence")
+
+    monkeypatch.setattr(C, "_correct", fail)
+    points, why = C._walk(template, 1, target, z, y, 1.0, BOX)
+    assert why == "lost" and len(points) == 1 and points[0] is z
+    np.testing.assert_allclose(steps[::2], C.FIRST_STEP / 2.0 ** np.arange(7), rtol=1e-9)
+    assert len(steps) == 14
+
+
+def test_a_walk_step_that_more_than_halves_the_graze_margin_is_retried_shorter(curve, monkeypatch):
+    """A step whose point is less than half as far from a graze as the last one (and not
+    yet within GRAZING) is retried at half the step; one that keeps over half is kept."""
+    template, target, z, y = _walk_start(curve)
+    real, tries = C._correct, []
+    margins = iter([10.0, 4.0, 6.0])  # the start's, then two candidates'
+
+    def correct(template, k, target, zp, t, step_tol=C.STEP_TOL, chord=None):
+        tries.append(zp)
+        return real(template, k, target, zp, t, step_tol=step_tol, chord=chord)
+
+    monkeypatch.setattr(C, "_correct", correct)
+    monkeypatch.setattr(C, "_margin", lambda *a: ("grazing in flight", next(margins)))
+    monkeypatch.setattr(C, "MAX_POINTS", 2)
+    points, _ = C._walk(template, 1, target, z, y, 1.0, BOX)
+    assert len(tries) == 2 and len(points) == 2
+    np.testing.assert_allclose([np.linalg.norm(p - z) for p in tries],
+                               [C.FIRST_STEP, C.FIRST_STEP / 2], rtol=1e-12)  # fmt: skip
