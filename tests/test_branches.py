@@ -138,6 +138,15 @@ def test_bad_guesses_and_known_branches_name_the_argument(kwargs, match):
         branches(THESIS_TWO_DOF, 0.5, (700.0, 900.0), 1, seeds=0, **kwargs)
 
 
+def test_known_branches_of_another_period_or_height_are_refused(flip_branch):
+    """A known branch must have both the period and the height asked for: the period-1
+    branch at 0.5 m is refused for period 2 at 0.5 m and for period 1 at 0.6 m."""
+    with pytest.raises(ValueError, match=r"^known must hold period-2 OrbitBranch objects"):
+        branches(THESIS_TWO_DOF, 0.5, (700.0, 900.0), 2, seeds=0, known=[flip_branch])
+    with pytest.raises(ValueError, match=r"^known must hold period-1 .* at h = 0\.6 m$"):
+        branches(THESIS_TWO_DOF, 0.6, (700.0, 900.0), 1, seeds=0, known=[flip_branch])
+
+
 def test_guesses_at_the_interval_ends_are_taken():
     """A guess exactly at either end of the interval is inside it: no error, and what it
     finds stays in the interval."""
@@ -216,6 +225,7 @@ def test_branch_json_has_the_command_lines_fields(flip_branch):
         ({"K2": "wide"}, "K2 must be a pair"),
         ({"period": 0}, "period must be an integer in 1..6"),
         ({"period": 2.0}, "period must be an integer in 1..6"),
+        ({"period": 7}, r"^period must be an integer in 1\.\.6, got 7$"),
         ({"system": TwoDOF(K2=500.0, C2=5.0)}, "undamped"),
     ],
 )
