@@ -424,10 +424,8 @@ def test_orbit_diagram_on_threads_is_the_serial_loop():
     assert np.array_equal(d.v1, np.array([s[:, 2] for s in serial]))
     ints = orbit_diagram(np.array([600, 1860]), 0.5, 5)  # an integer grid, its height as given
     assert ints.K2.dtype == np.float64 and ints.h == 0.5 and isinstance(ints.h, float)
-    assert np.array_equal(ints.x1, d.x1[:2, :5]) and orbit_diagram([600.0], 0.5).x1.shape == (
-        1,
-        300,
-    )
+    assert np.array_equal(ints.x1, d.x1[:2, :5])
+    assert orbit_diagram([600.0], 0.5).x1.shape == (1, 300)  # 300 touchdowns by default
 
 
 def test_ordered_map_keeps_the_order_and_the_single_thread_loop():
