@@ -459,3 +459,25 @@ def test_a_guess_that_is_not_finite_is_refused_by_its_coordinate(name, guess):
     ValueError naming that coordinate of the guesses."""
     with pytest.raises(ValueError, match=rf"^guesses {name} must be finite"):
         branches(TwoDOF(K2=1000.0), 0.5, (900.0, 1100.0), 1, seeds=0, guesses=[(1000.0, guess)])
+
+
+def test_on_branch_takes_the_branchs_own_range_ends_included(flip_branch):
+    """An orbit of the branch at either end of its K2 grid, or between two grid points,
+    lies on it; the same orbit continued half a N/m past the grid's ends does not (the
+    branch was not followed there)."""
+    from bouncing.orbits.branches import _on_branch
+    from bouncing.orbits.periodic import drop_energy
+    from bouncing.orbits.search import orbit_states
+
+    b = flip_branch
+    assert (b.K2[0], b.K2[-1]) == (700.0, 900.0)
+
+    def on(k2, period=1):
+        system = dataclasses.replace(THESIS_TWO_DOF, K2=float(k2))
+        guess = b.states[int(np.argmin(np.abs(b.K2 - k2)))]
+        orbit = periodic_orbit(system, 0.5, period, guess)
+        return _on_branch(THESIS_TWO_DOF, drop_energy(system, 0.5), 1, b, float(k2),
+                          orbit_states(system, orbit))  # fmt: skip
+
+    assert on(700.0) and on(900.0) and on(0.5 * (b.K2[3] + b.K2[4]))
+    assert not on(699.5) and not on(900.5)
