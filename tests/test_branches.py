@@ -481,3 +481,40 @@ def test_on_branch_takes_the_branchs_own_range_ends_included(flip_branch):
 
     assert on(700.0) and on(900.0) and on(0.5 * (b.K2[3] + b.K2[4]))
     assert not on(699.5) and not on(900.5)
+
+
+def test_settle_goes_past_a_lost_point_or_bisects_to_the_branch_end():
+    """From the period-1 point at 800 N/m, 0.5 m: where the branch goes on (810 N/m)
+    settle returns the point there and True; past the low fold at 109.1668 N/m (from
+    108 N/m towards 110) it bisects to the last point that exists, within END_TOL of the
+    fold and below it, and False."""
+    from bouncing.orbits._continuation import END_TOL, settle, solve_at
+    from bouncing.orbits.periodic import drop_energy
+
+    energy = drop_energy(THESIS_TWO_DOF, 0.5)
+    good = solve_at(THESIS_TWO_DOF, energy, 1, _orbit(800.0, 0.5).x[:1].tolist()
+                    + _orbit(800.0, 0.5).v[:1].tolist(), 800.0)  # fmt: skip
+    past, resumed = settle(THESIS_TWO_DOF, energy, 1, good, 810.0)
+    assert resumed and past.k2 == 810.0
+    low = _orbit(108.0, 0.5)
+    start = solve_at(THESIS_TWO_DOF, energy, 1, [low.x[0], low.v[0]], 108.0)
+    last, resumed = settle(THESIS_TWO_DOF, energy, 1, start, 110.0)
+    assert not resumed and 109.1668 - END_TOL < last.k2 < 109.1669
+
+
+def test_gap_is_the_state_d_touchdowns_on_in_units_of_0_1_m_and_1_m_per_s():
+    """On the period-2 orbit at 1000 N/m, 1 m, the gap one touchdown on is the second
+    point less the first, x1 in units of 0.1 m and v1 of 1 m/s; two touchdowns on, 0."""
+    from bouncing.orbits._continuation import gap, solve_at
+    from bouncing.orbits.diagram import touchdown_sequence
+    from bouncing.orbits.periodic import drop_energy
+    from bouncing.orbits.search import island_orbit, orbit_states
+
+    system = dataclasses.replace(THESIS_TWO_DOF, K2=1000.0)
+    section = touchdown_sequence(system, 1.0, 300)[:, [0, 2]]
+    orbit = island_orbit(system, 1.0, section, periods=(2,))  # the drop circles it
+    states = orbit_states(system, orbit)
+    p = solve_at(THESIS_TWO_DOF, drop_energy(system, 1.0), 2, states[0][[0, 2]], 1000.0)
+    d = (states[1] - states[0])[[0, 2]]
+    np.testing.assert_allclose(gap(THESIS_TWO_DOF, 1, p), [d[0] / 0.1, d[1]], atol=1e-9)
+    assert np.max(np.abs(gap(THESIS_TWO_DOF, 2, p))) < 1e-9 < np.max(np.abs(d))
