@@ -518,3 +518,24 @@ def test_gap_is_the_state_d_touchdowns_on_in_units_of_0_1_m_and_1_m_per_s():
     d = (states[1] - states[0])[[0, 2]]
     np.testing.assert_allclose(gap(THESIS_TWO_DOF, 1, p), [d[0] / 0.1, d[1]], atol=1e-9)
     assert np.max(np.abs(gap(THESIS_TWO_DOF, 2, p))) < 1e-9 < np.max(np.abs(d))
+
+
+def test_flip_seeds_come_from_the_given_parents_with_20_newton_steps(flip_branch, monkeypatch):
+    """With an empty list of parents and no other seeds nothing is found; with the period-1
+    branch as parent the period-2 branch born at its flip is found, Newton having 20 steps
+    from each of the flip's four seeds (two sides, two amplitudes) and 15 from the grid's."""
+    import importlib
+
+    B = importlib.import_module("bouncing.orbits.branches")  # the module, not the function
+    (flip,) = [b.K2 for b in flip_branch.bifurcations if b.kind == "flip"]
+    assert branches(THESIS_TWO_DOF, 0.5, (790.0, 840.0), 2, seeds=0, parents=[]) == ()
+    steps, newton = [], B.periodic_orbit
+
+    def counted(system, h, k, guess, max_steps):
+        steps.append(max_steps)
+        return newton(system, h, k, guess, max_steps=max_steps)
+
+    monkeypatch.setattr(B, "periodic_orbit", counted)
+    doubled = branches(THESIS_TWO_DOF, 0.5, (790.0, 840.0), 2, seeds=1, parents=[flip_branch])
+    assert any(abs(e.K2 - flip) < 1e-6 for b in doubled for e in b.ends if e.kind == "flip")
+    assert steps[:4] == [20] * 4 and set(steps[4:]) == {15}  # two sides, two amplitudes
