@@ -539,3 +539,21 @@ def test_flip_seeds_come_from_the_given_parents_with_20_newton_steps(flip_branch
     doubled = branches(THESIS_TWO_DOF, 0.5, (790.0, 840.0), 2, seeds=1, parents=[flip_branch])
     assert any(abs(e.K2 - flip) < 1e-6 for b in doubled for e in b.ends if e.kind == "flip")
     assert steps[:4] == [20] * 4 and set(steps[4:]) == {15}  # two sides, two amplitudes
+
+
+def test_branches_default_to_period_one_from_nine_seed_stiffnesses(monkeypatch):
+    """Asked without a period, branches are of period 1; without a seed count, the seeds
+    come from 9 stiffnesses across the interval (the drops' first touchdowns and the
+    section grid at each)."""
+    import importlib
+
+    B = importlib.import_module("bouncing.orbits.branches")  # the module, not the function
+    counts, seeds = [], B._seeds
+
+    def counted(template, h, k, lo, hi, n_k2):
+        counts.append(n_k2)
+        return seeds(template, h, k, lo, hi, n_k2)
+
+    monkeypatch.setattr(B, "_seeds", counted)
+    found = branches(THESIS_TWO_DOF, 0.5, (700.0, 720.0))
+    assert found and {b.period for b in found} == {1} and counts == [9]

@@ -165,7 +165,7 @@ def test_a_curve_walks_up_to_its_grazes_and_stops_there():
     [
         ({"kind": "graze"}, "kind must be one of"),
         ({"period": 0}, "period must be a positive integer"),
-        ({"state": [np.nan, 1.0]}, "state"),
+        ({"state": [np.nan, 1.0]}, "state (x1, v1) or a 4-state must be finite, got nan"),
         ({"state": [0.03, -3.1, 0.0]}, "state must be (x1, v1) or a 4-state"),
         ({"h": -0.5}, "h must be > 0 (allowed range (0, inf)), got -0.5"),
         ({"box": ((2300.0, 2000.0), (0.4, 0.6))}, "box[0] (K2) must have low < high"),
@@ -174,7 +174,7 @@ def test_a_curve_walks_up_to_its_grazes_and_stops_there():
         ({"box": ((-1.0, 2300.0), (0.4, 0.6))}, "box[0] (K2)[0] must be >= 0"),
         ({"box": ((2000.0, 2300.0), 0.5)}, "box[1] (h) must be a pair (low, high) in m, got 0.5"),
         ({"box": ((2000.0, 2300.0), (-0.1, 0.6))}, "box[1] (h)[0] must be >= 0"),
-        ({"system": OneDOF(M=10.0, K=1000.0)}, "system must be a TwoDOF"),
+        ({"system": OneDOF(M=10.0, K=1000.0)}, "system must be a TwoDOF (got OneDOF)"),
     ],
 )
 def test_bad_arguments_are_refused_by_name(kwargs, words):
