@@ -557,3 +557,40 @@ def test_branches_default_to_period_one_from_nine_seed_stiffnesses(monkeypatch):
     monkeypatch.setattr(B, "_seeds", counted)
     found = branches(THESIS_TWO_DOF, 0.5, (700.0, 720.0))
     assert found and {b.period for b in found} == {1} and counts == [9]
+
+
+def test_end_of_extrapolates_the_last_margin_to_zero_or_says_lost(monkeypatch):
+    """With margins made by hand: none computable, or the nearest graze a whole margin
+    away (1.0 included), is "lost" at the last point (of two or three); from margins 0.6
+    then 0.4 over 100 -> 101 N/m the graze is extrapolated to 103 N/m, from the last
+    point alone (or an equal or unknown margin before) it is the last point's K2, and a
+    root over ten steps away (10.5) is not taken."""
+    from bouncing.orbits import _continuation as C
+    from bouncing.orbits.branches import BranchEnd
+
+    def point(k2):
+        return C.Point(np.array([0.0, -3.0, k2 / C.SCALE[2]]), None, None, np.zeros(4), 1.0, 0.0)
+
+    def end(*values, at=(100.0, 101.0)):
+        table = dict(zip(at, values, strict=False))
+
+        def fake(template, k, p):
+            m = table[p.k2]
+            if m is None:
+                raise ValueError("no margins")
+            return {"grazing in flight": m, "grazing in stance": 5.0}
+
+        monkeypatch.setattr(C, "margins", fake)
+        pts = [point(k) for k in table]
+        return C.end_of(THESIS_TWO_DOF, 1.0, 1, pts)
+
+    assert end(0.6, None) == BranchEnd(101.0, "lost")
+    assert end(0.6, 1.0) == BranchEnd(101.0, "lost") == end(0.6, 1.5)
+    three = (99.0, 100.0, 101.0)  # "lost" at the last of three points, not the second
+    assert end(0.7, 0.6, None, at=three) == BranchEnd(101.0, "lost") == end(0.7, 0.6, 1.0, at=three)
+    assert end(0.6, 0.4).K2 == pytest.approx(103.0, abs=1e-9)
+    assert end(0.6, 0.4).kind == "grazing in flight"
+    assert end(0.4) == BranchEnd(100.0, "grazing in flight")
+    assert end(0.4, 0.4).K2 == end(None, 0.4).K2 == 101.0
+    assert end(0.4 + 0.4 / 10.5, 0.4).K2 == 101.0
+    assert end(0.4 + 0.4 / 9.5, 0.4).K2 == pytest.approx(110.5, abs=1e-9)
