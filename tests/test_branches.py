@@ -594,3 +594,17 @@ def test_end_of_extrapolates_the_last_margin_to_zero_or_says_lost(monkeypatch):
     assert end(0.4, 0.4).K2 == end(None, 0.4).K2 == 101.0
     assert end(0.4 + 0.4 / 10.5, 0.4).K2 == 101.0
     assert end(0.4 + 0.4 / 9.5, 0.4).K2 == pytest.approx(110.5, abs=1e-9)
+
+
+def test_margins_far_from_a_graze_are_the_two_phases_durations():
+    """At 800 N/m, 0.5 m the foot has no dip inside the flight and no rise inside the
+    ground phase: each margin is the other phase's duration over GRAZE_TIME, so their
+    sum is the orbit's period (to 1e-12 s)."""
+    from bouncing.orbits._continuation import GRAZE_TIME, margins, solve_at
+    from bouncing.orbits.periodic import drop_energy
+
+    o = _orbit(800.0, 0.5)
+    p = solve_at(THESIS_TWO_DOF, drop_energy(THESIS_TWO_DOF, 0.5), 1, [o.x[0], o.v[0]], 800.0)
+    m = margins(THESIS_TWO_DOF, 1, p)
+    assert sum(m.values()) * GRAZE_TIME == pytest.approx(o.period, abs=1e-12)
+    assert min(m.values()) > 100.0  # over 0.1 s of each phase: no graze near
