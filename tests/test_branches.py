@@ -608,3 +608,20 @@ def test_margins_far_from_a_graze_are_the_two_phases_durations():
     m = margins(THESIS_TWO_DOF, 1, p)
     assert sum(m.values()) * GRAZE_TIME == pytest.approx(o.period, abs=1e-12)
     assert min(m.values()) > 100.0  # over 0.1 s of each phase: no graze near
+
+
+def test_solve_at_gives_newton_15_steps(monkeypatch):
+    """A branch point is solved by Newton with at most 15 steps."""
+    from bouncing.orbits import _continuation as C
+    from bouncing.orbits.periodic import drop_energy
+
+    steps, newton = [], C.periodic_orbit
+
+    def counted(system, h, k, guess, max_steps):
+        steps.append(max_steps)
+        return newton(system, h, k, guess, max_steps=max_steps)
+
+    monkeypatch.setattr(C, "periodic_orbit", counted)
+    o = _orbit(800.0, 0.5)
+    p = C.solve_at(THESIS_TWO_DOF, drop_energy(THESIS_TWO_DOF, 0.5), 1, [o.x[0], o.v[0]], 800.0)
+    assert steps == [15] and p.k2 == 800.0

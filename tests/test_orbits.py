@@ -409,6 +409,8 @@ def test_touchdown_sequence_starts_at_the_drop():
 
     seq = touchdown_sequence(TwoDOF(K2=1860.0), 0.5, 50)
     assert seq.shape == (50, 4)
+    assert np.array_equal(touchdown_sequence(TwoDOF(K2=1860.0), 0.5)[:50], seq)  # 300 by default
+    assert touchdown_sequence(TwoDOF(K2=1860.0), 0.5).shape == (300, 4)
     assert np.array_equal(seq[0], drop_state(TwoDOF(K2=1860.0), 0.5))
     assert np.all(np.abs(seq[:, 1]) < 1e-12) and np.all(seq[:, 3] < 0)
 
