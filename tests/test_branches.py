@@ -625,3 +625,23 @@ def test_solve_at_gives_newton_15_steps(monkeypatch):
     o = _orbit(800.0, 0.5)
     p = C.solve_at(THESIS_TWO_DOF, drop_energy(THESIS_TWO_DOF, 0.5), 1, [o.x[0], o.v[0]], 800.0)
     assert steps == [15] and p.k2 == 800.0
+
+
+def test_locate_refuses_coinciding_points_and_a_bracket_without_a_sign_change():
+    """locate needs two distinct points with g of opposite signs (zero counts as a
+    change): the same point twice, or g of one sign at both, is a ValueError saying so."""
+    from bouncing.orbits._bifurcations import locate
+    from bouncing.orbits._continuation import solve_at
+    from bouncing.orbits.periodic import drop_energy
+
+    energy = drop_energy(THESIS_TWO_DOF, 0.5)
+    a, b = (solve_at(THESIS_TWO_DOF, energy, 1, [o.x[0], o.v[0]], k2)
+            for k2, o in ((800.0, _orbit(800.0, 0.5)), (801.0, _orbit(801.0, 0.5))))  # fmt: skip
+    with pytest.raises(ValueError, match="^the two points coincide$"):
+        locate(THESIS_TWO_DOF, energy, 1, a, a, lambda p: p.k2 - 800.5)
+    with pytest.raises(ValueError, match="^g has the same sign at both points$"):
+        locate(THESIS_TWO_DOF, energy, 1, a, b, lambda p: p.k2 - 801.5)  # g's product 0.75
+    changes = (lambda p: p.k2 - 800.5, lambda p: 0.6 * (p.k2 - 800.0), lambda p: p.k2 - 801.0)
+    for g in changes:  # a change inside, a zero at either end
+        at = locate(THESIS_TWO_DOF, energy, 1, a, b, g)
+        assert abs(g(at)) < 1e-6
