@@ -126,6 +126,24 @@ def pytest_collection_modifyitems(config, items):
         items[:] = keep
 
 
+@pytest.fixture
+def newton_steps(monkeypatch):
+    """A spy on a module's periodic_orbit: ``spy(module)`` returns the list that gets
+    the ``max_steps`` of every call made through it, in order."""
+
+    def spy(module):
+        steps, newton = [], module.periodic_orbit
+
+        def counted(*args, max_steps):
+            steps.append(max_steps)
+            return newton(*args, max_steps=max_steps)
+
+        monkeypatch.setattr(module, "periodic_orbit", counted)
+        return steps
+
+    return spy
+
+
 @pytest.fixture(autouse=True, scope="session")
 def _results_cache_per_mutant(tmp_path_factory):
     """Under `make mutation`, each mutant's run keeps its results to itself: the stored

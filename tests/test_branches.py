@@ -520,7 +520,7 @@ def test_gap_is_the_state_d_touchdowns_on_in_units_of_0_1_m_and_1_m_per_s():
     assert np.max(np.abs(gap(THESIS_TWO_DOF, 2, p))) < 1e-9 < np.max(np.abs(d))
 
 
-def test_flip_seeds_come_from_the_given_parents_with_20_newton_steps(flip_branch, monkeypatch):
+def test_flip_seeds_come_from_the_given_parents_with_20_newton_steps(flip_branch, newton_steps):
     """With an empty list of parents and no other seeds nothing is found; with the period-1
     branch as parent the period-2 branch born at its flip is found, Newton having 20 steps
     from each of the flip's four seeds (two sides, two amplitudes) and 15 from the grid's."""
@@ -529,13 +529,7 @@ def test_flip_seeds_come_from_the_given_parents_with_20_newton_steps(flip_branch
     B = importlib.import_module("bouncing.orbits.branches")  # the module, not the function
     (flip,) = [b.K2 for b in flip_branch.bifurcations if b.kind == "flip"]
     assert branches(THESIS_TWO_DOF, 0.5, (790.0, 840.0), 2, seeds=0, parents=[]) == ()
-    steps, newton = [], B.periodic_orbit
-
-    def counted(system, h, k, guess, max_steps):
-        steps.append(max_steps)
-        return newton(system, h, k, guess, max_steps=max_steps)
-
-    monkeypatch.setattr(B, "periodic_orbit", counted)
+    steps = newton_steps(B)
     doubled = branches(THESIS_TWO_DOF, 0.5, (790.0, 840.0), 2, seeds=1, parents=[flip_branch])
     assert any(abs(e.K2 - flip) < 1e-6 for b in doubled for e in b.ends if e.kind == "flip")
     assert steps[:4] == [20] * 4 and set(steps[4:]) == {15}  # two sides, two amplitudes
@@ -610,18 +604,12 @@ def test_margins_far_from_a_graze_are_the_two_phases_durations():
     assert min(m.values()) > 100.0  # over 0.1 s of each phase: no graze near
 
 
-def test_solve_at_gives_newton_15_steps(monkeypatch):
+def test_solve_at_gives_newton_15_steps(newton_steps):
     """A branch point is solved by Newton with at most 15 steps."""
     from bouncing.orbits import _continuation as C
     from bouncing.orbits.periodic import drop_energy
 
-    steps, newton = [], C.periodic_orbit
-
-    def counted(system, h, k, guess, max_steps):
-        steps.append(max_steps)
-        return newton(system, h, k, guess, max_steps=max_steps)
-
-    monkeypatch.setattr(C, "periodic_orbit", counted)
+    steps = newton_steps(C)
     o = _orbit(800.0, 0.5)
     p = C.solve_at(THESIS_TWO_DOF, drop_energy(THESIS_TWO_DOF, 0.5), 1, [o.x[0], o.v[0]], 800.0)
     assert steps == [15] and p.k2 == 800.0

@@ -253,7 +253,7 @@ def test_a_newton_start_that_lands_far_away_is_no_orbit(monkeypatch):
     assert landed(0.0, 0.1) == "lost"  # exactly CLOSE (0.1 m/s in v1) away: close enough
 
 
-def test_the_secant_prediction_lands_on_the_same_curve(flight_graze, monkeypatch):
+def test_the_secant_prediction_lands_on_the_same_curve(flight_graze, monkeypatch, newton_steps):
     """Where Newton from the last point fails, the graze, its orbit and the inner point
     are predicted along the secant of the last two points: with every such first try
     made to fail, each step's second try starts exactly on the secant and the curve is
@@ -264,8 +264,8 @@ def test_the_secant_prediction_lands_on_the_same_curve(flight_graze, monkeypatch
 
     branch, end = flight_graze
     plain = grazing_curve(THESIS_TWO_DOF, branch, end, (0.5, 0.6), 0.025)
-    real_next, real_newton = grazes._next, grazes.periodic_orbit
-    kept, calls, steps = [], [], []
+    real_next = grazes._next
+    kept, calls = [], []
 
     def next_(template, period, kind, side, h, k2, y, start):
         if any(k2 == k for k in kept):  # the try from the last point itself
@@ -275,12 +275,8 @@ def test_the_secant_prediction_lands_on_the_same_curve(flight_graze, monkeypatch
         kept.append(found[0])
         return found
 
-    def newton(system, h, period, y, max_steps):
-        steps.append(max_steps)
-        return real_newton(system, h, period, y, max_steps=max_steps)
-
     monkeypatch.setattr(grazes, "_next", next_)
-    monkeypatch.setattr(grazes, "periodic_orbit", newton)
+    steps = newton_steps(grazes)
     curve = grazing_curve(THESIS_TWO_DOF, branch, end, (0.5, 0.6), 0.025)
     np.testing.assert_allclose(curve.h, plain.h, rtol=0, atol=1e-12)
     np.testing.assert_allclose(curve.K2, plain.K2, rtol=0, atol=END_TOL)

@@ -694,7 +694,7 @@ def test_island_orbit_goes_on_past_failed_unstable_repeated_and_uncircled_starts
     assert steps == [15] * 5 and tested == [1, 3]
 
 
-def test_circled_orbit_of_a_period_three_branch(monkeypatch):
+def test_circled_orbit_of_a_period_three_branch(newton_steps):
     """A branch point of period 3 at 690 N/m, 0.5 m gives the drop's period-3 orbit, with
     its three touchdowns from the drop's own system; Newton has at most 15 steps."""
     import types
@@ -707,14 +707,7 @@ def test_circled_orbit_of_a_period_three_branch(monkeypatch):
     found = search.circled_orbit(TwoDOF(K2=100.0), 0.5, 690.0, section, branch)
     assert found.touchdowns == 3 and found.stability == "elliptic"
     np.testing.assert_allclose(np.r_[found.x, found.v], np.r_[three.x, three.v], atol=1e-9)
-    steps = []
-    newton = search.periodic_orbit
-
-    def counted(*args, max_steps):
-        steps.append(max_steps)
-        return newton(*args, max_steps=max_steps)
-
-    monkeypatch.setattr(search, "periodic_orbit", counted)
+    steps = newton_steps(search)
     assert search.circled_orbit(TwoDOF(K2=100.0), 0.5, 690.0, section, branch) is not None
     assert steps == [15]
 
