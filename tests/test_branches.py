@@ -633,3 +633,231 @@ def test_locate_refuses_coinciding_points_and_a_bracket_without_a_sign_change():
     for g in changes:  # a change inside, a zero at either end
         at = locate(THESIS_TWO_DOF, energy, 1, a, b, g)
         assert abs(g(at)) < 1e-6
+
+
+@pytest.mark.parametrize("offset", [3.3, -7.5])
+def test_flip_at_collapse_widens_its_bracket_side_by_side_and_locates_the_flip(monkeypatch, offset):
+    """With the half-period orbit's trace + 2 made by hand (0.1 cbrt(K2 - flip), its
+    products under 1): Newton starts halfway between the point's touchdown and the one
+    half a period on; the bracket's far end tries 0.5, 1, 2, 4, 8 N/m below then above
+    the point, back at the point between tries, until the trace + 2 changes sign; brentq
+    is asked for BIFURCATION_TOL / 10 and the flip is solved there, to that."""
+    from bouncing.orbits import _continuation as C
+
+    last_k2 = 2000.0
+    flip = last_k2 + offset + 1 / 3
+    calls = []
+
+    class Mapped(NamedTuple):
+        state: np.ndarray
+
+    def solve_at(template, energy, k, w, k2):
+        calls.append((k, tuple(w), k2))
+        f = 0.1 * np.cbrt(k2 - flip)
+        y = np.array([w[0], 0.0, w[1], 0.0])
+        return C.Point(np.array([0.0, 0.0, k2 / C.SCALE[2]]), np.diag([f - 2.0, 0.0]), None, y,
+                       1.0, 0.0)  # fmt: skip
+
+    tolerances = []
+    scipy_brentq = C.brentq
+
+    def brentq(f, a, b, **kw):
+        tolerances.append(kw["xtol"])
+        return scipy_brentq(f, a, b, **kw)
+
+    monkeypatch.setattr(C, "brentq", brentq)
+    monkeypatch.setattr(C, "solve_at", solve_at)
+    monkeypatch.setattr(C, "touchdown_map", lambda system, y: Mapped(y + [0.2, 9.0, 0.4, 9.0]))
+    monkeypatch.setattr(C, "evaluate", lambda template, energy, k, z: (None, (k, z[2])))
+    last = C.Point(np.array([0.0, 0.0, last_k2 / C.SCALE[2]]), None, None,
+                   np.array([0.3, -1.0, 0.5, -2.0]), 1.0, 0.0)  # fmt: skip
+
+    k, at = C.flip_at_collapse(THESIS_TWO_DOF, 1.0, 2, last)
+    assert k == 2 and calls[0] == (1, (0.4, 0.7), last_k2)
+    assert {c[0] for c in calls} == {1}
+    tried = []
+    for width in (0.5, 1.0, 2.0, 4.0, 8.0):
+        for side in (-1.0, 1.0):
+            tried += [last_k2 + side * width, last_k2]
+            if (side * width - (flip - last_k2)) * offset > 0.0:  # past the flip
+                break
+        else:
+            continue
+        break
+    assert [c[2] for c in calls[1 : len(tried)]] == tried[:-1]
+    assert tolerances == [C.BIFURCATION_TOL / 10]
+    assert abs(at * C.SCALE[2] - flip) <= C.BIFURCATION_TOL / 10
+    assert calls[-1][2] / C.SCALE[2] == at
+
+
+def test_on_branch_starts_newton_from_the_nearer_end_of_each_segment_holding_k2(monkeypatch):
+    """With Newton made by hand, on a branch over 100, 110, 120, 130 N/m: at 103 N/m it
+    starts from the 100 N/m point, at 107 from the 110 one, halfway (105) from the lower;
+    at 110, held by two segments, it goes on to the second past a failed Newton; an orbit
+    within 1e3 SAME (1e-3) of the one found lies on the branch, one 1.0005e-3 away not."""
+    import importlib
+    from types import SimpleNamespace
+
+    from bouncing.orbits._continuation import SAME
+
+    B = importlib.import_module("bouncing.orbits.branches")  # the module, not the function
+
+    states = np.array([[i, 0.0, 10.0 * i, 0.0] for i in range(4)])
+    branch = SimpleNamespace(K2=np.array([100.0, 110.0, 120.0, 130.0]), states=states)
+    calls, failing = [], []
+
+    def solve_at(template, energy, k, w, k2):
+        calls.append(int(w[0]))  # the branch point Newton starts from
+        if len(calls) in failing:
+            raise ValueError("Newton did not converge")
+        return SimpleNamespace(y=np.array([w[0], 0.0, w[1], 0.0]))
+
+    monkeypatch.setattr(B, "solve_at", solve_at)
+
+    def on(k2, state, fail=()):
+        calls.clear()
+        failing[:] = fail
+        return B._on_branch(THESIS_TWO_DOF, 1.0, 1, branch, k2, np.array([state])), calls
+
+    assert on(103.0, states[0]) == (True, [0])
+    assert on(107.0, states[1]) == (True, [1])
+    assert on(105.0, states[0]) == (True, [0])
+    assert on(110.0, states[1], fail=[1]) == (True, [1, 1])
+    shift = np.array([1e3 * SAME, 0.0, 0.0, 0.0])
+    assert on(103.0, states[0] + 0.9995 * shift) == (True, [0])
+    assert on(103.0, states[0] + 1.0005 * shift) == (False, [0])
+
+
+def test_flip_seeds_perturb_along_the_flip_eigenvector_on_both_sides_of_every_flip(monkeypatch):
+    """With Newton made by hand: each flip of each parent (a fold starts nothing) is tried
+    0.5 N/m below and above it, from the parent's nearest point (a side outside the
+    interval or a failed Newton skipped, the other side still tried); the period-k start
+    is the half-period orbit +- 0.02 along the eigenvector of multiplier -1 (scaled to
+    0.02 in units of 0.1 m and 1 m/s), a failed start skipped; without parents they are
+    the branches of half the period."""
+    import importlib
+    from types import SimpleNamespace
+
+    from bouncing.orbits._continuation import Bifurcation
+
+    B = importlib.import_module("bouncing.orbits.branches")  # the module, not the function
+    jw = np.array([[0.5, -1.5], [0.0, -1.0]])  # 0.5 along (1, 0), -1 along (1, 1)
+    solves, starts = [], []
+
+    def solve_at(template, energy, k, w, k2):
+        solves.append((k, *w, k2))
+        if len(solves) == 2:
+            raise ValueError("Newton did not converge")
+        return SimpleNamespace(jw=jw, y=np.array([w[0], 0.0, w[1], 0.0]))
+
+    def periodic_orbit(system, h, k, y, max_steps):
+        starts.append((system.K2, k, y[0], y[2]))
+        if len(starts) == 1:
+            raise ValueError("Newton did not converge")
+        return len(starts)
+
+    def parent(bifs, k2s):
+        states = np.array([[0.1 * i, 0.0, -1.0 - i, 0.0] for i in range(len(k2s))])
+        return SimpleNamespace(bifurcations=[Bifurcation(*b) for b in bifs],
+                               K2=np.array(k2s), states=states)  # fmt: skip
+
+    one = parent([(500.0, "fold"), (100.2, "flip"), (800.0, "flip")], [100.0, 500.0, 800.0])
+    two = parent([(2000.0, "flip")], [1900.0, 2001.0])
+    monkeypatch.setattr(B, "solve_at", solve_at)
+    monkeypatch.setattr(B, "periodic_orbit", periodic_orbit)
+    out = list(B._flip_seeds(THESIS_TWO_DOF, 0.5, 2, 100.0, 4000.0, [one, two]))
+    assert solves == [(1, 0.0, -1.0, 100.7), (1, 0.2, -3.0, 799.5), (1, 0.2, -3.0, 800.5),
+                      (1, 0.1, -2.0, 1999.5), (1, 0.1, -2.0, 2000.5)]  # fmt: skip
+    e = 0.02 * np.array([1.0, 1.0]) / np.sqrt(101.0)
+    solved = [s for i, s in enumerate(solves) if i != 1]
+    for (_, x1, v1, k2), pair in zip(solved, np.reshape(starts, (4, 2, 4)), strict=True):
+        assert {tuple(s) for s in pair} == {(k2, 2, x1 + d * e[0], v1 + d * e[1]) for d in (1, -1)}
+    assert [system.K2 for system, _ in out] == [100.7, 800.5, 800.5, 1999.5, 1999.5, 2000.5, 2000.5]
+    assert [orbit for _, orbit in out] == list(range(2, 9))
+
+    periods = []
+    monkeypatch.setattr(B, "branches", lambda template, h, K2, k: periods.append(k) or ())
+    assert list(B._flip_seeds(THESIS_TWO_DOF, 0.5, 4, 100.0, 4000.0, None)) == []
+    assert periods == [2]
+
+
+def test_locate_bisects_until_the_bracket_is_a_tenth_of_bifurcation_tol(monkeypatch):
+    """With the corrector made exact on the chord: from a bracket 0.95 x 2^10 times
+    BIFURCATION_TOL / 10 in K2, locate halves it 10 times (not an 11th) and lands within
+    that of the sign change."""
+    from bouncing.orbits import _bifurcations as Bif
+    from bouncing.orbits import _continuation as C
+
+    def at(k2):
+        return C.Point(np.array([0.0, -3.0, k2 / C.SCALE[2]]), None, None, None, 1.0, 0.0)
+
+    monkeypatch.setattr(Bif, "correct", lambda template, energy, k, z, t, steps: (at(z[2] * 1e3),))
+    tol = C.BIFURCATION_TOL / 10
+    zero, evaluations = 2000.0 + 0.3 * 0.95 * 2**10 * tol, []
+
+    def g(p):
+        evaluations.append(p.k2)
+        return p.k2 - zero
+
+    found = Bif.locate(THESIS_TWO_DOF, 1.0, 1, at(2000.0), at(2000.0 + 0.95 * 2**10 * tol), g)
+    assert len(evaluations) == 2 + 10
+    assert abs(found.k2 - zero) <= tol
+
+
+def test_try_at_keeps_the_orbit_found_only_within_close_of_the_start(monkeypatch):
+    """With Newton made by hand: an orbit 0.0999 (scaled) from the start is the same
+    branch's, one 0.1001 away is not (None), and a failed Newton is None."""
+    from bouncing.orbits import _continuation as C
+
+    good = C.Point(np.array([0.3, -3.0, 2.0]), None, None, np.array([0.03, 0.0, -3.0, 0.0]),
+                   1.0, 0.0)  # fmt: skip
+
+    def found_at(d):
+        def solve_at(template, energy, k, w, k2):
+            if d is None:
+                raise np.linalg.LinAlgError("singular")
+            return good._replace(z=good.z + [0.6 * d, 0.8 * d, 0.001])
+
+        monkeypatch.setattr(C, "solve_at", solve_at)
+        return C.try_at(THESIS_TWO_DOF, 1.0, 1, good, 2001.0)
+
+    assert found_at(0.0999 * C.CLOSE / 0.1).z[0] == pytest.approx(0.3 + 0.6 * 0.0999)
+    assert found_at(0.1001 * C.CLOSE / 0.1) is None
+    assert found_at(None) is None
+
+
+def test_seeds_are_four_first_touchdowns_then_the_section_grid_at_each_stiffness():
+    """At each of n stiffnesses across the interval the starts are the drop's first four
+    touchdowns, then the 3 x 3 section grid of the height's energy."""
+    import importlib
+
+    from bouncing.orbits.diagram import touchdown_sequence
+    from bouncing.orbits.search import section_grid
+
+    B = importlib.import_module("bouncing.orbits.branches")  # the module, not the function
+    seeds = list(B._seeds(THESIS_TWO_DOF, 0.5, 1, 700.0, 720.0, 2))
+    grid = section_grid(THESIS_TWO_DOF, 0.5)
+    assert [s.K2 for s, _ in seeds] == [700.0] * 13 + [720.0] * 13
+    for i, k2 in enumerate((700.0, 720.0)):
+        drops = touchdown_sequence(dataclasses.replace(THESIS_TWO_DOF, K2=k2), 0.5, 4)
+        ys = np.array([y for _, y in seeds[13 * i : 13 * (i + 1)]])
+        assert np.array_equal(ys, np.concatenate([drops, grid]))
+
+
+def test_a_period_six_search_is_allowed_and_a_repeating_orbit_starts_no_branch(monkeypatch):
+    """Period 6 is the largest searched (with no seeds and no parents: nothing found); a
+    period-4 orbit whose third touchdown is its first (a doubled period 2) starts no
+    branch, one with four distinct touchdowns does."""
+    import importlib
+
+    B = importlib.import_module("bouncing.orbits.branches")  # the module, not the function
+    assert branches(THESIS_TWO_DOF, 0.5, (700.0, 720.0), 6, seeds=0, parents=[]) == ()
+    started = []
+    monkeypatch.setattr(B, "_seeds", lambda template, h, k, lo, hi, n: [(THESIS_TWO_DOF, None)])
+    monkeypatch.setattr(B, "periodic_orbit", lambda system, h, k, y, max_steps: "orbit")
+    monkeypatch.setattr(B, "continue_orbit", lambda *args: started.append(args) or "branch")
+    for third, found in ((0, ()), (2, ("branch",))):
+        states = np.array([[0.1 * i, 0.0, -1.0 - i, 0.0] for i in (0, 1, third, 3)])
+        monkeypatch.setattr(B, "orbit_states", lambda system, orbit, s=states: s)
+        assert branches(THESIS_TWO_DOF, 0.5, (700.0, 720.0), 4, parents=[]) == found
+    assert len(started) == 1

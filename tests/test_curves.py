@@ -214,6 +214,38 @@ def test_the_corrector_refuses_a_start_from_which_it_diverges():
         C._correct(THESIS_TWO_DOF, 1, -2.0, z, None, fixed=z[3])
 
 
+def _linear_g(monkeypatch, root, wobble=0.0):
+    """Make the corrector's G linear with its root at ``root`` (x1, v1, K2 scaled): the
+    orbit's closing exact, the trace's residual 1e5 per scaled K2 plus ``wobble`` of
+    alternating sign (rounding that Newton cannot remove)."""
+    jac = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1e5, 0.0]])
+    calls = []
+
+    def g(template, k, target, z):
+        calls.append(1)
+        g0 = jac @ (z - np.append(root, z[3]))
+        return g0 + [0.0, 0.0, wobble * (-1) ** len(calls)], None
+
+    monkeypatch.setattr(C, "_g", g)
+    monkeypatch.setattr(C, "_jacobian", lambda template, k, target, z, g0: jac)
+
+
+def test_the_corrector_converges_on_the_orbit_and_its_step_not_the_traces_residual(
+    monkeypatch,
+):
+    """With G made by hand: a trace residual of 1e-8 that Newton cannot remove (its steps
+    1e-13) does not stop convergence once the orbit closes (0.9 scaled away); a first step
+    over 1.0 scaled is divergence, a ValueError, even where Newton would have gone on to
+    the root."""
+    z = np.array([0.0, -1.0, 2.0, 0.5])
+    _linear_g(monkeypatch, [0.3, -1.9, 2.0], wobble=1e-8)
+    found = C._correct(THESIS_TWO_DOF, 1, -2.0, z, None, fixed=z[3])[0]
+    assert np.max(np.abs(found - [0.3, -1.9, 2.0, 0.5])) < 1e-12
+    _linear_g(monkeypatch, [0.3, -2.05, 2.0])
+    with pytest.raises(ValueError, match="^the corrector did not converge$"):
+        C._correct(THESIS_TWO_DOF, 1, -2.0, z, None, fixed=z[3])
+
+
 def test_at_height_interpolates_each_crossing_once():
     """A polyline up and down through h gives two crossings, a vertex at h one, above it none."""
     curve = C.BifurcationCurve("flip", 1, np.array([100.0, 200.0, 300.0]),
