@@ -144,19 +144,45 @@ def newton_steps(monkeypatch):
     return spy
 
 
+#: Where the unmutated code's registry is kept for the comparisons' mutants, in the
+#: shared cache (under the mutated tree's fingerprint, which every mutant shares).
+UNMUTATED_REGISTRY = "registry-unmutated.pkl"
+
+
 @pytest.fixture(autouse=True, scope="session")
 def _results_cache_per_mutant(tmp_path_factory):
     """Under `make mutation`, each mutant's run keeps its results to itself: the stored
-    results are keyed by the code's fingerprint, which every mutant of a file shares."""
-    if "MUTANT_UNDER_TEST" not in os.environ:
+    results are keyed by the code's fingerprint, which every mutant of a file shares.
+
+    The one exception is the registry of comparisons, which takes 95 s to compute and
+    which most tests of the comparisons read: mutmut's run of the unmutated tests (its
+    "clean" run, MUTANT_UNDER_TEST empty) leaves its registry in the shared cache, and
+    each mutant of ``bouncing.book.comparisons`` starts from a copy of it. A test that
+    reads it runs the mutated code on the unmutated records, so a mutant that changes
+    how records are made is left to the tests that make them (fewer kills, never a
+    false one); without the copy every such mutant timed out."""
+    mutant = os.environ.get("MUTANT_UNDER_TEST")
+    if mutant is None:
         yield
         return
+    import shutil
+
+    from bouncing.diskcache import cache_dir, code_fingerprint
+
+    unmutated = cache_dir() / UNMUTATED_REGISTRY  # the shared cache, before the patch
     patch = pytest.MonkeyPatch()
     root = tmp_path_factory.mktemp("mutant-results")
     patch.setenv("BOUNCING_CACHE", str(root))
     patch.setenv("BOUNCING_MAP_CACHE", str(root / "maps"))
+    own = root / code_fingerprint() / "registry.pkl"
+    if mutant.startswith("bouncing.book.comparisons.") and unmutated.exists():
+        own.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(unmutated, own)
     yield
     patch.undo()
+    if mutant == "" and own.exists():
+        unmutated.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(own, unmutated)
 
 
 @pytest.fixture(autouse=True, scope="session")
