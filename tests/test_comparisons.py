@@ -650,3 +650,80 @@ def test_summary_headline_leaves_out_the_records_a_choice_was_fitted_on(monkeypa
     monkeypatch.setattr(sm, "in_sample", lambda name=None: frozenset({"r1"}))
     assert page.headline().lines()[0].startswith("independent and out of sample (no choice "
                                                  "fitted on them): 3;")  # fmt: skip
+
+
+def test_headline_says_what_the_trivial_records_are():
+    """A trivial record with a value (the 0 Hz term) gets its own line in the headline."""
+    from bouncing.book.comparisons.evidence import headline
+
+    dc = Comparison("t1", "Table 3.2", "dc", "Hz", 0.0, 0.0, 0.05, "bin", evidence="trivial")
+    assert headline([dc]).lines()[2] == (
+        "trivial: 1 more are the 0 Hz term; 1 reproduced as printed (labels exactly), "
+        "1 within the analysis tolerance, 0 differ"
+    )
+
+
+def test_a_table_shows_floats_to_four_decimals_unless_told():
+    """A comparison table shows floats to 4 decimals by default, the summary's table of a
+    section to the decimals asked for."""
+    import importlib
+
+    from bouncing.book.comparisons.tables import ComparisonTable
+
+    summary = importlib.import_module("bouncing.book.comparisons.summary")  # not the function
+
+    c = Comparison("k", "Table 0", "q", "Hz", 1.23456, 1.23456, 1e-9, "why")
+    assert ComparisonTable([c]).rows()[0][3:5] == ("1.2346", "1.2346")
+    name = comparisons.sections()[0]
+    assert summary.table(name, digits=2).digits == 2
+    assert summary.table(name).digits == 4
+
+
+@pytest.fixture
+def made_registry(monkeypatch, tmp_path):
+    """The registry with two sections made by hand (a with records only, b with records
+    and an inference item), no cache: ``calls`` lists which providers ran."""
+    from bouncing.book.comparisons import registry as R
+    from bouncing.book.comparisons.record import Inference
+
+    calls = []
+
+    def provider(name):
+        def records():
+            calls.append(f"records {name}")
+            return [Comparison(f"{name}1", "Table 0", "q", "Hz", 1.0, 1.0, 0.1, "why")]
+
+        return records
+
+    def items():
+        calls.append("inference b")
+        return [Inference("choice b", "which?", 1.0, 0.1, 0.2, 0.3, 10, fitted_on=("b1",))]
+
+    monkeypatch.setattr(R, "_pages", lambda: None)
+    monkeypatch.setattr(R, "_MEMORY", {})
+    monkeypatch.setattr(R, "cache_path", lambda: tmp_path / "registry.pkl")
+    sections = {n: R.Section(n, n, "page", "label", provider(n)) for n in ("a", "b")}
+    monkeypatch.setattr(R, "_SECTIONS", sections)
+    monkeypatch.setattr(R, "_INFERENCE", {"b": [items]})
+    return R, calls
+
+
+def test_one_sections_inference_is_computed_alone_and_all_of_it_with_the_registry(
+    made_registry,
+):
+    """Without a cache, one section's inference items come from its own functions only
+    (a section without any has none; no records computed); all of them compute the
+    whole registry once and keep it, and a section's are then taken from it."""
+    R, calls = made_registry
+    assert [i.name for i in R.inference("b")] == ["choice b"] and calls == ["inference b"]
+    assert R.inference("a") == [] and calls == ["inference b"]
+    assert R.in_sample("a") == frozenset() and R.in_sample("b") == {"b1"}
+    calls.clear()
+    assert [i.name for i in R.inference()] == ["choice b"]
+    assert calls == ["records a", "records b", "inference b"]
+    assert R.cache_path().exists() and "all" in R._MEMORY
+    calls.clear()
+    assert [i.name for i in R.inference("b")] == ["choice b"] and R.inference("a") == []
+    assert R.in_sample("a") == frozenset() and calls == []
+    with pytest.raises(ValueError, match="^section must be one of a, b, got 'c'$"):
+        R.inference("c")
