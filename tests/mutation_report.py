@@ -26,27 +26,13 @@ import sys
 from collections import Counter
 from pathlib import Path
 
+from mutation_state import EQUIVALENT, equivalent
 from mutmut.stats import status_by_exit_code
 
 #: mutmut's statuses of a mutant that a test or a check caught
 CAUGHT = {"killed", "segfault", "caught by type check"}
 #: statuses that are no verdict: not run yet, or stopped at the time limit
 OPEN = {"not checked", "timeout"}
-#: The survivors judged equivalent, with the reason: "name | reason" per line.
-EQUIVALENT = Path(__file__).with_name("mutation_equivalent.txt")
-
-
-def equivalent(path: Path | None = None) -> dict[str, str]:
-    """Mutant name to the reason it is equivalent ("#" starts a comment line)."""
-    path = EQUIVALENT if path is None else path
-    if not path.exists():
-        return {}
-    out = {}
-    for line in path.read_text(encoding="utf-8").splitlines():
-        if line.strip() and not line.startswith("#"):
-            name, _, reason = line.partition("|")
-            out[name.strip()] = reason.strip()
-    return out
 
 
 def statuses(root: Path) -> dict[str, dict[str, str]]:
@@ -70,7 +56,7 @@ def main(argv=None) -> int:
     if not table:
         print(f"no mutmut results under {args.root}/: run `make mutation` first")
         return 1
-    same = equivalent()
+    same = equivalent(EQUIVALENT)
     total = Counter()
     print(f"{'module':46} {'run':>6} {'killed':>7} {'score':>7} {'equiv':>6} {'timeout':>8} "
           f"{'not run':>8}")  # fmt: skip

@@ -10,7 +10,9 @@ mutmut itself runs again every mutant whose function's source changed since (it
 compares the hashes), so a restored result stands only for unchanged code. The
 state also records a hash of the test files it was run with: restored under other
 tests, the survivors are dropped, so they run again against the new tests, while
-killed mutants stay killed. Timeouts are always dropped: a mutant's time limit is
+killed mutants stay killed, and so do the survivors listed as equivalent
+(``mutation_equivalent.txt``: 196 of them, each running all its tests again for
+nothing). Timeouts are always dropped: a mutant's time limit is
 a multiple of its tests' time, and a busy machine turns slow tests into timeouts
 (252 of the first 982 results here, with notebooks on both cores), so they run
 again. Usage:
@@ -27,6 +29,8 @@ from pathlib import Path
 
 #: The committed state, beside this file.
 STATE = Path(__file__).with_name("mutation_state.json")
+#: The survivors judged equivalent, with the reason: "name | reason" per line.
+EQUIVALENT = Path(__file__).with_name("mutation_equivalent.txt")
 TESTS = Path(__file__).parent
 #: mutmut's exit code of a mutant that no test caught
 SURVIVED = 0
@@ -41,6 +45,19 @@ def tests_hash(tests: Path = TESTS) -> str:
     for path in sorted([*tests.glob("test_*.py"), *tests.glob("conftest.py")]):
         digest.update(path.name.encode() + b"\0" + path.read_bytes())
     return digest.hexdigest()[:16]
+
+
+def equivalent(path: Path | None = None) -> dict[str, str]:
+    """Mutant name to the reason it is equivalent ("#" starts a comment line)."""
+    path = EQUIVALENT if path is None else path
+    if not path.exists():
+        return {}
+    out = {}
+    for line in path.read_text(encoding="utf-8").splitlines():
+        if line.strip() and not line.startswith("#"):
+            name, _, reason = line.partition("|")
+            out[name.strip()] = reason.strip()
+    return out
 
 
 def save(root: Path, state: Path = STATE, tests: Path = TESTS) -> int:
@@ -59,10 +76,14 @@ def save(root: Path, state: Path = STATE, tests: Path = TESTS) -> int:
     return run
 
 
-def restore(root: Path, state: Path = STATE, tests: Path = TESTS) -> int:
+def restore(
+    root: Path, state: Path = STATE, tests: Path = TESTS, listed: Path | None = None
+) -> int:
     """Write ``state``'s results into ``root`` as mutmut's meta files: the caught
-    ones of KEPT, and the survivors if the tests are unchanged; return the number of
-    results restored.
+    ones of KEPT, and the survivors if the tests are unchanged or the survivor is
+    listed as equivalent in ``listed`` (EQUIVALENT by default: equivalent whatever
+    the tests, it would only run all its tests again; taken off the list, it runs
+    again); return the number of results restored.
 
     Raises
     ------
@@ -73,10 +94,11 @@ def restore(root: Path, state: Path = STATE, tests: Path = TESTS) -> int:
         raise FileExistsError(f"{root}/ already holds mutmut results; remove it to restore")
     saved = json.loads(state.read_text(encoding="utf-8"))
     same_tests = saved["tests"] == tests_hash(tests)
+    same = equivalent(listed)
     n = 0
     for path, data in saved["files"].items():
         codes = {k: v for k, v in data["exit_code_by_key"].items()
-                 if v in KEPT or (same_tests and v == SURVIVED)}  # fmt: skip
+                 if v in KEPT or (v == SURVIVED and (same_tests or k in same))}  # fmt: skip
         n += len(codes)
         meta = root / (path + ".meta")
         meta.parent.mkdir(parents=True, exist_ok=True)

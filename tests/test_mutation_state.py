@@ -83,3 +83,19 @@ def test_restore_keeps_results_already_in_place(tmp_path, tests_dir, capsys):
     assert meta.read_text() == before
     assert mutation_state.main(["restore", "--state", str(tmp_path / "none.json")]) == 0
     assert "every mutant runs" in capsys.readouterr().out
+
+
+def test_a_survivor_listed_as_equivalent_is_kept_under_changed_tests(tmp_path, tests_dir):
+    """Under edited tests the listed equivalent survivor is restored with the killed one,
+    the unlisted survivor dropped."""
+    _meta(tmp_path / "a", {"m.x_f__mutmut_1": 1, "m.x_f__mutmut_2": 0, "m.x_f__mutmut_3": 0},
+          {"f": "abc"})  # fmt: skip
+    state, listed = tmp_path / "state.json", tmp_path / "equivalent.txt"
+    listed.write_text("# reasons\nm.x_f__mutmut_3 | a zip whose lengths agree\n")
+    mutation_state.save(tmp_path / "a", state, tests_dir)
+    (tests_dir / "test_a.py").write_text("def test_a():\n    assert 2\n")
+    assert mutation_state.restore(tmp_path / "b", state, tests_dir, listed) == 2
+    back = json.loads((tmp_path / "b" / "bouncing" / "m.py.meta").read_text())
+    assert back["exit_code_by_key"] == {"m.x_f__mutmut_1": 1, "m.x_f__mutmut_3": 0}
+    assert mutation_state.equivalent(listed) == {"m.x_f__mutmut_3": "a zip whose lengths agree"}
+    assert mutation_state.equivalent(tmp_path / "none.txt") == {}
