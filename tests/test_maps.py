@@ -660,3 +660,88 @@ def test_a_measures_compute_function_is_sweep_measure_for_its_name():
         f = measure_points(name)
         assert f.func is sweep_measure and f.args == (name,) and not f.keywords
         assert QUANTITIES[name].compute.args == (name,)
+
+
+# the engine's tasks, by hand -----------------------------------------------------
+
+
+def test_gather_names_each_task_by_map_and_chunk_and_counts_what_arrives(monkeypatch):
+    """With a client and futures made by hand: each chunk is one task named
+    bouncing-map-<8 hex digits of the spec's hash>-<chunk id>; each arriving chunk is
+    written under its id, progress counts the drops done (from those done before), the
+    tasks' own times are summed; a chunk from a worker running other code is refused,
+    naming both fingerprints."""
+    import hashlib
+    import importlib
+    import re
+
+    import distributed
+
+    engine = importlib.import_module("bouncing.maps.engine")
+    monkeypatch.setattr(distributed, "as_completed", iter)  # the futures in submission order
+
+    class Future:
+        def __init__(self, result):
+            self._result = result
+
+        def result(self):
+            return self._result
+
+        def release(self):
+            pass
+
+    class Client:
+        def __init__(self, fingerprint):
+            self.keys, self.fingerprint = [], fingerprint
+
+        def submit(self, fn, spec, chunk, threads, *, key, pure=True):  # as dask's
+            assert fn is engine._task and threads == 3
+            self.keys.append(key)
+            seconds = 0.25 * len(self.keys)
+            return Future((list(chunk), f"values {chunk}", self.fingerprint, seconds))
+
+    class Store(list):
+        def write(self, chunk, values):
+            self.append((chunk, values))
+
+    sizes, seen = {(0, 0): 4, (0, 1): 3, (1, 0): 2}, []
+    for spec in ({"code": "abc", "grid": "g"}, {"code": "abc", "grid": "h"}):
+        tag = hashlib.sha256(repr(spec).encode()).hexdigest()[:8]
+        client, store = Client("abc"), Store()
+        seen.clear()
+        busy = engine._gather(client, spec, [(0, 1), (1, 0)], 3, store, sizes, 4,
+                              lambda done, total: seen.append((done, total)), 9)  # fmt: skip
+        assert client.keys == [f"bouncing-map-{tag}-0.1", f"bouncing-map-{tag}-1.0"]
+        assert store == [((0, 1), "values (0, 1)"), ((1, 0), "values (1, 0)")]
+        assert seen == [(7, 9), (9, 9)] and busy == 0.75
+    message = "a worker runs other bouncing code (fingerprint xyz, here abc): install this "
+    with pytest.raises(RuntimeError, match="^" + re.escape(message + "checkout on every worker")):
+        engine._gather(Client("xyz"), spec, [(0, 1)], 3, Store(), sizes, 4, None, 9)
+
+
+def test_a_task_computes_its_chunk_on_the_threads_asked_and_times_itself():
+    """A task gives its chunk's values as compute_points does, with numba set to the
+    one thread asked, this code's fingerprint and its own time (within the call's)."""
+    import importlib
+
+    import numba
+
+    from bouncing.diskcache import code_fingerprint
+    from bouncing.maps.quantities import compute_points, map_settings
+
+    engine = importlib.import_module("bouncing.maps.engine")
+    settings = map_settings("bounces", None, 5.0, None)
+    grid = map_grid(2, K2=np.array([600.0, 700.0, 800.0]), h=0.5)
+    spec = {"settings": settings.to_json(), "grid": grid.to_json()}
+    threads = numba.get_num_threads()
+    try:
+        start = time.perf_counter()
+        chunk, values, fingerprint, seconds = engine._task(spec, (1,), 1)
+        wall = time.perf_counter() - start
+        assert numba.get_num_threads() == 1
+    finally:
+        numba.set_num_threads(threads)
+    assert chunk == (1,) and fingerprint == code_fingerprint() and 0.0 < seconds <= wall
+    expected = compute_points(grid.points((1,)), settings)
+    assert values.keys() == expected.keys()
+    assert all(np.array_equal(values[k], expected[k]) for k in values)
