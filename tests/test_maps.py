@@ -745,3 +745,51 @@ def test_a_task_computes_its_chunk_on_the_threads_asked_and_times_itself():
     expected = compute_points(grid.points((1,)), settings)
     assert values.keys() == expected.keys()
     assert all(np.array_equal(values[k], expected[k]) for k in values)
+
+
+def test_a_stores_attributes_name_its_grid():
+    """The title says the quantity over the grid's sizes; dims, fixed values and chunk
+    shape are attributes too."""
+    ds = _run(Path(tempfile.mkdtemp())).dataset
+    assert ds.attrs["title"] == "lyapunov over 2 h x 15 K2"
+    assert ds.attrs["dims"] == ["h", "K2"] and ds.attrs["chunks"] == [1, 5]
+    assert ds.attrs["fixed"] == {"M1": 10.0, "M2": 1.0, "K1": 1000.0, "C2": 0.0}
+
+
+def test_a_chunks_digest_is_of_its_index_and_data_in_a_fixed_format():
+    """The digest is the first 8 bytes, little-endian, of the SHA-256 of the chunk index
+    (JSON) and each array's dtype and bytes: stores written before verify after; the same
+    data under another index is another digest."""
+    import hashlib
+
+    from bouncing.maps.store import _digest
+
+    arrays = {"x": np.arange(3.0), "y": np.array([1, 2], dtype="i8")}
+    h = hashlib.sha256(b"[0, 1]" + b"<f8" + arrays["x"].tobytes())
+    h.update(b"<i8" + arrays["y"].tobytes())
+    assert _digest((0, 1), arrays, ["x", "y"]) == int.from_bytes(h.digest()[:8], "little")
+    assert _digest((0, 1), arrays, ["x", "y"]) == 0x08D88B5C80C7D47D  # as stores hold it
+    assert _digest((0, 2), arrays, ["x", "y"]) != _digest((0, 1), arrays, ["x", "y"])
+
+
+def test_a_store_is_refused_by_default_made_in_new_directories_and_replaces_a_file(tmp_path):
+    """MapStore.prepare refuses another map's directory unless told, in one message; it
+    makes the directories above a new store, and with overwrite replaces a plain file."""
+    from bouncing.maps.quantities import map_settings
+    from bouncing.maps.store import FORMAT, MapStore
+
+    grid = map_grid(2, K2=np.array([600.0, 700.0]), h=0.5)
+    spec = {"format": FORMAT, "settings": map_settings("bounces").to_json(),
+            "grid": grid.to_json(), "code": "abc"}  # fmt: skip
+    (tmp_path / "plain").mkdir()
+    (tmp_path / "plain" / "notes.txt").write_text("mine")
+    message = (f"out: {tmp_path / 'plain'} is not a bouncing map store; refusing to touch it "
+               "(give --overwrite, or overwrite=True, to replace it)")  # fmt: skip
+    with pytest.raises(ValueError) as refused:
+        MapStore(tmp_path / "plain", spec, grid).prepare()
+    assert str(refused.value) == message
+    MapStore(tmp_path / "a" / "b" / "m.zarr", spec, grid).prepare()
+    assert (tmp_path / "a" / "b" / "m.zarr" / "zarr.json").is_file()
+    (tmp_path / "file.zarr").write_text("not a store")
+    MapStore(tmp_path / "file.zarr", spec, grid).prepare(overwrite=True)
+    assert (tmp_path / "file.zarr").is_dir()
