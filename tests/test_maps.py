@@ -793,3 +793,32 @@ def test_a_store_is_refused_by_default_made_in_new_directories_and_replaces_a_fi
     (tmp_path / "file.zarr").write_text("not a store")
     MapStore(tmp_path / "file.zarr", spec, grid).prepare(overwrite=True)
     assert (tmp_path / "file.zarr").is_dir()
+
+
+def test_a_new_store_is_built_beside_its_place_with_coordinates_fills_and_zero_digests(
+    tmp_path, monkeypatch
+):
+    """A store is built in a hidden temporary directory beside it (one filesystem: the
+    move into place is atomic); new, it holds the grid's coordinates, every variable at
+    its fill value, and a digest of 0 ("not done") per chunk, each digest its own Zarr
+    chunk, named as such."""
+    import zarr
+
+    from bouncing.maps import store as S
+    from bouncing.maps.quantities import QUANTITIES, map_settings
+
+    made, mkdtemp = [], S.tempfile.mkdtemp
+    monkeypatch.setattr(S.tempfile, "mkdtemp", lambda **kw: made.append(kw) or mkdtemp(**kw))
+    grid = map_grid(2, K2=np.array([600.0, 700.0, 800.0]), h=np.array([0.2, 0.5]))
+    spec = {"format": S.FORMAT, "settings": map_settings("bounces").to_json(),
+            "grid": grid.to_json(), "code": "abc"}  # fmt: skip
+    S.MapStore(tmp_path / "m.zarr", spec, grid).prepare()
+    assert made == [{"prefix": ".m.zarr.", "dir": tmp_path}]
+    root = zarr.open_group(str(tmp_path / "m.zarr"), mode="r")
+    assert root[DIGEST].chunks == (1,) * len(grid.dims)
+    assert root[DIGEST].attrs["long_name"] == "digest of each complete chunk"
+    assert not np.any(root[DIGEST][...])
+    for d in grid.dims:
+        assert np.array_equal(root[d][...], grid.coords[d])
+    for v in QUANTITIES["bounces"].variables:
+        assert np.array_equal(root[v.name][...], np.full(grid.shape, v.fill), equal_nan=True)
