@@ -2,6 +2,7 @@
 its ends and its bifurcations."""
 
 import dataclasses
+import importlib
 from typing import NamedTuple
 
 import numpy as np
@@ -9,6 +10,9 @@ import pytest
 
 from bouncing import THESIS_TWO_DOF, TwoDOF
 from bouncing.orbits import branches, continue_orbit, periodic_orbit
+
+#: The module bouncing.orbits.branches (the package's `branches` is the function), to patch.
+B = importlib.import_module("bouncing.orbits.branches")
 
 
 def _orbit(k2, h, k=1):
@@ -524,9 +528,6 @@ def test_flip_seeds_come_from_the_given_parents_with_20_newton_steps(flip_branch
     """With an empty list of parents and no other seeds nothing is found; with the period-1
     branch as parent the period-2 branch born at its flip is found, Newton having 20 steps
     from each of the flip's four seeds (two sides, two amplitudes) and 15 from the grid's."""
-    import importlib
-
-    B = importlib.import_module("bouncing.orbits.branches")  # the module, not the function
     (flip,) = [b.K2 for b in flip_branch.bifurcations if b.kind == "flip"]
     assert branches(THESIS_TWO_DOF, 0.5, (790.0, 840.0), 2, seeds=0, parents=[]) == ()
     steps = newton_steps(B)
@@ -539,9 +540,6 @@ def test_branches_default_to_period_one_from_nine_seed_stiffnesses(monkeypatch):
     """Asked without a period, branches are of period 1; without a seed count, the seeds
     come from 9 stiffnesses across the interval (the drops' first touchdowns and the
     section grid at each)."""
-    import importlib
-
-    B = importlib.import_module("bouncing.orbits.branches")  # the module, not the function
     counts, seeds = [], B._seeds
 
     def counted(template, h, k, lo, hi, n_k2):
@@ -695,12 +693,9 @@ def test_on_branch_starts_newton_from_the_nearer_end_of_each_segment_holding_k2(
     starts from the 100 N/m point, at 107 from the 110 one, halfway (105) from the lower;
     at 110, held by two segments, it goes on to the second past a failed Newton; an orbit
     within 1e3 SAME (1e-3) of the one found lies on the branch, one 1.0005e-3 away not."""
-    import importlib
     from types import SimpleNamespace
 
     from bouncing.orbits._continuation import SAME
-
-    B = importlib.import_module("bouncing.orbits.branches")  # the module, not the function
 
     states = np.array([[i, 0.0, 10.0 * i, 0.0] for i in range(4)])
     branch = SimpleNamespace(K2=np.array([100.0, 110.0, 120.0, 130.0]), states=states)
@@ -735,12 +730,10 @@ def test_flip_seeds_perturb_along_the_flip_eigenvector_on_both_sides_of_every_fl
     is the half-period orbit +- 0.02 along the eigenvector of multiplier -1 (scaled to
     0.02 in units of 0.1 m and 1 m/s), a failed start skipped; without parents they are
     the branches of half the period."""
-    import importlib
     from types import SimpleNamespace
 
     from bouncing.orbits._continuation import Bifurcation
 
-    B = importlib.import_module("bouncing.orbits.branches")  # the module, not the function
     jw = np.array([[0.5, -1.5], [0.0, -1.0]])  # 0.5 along (1, 0), -1 along (1, 1)
     solves, starts = [], []
 
@@ -829,12 +822,9 @@ def test_try_at_keeps_the_orbit_found_only_within_close_of_the_start(monkeypatch
 def test_seeds_are_four_first_touchdowns_then_the_section_grid_at_each_stiffness():
     """At each of n stiffnesses across the interval the starts are the drop's first four
     touchdowns, then the 3 x 3 section grid of the height's energy."""
-    import importlib
-
     from bouncing.orbits.diagram import touchdown_sequence
     from bouncing.orbits.search import section_grid
 
-    B = importlib.import_module("bouncing.orbits.branches")  # the module, not the function
     seeds = list(B._seeds(THESIS_TWO_DOF, 0.5, 1, 700.0, 720.0, 2))
     grid = section_grid(THESIS_TWO_DOF, 0.5)
     assert [s.K2 for s, _ in seeds] == [700.0] * 13 + [720.0] * 13
@@ -848,9 +838,6 @@ def test_a_period_six_search_is_allowed_and_a_repeating_orbit_starts_no_branch(m
     """Period 6 is the largest searched (with no seeds and no parents: nothing found); a
     period-4 orbit whose third touchdown is its first (a doubled period 2) starts no
     branch, one with four distinct touchdowns does."""
-    import importlib
-
-    B = importlib.import_module("bouncing.orbits.branches")  # the module, not the function
     assert branches(THESIS_TWO_DOF, 0.5, (700.0, 720.0), 6, seeds=0, parents=[]) == ()
     started = []
     monkeypatch.setattr(B, "_seeds", lambda template, h, k, lo, hi, n: [(THESIS_TWO_DOF, None)])

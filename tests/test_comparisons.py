@@ -1,5 +1,6 @@
 """Tests of bouncing.book.comparisons: records, statuses, the registry and the CLI."""
 
+import importlib
 import json
 import math
 import re
@@ -10,6 +11,9 @@ import pytest
 
 from bouncing.book import comparisons
 from bouncing.book.comparisons import Comparison
+
+#: The module of the summary page (the package's `summary` is a function), to patch.
+SUMMARY = importlib.import_module("bouncing.book.comparisons.summary")
 
 FIELDS = {"key", "where", "quantity", "unit", "thesis", "book", "tolerance", "status", "note",
           "status_printed", "evidence", "derived_from", "cause", "depends_on"}  # fmt: skip
@@ -346,18 +350,15 @@ def test_records_that_rest_on_a_correction_say_so():
 
 def _summary_page(monkeypatch, regs):
     """The summary page over made-up sections ``regs`` (name: records); no page computed."""
-    import importlib
-
     from bouncing.book.comparisons.registry import Section
 
-    sm = importlib.import_module("bouncing.book.comparisons.summary")
-    monkeypatch.setattr(sm, "collect", lambda name=None: regs[name] if name else
+    monkeypatch.setattr(SUMMARY, "collect", lambda name=None: regs[name] if name else
                         [c for v in regs.values() for c in v])  # fmt: skip
-    monkeypatch.setattr(sm, "sections", lambda: list(regs))
-    monkeypatch.setattr(sm, "section", lambda name: Section(
+    monkeypatch.setattr(SUMMARY, "sections", lambda: list(regs))
+    monkeypatch.setattr(SUMMARY, "section", lambda name: Section(
         name, f"Section {name.upper()}", f"page_{name}", f"tab-{name}", None))  # fmt: skip
-    monkeypatch.setattr(sm, "in_sample", lambda name=None: frozenset())
-    return sm.SummaryPage()
+    monkeypatch.setattr(SUMMARY, "in_sample", lambda name=None: frozenset())
+    return SUMMARY.SummaryPage()
 
 
 @pytest.fixture
@@ -594,9 +595,6 @@ def test_summary_page_counts_levels_and_heads_with_its_records(monkeypatch):
     """Over the seven made-up records: the count row has 2 as printed, 1 within the
     tolerance only, 1 differing and 2 derived or 0 Hz of 6 (the alternative left out); the
     headline is the one of these records; digits set the group tables' decimals."""
-    import importlib
-
-    sm = importlib.import_module("bouncing.book.comparisons.summary")
     page = _summary_page(monkeypatch, {"a": _records()})
     assert page._repr_markdown_().endswith(
         "* - {ref}`Section A <tab-a>`\n  - 6\n  - 2\n  - 1\n  - 1\n  - 2\n```\n\n"
@@ -605,7 +603,7 @@ def test_summary_page_counts_levels_and_heads_with_its_records(monkeypatch):
     assert lines[1].startswith("independent in all: 4 of 7 comparisons; 2 reproduced")
     assert lines[-1] == "differences by cause: OCR 1, discretisation 1"
     assert page.groups[0][1].rows()[0][3] == "1.5000"
-    assert sm.SummaryPage(2).groups[0][1].rows()[0][3] == "1.50"
+    assert SUMMARY.SummaryPage(2).groups[0][1].rows()[0][3] == "1.50"
 
 
 def test_inference_record_is_json_ready_with_an_infinite_bound_as_none():
@@ -629,25 +627,19 @@ def test_inference_record_is_json_ready_with_an_infinite_bound_as_none():
 
 def test_inference_table_defaults_to_the_registrys_items(monkeypatch):
     """Without items, the table is the one of every registered inference item."""
-    import importlib
-
     from bouncing.book.comparisons import Inference
 
-    sm = importlib.import_module("bouncing.book.comparisons.summary")
     items = [Inference("a", "band", 0.25, 0.8, 0.75, 0.5, 8, (0.0, 1.0), "by eye")]
-    monkeypatch.setattr(sm, "inference", lambda: items)
-    assert sm.inference_table().rows == sm.inference_table(items).rows
+    monkeypatch.setattr(SUMMARY, "inference", lambda: items)
+    assert SUMMARY.inference_table().rows == SUMMARY.inference_table(items).rows
 
 
 def test_summary_headline_leaves_out_the_records_a_choice_was_fitted_on(monkeypatch):
     """A record some choice was fitted on is not counted as out of sample in the headline."""
-    import importlib
-
-    sm = importlib.import_module("bouncing.book.comparisons.summary")
     page = _summary_page(monkeypatch, {"a": _records()})
     assert page.headline().lines()[0].startswith("independent and out of sample (no choice "
                                                  "fitted on them): 4;")  # fmt: skip
-    monkeypatch.setattr(sm, "in_sample", lambda name=None: frozenset({"r1"}))
+    monkeypatch.setattr(SUMMARY, "in_sample", lambda name=None: frozenset({"r1"}))
     assert page.headline().lines()[0].startswith("independent and out of sample (no choice "
                                                  "fitted on them): 3;")  # fmt: skip
 
@@ -666,17 +658,13 @@ def test_headline_says_what_the_trivial_records_are():
 def test_a_table_shows_floats_to_four_decimals_unless_told():
     """A comparison table shows floats to 4 decimals by default, the summary's table of a
     section to the decimals asked for."""
-    import importlib
-
     from bouncing.book.comparisons.tables import ComparisonTable
-
-    summary = importlib.import_module("bouncing.book.comparisons.summary")  # not the function
 
     c = Comparison("k", "Table 0", "q", "Hz", 1.23456, 1.23456, 1e-9, "why")
     assert ComparisonTable([c]).rows()[0][3:5] == ("1.2346", "1.2346")
     name = comparisons.sections()[0]
-    assert summary.table(name, digits=2).digits == 2
-    assert summary.table(name).digits == 4
+    assert SUMMARY.table(name, digits=2).digits == 2
+    assert SUMMARY.table(name).digits == 4
 
 
 @pytest.fixture

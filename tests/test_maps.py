@@ -19,7 +19,7 @@ from conftest import time_limit
 from bouncing import THESIS_TWO_DOF, TwoDOF, lyapunov_exponents, periodic_orbit, simulate
 from bouncing.cli import main
 from bouncing.damping import count_bounces
-from bouncing.maps import QUANTITIES, compute_map, map_grid, open_map, parse_range
+from bouncing.maps import QUANTITIES, compute_map, engine, map_grid, open_map, parse_range
 from bouncing.maps.store import DIGEST
 from bouncing.measures import scaled_band
 from bouncing.sweep import sweep
@@ -672,12 +672,10 @@ def test_gather_names_each_task_by_map_and_chunk_and_counts_what_arrives(monkeyp
     tasks' own times are summed; a chunk from a worker running other code is refused,
     naming both fingerprints."""
     import hashlib
-    import importlib
     import re
 
     import distributed
 
-    engine = importlib.import_module("bouncing.maps.engine")
     monkeypatch.setattr(distributed, "as_completed", iter)  # the futures in submission order
 
     class Future:
@@ -722,14 +720,11 @@ def test_gather_names_each_task_by_map_and_chunk_and_counts_what_arrives(monkeyp
 def test_a_task_computes_its_chunk_on_the_threads_asked_and_times_itself():
     """A task gives its chunk's values as compute_points does, with numba set to the
     one thread asked, this code's fingerprint and its own time (within the call's)."""
-    import importlib
-
     import numba
 
     from bouncing.diskcache import code_fingerprint
     from bouncing.maps.quantities import compute_points, map_settings
 
-    engine = importlib.import_module("bouncing.maps.engine")
     settings = map_settings("bounces", None, 5.0, None)
     grid = map_grid(2, K2=np.array([600.0, 700.0, 800.0]), h=0.5)
     spec = {"settings": settings.to_json(), "grid": grid.to_json()}
