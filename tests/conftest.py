@@ -1,6 +1,8 @@
 import contextlib
+import json
 import os
 import signal
+from pathlib import Path
 
 # before numpy loads (matplotlib imports it): the kernels the Makefile pins, so a
 # bare `pytest` computes the same bits as `make test` on any x86-64 processor
@@ -114,7 +116,8 @@ SHARED_TESTS = ("test_bad_input.py",)
 
 
 def pytest_collection_modifyitems(config, items):
-    """Under `make mutation`, run only the mutated module's own tests (OWN_TESTS)."""
+    """Under `make mutation`, run only the mutated module's own tests (OWN_TESTS),
+    the quickest first (`quickest_first`)."""
     mutant = os.environ.get("MUTANT_UNDER_TEST", "")
     own = next((f for prefix, f in OWN_TESTS.items() if mutant.startswith(prefix)), None)
     if "__mutmut_" not in mutant or own is None:
@@ -123,7 +126,28 @@ def pytest_collection_modifyitems(config, items):
     drop = [item for item in items if item.path.name not in own + SHARED_TESTS]
     if drop:
         config.hook.pytest_deselected(items=drop)
-        items[:] = keep
+    items[:] = quickest_first(keep, _mutmut_durations(config.rootpath))
+
+
+def _mutmut_durations(root) -> dict[str, float]:
+    """Each test's time in mutmut's record of the unmutated run (empty if none)."""
+    path = Path(root) / "mutmut-stats.json"
+    try:
+        return json.loads(path.read_text(encoding="utf-8")).get("duration_by_test", {})
+    except (OSError, ValueError):
+        return {}
+
+
+def quickest_first(items, seconds: dict[str, float]):
+    """The items file by file, the quickest file first and the quickest test first
+    within each (a mutant stops at its first failing test, and mutmut hands the tests
+    over in a set's order: 34 s of one map test could come before a 0.1 s one that
+    fails). A file's tests stay together, so its module fixtures are made once."""
+    files: dict = {}
+    for index, item in enumerate(items):
+        files.setdefault(item.path, []).append((seconds.get(item.nodeid, 0.0), index, item))
+    groups = sorted(files.values(), key=lambda group: (sum(s for s, _, _ in group), group[0][1]))
+    return [item for group in groups for _, _, item in sorted(group, key=lambda t: t[:2])]
 
 
 @pytest.fixture

@@ -99,3 +99,24 @@ def test_a_survivor_listed_as_equivalent_is_kept_under_changed_tests(tmp_path, t
     assert back["exit_code_by_key"] == {"m.x_f__mutmut_1": 1, "m.x_f__mutmut_3": 0}
     assert mutation_state.equivalent(listed) == {"m.x_f__mutmut_3": "a zip whose lengths agree"}
     assert mutation_state.equivalent(tmp_path / "none.txt") == {}
+
+
+def test_a_mutants_tests_run_file_by_file_the_quickest_first(tmp_path):
+    """Files in order of their summed time, tests by their own, unknown ones as 0 s."""
+    import conftest  # noqa: PLC0415  (pytest's own copy: tests/ is on the path)
+
+    class Item:
+        def __init__(self, nodeid):
+            self.nodeid, self.path = nodeid, Path(nodeid.partition("::")[0])
+
+    names = ["a.py::slow", "b.py::one", "a.py::fast", "b.py::two", "a.py::new", "c.py::x"]
+    seconds = {"a.py::slow": 34.0, "a.py::fast": 0.1, "b.py::one": 2.0, "b.py::two": 1.0,
+               "c.py::x": 2.0}  # fmt: skip
+    order = [item.nodeid for item in conftest.quickest_first([Item(n) for n in names], seconds)]
+    # c (2 s), b (3 s), a (34.1 s); a test without a time first; ties keep collection order
+    assert order == ["c.py::x", "b.py::two", "b.py::one", "a.py::new", "a.py::fast", "a.py::slow"]
+    assert [i.nodeid for i in conftest.quickest_first([Item(n) for n in names], {})] == [
+        "a.py::slow", "a.py::fast", "a.py::new", "b.py::one", "b.py::two", "c.py::x"]  # fmt: skip
+    (tmp_path / "mutmut-stats.json").write_text(json.dumps({"duration_by_test": seconds}))
+    assert conftest._mutmut_durations(tmp_path) == seconds
+    assert conftest._mutmut_durations(tmp_path / "none") == {}
