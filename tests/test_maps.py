@@ -107,6 +107,17 @@ def test_chunk_points_cover_the_grid_once_in_c_order():
     assert sorted(seen) == sorted((h, k) for h in (0.1, 0.2, 0.3) for k in (1.0, 2.0, 3.0))
 
 
+def test_a_chunk_index_of_another_length_than_the_grids_dimensions_is_refused():
+    """region and points take one index per dimension: one too few or too many raises."""
+    g = map_grid(4, K2=[1.0, 2.0, 3.0], h=[0.1, 0.2, 0.3])
+    assert g.region((1, 0)) == (slice(1, 2), slice(0, 3))
+    for wrong in ((1,), (1, 0, 0)):
+        with pytest.raises(ValueError, match="zip"):
+            g.region(wrong)
+        with pytest.raises(ValueError, match="zip"):
+            g.points(wrong)
+
+
 # the quantities: each equals the package's own function ---------------------
 
 
@@ -421,6 +432,27 @@ def test_bad_map_input_exits_nonzero_naming_the_parameter(tmp_path, capsys, extr
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and err.startswith("error: ") and match in err, err
     assert not out.exists()
+
+
+def test_a_maps_output_path_is_checked_where_the_store_would_be_made(tmp_path, monkeypatch):
+    """A file is refused unless overwrite; under a file, or where no directory can be made,
+    the refusal names the path and why; a bare name is checked in the working directory."""
+    from bouncing.maps.engine import _check_out
+
+    file = tmp_path / "file"
+    file.write_text("x")
+    with pytest.raises(ValueError) as refused:
+        _check_out(file, False)
+    assert str(refused.value) == (
+        f"out: {file} is a file, not a map store (give --overwrite to replace it)")  # fmt: skip
+    assert _check_out(file, True) == file
+    under = file / "a" / "m.zarr"
+    with pytest.raises(ValueError) as refused:
+        _check_out(under, True)
+    assert str(refused.value) == f"out: cannot write {under} ({file} is not a directory)"
+    monkeypatch.chdir(tmp_path)
+    assert _check_out("m.zarr", False) == Path("m.zarr")
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".bouncing-write-test")]
 
 
 def test_every_quantity_has_units_and_a_definition():
@@ -817,3 +849,78 @@ def test_a_new_store_is_built_beside_its_place_with_coordinates_fills_and_zero_d
         assert np.array_equal(root[d][...], grid.coords[d])
     for v in QUANTITIES["bounces"].variables:
         assert np.array_equal(root[v.name][...], np.full(grid.shape, v.fill), equal_nan=True)
+
+
+def _orbit_store(path):
+    """A new store of the orbit quantity (an i1 code, three f8) over 2 x 3 points in 4 chunks."""
+    from bouncing.maps import store as S
+    from bouncing.maps.quantities import map_settings
+
+    grid = map_grid(2, K2=np.array([600.0, 700.0, 800.0]), h=np.array([0.2, 0.5]))
+    spec = {"format": S.FORMAT, "settings": map_settings("orbit").to_json(),
+            "grid": grid.to_json(), "code": "abc"}  # fmt: skip
+    store = S.MapStore(path, spec, grid)
+    store.prepare()
+    return store
+
+
+def test_a_chunk_given_plain_values_is_stored_in_its_variables_dtypes_and_verifies(tmp_path):
+    """write casts each variable to its dtype before the digest, so a chunk given Python
+    lists (int64, float64) verifies when read back; its digest cell alone is marked."""
+    import zarr
+
+    store = _orbit_store(tmp_path / "m.zarr")
+    flat = {"stability": [1, 0], "trace": [1.5, -2.5], "period": [0.25, 0.5], "lowest": [0, 0]}
+    store.write((0, 0), flat)
+    assert store.done() == {(0, 0)}
+    store.write((1, 1), {"stability": [2], "trace": [3.0], "period": [1.0], "lowest": [-0.1]})
+    assert store.done() == {(0, 0), (1, 1)}
+    root = zarr.open_group(str(tmp_path / "m.zarr"), mode="r")
+    assert root["stability"].dtype == np.int8 and root["stability"][0, :2].tolist() == [1, 0]
+    marked = np.asarray(root[DIGEST][...]) != 0
+    assert marked.tolist() == [[True, False], [False, True]]
+
+
+def test_open_map_refuses_a_missing_or_plain_path_and_an_incomplete_store_in_full(tmp_path):
+    """open_map only reads: a missing path or plain directory is refused by name and left
+    as it was; an incomplete store is refused with the count and both ways on."""
+    for path in (tmp_path / "none.zarr", tmp_path / "plain"):
+        if path.name == "plain":
+            path.mkdir()
+        with pytest.raises(ValueError) as refused:
+            open_map(path)
+        assert str(refused.value) == f"path: {path} is not a bouncing map store"
+    assert not (tmp_path / "none.zarr").exists() and not any((tmp_path / "plain").iterdir())
+    store = _orbit_store(tmp_path / "m.zarr")
+    store.write((0, 1), {"stability": [1], "trace": [1.0], "period": [0.5], "lowest": [0.0]})
+    with pytest.raises(ValueError) as refused:
+        open_map(tmp_path / "m.zarr")
+    assert str(refused.value) == (
+        f"path: {tmp_path / 'm.zarr'} is incomplete (3 of 4 chunks missing); run the same "
+        "map again to finish it, or pass allow_incomplete=True"
+    )
+    masked = open_map(tmp_path / "m.zarr", allow_incomplete=True)
+    assert masked.attrs["chunks_missing"] == 3 and masked.stability.values.tolist() == [
+        [-1, -1, 1], [-1, -1, -1]]  # fmt: skip
+    assert masked.stability.dtype == np.int8 and masked.trace.dtype == np.float64
+
+
+def test_open_map_reads_the_arrays_own_metadata_not_the_consolidated_copy(tmp_path):
+    """A store without consolidated metadata (written before it was kept, or with the copy
+    removed) opens as it is, with no warning: open_map reads each array's own metadata."""
+    import json
+
+    store = _orbit_store(tmp_path / "m.zarr")
+    for c in store.grid.chunk_ids():
+        n = store.grid.region(c)[1].stop - store.grid.region(c)[1].start
+        store.write(c, {"stability": [1] * n, "trace": [1.0] * n, "period": [0.5] * n,
+                        "lowest": [0.0] * n})  # fmt: skip
+    top = tmp_path / "m.zarr" / "zarr.json"
+    meta = json.loads(top.read_text())
+    assert meta.pop("consolidated_metadata")  # there, and now gone
+    top.write_text(json.dumps(meta))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        ds = open_map(tmp_path / "m.zarr")
+    assert list(ds.data_vars) == ["stability", "trace", "period", "lowest"]
+    assert (ds.stability.values == 1).all() and ds.attrs["chunks_missing"] == 0

@@ -130,7 +130,7 @@ def _check_out(out, overwrite: bool) -> Path:
     path = Path(out)
     if path.exists() and not path.is_dir() and not overwrite:
         raise ValueError(f"out: {path} is a file, not a map store (give --overwrite to replace it)")
-    parent = path.parent if path.parent != Path("") else Path(".")
+    parent = path.parent  # a bare name's parent is Path(".")
     while not parent.exists():
         parent = parent.parent
     try:  # the one sure test of writability: make (and remove) a directory there
