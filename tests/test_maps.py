@@ -671,6 +671,54 @@ def test_a_step_is_passed_on_only_where_the_method_has_one_and_provenance_names_
     assert provenance()["bouncing_version"] == metadata.version("bouncing")
 
 
+def test_provenance_asks_git_briefly_and_falls_back_to_unknown_and_none(monkeypatch):
+    """The commit is git's HEAD, marked "(modified)" when the package's files differ from
+    it; git is asked quietly (output captured) and at most 10 s a call, a failed git call
+    or none installed gives "none", and a package not installed the version "unknown"."""
+    import subprocess
+
+    from bouncing.maps import engine as E
+
+    asked, answers = [], []
+
+    def run(args, **kw):  # subprocess.run as it behaves: check=True raises on failure
+        asked.append((args, kw))
+        code, out = answers.pop(0)
+        if isinstance(code, type):
+            raise code(args[0])
+        if kw.get("check") and code:
+            raise subprocess.CalledProcessError(code, args)
+        return subprocess.CompletedProcess(args, code, out if kw.get("text") else out.encode())
+
+    monkeypatch.setattr(E.subprocess, "run", run)
+    real = E.metadata.version  # the fingerprint reads the other packages' versions
+    ours = "bouncing"  # importlib matches a distribution's name in any case
+    monkeypatch.setattr(E.metadata, "version", lambda n: "9.9" if n.lower() == ours else real(n))
+    answers[:] = [(0, "abc123\n"), (1, "")]
+    assert E.provenance() == {"bouncing_version": "9.9", "git_commit": "abc123 (modified)",
+                              "code_fingerprint": E.code_fingerprint()}  # fmt: skip
+    here = str(E._PACKAGE)
+    assert asked == [
+        (["git", "-C", here, "rev-parse", "HEAD"],
+         {"capture_output": True, "text": True, "timeout": 10, "check": True}),
+        (["git", "-C", here, "diff", "--quiet", "HEAD", "--", "."],
+         {"capture_output": True, "timeout": 10}),
+    ]  # fmt: skip
+    answers[:] = [(0, "abc123\n"), (0, "")]
+    assert E.provenance()["git_commit"] == "abc123"
+
+    def missing(name):
+        if name.lower() == ours:
+            raise E.metadata.PackageNotFoundError(name)
+        return real(name)
+
+    monkeypatch.setattr(E.metadata, "version", missing)
+    for failure in ((128, ""), (FileNotFoundError, "")):  # not a checkout; no git at all
+        answers[:] = [failure]
+        got = E.provenance()
+        assert (got["bouncing_version"], got["git_commit"]) == ("unknown", "none")
+
+
 def test_measure_maps_pass_on_their_duration_step_and_fixed_parameters(tmp_path):
     """A measure map of one K2 at two heights (a group of one point per height), with a
     heavier body, 5 s drops and a 2 ms step, equals sweep() with the same settings."""
