@@ -455,6 +455,103 @@ def test_a_maps_output_path_is_checked_where_the_store_would_be_made(tmp_path, m
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".bouncing-write-test")]
 
 
+class _Planned(Exception):
+    """Raised in place of the cluster's work: compute_map got that far."""
+
+
+@pytest.fixture
+def planned(monkeypatch):
+    """compute_map up to the cluster: ``plan(quantity, out, **kw)`` returns what the cluster
+    and the gathering were given; no cluster starts and no chunk is computed."""
+    from bouncing.maps import engine as E
+
+    seen = {}
+
+    class Client:
+        def close(self):
+            seen["closed"] = True
+
+    def client(scheduler, workers):
+        seen.update(scheduler=scheduler, workers=workers)
+        return Client(), None
+
+    def gather(client, spec, todo, threads, *rest):
+        seen.update(spec=spec, todo=todo, threads=threads)
+        raise _Planned
+
+    monkeypatch.setattr(E, "_client", client)
+    monkeypatch.setattr(E, "_gather", gather)
+
+    def plan(quantity, out, **kw):
+        seen.clear()
+        with pytest.raises(_Planned):
+            E.compute_map(quantity, out, **kw)
+        return dict(seen)
+
+    return plan
+
+
+def test_a_maps_chunks_hold_about_a_task_of_work_by_its_cost_damped_or_not(tmp_path, planned):
+    """Without per_chunk a chunk holds TASK_SECONDS of drops by the quantity's cost model,
+    the damped cost when any C2 > 0 (fixed or swept), and at least one drop."""
+    from bouncing.maps import engine as E
+    from bouncing.maps.quantities import map_settings
+
+    k2 = np.linspace(600.0, 4000.0, 500)
+
+    def chunks(damped, duration=None, **values):
+        cost = map_settings("lyapunov", duration=duration).seconds_per_drop(damped)
+        return map_grid(max(1, round(E.TASK_SECONDS / cost)), K2=k2, **values).chunks
+
+    assert chunks(False)[-1] > 100 and chunks(True)[-1] == 2  # 227 and 2.5 drops a task
+    for damped, values in [(False, {}), (False, {"C2": 0.0}), (True, {"C2": 0.5}),
+                           (True, {"C2": [0.0, 5.0]})]:  # fmt: skip
+        seen = planned("lyapunov", tmp_path / f"m{values}.zarr", K2=k2, **values)
+        assert tuple(seen["spec"]["grid"]["chunks"]) == chunks(damped, **values), values
+    long = planned("lyapunov", tmp_path / "long.zarr", K2=k2, C2=5.0, duration=5000.0)
+    assert tuple(long["spec"]["grid"]["chunks"]) == (1,) == chunks(True, 5000.0, C2=5.0)[-1:]
+
+
+def test_a_map_hands_the_cluster_its_workers_threads_and_a_spec_of_its_format(
+    tmp_path, planned, monkeypatch
+):
+    """By default a worker per core (one if the count is unknown) and one kernel thread a
+    task; the spec names the store format; overwrite replaces a file at out."""
+    from bouncing.maps import engine as E
+    from bouncing.maps.store import FORMAT
+
+    monkeypatch.setattr(E.os, "cpu_count", lambda: 3)
+    seen = planned("bounces", tmp_path / "a.zarr", K2=[600.0, 700.0], h=0.5)
+    assert (seen["scheduler"], seen["workers"], seen["threads"]) == (None, 3, 1)
+    assert seen["spec"]["format"] == FORMAT and seen["closed"]
+    assert seen["todo"] == [(0,)]
+    monkeypatch.setattr(E.os, "cpu_count", lambda: None)
+    (tmp_path / "file").write_text("x")
+    seen = planned("bounces", tmp_path / "file", K2=[600.0], h=0.5, overwrite=True, threads=2)
+    assert (seen["workers"], seen["threads"]) == (1, 2) and (tmp_path / "file").is_dir()
+
+
+def test_a_maps_refusals_before_any_work_name_what_is_wrong(tmp_path, planned):
+    """threads is named when not positive; workers with a scheduler is refused; the
+    undamped-only quantities refuse C2 > 0 fixed and any swept C2."""
+    from bouncing.maps import engine as E
+
+    def refused(quantity="bounces", **kw):
+        with pytest.raises(ValueError) as error:
+            E.compute_map(quantity, tmp_path / "r.zarr", **{"K2": [600.0], "h": 0.5} | kw)
+        assert not (tmp_path / "r.zarr").exists()
+        return str(error.value)
+
+    assert refused(threads=0) == "threads must be > 0 (allowed range (0, inf)), got 0.0"
+    assert refused(scheduler="tcp://127.0.0.1:1", workers=2) == (
+        "workers applies to the local cluster only, not with a scheduler")  # fmt: skip
+    for quantity in ("orbit", "elliptic"):
+        for c2 in (0.5, [0.0, 5.0]):
+            assert refused(quantity, C2=c2) == (
+                f"C2 must be 0 for quantity {quantity!r} (it needs undamped drops)")  # fmt: skip
+    assert planned("orbit", tmp_path / "o.zarr", K2=[600.0], h=0.5, C2=0.0)["todo"] == [()]
+
+
 def test_every_quantity_has_units_and_a_definition():
     """Each quantity's variables name their units and its definition says what is computed."""
     for q in QUANTITIES.values():
