@@ -552,6 +552,118 @@ def test_a_maps_refusals_before_any_work_name_what_is_wrong(tmp_path, planned):
     assert planned("orbit", tmp_path / "o.zarr", K2=[600.0], h=0.5, C2=0.0)["todo"] == [()]
 
 
+@pytest.fixture
+def in_process(monkeypatch):
+    """compute_map with its chunks computed at once in this process by a stand-in client
+    (a scheduler that reports three workers); returns what the client was asked."""
+    import distributed
+
+    from bouncing.maps import engine as E
+
+    asked = {"submitted": [], "clusters": []}
+
+    class Future:
+        def __init__(self, value):
+            self.value = value
+
+        def result(self):
+            return self.value
+
+        def release(self):
+            pass
+
+    class Client:
+        def submit(self, fn, *args, key, pure):
+            asked["submitted"].append((key, pure))
+            return Future(fn(*args))
+
+        def scheduler_info(self, n_workers):
+            return {"workers": {f"w{i}": {} for i in range(3)}} if n_workers == -1 else {}
+
+        def close(self):
+            pass
+
+    def client(scheduler, workers):
+        asked["clusters"].append((scheduler, workers))
+        return Client(), None
+
+    monkeypatch.setattr(E, "_client", client)
+    monkeypatch.setattr(distributed, "as_completed", iter)
+    return asked
+
+
+def test_a_maps_run_reports_its_chunks_progress_workers_and_times(tmp_path, in_process):
+    """progress gets (0, total) first, then the drops done as each chunk arrives; the run
+    counts the computed and reused chunks, the workers used (the scheduler's own count),
+    the tasks' time and the simulated time; a resumed run computes and spends nothing."""
+    from bouncing.maps import engine as E
+
+    calls = []
+    kw = {
+        "K2": [600.0, 700.0, 800.0],
+        "h": 0.5,
+        "per_chunk": 2,
+        "progress": lambda *a: calls.append(a),
+    }
+    run = E.compute_map("bounces", tmp_path / "b.zarr", scheduler="tcp://127.0.0.1:1", **kw)
+    assert calls == [(0, 3), (2, 3), (3, 3)]
+    assert [s for s, _ in in_process["clusters"]] == ["tcp://127.0.0.1:1"]
+    assert (run.computed, run.reused, run.workers) == (2, 0, 3)
+    assert 0.0 < run.task_seconds and 0.0 <= run.seconds < 120.0
+    assert run.trajectory_seconds == 14.0 * 3
+    assert [pure for _, pure in in_process["submitted"]] == [False, False]
+    calls.clear()
+    again = E.compute_map("bounces", tmp_path / "b.zarr", workers=2, **kw)
+    assert calls == [(3, 3)] and (again.computed, again.reused, again.workers) == (0, 2, 2)
+    assert (again.task_seconds, again.trajectory_seconds) == (0.0, 0.0)
+    assert 0.0 <= again.seconds < 120.0 and len(in_process["clusters"]) == 1  # none needed
+
+
+def test_a_local_cluster_has_a_thread_for_one_worker_and_processes_on_loopback_for_more(
+    monkeypatch,
+):
+    """One worker runs in this process; more run as processes on 127.0.0.1, a thread each,
+    without a dashboard and with quiet logs; a scheduler is reached with a 20 s limit, and
+    one that cannot be reached is a ValueError naming it."""
+    import logging
+
+    import distributed
+
+    from bouncing.maps import engine as E
+
+    made = []
+
+    class Cluster:
+        def __init__(self, **kw):
+            made.append(kw)
+
+    class Client:
+        def __init__(self, *args, **kw):
+            if args and args[0] == "tcp://nowhere:1":
+                raise OSError("no route")
+            made.append((args, kw))
+
+    monkeypatch.setattr(distributed, "LocalCluster", Cluster)
+    monkeypatch.setattr(distributed, "Client", Client)
+    base = {"threads_per_worker": 1, "dashboard_address": None,
+            "scheduler_kwargs": {"dashboard_address": "127.0.0.1:0"},
+            "silence_logs": logging.CRITICAL}  # fmt: skip
+    for workers, where in [
+        (1, {"processes": False}),
+        (2, {"processes": True, "host": "127.0.0.1"}),
+    ]:
+        made.clear()
+        client, cluster = E._client(None, workers)
+        assert made[0] == {"n_workers": workers} | base | where and isinstance(cluster, Cluster)
+        assert made[1] == ((cluster,), {})
+    made.clear()
+    assert E._client("tcp://there:8786", 4)[1] is None
+    assert made == [(("tcp://there:8786",), {"timeout": "20s"})]
+    with pytest.raises(ValueError) as refused:
+        E._client("tcp://nowhere:1", None)
+    assert str(refused.value) == "scheduler: cannot reach 'tcp://nowhere:1' (no route)"
+
+
 def test_every_quantity_has_units_and_a_definition():
     """Each quantity's variables name their units and its definition says what is computed."""
     for q in QUANTITIES.values():
