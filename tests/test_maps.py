@@ -664,6 +664,23 @@ def test_a_local_cluster_has_a_thread_for_one_worker_and_processes_on_loopback_f
     assert str(refused.value) == "scheduler: cannot reach 'tcp://nowhere:1' (no route)"
 
 
+def test_a_point_is_the_system_of_its_own_parameters_and_its_values_the_stores_dtypes():
+    """A point's system takes each of its parameters, none left at the thesis's value, and
+    compute_points gives each variable in its store dtype (a bounce count as i4, a label i1)."""
+    from bouncing.maps import compute as C
+    from bouncing.maps.quantities import compute_points, map_settings
+
+    points = {"K2": np.array([650.0, 700.0]), "M1": np.array([9.0, 12.0]),
+              "M2": np.array([1.0, 2.0]), "K1": np.array([1000.0, 1500.0]),
+              "C2": np.array([0.0, 0.3]), "h": np.array([0.5, 0.4])}  # fmt: skip
+    assert C._system(points, 1) == TwoDOF(K2=700.0, M1=12.0, M2=2.0, K1=1500.0, C2=0.3)
+    for quantity in ("bounces", "lyapunov"):
+        out = compute_points(points, map_settings(quantity, duration=5.0))
+        assert {k: v.dtype for k, v in out.items()} == {
+            v.name: np.dtype(v.dtype) for v in QUANTITIES[quantity].variables
+        }
+
+
 def test_every_quantity_has_units_and_a_definition():
     """Each quantity's variables name their units and its definition says what is computed."""
     for q in QUANTITIES.values():
