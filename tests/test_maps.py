@@ -1115,6 +1115,7 @@ def test_a_new_store_is_built_beside_its_place_with_coordinates_fills_and_zero_d
             "grid": grid.to_json(), "code": "abc"}  # fmt: skip
     S.MapStore(tmp_path / "m.zarr", spec, grid).prepare()
     assert made == [{"prefix": ".m.zarr.", "dir": tmp_path}]
+    assert [p.name for p in tmp_path.iterdir()] == ["m.zarr"]  # the temporary one is gone
     root = zarr.open_group(str(tmp_path / "m.zarr"), mode="r")
     assert root[DIGEST].chunks == (1,) * len(grid.dims)
     assert root[DIGEST].attrs["long_name"] == "digest of each complete chunk"
@@ -1123,6 +1124,42 @@ def test_a_new_store_is_built_beside_its_place_with_coordinates_fills_and_zero_d
         assert np.array_equal(root[d][...], grid.coords[d])
     for v in QUANTITIES["bounces"].variables:
         assert np.array_equal(root[v.name][...], np.full(grid.shape, v.fill), equal_nan=True)
+        assert (root[v.name].attrs["units"], root[v.name].attrs["long_name"]) == (
+            v.units,
+            v.long_name,
+        )
+
+
+def test_a_store_that_fails_half_built_leaves_nothing_and_consolidating_warns_nothing(
+    tmp_path, monkeypatch
+):
+    """A store whose building fails leaves neither itself nor its temporary directory, and
+    its metadata is consolidated without zarr's warning that format 3 has no spec for it."""
+    import warnings
+
+    import zarr
+
+    from bouncing.maps import store as S
+    from bouncing.maps.quantities import map_settings
+
+    grid = map_grid(2, K2=np.array([600.0, 700.0, 800.0]), h=np.array([0.2, 0.5]))
+    spec = {"format": S.FORMAT, "settings": map_settings("bounces").to_json(),
+            "grid": grid.to_json(), "code": "abc"}  # fmt: skip
+
+    def fail(path):
+        raise OSError("disk full")
+
+    monkeypatch.setattr(S, "_consolidate", fail)
+    with pytest.raises(OSError, match="disk full"):
+        S.MapStore(tmp_path / "m.zarr", spec, grid).prepare()
+    assert list(tmp_path.iterdir()) == []
+    root = zarr.open_group(str(tmp_path / "plain"), mode="w", zarr_format=3)
+    root.create_array("a", shape=(2,), dtype="f8")
+    monkeypatch.undo()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        S._consolidate(tmp_path / "plain")
+    assert "consolidated_metadata" in (tmp_path / "plain" / "zarr.json").read_text()
 
 
 def _orbit_store(path):
@@ -1136,6 +1173,21 @@ def _orbit_store(path):
     store = S.MapStore(path, spec, grid)
     store.prepare()
     return store
+
+
+def test_a_stores_parameters_and_codes_carry_their_units_names_and_cf_flags(tmp_path):
+    """Each swept and fixed parameter has its units and name; a code variable has CF flags:
+    values 0..n-1 and its meanings with spaces as underscores ("none found" -> none_found)."""
+    import zarr
+
+    _orbit_store(tmp_path / "o.zarr")
+    root = zarr.open_group(str(tmp_path / "o.zarr"), mode="r")
+    assert dict(root["K2"].attrs) == {"units": "N/m", "long_name": "foot stiffness"}
+    assert dict(root["M1"].attrs) == {"units": "kg", "long_name": "body mass"}
+    flags = root["stability"].attrs
+    assert flags["flag_values"] == [0, 1, 2, 3]
+    assert flags["flag_meanings"] == "none_found elliptic hyperbolic flip"
+    assert "flag_values" not in root["trace"].attrs
 
 
 def test_a_chunk_given_plain_values_is_stored_in_its_variables_dtypes_and_verifies(tmp_path):
