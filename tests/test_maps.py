@@ -681,6 +681,40 @@ def test_a_point_is_the_system_of_its_own_parameters_and_its_values_the_stores_d
         }
 
 
+def test_a_grids_and_a_quantitys_settings_refusals_in_full():
+    """map_grid and map_settings refuse, each in one message naming the parameter and what
+    is allowed: unknown parameters (the first in name order), repeated values, per_chunk
+    < 1, an unknown quantity, a duration or dt where none applies, more than 1e9 steps; a
+    quantity with no run has duration and dt 0."""
+    from bouncing.maps.quantities import MapSettings, map_settings
+
+    for call, message in [
+        (lambda: map_grid(2, Q=1.0, A=2.0),
+         "unknown map parameter 'A'; allowed: C2, K1, M2, M1, h, K2"),
+        (lambda: map_grid(2, K2=[600.0, 600.0]),
+         "K2 (foot stiffness) values must be distinct, got 1 repeats"),
+        (lambda: map_grid(0, K2=[600.0, 700.0]),
+         "per_chunk must be > 0 (allowed range (0, inf)), got 0.0"),
+        (lambda: map_settings("speed"),
+         "quantity must be one of lyapunov, sum_std, area, bounces, orbit, elliptic; "
+         "got 'speed'"),
+        (lambda: map_settings("orbit", duration=5.0),
+         "duration does not apply to quantity 'orbit' (no run)"),
+        (lambda: map_settings("orbit", dt=0.001),
+         "dt applies to a fixed-step method of a run only, got dt=0.001 with 'exact' for "
+         "quantity 'orbit'"),
+        (lambda: map_settings("bounces", duration=2e6),
+         "duration / dt = 2e+09 steps is more than 1e9"),
+    ]:  # fmt: skip
+        with pytest.raises(ValueError) as refused:
+            call()
+        assert str(refused.value) == message
+    assert map_settings("orbit") == MapSettings("orbit", "exact", 0.0, 0.0)
+    assert map_settings("bounces", duration=1e6).duration == 1e6  # 1e9 steps: allowed
+    with pytest.raises(ValueError, match="more than 1e9"):
+        map_settings("bounces", duration=1e6 + 0.0005)  # half a step more
+
+
 def test_every_quantity_has_units_and_a_definition():
     """Each quantity's variables name their units and its definition says what is computed."""
     for q in QUANTITIES.values():
