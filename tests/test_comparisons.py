@@ -207,6 +207,48 @@ def test_status_printed_rounds_half_up_at_the_printed_digit():
     assert _c("chaotic", "chaotic", None).status_printed is None
 
 
+def test_collect_takes_the_cached_registry_and_computes_only_what_is_not_there(monkeypatch):
+    """With the registry cached, collect() reads it (all or one section) and computes
+    nothing; without it, all sections are computed together and one section on its own."""
+    from types import SimpleNamespace
+
+    R = importlib.import_module("bouncing.book.comparisons.registry")
+    names = comparisons.sections()
+    cached = {"records": {n: [f"cached {n}"] for n in names}}
+
+    def nothing():
+        raise AssertionError("computed although cached")
+
+    monkeypatch.setattr(R, "_cached", lambda: cached)
+    monkeypatch.setattr(R, "_compute_all", nothing)
+    monkeypatch.setattr(R, "section", lambda n: SimpleNamespace(name=n, provider=nothing))
+    assert R.collect() == [f"cached {n}" for n in names]
+    assert R.collect(names[1]) == [f"cached {names[1]}"]
+    computed = {"records": {n: [f"computed {n}"] for n in names}}
+    monkeypatch.setattr(R, "_cached", lambda: None)
+    monkeypatch.setattr(R, "_compute_all", lambda: computed)
+    monkeypatch.setattr(
+        R, "section", lambda n: SimpleNamespace(name=n, provider=lambda: iter([f"own {n}"]))
+    )
+    assert R.collect() == [f"computed {n}" for n in names]
+    assert R.collect(names[1]) == [f"own {names[1]}"]
+
+
+def test_printed_decimals_and_units_of_values_as_printed():
+    """A printed integer has 0 decimals, a closing bracket is not a digit; the unit is
+    10^-decimals whenever there are decimals or the value is not whole, trailing zeros of
+    a whole number count only without decimals."""
+    from bouncing.book.comparisons.format import printed_decimals, printed_unit
+
+    assert printed_decimals(420.0, "420") == 0
+    assert printed_decimals(2.43, "2.43)") == 2
+    assert printed_decimals(0.5, " 0.50 Hz") == 2
+    assert printed_unit(2.43, 2) == 0.01
+    assert printed_unit(420.0, 1) == 0.1
+    assert printed_unit(250.5, 0) == 1.0
+    assert printed_unit(420.0, 0) == 10.0
+
+
 def test_printed_unit_of_integers():
     """420 has two significant figures (unit 10); 20 keeps two (unit 1); counts are exact."""
     assert _c(420.0, 411.9, 21.0).unit_printed == 10.0
