@@ -878,6 +878,23 @@ def test_the_maps_package_lists_its_public_names():
     assert names == sorted(names) and set(maps.__all__) <= set(names)
 
 
+def test_the_maps_package_loads_each_public_name_from_its_module_on_first_use():
+    """bouncing.maps gives each public name from its own module (kept once loaded), and an
+    unknown name is an AttributeError naming it."""
+    import importlib
+
+    import bouncing.maps as maps
+
+    for name, module in maps._NAMES.items():
+        value = maps.__getattr__(name)
+        assert value is getattr(importlib.import_module(f"bouncing.maps.{module}"), name)
+        assert vars(maps)[name] is value
+    assert set(maps._NAMES) == set(maps.__all__)
+    with pytest.raises(AttributeError) as refused:
+        maps.__getattr__("speed")
+    assert str(refused.value) == "module 'bouncing.maps' has no attribute 'speed'"
+
+
 @pytest.mark.parametrize(
     "drop, words",
     [
