@@ -738,6 +738,20 @@ def made_registry(monkeypatch, tmp_path):
     return R, calls
 
 
+def test_the_cached_registry_is_read_from_its_file_once_then_kept_in_memory(made_registry):
+    """No file and nothing in memory: None; a file is read once and its registry kept, so
+    the file's removal afterwards changes nothing."""
+    import pickle
+
+    R, _ = made_registry
+    assert R._cached() is None
+    R.cache_path().write_bytes(pickle.dumps({"records": {"a": ["kept"]}}))
+    first = R._cached()
+    assert first == {"records": {"a": ["kept"]}} and R._MEMORY["all"] is first
+    R.cache_path().unlink()
+    assert R._cached() is first
+
+
 def test_one_sections_inference_is_computed_alone_and_all_of_it_with_the_registry(
     made_registry,
 ):
