@@ -249,6 +249,33 @@ def test_printed_decimals_and_units_of_values_as_printed():
     assert printed_unit(420.0, 0) == 10.0
 
 
+def test_a_comparison_keeps_its_dependencies_and_takes_a_cause_only_if_it_differs():
+    """depends_on is kept as a tuple (a list in the record, with status and status_printed);
+    derived_from is refused without 'derived' or 'alternative' in one message; a cause is
+    attached to a differing comparison only, and the rest come back as they are."""
+    c = Comparison("k", "T", "q", "Hz", 1.0, 1.5, 0.1, "r", depends_on=["a", "b"], decimals=1)
+    assert c.depends_on == ("a", "b")
+    rec = c.record()
+    assert (rec["depends_on"], rec["status"], rec["status_printed"]) == (
+        ["a", "b"], "differs", "differs")  # fmt: skip
+    explained = c.explained("OCR")
+    assert explained.cause == "OCR" and explained.book == 1.5 and c.cause is None
+    same = _c(1.0, 1.0, 0.1)
+    assert same.explained("OCR") is same
+    with pytest.raises(ValueError) as refused:
+        Comparison("k", "T", "q", "", 1.0, 1.0, 0.1, "r", derived_from="x")
+    assert str(refused.value) == (
+        "k: derived_from is required with evidence='derived' or 'alternative' and only then"
+    )
+
+
+def test_a_value_not_finite_is_printed_as_a_dash():
+    """as_printed writes NaN and infinities as an em dash, not as digits."""
+    from bouncing.book.comparisons.format import as_printed
+
+    assert [as_printed(v, 2) for v in (float("nan"), float("inf"), 0.125)] == ["—", "—", "0.13"]
+
+
 def test_printed_unit_of_integers():
     """420 has two significant figures (unit 10); 20 keeps two (unit 1); counts are exact."""
     assert _c(420.0, 411.9, 21.0).unit_printed == 10.0
@@ -750,6 +777,36 @@ def test_the_cached_registry_is_read_from_its_file_once_then_kept_in_memory(made
     assert first == {"records": {"a": ["kept"]}} and R._MEMORY["all"] is first
     R.cache_path().unlink()
     assert R._cached() is first
+
+
+def test_the_whole_registry_is_computed_into_its_file_and_sections_registered_once(
+    made_registry, monkeypatch
+):
+    """_compute_all writes what it returns to registry.pkl in the cache directory; records
+    of one section are that section's only; a section is registered with what it was given
+    (twice is refused, naming it) and inference functions under their section's name."""
+    import pickle
+
+    R, _ = made_registry
+    data = R._compute_all()
+    assert set(data) == {"records", "inference"}
+    assert pickle.loads(R.cache_path().read_bytes())["records"].keys() == {"a", "b"}
+    assert [r["key"] for r in R.records("a")] == ["a1"]
+    monkeypatch.undo()
+    assert R.cache_path() == R.cache_dir() / "registry.pkl"
+    monkeypatch.setattr(R, "_SECTIONS", {})
+    monkeypatch.setattr(R, "_INFERENCE", {})
+
+    def provider():
+        return []
+
+    assert R.register("s", "Title", "page", "label")(provider) is provider
+    assert R._SECTIONS == {"s": R.Section("s", "Title", "page", "label", provider)}
+    with pytest.raises(ValueError) as refused:
+        R.register("s", "Other", "page", "label")(provider)
+    assert str(refused.value) == "section 's' is already registered"
+    assert R.register_inference("s")(provider) is provider
+    assert R._INFERENCE == {"s": [provider]}
 
 
 def test_one_sections_inference_is_computed_alone_and_all_of_it_with_the_registry(
