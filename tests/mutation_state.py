@@ -11,9 +11,9 @@ compares the hashes), so a restored result stands only for unchanged code. The
 state also records a hash of the test files it was run with: restored under other
 tests, the survivors are dropped, so they run again against the new tests, while
 killed mutants stay killed, and so do the survivors listed as equivalent
-(``mutation_equivalent.txt``: 196 of them, each running all its tests again for
-nothing). Timeouts are always dropped: a mutant's time limit is
-a multiple of its tests' time, and a busy machine turns slow tests into timeouts
+(``mutation_equivalent.txt``; each would run all its tests again for nothing).
+Timeouts are always dropped: a mutant's time limit is a multiple of its tests'
+time, and a busy machine turns slow tests into timeouts
 (252 of the first 982 results here, with notebooks on both cores), so they run
 again. Usage:
 ``python tests/mutation_state.py save|restore [--root mutants] [--state FILE]``.
