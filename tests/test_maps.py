@@ -552,6 +552,19 @@ def test_a_maps_refusals_before_any_work_name_what_is_wrong(tmp_path, planned):
     assert planned("orbit", tmp_path / "o.zarr", K2=[600.0], h=0.5, C2=0.0)["todo"] == [()]
 
 
+class _Done:
+    """A stand-in for a Dask future whose task has already finished."""
+
+    def __init__(self, value):
+        self.value = value
+
+    def result(self):
+        return self.value
+
+    def release(self):
+        pass
+
+
 @pytest.fixture
 def in_process(monkeypatch):
     """compute_map with its chunks computed at once in this process by a stand-in client
@@ -562,20 +575,10 @@ def in_process(monkeypatch):
 
     asked = {"submitted": [], "clusters": []}
 
-    class Future:
-        def __init__(self, value):
-            self.value = value
-
-        def result(self):
-            return self.value
-
-        def release(self):
-            pass
-
     class Client:
         def submit(self, fn, *args, key, pure):
             asked["submitted"].append((key, pure))
-            return Future(fn(*args))
+            return _Done(fn(*args))
 
         def scheduler_info(self, n_workers):
             return {"workers": {f"w{i}": {} for i in range(3)}} if n_workers == -1 else {}
@@ -1035,16 +1038,6 @@ def test_gather_names_each_task_by_map_and_chunk_and_counts_what_arrives(monkeyp
 
     monkeypatch.setattr(distributed, "as_completed", iter)  # the futures in submission order
 
-    class Future:
-        def __init__(self, result):
-            self._result = result
-
-        def result(self):
-            return self._result
-
-        def release(self):
-            pass
-
     class Client:
         def __init__(self, fingerprint):
             self.keys, self.fingerprint = [], fingerprint
@@ -1053,7 +1046,7 @@ def test_gather_names_each_task_by_map_and_chunk_and_counts_what_arrives(monkeyp
             assert fn is engine._task and threads == 3
             self.keys.append(key)
             seconds = 0.25 * len(self.keys)
-            return Future((list(chunk), f"values {chunk}", self.fingerprint, seconds))
+            return _Done((list(chunk), f"values {chunk}", self.fingerprint, seconds))
 
     class Store(list):
         def write(self, chunk, values):
@@ -1147,6 +1140,17 @@ def test_a_store_is_refused_by_default_made_in_new_directories_and_replaces_a_fi
     assert (tmp_path / "file.zarr").is_dir()
 
 
+def _unbuilt_store(path, quantity):
+    """A store of a quantity over 2 h x 3 K2 points in 4 chunks, not yet built."""
+    from bouncing.maps import store as S
+    from bouncing.maps.quantities import map_settings
+
+    grid = map_grid(2, K2=np.array([600.0, 700.0, 800.0]), h=np.array([0.2, 0.5]))
+    spec = {"format": S.FORMAT, "settings": map_settings(quantity).to_json(),
+            "grid": grid.to_json(), "code": "abc"}  # fmt: skip
+    return S.MapStore(path, spec, grid)
+
+
 def test_a_new_store_is_built_beside_its_place_with_coordinates_fills_and_zero_digests(
     tmp_path, monkeypatch
 ):
@@ -1157,14 +1161,13 @@ def test_a_new_store_is_built_beside_its_place_with_coordinates_fills_and_zero_d
     import zarr
 
     from bouncing.maps import store as S
-    from bouncing.maps.quantities import QUANTITIES, map_settings
+    from bouncing.maps.quantities import QUANTITIES
 
     made, mkdtemp = [], S.tempfile.mkdtemp
     monkeypatch.setattr(S.tempfile, "mkdtemp", lambda **kw: made.append(kw) or mkdtemp(**kw))
-    grid = map_grid(2, K2=np.array([600.0, 700.0, 800.0]), h=np.array([0.2, 0.5]))
-    spec = {"format": S.FORMAT, "settings": map_settings("bounces").to_json(),
-            "grid": grid.to_json(), "code": "abc"}  # fmt: skip
-    S.MapStore(tmp_path / "m.zarr", spec, grid).prepare()
+    store = _unbuilt_store(tmp_path / "m.zarr", "bounces")
+    grid = store.grid
+    store.prepare()
     assert made == [{"prefix": ".m.zarr.", "dir": tmp_path}]
     assert [p.name for p in tmp_path.iterdir()] == ["m.zarr"]  # the temporary one is gone
     root = zarr.open_group(str(tmp_path / "m.zarr"), mode="r")
@@ -1191,18 +1194,13 @@ def test_a_store_that_fails_half_built_leaves_nothing_and_consolidating_warns_no
     import zarr
 
     from bouncing.maps import store as S
-    from bouncing.maps.quantities import map_settings
-
-    grid = map_grid(2, K2=np.array([600.0, 700.0, 800.0]), h=np.array([0.2, 0.5]))
-    spec = {"format": S.FORMAT, "settings": map_settings("bounces").to_json(),
-            "grid": grid.to_json(), "code": "abc"}  # fmt: skip
 
     def fail(path):
         raise OSError("disk full")
 
     monkeypatch.setattr(S, "_consolidate", fail)
     with pytest.raises(OSError, match="disk full"):
-        S.MapStore(tmp_path / "m.zarr", spec, grid).prepare()
+        _unbuilt_store(tmp_path / "m.zarr", "bounces").prepare()
     assert list(tmp_path.iterdir()) == []
     root = zarr.open_group(str(tmp_path / "plain"), mode="w", zarr_format=3)
     root.create_array("a", shape=(2,), dtype="f8")
@@ -1215,13 +1213,7 @@ def test_a_store_that_fails_half_built_leaves_nothing_and_consolidating_warns_no
 
 def _orbit_store(path):
     """A new store of the orbit quantity (an i1 code, three f8) over 2 x 3 points in 4 chunks."""
-    from bouncing.maps import store as S
-    from bouncing.maps.quantities import map_settings
-
-    grid = map_grid(2, K2=np.array([600.0, 700.0, 800.0]), h=np.array([0.2, 0.5]))
-    spec = {"format": S.FORMAT, "settings": map_settings("orbit").to_json(),
-            "grid": grid.to_json(), "code": "abc"}  # fmt: skip
-    store = S.MapStore(path, spec, grid)
+    store = _unbuilt_store(path, "orbit")
     store.prepare()
     return store
 
