@@ -1,7 +1,10 @@
 import contextlib
+import functools
 import json
+import math
 import os
 import signal
+import threading
 from pathlib import Path
 
 # before numpy loads (matplotlib imports it): the kernels the Makefile pins, so a
@@ -129,6 +132,7 @@ def pytest_collection_modifyitems(config, items):
     items[:] = quickest_first(keep, _mutmut_durations(config.rootpath))
 
 
+@functools.cache
 def _mutmut_durations(root) -> dict[str, float]:
     """Each test's time in mutmut's record of the unmutated run (empty if none)."""
     path = Path(root) / "mutmut-stats.json"
@@ -148,6 +152,36 @@ def quickest_first(items, seconds: dict[str, float]):
         files.setdefault(item.path, []).append((seconds.get(item.nodeid, 0.0), index, item))
     groups = sorted(files.values(), key=lambda group: (sum(s for s, _, _ in group), group[0][1]))
     return [item for group in groups for _, _, item in sorted(group, key=lambda t: t[:2])]
+
+
+#: Under `make mutation`, the longest a test's call may take: this many seconds plus
+#: MUTANT_TEST_FACTOR times its time in mutmut's record of the unmutated run.
+MUTANT_TEST_FLOOR = 30
+MUTANT_TEST_FACTOR = 20
+
+
+def mutant_test_limit(recorded: float) -> int:
+    """The whole seconds a mutant's test may run, given its unmutated time ``recorded``:
+    a floor for the tests that take milliseconds (a forked pytest on a busy machine)
+    plus a multiple far above any machine's spread."""
+    return MUTANT_TEST_FLOOR + math.ceil(MUTANT_TEST_FACTOR * recorded)
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_call(item):
+    """Under `make mutation`, a test whose call outlasts `mutant_test_limit` fails with
+    a TimeoutError, so a mutant that makes its test loop for ever (a time that never
+    advances) is failed by that test, not stopped by mutmut's limit on all its tests'
+    time, which records no verdict and takes 2-11 min of a core to reach. The limit
+    applies to the call only: a fixture's set-up, whichever test comes first, is not
+    timed."""
+    mutant = os.environ.get("MUTANT_UNDER_TEST", "")
+    if "__mutmut_" not in mutant or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    recorded = _mutmut_durations(item.config.rootpath).get(item.nodeid, 0.0)
+    with time_limit(mutant_test_limit(recorded)):
+        yield
 
 
 @pytest.fixture
