@@ -172,9 +172,9 @@ def pytest_runtest_call(item):
     """Under `make mutation`, a test whose call outlasts `mutant_test_limit` fails with
     a TimeoutError, so a mutant that makes its test loop for ever (a time that never
     advances) is failed by that test, not stopped by mutmut's limit on all its tests'
-    time, which records no verdict and takes 2-11 min of a core to reach. The limit
-    applies to the call only: a fixture's set-up, whichever test comes first, is not
-    timed."""
+    time ((their time + 10 s) x 3 of wall time), which records no verdict and took
+    1-6 min of a core here. The limit applies to the call only: a fixture's set-up,
+    whichever test comes first, is not timed."""
     mutant = os.environ.get("MUTANT_UNDER_TEST", "")
     if "__mutmut_" not in mutant or threading.current_thread() is not threading.main_thread():
         yield
