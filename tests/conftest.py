@@ -155,8 +155,10 @@ def quickest_first(items, seconds: dict[str, float]):
 
 
 #: Under `make mutation`, the longest a test's call may take: this many seconds plus
-#: MUTANT_TEST_FACTOR times its time in mutmut's record of the unmutated run.
-MUTANT_TEST_FLOOR = 30
+#: MUTANT_TEST_FACTOR times its time in mutmut's record of the unmutated run. Run
+#: unmutated as a mutant's tests are, with mutmut busy on both cores, the closest any
+#: test came was 6.5 s of 15 (the first to load the book's pages, recorded as 0 s).
+MUTANT_TEST_FLOOR = 15
 MUTANT_TEST_FACTOR = 20
 
 
@@ -167,20 +169,35 @@ def mutant_test_limit(recorded: float) -> int:
     return MUTANT_TEST_FLOOR + math.ceil(MUTANT_TEST_FACTOR * recorded)
 
 
+def _mutant_limit(item, phase: str) -> int | None:
+    """The seconds ``item``'s ``phase`` may take under a mutant (None: not timed)."""
+    mutant = os.environ.get("MUTANT_UNDER_TEST", "")
+    if "__mutmut_" not in mutant or threading.current_thread() is not threading.main_thread():
+        return None
+    if phase == "setup":  # a fixture's set-up has no recorded time: the floor alone
+        return mutant_test_limit(0.0)
+    return mutant_test_limit(_mutmut_durations(item.config.rootpath).get(item.nodeid, 0.0))
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_setup(item):
+    """Under `make mutation`, a test's fixtures that outlast the floor of
+    `mutant_test_limit` fail it with a TimeoutError (a module fixture that runs a
+    mutated bisection for ever; the slowest set-up here takes 0.4 s unmutated)."""
+    limit = _mutant_limit(item, "setup")
+    with contextlib.nullcontext() if limit is None else time_limit(limit):
+        yield
+
+
 @pytest.hookimpl(hookwrapper=True)
 def pytest_runtest_call(item):
     """Under `make mutation`, a test whose call outlasts `mutant_test_limit` fails with
     a TimeoutError, so a mutant that makes its test loop for ever (a time that never
     advances) is failed by that test, not stopped by mutmut's limit on all its tests'
     time ((their time + 10 s) x 3 of wall time), which records no verdict and took
-    1-6 min of a core here. The limit applies to the call only: a fixture's set-up,
-    whichever test comes first, is not timed."""
-    mutant = os.environ.get("MUTANT_UNDER_TEST", "")
-    if "__mutmut_" not in mutant or threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    recorded = _mutmut_durations(item.config.rootpath).get(item.nodeid, 0.0)
-    with time_limit(mutant_test_limit(recorded)):
+    1-6 min of a core here."""
+    limit = _mutant_limit(item, "call")
+    with contextlib.nullcontext() if limit is None else time_limit(limit):
         yield
 
 

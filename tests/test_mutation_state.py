@@ -123,19 +123,20 @@ def test_a_mutants_tests_run_file_by_file_the_quickest_first(tmp_path):
 
 
 def test_a_mutants_test_may_take_a_floor_plus_twenty_times_its_unmutated_time():
-    """30 s for a test that took no time, and 20 x the recorded time above it, rounded up."""
+    """15 s for a test that took no time, and 20 x the recorded time above it, rounded up."""
     import conftest  # noqa: PLC0415
 
-    assert conftest.mutant_test_limit(0.0) == 30
-    assert conftest.mutant_test_limit(1.2) == 54
-    assert conftest.mutant_test_limit(0.01) == 31
+    assert conftest.mutant_test_limit(0.0) == 15
+    assert conftest.mutant_test_limit(1.2) == 39
+    assert conftest.mutant_test_limit(0.01) == 16
 
 
 def test_a_mutants_test_that_outlasts_its_limit_fails_and_others_are_not_timed(
     tmp_path, monkeypatch
 ):
-    """Under a mutant, a call past its limit raises TimeoutError and the alarm is gone
-    afterwards; without a mutant (or in mutmut's stats run) no alarm is set at all."""
+    """Under a mutant, a call or a set-up past its limit raises TimeoutError and the alarm
+    is gone afterwards (a set-up gets the floor, a call its recorded time's limit);
+    without a mutant (or in mutmut's stats run) no alarm is set at all."""
     import signal  # noqa: PLC0415
     import time  # noqa: PLC0415
     import types  # noqa: PLC0415
@@ -143,18 +144,22 @@ def test_a_mutants_test_that_outlasts_its_limit_fails_and_others_are_not_timed(
     import conftest  # noqa: PLC0415
 
     item = types.SimpleNamespace(config=types.SimpleNamespace(rootpath=tmp_path), nodeid="t")
+    (tmp_path / "mutmut-stats.json").write_text(json.dumps({"duration_by_test": {"t": 0.1}}))
     monkeypatch.setattr(conftest, "MUTANT_TEST_FLOOR", 1)
+    phases = (conftest.pytest_runtest_setup, conftest.pytest_runtest_call)
     for mutant in ("", "stats"):
         monkeypatch.setenv("MUTANT_UNDER_TEST", mutant)
-        call = conftest.pytest_runtest_call(item)
-        next(call)
-        assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
-        call.close()
+        for phase in phases:
+            wrapped = phase(item)
+            next(wrapped)
+            assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
+            wrapped.close()
     monkeypatch.setenv("MUTANT_UNDER_TEST", "m.x_f__mutmut_1")
-    call = conftest.pytest_runtest_call(item)
-    next(call)
-    assert 0.0 < signal.getitimer(signal.ITIMER_REAL)[0] <= 1.0
-    with pytest.raises(TimeoutError, match="^test took longer than 1 s$"):
-        time.sleep(5)
-    call.close()
-    assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
+    for phase, limit in zip(phases, (1, 3), strict=True):
+        wrapped = phase(item)
+        next(wrapped)
+        assert limit - 1 < signal.getitimer(signal.ITIMER_REAL)[0] <= limit
+        with pytest.raises(TimeoutError, match=f"^test took longer than {limit} s$"):
+            time.sleep(limit + 2)
+        wrapped.close()
+        assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
