@@ -848,3 +848,55 @@ def test_a_period_six_search_is_allowed_and_a_repeating_orbit_starts_no_branch(m
         monkeypatch.setattr(B, "orbit_states", lambda system, orbit, s=states: s)
         assert branches(THESIS_TWO_DOF, 0.5, (700.0, 720.0), 4, parents=[]) == found
     assert len(started) == 1
+
+
+def _point(k2, trace=0.0, x=0.0):
+    """A stand-in point of the continuation at ``k2`` whose touchdown map has ``trace``."""
+    from bouncing.orbits import _continuation as C
+
+    return C.Point(np.array([x, -3.0, k2 / C.SCALE[2]]), np.diag([trace, 0.0]), None, None,
+                   1.0, 0.0)  # fmt: skip
+
+
+def test_bifurcations_between_locates_each_kind_where_its_function_changes_sign(monkeypatch):
+    """With stand-in points and a stand-in locate (which, like the real one, refuses a
+    bracket of one sign): a flip where trace + 2 changes sign or is zero at an end, a
+    tangent where trace - 2 does without a fold, a fold where the tangent's K2 component
+    changes sign (a product of -0 is none) whatever the trace, found on the tangent
+    oriented along the bracket's first; a failed flip still lets the same bracket's
+    tangent be found; the last and first points are not a bracket."""
+    from bouncing.orbits import _bifurcations as Bif
+
+    traces = [1.0, 3.0, 3.0, -3.0, -3.0, 2.0]
+    points = [_point(1000.0 + i, trace) for i, trace in enumerate(traces)]
+    # the branch's oriented tangents, and the ones the stand-in tangent() gives before
+    # orientation: at point 2 the other way round (as past a branch point)
+    tangents = [np.array(t, dtype=float) for t in ((1, 0, 1), (1, 0, 1), (1, 0, -0.5), (1, 0, -1),
+                                      (1, 0, 0.0), (1, 0, 1))]  # fmt: skip
+    raw = {2: -tangents[2]}
+    brackets = []
+
+    def index(p):
+        return next(i for i, q in enumerate(points) if q is p)
+
+    def tangent(p, previous=None):
+        t = raw.get(index(p), tangents[index(p)])
+        return -t if previous is not None and t @ previous < 0.0 else t
+
+    def locate(template, energy, k, a, b, g):
+        brackets.append((index(a), index(b), g(a), g(b)))
+        if g(a) * g(b) > 0.0:
+            raise ValueError("g has the same sign at both points")
+        if (g(a), g(b)) == (5.0, -1.0):  # the flip between points 2 and 3
+            raise ValueError("the corrector did not converge")
+        return _point(0.5 * (a.k2 + b.k2))
+
+    monkeypatch.setattr(Bif, "tangent", tangent)
+    monkeypatch.setattr(Bif, "locate", locate)
+    found = Bif.bifurcations_between(THESIS_TWO_DOF, 1.0, 1, points, tangents)
+    assert [(i, b.kind, b.K2) for i, b, _ in found] == [
+        (1, "tangent", 1000.5), (2, "fold", 1001.5), (3, "tangent", 1002.5),
+        (5, "flip", 1004.5), (5, "tangent", 1004.5)]  # fmt: skip
+    assert [at.k2 for _, _, at in found] == [b.K2 for _, b, _ in found]
+    assert brackets == [(0, 1, -1.0, 1.0), (1, 2, 1.0, -0.5), (2, 3, 5.0, -1.0),
+                        (2, 3, 1.0, -5.0), (4, 5, -1.0, 4.0), (4, 5, -5.0, 0.0)]  # fmt: skip
