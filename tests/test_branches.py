@@ -900,3 +900,55 @@ def test_bifurcations_between_locates_each_kind_where_its_function_changes_sign(
     assert [at.k2 for _, _, at in found] == [b.K2 for _, b, _ in found]
     assert brackets == [(0, 1, -1.0, 1.0), (1, 2, 1.0, -0.5), (2, 3, 5.0, -1.0),
                         (2, 3, 1.0, -5.0), (4, 5, -1.0, 4.0), (4, 5, -5.0, 0.0)]  # fmt: skip
+
+
+def test_locate_tries_the_quarters_where_the_midpoint_fails_and_keeps_a_point_a_bracket_away(
+    monkeypatch,
+):
+    """With the corrector made by hand: failing at every midpoint, locate bisects on the
+    quarters; landing exactly the bracket's length off the chord, the point is still
+    taken (farther is another branch); a bracket already within the tolerance is not
+    bisected, and of two ends as far from the sign change, the first is given."""
+    from bouncing.orbits import _bifurcations as Bif
+    from bouncing.orbits import _continuation as C
+
+    length = 2.0**-10  # scaled: about 1 N/m, and exact in binary
+    zero = 2000.0 + 0.3 * length * C.SCALE[2]
+
+    def g(p):
+        return p.k2 - zero
+
+    calls = []
+
+    def corrector(fail_midpoints=False, off=0.0):
+        def correct(template, energy, k, z, t, steps):
+            calls.append(z[2])
+            if fail_midpoints and len(calls) % 2 == 1:  # each round's first try: its midpoint
+                raise ValueError("the corrector did not converge")
+            return (_point(z[2] * C.SCALE[2], x=off),)
+
+        return correct
+
+    a, b = _point(2000.0), _point(2000.0 + length * C.SCALE[2])
+    assert np.linalg.norm(b.z - a.z) == length
+    monkeypatch.setattr(Bif, "correct", corrector(fail_midpoints=True))
+    found = Bif.locate(THESIS_TWO_DOF, 1.0, 1, a, b, g)
+    assert abs(found.k2 - zero) <= C.BIFURCATION_TOL / 10
+    assert calls[1] - a.z[2] == pytest.approx(0.25 * length, rel=1e-9)  # the first quarter
+    monkeypatch.setattr(Bif, "correct", corrector(off=length))
+    found = Bif.locate(THESIS_TWO_DOF, 1.0, 1, a, b, g)
+    assert abs(found.k2 - zero) <= C.BIFURCATION_TOL / 10 and found.z[0] == length
+    near = _point(2000.0 + 0.5 * C.BIFURCATION_TOL / 10)
+    assert Bif.locate(THESIS_TWO_DOF, 1.0, 1, a, near, lambda p: p.k2 - near.k2 / 2 - 1000.0) is a
+
+
+def test_the_tangent_is_turned_only_against_the_previous_one():
+    """The unit tangent at a point whose residual's Jacobian rows are along x1 and v1 is
+    along K2; a previous tangent at right angles to it leaves it, one against it turns it."""
+    from bouncing.orbits import _continuation as C
+
+    jw = np.eye(2) + np.diag(1.0 / C.SCALE[:2])
+    p = C.Point(np.array([0.0, -3.0, 1.0]), jw, np.zeros(2), None, 1.0, 0.0)
+    assert np.array_equal(C.tangent(p), [0.0, 0.0, 1.0])
+    assert np.array_equal(C.tangent(p, np.array([1.0, 0.0, 0.0])), [0.0, 0.0, 1.0])
+    assert np.array_equal(C.tangent(p, np.array([1.0, 0.0, -1e-300])), [0.0, 0.0, -1.0])
