@@ -3,6 +3,7 @@ its ends and its bifurcations."""
 
 import dataclasses
 import importlib
+import itertools
 from typing import NamedTuple
 
 import numpy as np
@@ -952,3 +953,144 @@ def test_the_tangent_is_turned_only_against_the_previous_one():
     assert np.array_equal(C.tangent(p), [0.0, 0.0, 1.0])
     assert np.array_equal(C.tangent(p, np.array([1.0, 0.0, 0.0])), [0.0, 0.0, 1.0])
     assert np.array_equal(C.tangent(p, np.array([1.0, 0.0, -1e-300])), [0.0, 0.0, -1.0])
+
+
+def _z(k2, x=0.0, v=-3.0):
+    """The scaled unknowns of a stand-in point (x1 in units of 0.1 m, as SCALE has it)."""
+    return np.array([x, v, k2 / 1000.0])
+
+
+class _Walk:
+    """A walk along a stand-in branch: the corrector gives the script's next point (or,
+    for None, fails; for "follow", lands on the predictor) and records each predictor;
+    the tangent is ``raw`` turned along the previous one; the ends' and gaps' functions
+    are stand-ins that record their calls."""
+
+    ENERGY = 123.0  # the energy passed through to the ends' functions
+
+    def __init__(self, monkeypatch, script, *, raw=(0.0, 0.0, 1.0), steps=8, gaps=(),
+                 half_gaps=(), flip=True, settled=None):  # fmt: skip
+        from bouncing.orbits import _walk as W
+
+        self.W, self.script, self.raw, self.steps = W, iter(script), np.array(raw), steps
+        self.gaps, self.half_gaps, self.flip, self.settled = (
+            iter(gaps),
+            iter(half_gaps),
+            flip,
+            settled,
+        )
+        self.predictors, self.solved, self.settles, self.ends, self.gap_periods = [], [], [], [], []
+        for name in ("correct", "tangent", "solve_at", "settle", "end_of", "gap", "half_gap",
+                     "flip_at_collapse", "try_at"):  # fmt: skip
+            monkeypatch.setattr(W, name, getattr(self, name))
+
+    @staticmethod
+    def point(z):
+        from bouncing.orbits import _continuation as C
+
+        return C.Point(np.asarray(z, dtype=float), np.eye(2), np.zeros(2), None, 1.0, 0.0)
+
+    def run(self, start, direction=1.0, bounds=(0.0, np.inf), k=1):
+        loops = []
+        points, end = self.W._walk(None, self.ENERGY, k, self.point(start), direction, bounds,
+                                   loops)  # fmt: skip
+        return [p.k2 for p in points], end, loops, points
+
+    def correct(self, template, energy, k, zp, t, most=None):
+        self.predictors.append(zp.copy())
+        z = next(self.script, "ran out")
+        assert not isinstance(z, str) or z == "follow", "the walk went past the script"
+        if z is None:
+            raise ValueError("the corrector did not converge")
+        return self.point(zp if isinstance(z, str) else z), self.steps
+
+    def tangent(self, p, previous=None):
+        return -self.raw if previous is not None and self.raw @ previous < 0.0 else self.raw
+
+    def solve_at(self, template, energy, k, w, k2):
+        self.solved.append(k2)
+        return self.point([w[0] / 0.1, w[1], k2 / 1000.0])
+
+    def settle(self, template, energy, k, good, bad):
+        self.settles.append(bad)
+        return (good, False) if self.settled is None else self.settled(good)
+
+    def end_of(self, template, energy, k, points):
+        from bouncing.orbits._continuation import BranchEnd
+
+        self.ends.append(energy)
+        return BranchEnd(points[-1].k2, "grazing in flight")
+
+    def gap(self, template, d, p):
+        self.gap_periods.append(d)
+        return np.array(next(self.gaps), dtype=float)
+
+    def half_gap(self, template, k, p):
+        return np.array(next(self.half_gaps), dtype=float)
+
+    def flip_at_collapse(self, template, energy, k, last):
+        return self.point(last.z + [0.0, 0.0, 0.001]) if self.flip else None
+
+    def try_at(self, template, energy, k, good, k2):
+        return self.point([good.z[0], good.z[1], k2 / 1000.0])
+
+
+def test_a_walk_that_never_ends_stops_as_lost_after_20000_steps(monkeypatch):
+    """With the corrector landing on every predictor and the branch never coming back,
+    the walk takes 20000 steps (20001 points) and ends "lost" at its last point."""
+    from bouncing.orbits._continuation import BranchEnd
+
+    walk = _Walk(monkeypatch, itertools.repeat("follow"))
+    monkeypatch.setattr(walk.W, "_returned", lambda points, ds: False)
+    k2s, end, loops, _ = walk.run(_z(1000.0))
+    assert len(k2s) == 20001 and end == BranchEnd(k2s[-1], "lost") and loops == []
+
+
+def test_a_walk_ends_at_the_interval_which_includes_its_ends(monkeypatch):
+    """A point exactly at an end of the interval is inside it; the walk past an end adds
+    the orbit at that end, unless its last point is there or within 1e-9 N/m of it."""
+    from bouncing.orbits._continuation import BranchEnd
+
+    up = _Walk(monkeypatch, [_z(1005.0), _z(1010.0), _z(1015.0)])
+    k2s, end, _, _ = up.run(_z(1000.0), +1.0, (1000.0, 1010.0))
+    assert k2s[2:] == [1010.0] and end == BranchEnd(1010.0, "end of the interval")
+    assert up.solved == []
+    down = _Walk(monkeypatch, [_z(1005.0), _z(1000.0), _z(995.0)])
+    k2s, end, _, _ = down.run(_z(1010.0), -1.0, (1000.0, 1010.0))
+    assert k2s[2:] == [1000.0] and end == BranchEnd(1000.0, "end of the interval")
+    assert down.solved == [] and down.predictors[0][2] < 1.01  # turned downwards
+    past = _Walk(monkeypatch, [_z(1005.0), _z(1010.0), _z(1015.0)])
+    k2s, end, _, points = past.run(_z(1000.0), +1.0, (1000.0, 1010.5))
+    assert k2s[2:] == [1010.0, 1010.5] and end == BranchEnd(1010.5, "end of the interval")
+    assert past.solved == [1010.5] and np.array_equal(points[-1].z[:2], points[-2].z[:2])
+    near = _Walk(monkeypatch, [_z(0.0), _z(5.0)])
+    k2s, end, _, _ = near.run(_z(-5.0), +1.0, (-10.0, 1e-9))
+    assert k2s == [-5.0, 0.0] and end == BranchEnd(1e-9, "end of the interval")
+    assert near.solved == []
+
+
+def test_a_walk_starts_along_its_direction_and_a_tangent_across_k2_is_kept(monkeypatch):
+    """The start's tangent is turned when its K2 part is against the direction; one with
+    no K2 part at all is kept either way."""
+    walk = _Walk(monkeypatch, [_z(1000.0, x=0.005), _z(1010.0, x=0.005)], raw=(1.0, 0.0, 0.0))
+    walk.run(_z(1000.0), +1.0, (0.0, 1005.0))
+    assert walk.predictors[0][0] == pytest.approx(0.005)  # along +x1, not turned
+    walk = _Walk(monkeypatch, [_z(995.0), _z(985.0)], raw=(0.0, 0.0, 1.0))
+    walk.run(_z(1000.0), -1.0, (990.0, 1500.0))
+    assert walk.predictors[0][2] == pytest.approx(0.995)
+
+
+def test_a_corrector_landing_three_steps_away_is_kept_and_farther_is_another_branch(monkeypatch):
+    """A corrected point exactly 3 steps from the last is taken; one 3.5 steps away is
+    another branch's: the step is halved and the corrector tried again."""
+    from bouncing.orbits._continuation import DS_FIRST
+
+    three, more = 3.0 * DS_FIRST, 3.5 * DS_FIRST
+    assert np.linalg.norm([three, 0.0, 0.0]) == three
+    walk = _Walk(monkeypatch, [_z(1000.0, x=three), _z(1010.0, x=three)])
+    k2s, _, _, points = walk.run(_z(1000.0), +1.0, (0.0, 1005.0))
+    assert points[1].z[0] == three and len(walk.predictors) == 2
+    walk = _Walk(monkeypatch, [_z(1000.0, x=more), _z(1002.5), _z(1007.0)])
+    k2s, _, _, points = walk.run(_z(1000.0), +1.0, (0.0, 1005.0))
+    assert k2s[1] == pytest.approx(1002.5) and points[1].z[0] == 0.0
+    assert walk.predictors[1][2] - 1.0 == pytest.approx(0.5 * DS_FIRST)  # halved
