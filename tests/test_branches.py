@@ -973,12 +973,9 @@ class _Walk:
         from bouncing.orbits import _walk as W
 
         self.W, self.script, self.raw, self.steps = W, iter(script), np.array(raw), steps
-        self.gaps, self.half_gaps, self.flip, self.settled = (
-            iter(gaps),
-            iter(half_gaps),
-            flip,
-            settled,
-        )
+        self.gaps = iter(gaps)
+        self.half_gaps = itertools.chain(half_gaps, itertools.repeat((0, 0)))  # odd: unused
+        self.flip, self.settled, self.past_at = flip, settled, []
         self.predictors, self.solved, self.settles, self.ends, self.gap_periods = [], [], [], [], []
         for name in ("correct", "tangent", "solve_at", "settle", "end_of", "gap", "half_gap",
                      "flip_at_collapse", "try_at"):  # fmt: skip
@@ -1032,6 +1029,7 @@ class _Walk:
         return self.point(last.z + [0.0, 0.0, 0.001]) if self.flip else None
 
     def try_at(self, template, energy, k, good, k2):
+        self.past_at.append(len(self.predictors))  # the next predictor is the past point's
         return self.point([good.z[0], good.z[1], k2 / 1000.0])
 
 
@@ -1094,3 +1092,84 @@ def test_a_corrector_landing_three_steps_away_is_kept_and_farther_is_another_bra
     k2s, _, _, points = walk.run(_z(1000.0), +1.0, (0.0, 1005.0))
     assert k2s[1] == pytest.approx(1002.5) and points[1].z[0] == 0.0
     assert walk.predictors[1][2] - 1.0 == pytest.approx(0.5 * DS_FIRST)  # halved
+
+
+def test_a_walk_whose_corrector_fails_halves_its_step_then_settles_four_steps_on(monkeypatch):
+    """Failing, the step halves while it moves K2 by WALK_MIN or more (equal included), then
+    the end is settled 4 steps on in K2; a settled end that is the last point is not added
+    again and the end is the last point's (with the walk's energy), one past it is added,
+    and where the branch goes on the walk resumes from the first step."""
+    from bouncing.orbits._continuation import DS_FIRST, WALK_MIN, BranchEnd
+
+    walk = _Walk(monkeypatch, [None] * 7)
+    k2s, end, _, _ = walk.run(_z(1000.0))
+    assert k2s == [1000.0] and end == BranchEnd(1000.0, "grazing in flight")
+    assert walk.settles == [1000.0 + 4 * DS_FIRST / 2**7 * 1000.0] and walk.ends == [123.0]
+    assert (DS_FIRST / 2 * 0.02) * 1000.0 == WALK_MIN  # at the limit after one halving
+    walk = _Walk(monkeypatch, [None] * 2, raw=(1.0, 0.0, 0.02))
+    walk.run(_z(1000.0))
+    assert walk.settles == [pytest.approx(1000.0 + 4 * DS_FIRST / 4 * 0.02 * 1000.0)]
+    on = _Walk(monkeypatch, [None] * 7, settled=lambda good: (_Walk.point(_z(1000.1)), False))
+    k2s, end, _, _ = on.run(_z(1000.0))
+    assert k2s == [1000.0, pytest.approx(1000.1)] and end.K2 == pytest.approx(1000.1)
+    resumed = _Walk(monkeypatch, [None] * 7 + [_z(1012.0)],
+                    settled=lambda good: (_Walk.point(_z(1010.0)), True))  # fmt: skip
+    k2s, end, _, _ = resumed.run(_z(1000.0), +1.0, (0.0, 1011.0))
+    assert k2s == pytest.approx([1000.0, 1010.0, 1011.0]) and end.kind == "end of the interval"
+    assert resumed.predictors[-1][2] == pytest.approx(1.01 + DS_FIRST)
+
+
+def test_an_even_walk_ends_at_the_flip_where_its_half_gap_turns_back(monkeypatch):
+    """Period 2: the half-period gap at right angles to the one before goes on, against it
+    ends the walk at the flip found from the last point, or "lost" where none is found."""
+    from bouncing.orbits._continuation import BranchEnd
+
+    half_gaps = [(1, 0), (0, 1), (-1, -1)]
+    walk = _Walk(monkeypatch, [_z(1005.0), _z(1010.0)], half_gaps=half_gaps)
+    k2s, end, _, _ = walk.run(_z(1000.0), k=2)
+    assert k2s == pytest.approx([1000.0, 1005.0, 1006.0]) and end.kind == "flip"
+    assert end.K2 == pytest.approx(1006.0)
+    walk = _Walk(monkeypatch, [_z(1005.0), _z(1010.0)], half_gaps=half_gaps, flip=False)
+    k2s, end, _, _ = walk.run(_z(1000.0), k=2)
+    assert k2s == pytest.approx([1000.0, 1005.0]) and end == BranchEnd(k2s[-1], "lost")
+
+
+def test_a_walk_ends_where_its_gap_to_a_tripled_lower_period_turns_back_or_vanishes(monkeypatch):
+    """Period 3 watches its gap to period 1: at right angles, half along and exactly SAME
+    long it goes on; against the one before it ends at the last point, "lower period".
+    Period 4 watches period 1 only (period 2, doubled, is the flip's)."""
+    from bouncing.orbits._continuation import SAME, BranchEnd
+
+    gaps = [(1, 0), (0, 1), (0.2, 0.5), (SAME, 0), (-1, 0)]
+    walk = _Walk(monkeypatch, [_z(1005.0), _z(1010.0), _z(1015.0), _z(1020.0)], gaps=gaps)
+    k2s, end, _, _ = walk.run(_z(1000.0), k=3)
+    assert len(k2s) == 4 and end == BranchEnd(k2s[-1], "lower period")
+    assert walk.gap_periods == [1] * 5
+    walk = _Walk(monkeypatch, [_z(1005.0), _z(1010.0)], gaps=itertools.repeat((1, 0)),
+                 half_gaps=[(1, 0), (1, 0)])  # fmt: skip
+    walk.run(_z(1000.0), +1.0, (0.0, 1007.0), k=4)
+    assert walk.gap_periods == [1, 1]
+
+
+def _loop(k2, n=8, r=0.01):
+    """n steps round a closed curve of orbits at one K2, back to where they began."""
+    angles = 2.0 * np.pi * (np.arange(n + 1) % n) / n
+    return [_z(k2, x=r * np.cos(a), v=-3.0 + r * np.sin(a)) for a in angles]
+
+
+def test_a_walk_goes_past_two_closed_curves_and_stops_at_the_third(monkeypatch):
+    """Round a closed curve at one K2 back to its first point, the walk records it and goes
+    on past it (the next step along the branch, away from where it came) twice; the
+    third time it stops, "closed". A walk that began on the curve stops once round."""
+    from bouncing.orbits._continuation import BranchEnd
+
+    script = [_z(995.0), *_loop(1000.0), _z(1005.0), *_loop(1010.0), _z(1015.0), *_loop(1020.0)]
+    walk = _Walk(monkeypatch, script, raw=np.array([0.0, -1.0, -1.0]) / np.sqrt(2.0))
+    k2s, end, loops, points = walk.run(_z(990.0))
+    assert loops == [(2, 10), (13, 21), (24, 32)] and end == BranchEnd(1020.0, "closed")
+    assert [k2s[i] for i in (11, 22)] == [1000.5, 1010.5] and len(k2s) == 33
+    for i, at in zip((11, 22), walk.past_at, strict=True):  # on past it, upwards
+        assert walk.predictors[at][2] > points[i].z[2]
+    walk = _Walk(monkeypatch, _loop(1000.0, n=4)[1:])
+    k2s, end, loops, _ = walk.run(_loop(1000.0, n=4)[0])
+    assert loops == [(0, 4)] and end == BranchEnd(1000.0, "closed") and walk.past_at == []
