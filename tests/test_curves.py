@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from conftest import time_limit
 
-from bouncing import OneDOF
+from bouncing import OneDOF, TwoDOF
 from bouncing.models import THESIS_TWO_DOF
 from bouncing.orbits import (
     bifurcation_curve,
@@ -175,11 +175,16 @@ def test_a_curve_walks_up_to_its_grazes_and_stops_there():
         ({"box": ((2000.0, 2300.0), 0.5)}, "box[1] (h) must be a pair (low, high) in m, got 0.5"),
         ({"box": ((2000.0, 2300.0), (-0.1, 0.6))}, "box[1] (h)[0] must be >= 0"),
         ({"system": OneDOF(M=10.0, K=1000.0)}, "system must be a TwoDOF (got OneDOF)"),
+        (
+            {"system": TwoDOF(K2=2109.0, C2=5.0)},
+            "system must be an undamped TwoDOF (periodic orbits need C2 = 0), got C2=5.0",
+        ),
     ],
 )
 def test_bad_arguments_are_refused_by_name(kwargs, words):
     """A bad kind, period, state, height, box (its shape, each range's pair, order and
-    sign, with its unit) or system is a ValueError whose message starts by naming it."""
+    sign, with its unit) or system (a one-DOF or a damped one) is a ValueError whose
+    message starts by naming it."""
     args = {"system": THESIS_TWO_DOF, "kind": "flip", "K2": 2109.0, "h": H,
             "state": [0.03, -3.1], "period": 1, "box": BOX} | kwargs  # fmt: skip
     with pytest.raises(ValueError, match="^" + re.escape(words)):

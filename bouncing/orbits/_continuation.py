@@ -19,8 +19,8 @@ from scipy.optimize import brentq
 
 from .._validation import check_positive
 from ..solvers.switches import scan_spacing
-from .periodic import _compose, _embedding, _state, periodic_orbit
-from .touchdown import _phase, has_kernel, touchdown_map, touchdown_steps
+from .periodic import _embedding, _state, periodic_orbit
+from .touchdown import _phase, touchdown_map, touchdown_steps
 
 #: An end is located to this in K2 (N/m).
 END_TOL = 1e-3
@@ -103,10 +103,9 @@ def residual(template, energy, k, w, k2):
     """F(w, K2), dP^k/dw on the energy surface, and the orbit's state, period and lowest."""
     k2 = check_positive("K2", k2)
     y = _state(template, energy, w)  # at a touchdown the foot spring holds no energy
-    if has_kernel(template):  # K2 to the kernel alone: a quarter of the time went on systems
-        end, jac, period, lowest = touchdown_steps(template, y, k, K2=k2)
-    else:
-        end, jac, period, lowest = _compose(dataclasses.replace(template, K2=k2), y, k)
+    # every caller's template is an undamped TwoDOF (branches' and curves' _check), which
+    # the kernel covers; K2 goes to it alone (a quarter of the time went on new systems)
+    end, jac, period, lowest = touchdown_steps(template, y, k, K2=k2)
     jw = jac[[0, 2], :] @ _embedding(template, w, y)
     return np.array([end[0], end[2]]) - w, jw, y, period, lowest
 

@@ -201,6 +201,10 @@ def _check(system, kind, period, state):
     check_system(system)
     if not isinstance(system, TwoDOF):
         raise ValueError(f"system must be a TwoDOF (got {type(system).__name__})")
+    if system.C2 != 0.0:  # the orbits lie on an energy surface
+        raise ValueError(
+            f"system must be an undamped TwoDOF (periodic orbits need C2 = 0), got C2={system.C2!r}"
+        )
     if kind not in CURVE_KINDS:
         raise ValueError(f"kind must be one of {sorted(CURVE_KINDS)} (got {kind!r})")
     if not isinstance(period, int | np.integer) or period < 1:
