@@ -1173,3 +1173,69 @@ def test_a_walk_goes_past_two_closed_curves_and_stops_at_the_third(monkeypatch):
     walk = _Walk(monkeypatch, _loop(1000.0, n=4)[1:])
     k2s, end, loops, _ = walk.run(_loop(1000.0, n=4)[0])
     assert loops == [(0, 4)] and end == BranchEnd(1000.0, "closed") and walk.past_at == []
+
+
+def test_the_corrector_stops_at_its_tolerance_scaled_by_the_state_and_its_step_limit(
+    monkeypatch,
+):
+    """With the residual made by hand: Newton stops where |F| is at most 1e-11 times the
+    scaled state's size (at least 1e-3), equality included, within ``most`` steps (a
+    residual still too large at the last is a ValueError, as is a step that is not
+    finite)."""
+    from bouncing.orbits import _continuation as C
+
+    def residuals(*fs, jw=None):
+        calls, jw = iter(fs), 2.0 * np.eye(2) if jw is None else jw
+
+        def evaluate(template, energy, k, z):
+            f = np.array([next(calls), 0.0])
+            return f, C.Point(z.copy(), jw, np.zeros(2), None, 1.0, 0.0)
+
+        monkeypatch.setattr(C, "evaluate", evaluate)
+
+    t = np.array([0.0, 0.0, 1.0])
+    small, unit = np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 1.0])  # |x1, v1| 0 and 0.1
+    for z, tol in ((small, C.CORRECTOR_TOL * 1e-3), (unit, C.CORRECTOR_TOL * 0.1)):
+        residuals(tol)
+        assert C.correct(None, 1.0, 1, z, t)[1] == 1
+        residuals(2.0 * tol, 0.0)
+        assert C.correct(None, 1.0, 1, z, t)[1] == 2
+    residuals(*[1.0] * 7, 0.0)
+    assert C.correct(None, 1.0, 1, small, t, 8)[1] == 8
+    residuals(*[1.0] * 8, 0.0)
+    with pytest.raises(ValueError, match="^the corrector did not converge$"):
+        C.correct(None, 1.0, 1, small, t, 8)
+    residuals(1.0, 0.0, jw=np.full((2, 2), np.inf))
+    with pytest.raises(ValueError, match="^the corrector did not converge$"):
+        C.correct(None, 1.0, 1, small, t, 8)
+
+
+def test_a_point_carries_its_orbits_period_and_lowest_foot_and_k2_must_be_positive():
+    """evaluate's point has the period and lowest foot of residual's orbit; residual refuses
+    a non-positive K2 by name."""
+    from bouncing.orbits import _continuation as C
+    from bouncing.orbits.periodic import drop_energy
+
+    o = _orbit(800.0, 0.5)
+    energy = drop_energy(THESIS_TWO_DOF, 0.5)
+    z = np.array([o.x[0], o.v[0], 800.0]) / C.SCALE
+    _, p = C.evaluate(THESIS_TWO_DOF, energy, 1, z)
+    _, _, _, period, lowest = C.residual(THESIS_TWO_DOF, energy, 1, z[:2] * C.SCALE[:2], 800.0)
+    assert (p.period, p.lowest) == (period, lowest) and period == pytest.approx(o.period)
+    with pytest.raises(
+        ValueError, match=r"^K2 must be > 0 \(allowed range \(0, inf\)\), got -5.0$"
+    ):
+        C.residual(THESIS_TWO_DOF, energy, 1, z[:2] * C.SCALE[:2], -5.0)
+
+
+def test_a_walk_is_back_only_within_less_than_half_a_step_of_a_point_four_or_more_back():
+    """_returned: the last point exactly half a step from a point passed is not back, just
+    inside it is; the last four points before it do not count, nor does a walk of four."""
+    from bouncing.orbits._walk import _returned
+
+    ds = 0.005
+    far = [_Walk.point(_z(1000.0 + 10.0 * i)) for i in range(1, 4)]
+    for x, back in ((0.5 * ds, False), (0.4999 * ds, True)):
+        assert _returned([_Walk.point(_z(1000.0)), *far, _Walk.point(_z(1000.0, x=x))], ds) is back
+    assert not _returned([*far, _Walk.point(_z(1000.0)), _Walk.point(_z(1000.0))], ds)
+    assert not _returned([_Walk.point(_z(1000.0)), *far[:2], _Walk.point(_z(1000.0))], ds)

@@ -1366,3 +1366,18 @@ def test_circled_orbit_starts_from_the_branchs_nearest_point_at_the_drops_stiffn
     assert (found.steps, found.period) == (expected.steps, expected.period)
     first = periodic_orbit(TwoDOF(K2=3150.0), 0.5, 1, branch.states[0], max_steps=15)
     assert first.steps != expected.steps
+
+
+def test_a_drops_touchdowns_are_its_start_and_the_switches_with_the_foot_moving_down(monkeypatch):
+    """Of a run's switches, those with v2 < 0 are touchdowns: a lift-off (v2 > 0) and a
+    graze with the foot at rest (v2 exactly 0) are not."""
+    import types
+
+    from bouncing.orbits import diagram
+
+    events = np.array([[0.1, 0.0, -1.0, -2.0], [0.2, 0.0, 1.0, 2.0], [0.3, 0.0, 0.5, 0.0]])
+    run = types.SimpleNamespace(event_states=events)
+    monkeypatch.setattr(diagram, "simulate_exact", lambda system, y0, duration, sample: run)
+    y0 = np.array([0.0, 0.0, -3.0, -3.0])
+    got = diagram._touchdowns(THESIS_TWO_DOF, y0, 5.0)
+    assert np.array_equal(got, np.vstack([y0, events[:1]]))
