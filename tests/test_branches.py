@@ -1239,3 +1239,31 @@ def test_a_walk_is_back_only_within_less_than_half_a_step_of_a_point_four_or_mor
         assert _returned([_Walk.point(_z(1000.0)), *far, _Walk.point(_z(1000.0, x=x))], ds) is back
     assert not _returned([*far, _Walk.point(_z(1000.0)), _Walk.point(_z(1000.0))], ds)
     assert not _returned([_Walk.point(_z(1000.0)), *far[:2], _Walk.point(_z(1000.0))], ds)
+
+
+def test_a_closed_curves_bifurcation_reads_the_points_next_to_it_and_keeps_the_order_found():
+    """The curve's K2 is the median of its own points; the trace is read on the points just
+    before and just after it (a product of exactly 0, or two sides below +2, is no
+    crossing; the branch coming back exactly at the curve's K2 is no fold); one at the
+    branch's last point is read too; a bifurcation located into the curve's first point
+    is dropped; a curve the walk began on is passed over to the next; two bifurcations of
+    one step keep the order they were found in."""
+    from bouncing.orbits._continuation import Bifurcation
+    from bouncing.orbits.branches import _through_loops
+
+    ks = [395.0, 396.0, 397.0, 398.0, 398.824, 398.82401, 398.82402, 398.824]
+    here = float(np.median(ks[4:]))
+
+    def branch(before_trace=2.1, after_trace=1.95, after_k2=399.5):
+        trace = [2.3, 2.2, 1.9, before_trace, 2.0, 2.0, 2.0, 2.0, after_trace]
+        return [_OnBranch(k, t) for k, t in zip([*ks, after_k2], trace, strict=True)]
+
+    found = [(2, Bifurcation(396.9, "flip"), None), (2, Bifurcation(396.6, "tangent"), None),
+             (4, Bifurcation(398.8, "fold"), None)]  # fmt: skip
+    loops = [(0, 0), (4, 7)]
+    assert here == 398.824005
+    kept = [Bifurcation(396.9, "flip"), Bifurcation(396.6, "tangent")]
+    assert _through_loops(branch(), loops, found) == [*kept, Bifurcation(here, "tangent")]
+    assert _through_loops(branch(before_trace=1.95, after_trace=1.9), loops, found)[2:] == []
+    assert _through_loops(branch(after_trace=2.0), loops, found)[2:] == []
+    assert _through_loops(branch(after_k2=here), loops, found)[2:] == [Bifurcation(here, "tangent")]
