@@ -227,15 +227,20 @@ def test_branch_json_has_the_command_lines_fields(flip_branch):
     [
         ({"h": -1.0}, "h must be > 0"),
         ({"K2": (500.0, 400.0)}, "K2 must have low < high"),
-        ({"K2": "wide"}, "K2 must be a pair"),
+        ({"K2": "wide"}, r"^K2 must be a pair \(low, high\) in N/m, got 'wide'$"),
+        ({"K2": (0.0, 500.0)}, r"^K2\[0\] must be > 0 \(allowed range \(0, inf\)\), got 0.0$"),
         ({"period": 0}, "period must be an integer in 1..6"),
         ({"period": 2.0}, "period must be an integer in 1..6"),
         ({"period": 7}, r"^period must be an integer in 1\.\.6, got 7$"),
-        ({"system": TwoDOF(K2=500.0, C2=5.0)}, "undamped"),
+        (
+            {"system": TwoDOF(K2=500.0, C2=5.0)},
+            r"^system must be an undamped TwoDOF \(periodic orbits need C2 = 0\)$",
+        ),
     ],
 )
 def test_bad_input_names_the_parameter(kwargs, match):
-    """Bad heights, intervals, periods and damped systems raise ValueError naming them."""
+    """Bad heights, intervals (with their unit; a low end of 0), periods and damped
+    systems raise ValueError naming them."""
     args = {"system": THESIS_TWO_DOF, "h": 0.5, "K2": (400.0, 500.0), "period": 1}
     args.update(kwargs)
     with pytest.raises(ValueError, match=match):
@@ -1267,3 +1272,19 @@ def test_a_closed_curves_bifurcation_reads_the_points_next_to_it_and_keeps_the_o
     assert _through_loops(branch(before_trace=1.95, after_trace=1.9), loops, found)[2:] == []
     assert _through_loops(branch(after_trace=2.0), loops, found)[2:] == []
     assert _through_loops(branch(after_k2=here), loops, found)[2:] == [Bifurcation(here, "tangent")]
+
+
+def test_a_branch_carries_each_points_period_multipliers_and_lowest_foot(flip_branch):
+    """At each point of the branch: the period and lowest foot of its orbit, and the two
+    multipliers, a reciprocal pair whose sum is the trace (checked against the orbit
+    found afresh at the start, 800 N/m)."""
+    b = flip_branch
+    n = b.K2.size
+    assert b.periods.shape == b.lowest.shape == (n,) and b.multipliers.shape == (n, 2)
+    assert np.allclose(np.prod(b.multipliers, axis=1), 1.0, atol=1e-6)
+    assert np.allclose(b.multipliers.sum(axis=1).real, b.trace)
+    i = int(np.argmin(np.abs(b.K2 - 800.0)))
+    o = _orbit(float(b.K2[i]), 0.5)
+    assert b.periods[i] == pytest.approx(o.period, rel=1e-9)
+    assert b.lowest[i] == pytest.approx(o.lowest, abs=1e-9)
+    assert np.sort_complex(b.multipliers[i]) == pytest.approx(np.sort_complex(o.multipliers))
