@@ -4,6 +4,7 @@ its ends and its bifurcations."""
 import dataclasses
 import importlib
 import itertools
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -1288,3 +1289,97 @@ def test_a_branch_carries_each_points_period_multipliers_and_lowest_foot(flip_br
     assert b.periods[i] == pytest.approx(o.period, rel=1e-9)
     assert b.lowest[i] == pytest.approx(o.lowest, abs=1e-9)
     assert np.sort_complex(b.multipliers[i]) == pytest.approx(np.sort_complex(o.multipliers))
+
+
+class _Branch:
+    """continue_orbit on stand-in walks: each way's points (a list of z), ends and loops;
+    records the chords the tangents were taken along, the tangents and found bifurcations
+    handed on, the loops, and what _assemble was given."""
+
+    def __init__(self, monkeypatch, down, up, ends=None, loops=((), ()), found=()):
+        from bouncing.orbits._continuation import BranchEnd
+
+        ends = ((1000.0, "lost"), (1000.0, "lost")) if ends is None else ends
+        ways = zip((-1.0, +1.0), (down, up), ends, loops, strict=True)
+        self.walks = {d: ([_Walk.point(z) for z in zs], BranchEnd(*e), loop)
+                      for d, zs, e, loop in ways}  # fmt: skip
+        self.walks[+1.0][0][0] = self.walks[-1.0][0][0]  # both ways start at one point
+        self.found, self.record = list(found), {"chords": []}
+        monkeypatch.setattr(B, "evaluate", lambda *a: (None, self.walks[-1.0][0][0]))
+        monkeypatch.setattr(B, "walk", self.walk)
+        monkeypatch.setattr(B, "tangent", self.tangent)
+        monkeypatch.setattr(B, "bifurcations_between", self.between)
+        monkeypatch.setattr(B, "_through_loops", self.through)
+        monkeypatch.setattr(B, "_assemble", lambda *args: args)
+
+    def tangent(self, p, chord):
+        self.record["chords"].append(chord)
+        return np.array([0.0, 0.0, 1.0])
+
+    def walk(self, template, energy, k, start, direction, bounds):
+        return self.walks[math.copysign(1.0, direction)]
+
+    def between(self, template, energy, k, points, tangents):
+        self.record["tangents"] = [np.array(t) for t in tangents]
+        return [(1, b, None) for b in self.found]
+
+    def through(self, points, loops, found):
+        self.record["loops"] = loops
+        return [b for _, b, _ in found]
+
+    def run(self, k=1):
+        import types
+
+        orbit = types.SimpleNamespace(touchdowns=k, x=[0.0], v=[-3.0])
+        system = dataclasses.replace(THESIS_TWO_DOF, K2=1000.0)
+        return continue_orbit(system, 0.5, orbit, (900.0, 1100.0))
+
+
+def test_a_branch_joins_its_two_walks_and_takes_its_end_tangents_along_its_end_steps(
+    monkeypatch,
+):
+    """The points run from the downward walk's last to the upward walk's last, the start
+    once; each loop is mapped to that order; the tangents are taken along the step to
+    the next point, and at the two ends along the end steps themselves (unit), unless an
+    end step is of length 0; the orbit's period and the template at the interval's low
+    end go to the branch."""
+    from bouncing.orbits._continuation import SCALE
+
+    down = [_z(1000.0), _z(998.0, x=0.001), _z(995.0, x=0.003)]
+    up = [None, _z(1002.0, v=-2.999), _z(1005.0, v=-2.997), _z(1009.0, v=-2.99)]
+    branch = _Branch(monkeypatch, down, up, loops=(((1, 2),), ((1, 3),)))
+    template, h, k, points, ends, bifs = branch.run(k=2)
+    assert [p.k2 for p in points] == pytest.approx([995.0, 998.0, 1000.0, 1002.0, 1005.0, 1009.0])
+    assert template.K2 == 900.0 and (h, k) == (0.5, 2) and bifs == []
+    assert branch.record["loops"] == [(0, 1), (3, 5)]
+    zs = [p.z for p in points]
+    steps = [b - a for a, b in zip(zs[:-1], zs[1:], strict=True)]
+    assert all(np.array_equal(c, s) for c, s in zip(branch.record["chords"], steps + steps[-1:],
+                                                     strict=True))  # fmt: skip
+    tangents = branch.record["tangents"]
+    assert np.allclose(tangents[0], steps[0] / np.linalg.norm(steps[0]))
+    assert np.allclose(tangents[-1], steps[-1] / np.linalg.norm(steps[-1]))
+    assert all(np.array_equal(t, [0.0, 0.0, 1.0]) for t in tangents[1:-1])
+    assert SCALE[2] == 1000.0
+    still = _Branch(monkeypatch, down, [None, _z(1002.0), _z(1002.0)])
+    still.run()
+    assert np.array_equal(still.record["tangents"][-1], [0.0, 0.0, 1.0])  # a step of length 0
+
+
+def test_a_branch_alone_at_its_start_and_its_filters_at_their_tolerances(monkeypatch):
+    """No step either way: the branch is its start alone, with the template and period.
+    A tangent bifurcation exactly END_TOL from a flip end is that end's (dropped); two
+    of a kind exactly BIFURCATION_TOL apart are one."""
+    from bouncing.orbits._continuation import BIFURCATION_TOL, END_TOL, Bifurcation
+
+    alone = _Branch(monkeypatch, [_z(1000.0)], [None])
+    template, h, k, points, ends, bifs = alone.run(k=3)
+    assert template.K2 == 900.0 and k == 3 and len(points) == 1 and bifs == []
+    assert END_TOL - 0.0 == END_TOL and BIFURCATION_TOL - 0.0 == BIFURCATION_TOL
+    found = [Bifurcation(END_TOL, "tangent"), Bifurcation(0.5, "fold"),
+             Bifurcation(0.5 + 2 * BIFURCATION_TOL, "fold"), Bifurcation(0.0, "flip"),
+             Bifurcation(BIFURCATION_TOL, "flip")]  # fmt: skip
+    branch = _Branch(monkeypatch, [_z(1000.0), _z(998.0)], [None, _z(1002.0)],
+                     ends=((0.0, "flip"), (1002.0, "lost")), found=found)  # fmt: skip
+    *_, bifs = branch.run()
+    assert bifs == found[1:4]
