@@ -1381,3 +1381,99 @@ def test_a_drops_touchdowns_are_its_start_and_the_switches_with_the_foot_moving_
     y0 = np.array([0.0, 0.0, -3.0, -3.0])
     got = diagram._touchdowns(THESIS_TWO_DOF, y0, 5.0)
     assert np.array_equal(got, np.vstack([y0, events[:1]]))
+
+
+@pytest.mark.parametrize(
+    "args, kwargs, message",
+    [
+        ((TwoDOF(K2=800.0, C2=0.5), 0.5), {},
+         "no periodic bouncing orbit with damping (C = 0.5 N s/m > 0): every drop loses energy "
+         "at each bounce and comes to rest; use touchdown_map for its multipliers"),
+        ((THESIS_TWO_DOF, 0.5), {"guess": [np.nan, 0, 0, 0]}, "guess must be finite, got nan"),
+        ((THESIS_TWO_DOF, 0.5), {"guess": [0, 0, 0]},
+         "guess must be 4 finite numbers (x1, x2, v1, v2), got [0, 0, 0]"),
+        ((THESIS_TWO_DOF, 0.5), {"guess": [0.5, 0.0, 20.0, -1.0]},
+         "guess leaves the section: at x1 = 0.5 m, v1 = 20 m/s no foot speed gives the energy "
+         "of a drop from h = 0.5 m"),
+        ((THESIS_TWO_DOF, -0.5), {}, "h must be > 0 (allowed range (0, inf)), got -0.5"),
+    ],
+)  # fmt: skip
+def test_periodic_orbit_refusals_in_full(args, kwargs, message):
+    """Damping (however light), a guess that is not finite, not 4 numbers or off the
+    section, and a bad height are each refused with the whole message."""
+    with pytest.raises(ValueError) as refused:
+        periodic_orbit(*args, **kwargs)
+    assert str(refused.value) == message
+
+
+def test_newton_stops_at_its_tolerance_and_refuses_a_singular_diverging_or_slow_search(
+    monkeypatch,
+):
+    """With P^k made by hand (Jacobian 2I, so each step is minus the residual): the
+    relative residual is over |w| where |w| < 1 too, TOLERANCE itself converges; a step of
+    exactly 10 is taken (off the energy surface here) and 10.5 diverges, as does one that is
+    not finite; a Jacobian of I
+    is singular; and a residual left after the last step is refused with its size."""
+    from bouncing.orbits import periodic as P
+
+    energy = P.drop_energy(THESIS_TWO_DOF, 0.5)
+
+    def run(w, *residuals, jac=None, max_steps=3):
+        offsets, jac = iter(residuals), 2.0 * np.eye(4) if jac is None else jac
+
+        def compose(system, y, k):
+            r = next(offsets, (0.0, 0.0))
+            return y + np.array([r[0], 0.0, r[1], 0.0]), jac, 1.0, 0.0
+
+        monkeypatch.setattr(P, "_compose", compose)
+        return P._newton(THESIS_TWO_DOF, energy, np.array(w), 1, max_steps)
+
+    assert run([0.0, 1.0], (P.TOLERANCE, 0.0)).steps == 1  # |w| = 1: rel is TOLERANCE
+    assert run([0.0, 0.1], (0.5 * P.TOLERANCE, 0.0)).steps == 2  # rel 5 TOLERANCE
+    with pytest.raises(ValueError, match="^Newton left the energy surface"):  # not diverged
+        run([0.0, 1.0], (-10.0, 0.0))  # to x1 = 10 m
+    with pytest.raises(ValueError, match=r"^Newton diverged at step 1 \(step of 10\.5\): try "
+                                         r"another guess or touchdowns$"):  # fmt: skip
+        run([0.0, 1.0], (-10.5, 0.0))
+    with pytest.raises(ValueError, match=r"^Newton diverged at step 1 \(step of nan\)"):
+        run([0.0, 1.0], (np.nan, 0.0))
+    with pytest.raises(ValueError) as singular:
+        run([0.0, 1.0], (1.0, 0.0), jac=np.eye(4))
+    assert str(singular.value) == (
+        "Newton's matrix is singular (a multiplier at 1): the orbit is degenerate"
+    )
+    with pytest.raises(ValueError) as slow:
+        run([0.0, 1.0], (1e-3, 0.0), (1e-3, 0.0), max_steps=2)
+    assert (
+        str(slow.value) == "Newton did not converge in 2 steps (relative residual 1.00e-03 > 1e-12)"
+    )
+
+
+def test_the_foot_speed_at_touchdown_needs_energy_left_and_shares_it_by_the_foots_mass():
+    """v2 = -sqrt(2 rest / M2), and no speed where the rest is exactly 0; off the surface,
+    the state is refused naming x1 and v1."""
+    from bouncing.orbits import periodic as P
+
+    heavy = TwoDOF(K2=800.0, M2=2.0)
+    assert P._foot_speed(heavy, 5.0 + 4.0, 0.0, 1.0) == -np.sqrt(2.0 * 4.0 / 2.0)
+    assert P._foot_speed(heavy, 5.0, 0.0, 1.0) is None  # 0.5 M1 v1^2 is all of it
+    with pytest.raises(ValueError) as off:
+        P._state(heavy, 5.0, np.array([0.25, 7.0]))
+    assert str(off.value) == (
+        "Newton left the energy surface: no foot speed gives the drop's energy at x1 = 0.25 m, "
+        "v1 = 7 m/s (the orbit search diverged)"
+    )
+
+
+def test_stability_names_by_the_trace_against_its_tolerance_and_a_two_touchdown_one_dof_orbit():
+    """Outside |trace| < 2 - tol the sign names it (with a tolerance of 1.5, a trace of
+    0.7 is hyperbolic, -0.7 a flip; with 2, a trace of 0 is a flip); a one-DOF orbit of two
+    touchdowns is the drop twice over."""
+    from bouncing.orbits.periodic import stability_of
+
+    assert stability_of([0.35, 0.35], tol=1.5) == "hyperbolic"
+    assert stability_of([-0.35, -0.35], tol=1.5) == "flip"
+    assert stability_of([0.0, 0.0], tol=2.0) == "flip"
+    one = periodic_orbit(OneDOF(M=11.0, K=570.0), 0.5)
+    two = periodic_orbit(OneDOF(M=11.0, K=570.0), 0.5, 2)
+    assert two.period == pytest.approx(2.0 * one.period) and two.stability == "neutral"
