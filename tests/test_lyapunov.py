@@ -319,3 +319,66 @@ def test_the_rk4_half_run_exponent_is_a_rate_over_the_first_half():
     r = lyapunov_exponents(TwoDOF(K2=1860.0), 0.5, 400.0, method="rk4")
     assert 0.2 < r.exponent < 0.5 and 0.2 < r.exponent_half < 0.5
     assert abs(r.exponent_half - r.exponent) < 0.3 * r.exponent
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"renormalize_every": 0.0},
+         "renormalize_every must be > 0 (allowed range (0, inf)), got 0.0"),
+        ({"chunk": 0}, "chunk must be > 0 (allowed range (0, inf)), got 0.0"),
+        ({"dt": 1e-3},
+         "dt applies to a fixed-step method ('rk4') only; method='exact' has no time step"),
+        ({"K2": [-1.0]}, "K2 must be finite and > 0 N/m (allowed range (0, inf)), got -1"),
+    ],
+)  # fmt: skip
+def test_lyapunov_refusals_in_full(kwargs, message):
+    """Each refusal of lyapunov_exponents is its whole message (name, unit and range)."""
+    with pytest.raises(ValueError) as refused:
+        lyapunov_exponents(THESIS_TWO_DOF, 0.5, 10.0, **kwargs)
+    assert str(refused.value) == message
+
+
+def test_an_estimate_needs_a_solver_that_can_give_one_and_k2_a_two_dof_system(monkeypatch):
+    """A solver with neither tangent dynamics nor two-trajectory runs is refused, naming the
+    solvers that can; K2 with a one-DOF system is refused naming the system's type."""
+    import types
+
+    from bouncing.lyapunov import estimate as E
+
+    monkeypatch.setattr(E, "get_solver", lambda method: types.SimpleNamespace(
+        name=method, can=lambda capability: False))  # fmt: skip
+    with pytest.raises(ValueError) as refused:
+        E._estimate("plain")
+    assert (
+        str(refused.value) == "a Lyapunov estimate needs method 'exact', 'rk4', got method='plain'"
+    )
+    monkeypatch.undo()
+    with pytest.raises(ValueError) as refused:
+        lyapunov_exponents(OneDOF(M=11.0, K=570.0), 0.5, 10.0, K2=[500.0])
+    assert str(refused.value) == "K2 applies to a TwoDOF system, got OneDOF"
+
+
+def test_a_result_gives_floats_for_one_drop_its_grid_and_no_spectrum_unless_asked():
+    """One drop: floats for K2 (NaN for one DOF), h, the exponents and switches; a batch:
+    its K2 and h as given; the QR path's spectrum only with spectrum=True."""
+    one = lyapunov_exponents(OneDOF(M=11.0, K=570.0), 0.5, 10.0)
+    assert all(type(v) is float for v in (one.K2, one.h, one.exponent, one.switches))
+    assert np.isnan(one.K2) and one.h == 0.5 and one.switches == 16.0 and one.spectrum is None
+    batch = lyapunov_exponents(THESIS_TWO_DOF, [0.5, 0.2], 10.0, K2=[1860.0, 575.0])
+    assert np.array_equal(batch.K2, [1860.0, 575.0]) and np.array_equal(batch.h, [0.5, 0.2])
+    assert batch.switches.shape == (2,) and np.all(batch.switches > 0)
+
+
+def test_the_rk4_estimate_selects_the_mode_per_stage_by_default():
+    """The two-trajectory estimate passes the RK4 mode selection on: "stage" (the default)
+    and "step" give different exponents on a chaotic drop, each its own kernel's."""
+    from bouncing.lyapunov.two_trajectory import two_trajectory_exponents
+
+    system = TwoDOF(K2=1860.0)
+    stage = lyapunov_exponents(system, 0.5, 20.0, "rk4").exponent
+    step = lyapunov_exponents(system, 0.5, 20.0, "rk4", mode_selection="step").exponent
+    h = np.array([0.5])
+    direct = [two_trajectory_exponents([system], h, 20.0, 1e-3, 1e-8, 0.5, per)[0][0]
+              for per in (True, False)]  # fmt: skip
+    assert [stage, step] == direct and stage != step
