@@ -156,8 +156,9 @@ def quickest_first(items, seconds: dict[str, float]):
 
 #: Under `make mutation`, the longest a test's call may take: this many seconds plus
 #: MUTANT_TEST_FACTOR times its time in mutmut's record of the unmutated run. Run
-#: unmutated as a mutant's tests are, with mutmut busy on both cores, the closest any
-#: test came was 6.5 s of 15 (the first to load the book's pages, recorded as 0 s).
+#: unmutated as a mutant's tests are, with mutmut busy on both cores, the closest calls
+#: were 14.7 s of 26 (a two-worker cluster, whose own time_limit of 180 s replaces this
+#: one) and 6.5 s of 15 (the first test to load the book's pages, recorded as 0 s).
 MUTANT_TEST_FLOOR = 15
 MUTANT_TEST_FACTOR = 20
 
