@@ -1477,3 +1477,27 @@ def test_stability_names_by_the_trace_against_its_tolerance_and_a_two_touchdown_
     one = periodic_orbit(OneDOF(M=11.0, K=570.0), 0.5)
     two = periodic_orbit(OneDOF(M=11.0, K=570.0), 0.5, 2)
     assert two.period == pytest.approx(2.0 * one.period) and two.stability == "neutral"
+
+
+def test_touchdown_map_takes_the_section_to_its_edges_and_names_what_it_refuses():
+    """The contact coordinate may be off 0 by up to 1e-9 m (equality included: the map
+    starts at 0 exactly), its velocity must be below 0 (0 and 0.5 m/s are refused); the
+    refusals give x_c and v_c, or the length a state must have."""
+    s = TwoDOF(K2=3080.0)
+    y = drop_state(s, 0.5)
+    on = touchdown_map(s, y)
+    edge = touchdown_map(s, y + [0.0, 1e-9, 0.0, 0.0])
+    assert np.array_equal(edge.state, on.state) and np.array_equal(edge.jacobian, on.jacobian)
+    for v_c in (0.0, 0.5):
+        with pytest.raises(ValueError, match="^y must lie on the touchdown section"):
+            touchdown_map(s, [y[0], 0.0, y[2], v_c])
+    with pytest.raises(ValueError) as off:
+        touchdown_map(s, [0.1, 0.01, -1.0, -2.0])
+    assert str(off.value) == (
+        "y must lie on the touchdown section (contact coordinate 0, its velocity < 0), "
+        "got x_c = 0.01 m, v_c = -2.0 m/s"
+    )
+    with pytest.raises(ValueError, match=r"^y must be 4 finite numbers \(x\.\.\., v\.\.\.\), got"):
+        touchdown_map(s, [0.0, 0.0, -1.0])
+    with pytest.raises(ValueError, match=r"^y must be 2 finite numbers \(x\.\.\., v\.\.\.\), got"):
+        touchdown_map(OneDOF(M=11.0, K=570.0), [0.0, 0.0, -1.0])

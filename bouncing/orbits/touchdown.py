@@ -160,7 +160,7 @@ def touchdown_map(system, y, compiled: bool = True) -> TouchdownStep:
     if abs(y[dof - 1]) > 1e-9 or y[2 * dof - 1] >= 0.0:
         raise ValueError(
             f"y must lie on the touchdown section (contact coordinate 0, its velocity < 0), "
-            f"got x_c = {y[dof - 1]!r} m, v_c = {y[2 * dof - 1]!r} m/s"
+            f"got x_c = {float(y[dof - 1])!r} m, v_c = {float(y[2 * dof - 1])!r} m/s"
         )
     y = y.copy()
     y[dof - 1] = 0.0  # on the section exactly
