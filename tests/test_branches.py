@@ -857,12 +857,17 @@ def test_a_period_six_search_is_allowed_and_a_repeating_orbit_starts_no_branch(m
     assert len(started) == 1
 
 
-def _point(k2, trace=0.0, x=0.0):
-    """A stand-in point of the continuation at ``k2`` whose touchdown map has ``trace``."""
+def _stand_in(z, trace=0.0):
+    """A stand-in point of the continuation at the scaled unknowns ``z`` whose touchdown
+    map has ``trace``."""
     from bouncing.orbits import _continuation as C
 
-    return C.Point(np.array([x, -3.0, k2 / C.SCALE[2]]), np.diag([trace, 0.0]), None, None,
-                   1.0, 0.0)  # fmt: skip
+    return C.Point(np.asarray(z, dtype=float), np.diag([trace, 0.0]), np.zeros(2), None, 1.0, 0.0)
+
+
+def _point(k2, trace=0.0, x=0.0):
+    """A stand-in point at ``k2`` (and x1 = ``x`` in units of 0.1 m) with ``trace``."""
+    return _stand_in(_z(k2, x=x), trace)
 
 
 def test_bifurcations_between_locates_each_kind_where_its_function_changes_sign(monkeypatch):
@@ -987,11 +992,7 @@ class _Walk:
                      "flip_at_collapse", "try_at"):  # fmt: skip
             monkeypatch.setattr(W, name, getattr(self, name))
 
-    @staticmethod
-    def point(z):
-        from bouncing.orbits import _continuation as C
-
-        return C.Point(np.asarray(z, dtype=float), np.eye(2), np.zeros(2), None, 1.0, 0.0)
+    point = staticmethod(_stand_in)
 
     def run(self, start, direction=1.0, bounds=(0.0, np.inf), k=1):
         loops = []
