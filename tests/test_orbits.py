@@ -1349,6 +1349,30 @@ def test_compiled_touchdowns_at_another_foot_stiffness_are_that_systems():
             touchdown_steps(TwoDOF(K2=3080.0), y, 4, K2=bad)
 
 
+def test_compiled_touchdowns_take_a_state_of_integers_as_floats():
+    """A touchdown state given as integers gives the same floats' touchdowns bit for
+    bit (the compiled steps run on floats, not on a copy truncated to integers)."""
+    from bouncing.orbits.touchdown import touchdown_steps
+
+    s = TwoDOF(K2=3080.0)
+    ints = touchdown_steps(s, [0, 0, -3, -3], 3)
+    floats = touchdown_steps(s, [0.0, 0.0, -3.0, -3.0], 3)
+    assert all(np.array_equal(a, b) for a, b in zip(ints, floats, strict=True))
+    assert not np.array_equal(ints[0], np.round(ints[0]))
+
+
+def test_compiled_touchdowns_report_the_error_at_the_given_foot_stiffness():
+    """A step that fails only at the K2 given in place of the system's (a foot spring
+    of 1e-3 N/m does not lift off within 60 s; the system's 3080 N/m does) is refused
+    with that step's own error, not the generic one."""
+    from bouncing.orbits.touchdown import touchdown_steps
+
+    y = [0.0, 0.0, -1.0, -1.0]
+    touchdown_steps(TwoDOF(K2=3080.0), y, 1)
+    with pytest.raises(ValueError, match="^the foot does not lift off within 60 s"):
+        touchdown_steps(TwoDOF(K2=3080.0), y, 1, K2=1e-3)
+
+
 def test_circled_orbit_starts_from_the_branchs_nearest_point_at_the_drops_stiffness():
     """On the branch through 3080 N/m (0.5 m, followed over 2900-3300 N/m) the drop at
     3150 N/m circles the orbit that Newton finds at 3150 N/m from the branch's nearest
