@@ -3,15 +3,49 @@
 from __future__ import annotations
 
 import contextlib
+import importlib
+import os
 import sys
 
-__all__ = ["NUMBA_EXTRAS", "without", "cached_kernels", "quick_kernels"]
+__all__ = [
+    "NUMBA_EXTRAS",
+    "numba_import_extras",
+    "import_light",
+    "without",
+    "cached_kernels",
+    "quick_kernels",
+]
 
 #: What numba's first compile in a process imports for support that compiled code
 #: without cffi calls or BLAS never uses: its typing of cffi (cffi's C parser,
 #: about 0.1 s) and SciPy's BLAS wrappers, loaded only to see whether np.dot can be
 #: compiled (scipy.linalg, about 0.15 s).
 NUMBA_EXTRAS = ("cffi", "scipy.linalg.cython_blas")
+
+
+def numba_import_extras() -> tuple:
+    """What importing numba loads that a process running cached kernels never uses.
+
+    numba imports coverage's API, to report compiled lines to a coverage run (a run
+    in progress has imported coverage already, and :func:`without` leaves it), and
+    PyYAML, to read a ``.numba_config.yaml`` in the working directory (kept only
+    when there is one). With both installed, as in the book's environment (nbval
+    needs coverage, jupyter-book PyYAML), they cost about 0.15 s of a 1.3 s sweep
+    command on the 2-core reference machine.
+
+    Returns
+    -------
+    tuple of str
+        Module names for :func:`without`.
+    """
+    return ("coverage",) if os.path.isfile(".numba_config.yaml") else ("coverage", "yaml")
+
+
+def import_light(name: str):
+    """Import the module ``name`` (numba with it, if it is not loaded yet) with
+    :func:`numba_import_extras` kept out (:func:`without`); return the module."""
+    with without(numba_import_extras()):
+        return importlib.import_module(name)
 
 
 @contextlib.contextmanager

@@ -128,9 +128,9 @@ def _inference_line(item) -> str:
 
 
 def _sweep(args) -> int:
-    from ._imports import quick_kernels  # noqa: PLC0415
-    from .sweep import sweep  # noqa: PLC0415
+    from ._imports import import_light, quick_kernels  # noqa: PLC0415
 
+    sweep = import_light("bouncing.sweep").sweep  # numba without what the kernels never use
     try:
         k2 = parse_range(args.k2)
         _check_writable("out", args.out)

@@ -240,6 +240,31 @@ def test_cached_kernels_load_without_the_compile_registries_and_give_the_same_bi
     assert outs[2][1:3] == ["registries False", "compiled 3"]
 
 
+@pytest.mark.parametrize("own_config", [False, True])
+def test_sweep_command_imports_numba_without_coverage_or_a_yaml_parser(own_config, tmp_path):
+    """The sweep command imports numba without coverage's API, and without PyYAML unless
+    the working directory holds a .numba_config.yaml for numba to read (both are
+    installed here: nbval needs coverage, jupyter-book PyYAML)."""
+    pytest.importorskip("coverage")
+    pytest.importorskip("yaml")
+    if own_config:
+        (tmp_path / ".numba_config.yaml").write_text("num_threads: 1\n")
+    code = textwrap.dedent(f"""
+        import sys
+        from bouncing.cli import main
+        code = main(["sweep", "--h", "0.5", "--k2", "1800:1900:50", "--duration", "1",
+                     "--out", {str(tmp_path / "s.csv")!r}, "--quiet"])
+        import numba
+        loaded = ["coverage" in sys.modules, "yaml" in sys.modules]
+        print(code, *loaded, numba.config.NUMBA_NUM_THREADS)
+    """)
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          cwd=tmp_path, check=False)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    threads = "1" if own_config else str(__import__("numba").config.NUMBA_NUM_THREADS)
+    assert proc.stdout.splitlines()[-1].split() == ["0", "False", str(own_config), threads]
+
+
 def test_without_blocks_modules_only_while_it_runs():
     """Inside without() a module not yet imported cannot be imported; after it, it can; a
     module imported already is left alone."""
