@@ -18,7 +18,7 @@ import types
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit, prange
+from numba import get_num_threads, njit, prange
 
 from ._validation import check_array, check_choice, check_positive
 from .measures import SPACING, section_measures, thesis_band, velocity_grid
@@ -82,8 +82,8 @@ class SweepResult:
         )
 
 
-#: Drops stepped in lockstep by one thread: the processor overlaps their dependency
-#: chains (a lone drop waits on its own divisions), each keeps its own arithmetic.
+#: Drops stepped in lockstep by one thread, as the lanes of vector instructions
+#: (a lone drop waits on its own divisions); each keeps its own arithmetic.
 LANES = 16
 #: The most bytes of samples one thread holds at once (fewer lanes for long drops).
 LANE_BYTES = 64 * 2**20
@@ -92,34 +92,37 @@ LANE_BYTES = 64 * 2**20
 @njit(cache=True, parallel=True)
 def _sweep_kernel(
     k2s, M1, M2, K1, g, v0, dt, n_steps, per_stage, lo, spacing, n_grid, split, lanes,
-    out_std, out_area,
+    threads, out_std, out_area,
 ):  # fmt: skip
     n = k2s.shape[0]
-    for b in prange((n + lanes - 1) // lanes):
-        j0 = b * lanes
-        m = min(lanes, n - j0)
-        params = np.empty((m, 6))
-        start = np.zeros((m, 4))
-        for r in range(m):
-            params[r, 0], params[r, 1], params[r, 2] = M1, M2, K1
-            params[r, 3], params[r, 4], params[r, 5] = k2s[j0 + r], 0.0, g
-            start[r, 2] = v0
-            start[r, 3] = v0
-        buf = np.empty((m, n_steps + 1, 4))
-        rk4_two_dof_lanes_into(buf, params, start, dt, n_steps, per_stage, False)
-        for r in range(m):
-            ground = buf[r, :, 1] <= 0.0
-            s, a = section_measures(
-                np.ascontiguousarray(buf[r, :, 0]),
-                np.ascontiguousarray(buf[r, :, 2]),
-                ground,
-                lo,
-                spacing,
-                n_grid,
-                split,
-            )
-            out_std[j0 + r] = s
-            out_area[j0 + r] = a
+    blocks = (n + lanes - 1) // lanes
+    workers = min(threads, blocks)
+    # one worker per thread, each with one buffer for all its blocks: a buffer for
+    # each block cost as much as its RK4 (fresh pages of several MB every time)
+    for w in prange(workers):
+        buf = np.empty((lanes, n_steps + 1, 4))
+        start = np.zeros((lanes, 4))
+        start[:, 2] = v0
+        start[:, 3] = v0
+        for b in range(w, blocks, workers):
+            j0 = b * lanes
+            m = min(lanes, n - j0)
+            rk4_two_dof_lanes_into(
+                buf, M1, M2, K1, k2s[j0 : j0 + m], 0.0, g, start[:m], dt, n_steps, per_stage,
+                False,
+            )  # fmt: skip
+            for r in range(m):
+                s, a = section_measures(
+                    np.ascontiguousarray(buf[r, :, 0]),
+                    np.ascontiguousarray(buf[r, :, 2]),
+                    buf[r, :, 1] <= 0.0,
+                    lo,
+                    spacing,
+                    n_grid,
+                    split,
+                )
+                out_std[j0 + r] = s
+                out_area[j0 + r] = a
 
 
 def sweep(
@@ -202,6 +205,7 @@ def sweep(
             n_grid,
             bool(split_branches),
             lanes,
+            get_num_threads(),
             out_std[start:stop],
             out_area[start:stop],
         )

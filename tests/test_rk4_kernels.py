@@ -50,6 +50,28 @@ def test_lockstep_rows_equal_runs_of_their_own():
                 assert np.array_equal(row, own)
 
 
+def test_foot_stiffness_lanes_write_each_rows_own_run():
+    """rk4_two_dof_lanes_into gives every row the samples of its own rk4_two_dof run,
+    bit for bit, for both mode rules and both contact laws, damped or not, with 17 rows
+    (a vector's width does not divide them) that bounce, rest and start apart."""
+    from bouncing.solvers._rk4_kernels import rk4_two_dof, rk4_two_dof_lanes_into
+
+    k2 = np.linspace(300.0, 4000.0, 17)
+    start = np.zeros((17, 4))
+    start[:, 2] = start[:, 3] = np.linspace(-3.1, -0.5, 17)
+    start[3] = [0.01, -0.002, -1.0, -2.0]
+    for c2 in (0.0, 25.0):
+        for per_stage in (False, True):
+            for no_tension in (False, True):
+                out = np.empty((17, 1501, 4))
+                rk4_two_dof_lanes_into(out, 10.0, 1.0, 1000.0, k2, c2, 9.81, start, 1e-3, 1500,
+                                       per_stage, no_tension)  # fmt: skip
+                for r in range(17):
+                    own = rk4_two_dof(10.0, 1.0, 1000.0, k2[r], c2, 9.81, *start[r], 1e-3, 1500,
+                                      per_stage, no_tension, 1)  # fmt: skip
+                    assert np.array_equal(out[r], own)
+
+
 def test_samples_every_few_steps_are_the_full_runs_samples():
     """save_every = 7 gives every 7th sample of the every-step run, the last one included."""
     from bouncing.solvers._rk4_kernels import rk4_two_dof

@@ -47,6 +47,19 @@ def test_lanes_change_no_bit_and_long_drops_get_fewer(monkeypatch):
         assert (a.sum_std[j], a.area[j]) == (alone.sum_std, alone.area)
 
 
+@pytest.mark.parametrize("threads", [1, 3, 8])
+def test_worker_count_changes_no_bit(threads, monkeypatch):
+    """However many workers share the blocks of drops (one, three, more than the 5
+    blocks), each drop's measures are the same bits."""
+    from bouncing import sweep as sweep_module
+
+    k2 = np.arange(300.0, 4000.0, 50.0)  # 74 drops: 5 blocks of up to 16
+    a = sweep(k2, 0.5, duration=1.0)
+    monkeypatch.setattr(sweep_module, "get_num_threads", lambda: threads)
+    b = sweep(k2, 0.5, duration=1.0)
+    assert np.array_equal(a.sum_std, b.sum_std) and np.array_equal(a.area, b.area)
+
+
 def test_sweep_uses_the_thesis_band_by_default():
     """The default band follows the dropping height."""
     assert sweep([1000.0], 0.2, duration=1.0).band == (-1.0, 1.0)

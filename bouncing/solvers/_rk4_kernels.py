@@ -92,9 +92,13 @@ def rk4_one_dof(M, K, C, g, x0, v0, dt, n_steps, per_stage, no_tension=False, sa
 
 
 @njit(cache=True, inline="always")
-def _accel_two_dof(x1, x2, v2, ground, M1, M2, K1, K2, C2, g, no_tension):
+def _accel_two_dof(x1, x2, v2, ground, M1, M2, K1, K2, C2, g, no_tension, select=False):
     leg = K1 * (x1 - x2)  # leg spring force, positive when the leg is stretched
     a1 = -g - leg / M1
+    if select:  # the mode picks the numerator, with no branch: the same bits, and a
+        # loop over drops compiles to vector instructions (a branch is faster alone)
+        pushed = leg + _ground_force(x2, v2, K2, C2, no_tension)
+        return a1, -g + (pushed if ground else leg) / M2
     if ground:
         a2 = -g + (leg + _ground_force(x2, v2, K2, C2, no_tension)) / M2
     else:
@@ -103,12 +107,15 @@ def _accel_two_dof(x1, x2, v2, ground, M1, M2, K1, K2, C2, g, no_tension):
 
 
 @njit(cache=True, inline="always")
-def _step_two_dof(x1, x2, v1, v2, M1, M2, K1, K2, C2, g, dt, half, sixth, per_stage, no_tension):
-    """One RK4 step of the two-DOF system; the one definition of its arithmetic."""
+def _step_two_dof(
+    x1, x2, v1, v2, M1, M2, K1, K2, C2, g, dt, half, sixth, per_stage, no_tension, select=False
+):
+    """One RK4 step of the two-DOF system; the one definition of its arithmetic
+    (``select``: the mode chosen without a branch, for loops over drops)."""
     mode = x2 <= 0.0
     k1x1 = v1
     k1x2 = v2
-    k1v1, k1v2 = _accel_two_dof(x1, x2, v2, mode, M1, M2, K1, K2, C2, g, no_tension)
+    k1v1, k1v2 = _accel_two_dof(x1, x2, v2, mode, M1, M2, K1, K2, C2, g, no_tension, select)
 
     s1 = x1 + half * k1x1
     s2 = x2 + half * k1x2
@@ -118,7 +125,7 @@ def _step_two_dof(x1, x2, v1, v2, M1, M2, K1, K2, C2, g, dt, half, sixth, per_st
         mode = s2 <= 0.0
     k2x1 = u1
     k2x2 = u2
-    k2v1, k2v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension)
+    k2v1, k2v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension, select)
 
     s1 = x1 + half * k2x1
     s2 = x2 + half * k2x2
@@ -128,7 +135,7 @@ def _step_two_dof(x1, x2, v1, v2, M1, M2, K1, K2, C2, g, dt, half, sixth, per_st
         mode = s2 <= 0.0
     k3x1 = u1
     k3x2 = u2
-    k3v1, k3v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension)
+    k3v1, k3v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension, select)
 
     s1 = x1 + dt * k3x1
     s2 = x2 + dt * k3x2
@@ -138,7 +145,7 @@ def _step_two_dof(x1, x2, v1, v2, M1, M2, K1, K2, C2, g, dt, half, sixth, per_st
         mode = s2 <= 0.0
     k4x1 = u1
     k4x2 = u2
-    k4v1, k4v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension)
+    k4v1, k4v2 = _accel_two_dof(s1, s2, u2, mode, M1, M2, K1, K2, C2, g, no_tension, select)
 
     x1 = x1 + sixth * (k1x1 + 2.0 * k2x1 + 2.0 * k3x1 + k4x1)
     x2 = x2 + sixth * (k1x2 + 2.0 * k2x2 + 2.0 * k3x2 + k4x2)
@@ -200,24 +207,36 @@ def rk4_two_dof_lanes(params, states, dt, n_steps, per_stage, no_tension):
 
 
 @njit(cache=True)
-def rk4_two_dof_lanes_into(out, params, start, dt, n_steps, per_stage, no_tension):
-    """:func:`rk4_two_dof_lanes` writing every step: row ``r`` of ``start`` (x1, x2,
-    v1, v2) is stepped with the system in row ``r`` of ``params`` and its samples go
-    to ``out[r]`` (n_steps + 1, 4); each row gets the bits of a run of its own."""
+def rk4_two_dof_lanes_into(out, M1, M2, K1, K2, C2, g, start, dt, n_steps, per_stage, no_tension):
+    """Drops of one system that differ only in the foot stiffness, stepped in
+    lockstep, writing every step: row ``r`` of ``start`` (x1, x2, v1, v2) is stepped
+    with ``K2[r]`` and its samples go to ``out[r]`` (n_steps + 1, 4); each row gets
+    the bits of a run of its own.
+
+    The drops' states are held as columns of two (4, n) arrays, one read and one
+    written each step, so the loop over drops compiles to vector instructions
+    (about 4x faster than stepping them as rows); the samples are then copied out."""
+    m = start.shape[0]
     half = 0.5 * dt
     sixth = dt / 6.0
-    for r in range(start.shape[0]):
+    cur = np.empty((4, m))
+    nxt = np.empty((4, m))
+    for r in range(m):
         for c in range(4):
             out[r, 0, c] = start[r, c]
+            cur[c, r] = start[r, c]
     for i in range(n_steps):
-        for r in range(start.shape[0]):
-            out[r, i + 1, 0], out[r, i + 1, 1], out[r, i + 1, 2], out[r, i + 1, 3] = (
-                _step_two_dof(
-                    out[r, i, 0], out[r, i, 1], out[r, i, 2], out[r, i, 3],
-                    params[r, 0], params[r, 1], params[r, 2], params[r, 3], params[r, 4],
-                    params[r, 5], dt, half, sixth, per_stage, no_tension,
-                )
+        x1, x2, v1, v2 = cur[0], cur[1], cur[2], cur[3]
+        y1, y2, w1, w2 = nxt[0], nxt[1], nxt[2], nxt[3]
+        for r in range(m):
+            y1[r], y2[r], w1[r], w2[r] = _step_two_dof(
+                x1[r], x2[r], v1[r], v2[r], M1, M2, K1, K2[r], C2, g, dt, half, sixth,
+                per_stage, no_tension, True,
             )  # fmt: skip
+        for r in range(m):
+            out[r, i + 1, 0], out[r, i + 1, 1] = y1[r], y2[r]
+            out[r, i + 1, 2], out[r, i + 1, 3] = w1[r], w2[r]
+        cur, nxt = nxt, cur
 
 
 @njit(cache=True)
