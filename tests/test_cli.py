@@ -1,6 +1,7 @@
 """Tests of the python -m bouncing command line."""
 
 import csv
+import os
 import subprocess
 import sys
 import textwrap
@@ -244,7 +245,8 @@ def test_cached_kernels_load_without_the_compile_registries_and_give_the_same_bi
 def test_sweep_command_imports_numba_without_coverage_or_a_yaml_parser(own_config, tmp_path):
     """The sweep command imports numba without coverage's API, and without PyYAML unless
     the working directory holds a .numba_config.yaml for numba to read (both are
-    installed here: nbval needs coverage, jupyter-book PyYAML)."""
+    installed here: nbval needs coverage, jupyter-book PyYAML); OpenMP's idle threads
+    sleep unless OMP_WAIT_POLICY is set already."""
     pytest.importorskip("coverage")
     pytest.importorskip("yaml")
     if own_config:
@@ -256,13 +258,16 @@ def test_sweep_command_imports_numba_without_coverage_or_a_yaml_parser(own_confi
                      "--out", {str(tmp_path / "s.csv")!r}, "--quiet"])
         import numba
         loaded = ["coverage" in sys.modules, "yaml" in sys.modules]
-        print(code, *loaded, numba.config.NUMBA_NUM_THREADS)
+        print(code, *loaded, numba.config.NUMBA_NUM_THREADS, os.environ["OMP_WAIT_POLICY"])
     """)
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          cwd=tmp_path, check=False)  # fmt: skip
+    env = {k: v for k, v in os.environ.items() if k != "OMP_WAIT_POLICY"}
+    env.update({"OMP_WAIT_POLICY": "active"} if own_config else {})
+    proc = subprocess.run([sys.executable, "-c", "import os\n" + code], capture_output=True,
+                          text=True, cwd=tmp_path, env=env, check=False)  # fmt: skip
     assert proc.returncode == 0, proc.stderr
     threads = "1" if own_config else str(__import__("numba").config.NUMBA_NUM_THREADS)
-    assert proc.stdout.splitlines()[-1].split() == ["0", "False", str(own_config), threads]
+    policy = "active" if own_config else "passive"
+    assert proc.stdout.splitlines()[-1].split() == ["0", "False", str(own_config), threads, policy]
 
 
 def test_without_blocks_modules_only_while_it_runs():
