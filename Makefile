@@ -35,7 +35,16 @@ NOTEBOOKS := $(wildcard book/*.ipynb)
 # re-reads (so executes) only the pages it sees change, so both are cleared.
 FINGERPRINT = $(shell cat $(sort $(wildcard bouncing/*.py bouncing/*/*.py bouncing/*/*/*.py bouncing/book/data/*)) requirements.txt | sha256sum | cut -c1-16)
 
-.PHONY: venv book pdf test lint notebooks lab clean distclean lock mutation
+# numba keeps each compiled kernel in __pycache__ beside its module (cache=True),
+# keyed on that module's own source: a kernel that inlines code of another module
+# (the sweep's and the Lyapunov kernels' RK4 steps) kept its old machine code when
+# only that code changed, and then failed ("NRT_adapt_ndarray_to_python: descr is
+# NULL") or could give the old bits. So every cached kernel is dropped when a
+# module that defines one changes (all of them compile again in about a minute).
+KERNEL_SOURCES = $(shell grep -rlE --include='*.py' '@(njit|jit)' bouncing)
+KERNEL_PRINT = $(shell cat $(sort $(KERNEL_SOURCES)) | sha256sum | cut -c1-16)
+
+.PHONY: venv book pdf test lint notebooks lab clean distclean lock mutation kernels
 
 venv: $(STAMP)
 
@@ -65,7 +74,12 @@ $(MATHJAX):
 	cd /tmp/bouncing-mathjax && npm pack --silent mathjax@3.2.2 >/dev/null && tar xzf mathjax-3.2.2.tgz
 	mv /tmp/bouncing-mathjax/package/es5 _vendor/mathjax
 
-book: venv $(MATHJAX)
+kernels:
+	@if [ "$$(cat _build/.kernels 2>/dev/null)" != "$(KERNEL_PRINT)" ]; then \
+	  find bouncing -name '*.nbi' -delete -o -name '*.nbc' -delete; \
+	  mkdir -p _build && echo "$(KERNEL_PRINT)" > _build/.kernels; fi
+
+book: venv kernels $(MATHJAX)
 	@if [ "$$(cat _build/.fingerprint 2>/dev/null)" != "$(FINGERPRINT)" ]; then \
 	  echo "bouncing/ or requirements changed: clearing the execution cache"; \
 	  rm -rf _build/.jupyter_cache _build/.doctrees; fi
@@ -88,7 +102,7 @@ pdf: venv
 # (the browser tests' page loads, a notebook's kernel); PYTEST_WORKERS=0 runs
 # them in this process.
 PYTEST_WORKERS ?= auto
-test: venv lint
+test: venv lint kernels
 	$(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadfile --nbval --nbval-current-env tests $(NOTEBOOKS)
 
 # Mutation testing of the library's analyses (not part of CI: thousands of
@@ -112,13 +126,13 @@ lint: venv
 
 # Re-execute the notebooks in place (after a change to bouncing/ that is meant
 # to change results), so the committed outputs that nbval compares are current.
-notebooks: venv
+notebooks: venv kernels
 	$(BIN)/jupyter nbconvert --to notebook --execute --inplace \
 	  --ExecutePreprocessor.timeout=900 --ExecutePreprocessor.kernel_name=python3 \
 	  --ExecutePreprocessor.record_timing=False \
 	  $(NOTEBOOKS)
 
-lab: venv
+lab: venv kernels
 	$(BIN)/jupyter lab book/
 
 # Regenerate requirements.txt from requirements.in in a throwaway environment.
