@@ -40,7 +40,7 @@ FINGERPRINT = $(shell cat $(sort $(wildcard bouncing/*.py bouncing/*/*.py bounci
 # (the sweep's and the Lyapunov kernels' RK4 steps) kept its old machine code when
 # only that code changed, and then failed ("NRT_adapt_ndarray_to_python: descr is
 # NULL") or could give the old bits. So every cached kernel is dropped when a
-# module that defines one changes (all of them compile again in about a minute).
+# module that defines one changes (each compiles again on first use).
 KERNEL_SOURCES = $(shell grep -rlE --include='*.py' '@(njit|jit)' bouncing)
 KERNEL_PRINT = $(shell cat $(sort $(KERNEL_SOURCES)) | sha256sum | cut -c1-16)
 
