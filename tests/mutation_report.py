@@ -14,8 +14,9 @@ Survivors judged equivalent (no test can tell them from the code: a ``strict=``
 of a zip whose lengths agree by construction, ``float("INF")`` for
 ``float("inf")``) are listed with the reason in ``mutation_equivalent.txt``
 beside this file, one ``name | reason`` per line; the report scores the run
-with and without them, and ``--survivors`` prints each survivor's reason or
-"-" where none is written.
+with and without them, names any listed mutant that a test has caught after
+all, and ``--survivors`` prints each survivor's reason or "-" where none is
+written.
 """
 
 from __future__ import annotations
@@ -76,6 +77,10 @@ def main(argv=None) -> int:
     if total["run"] > total["equiv"]:
         print(f"score without the equivalent survivors: "
               f"{100 * total['caught'] / (total['run'] - total['equiv']):.1f} %")  # fmt: skip
+    stale = sorted(n for by_name in table.values() for n, s in by_name.items()
+                   if s in CAUGHT and n in same)  # fmt: skip
+    if stale:  # a listed reason that a test has since disproved
+        print(f"listed as equivalent but caught ({len(stale)}): {', '.join(stale)}")
     if args.survivors:
         for by_name in table.values():
             for name, status in by_name.items():
