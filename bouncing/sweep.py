@@ -98,7 +98,7 @@ def _sweep_kernel(
     blocks = (n + lanes - 1) // lanes
     workers = min(threads, blocks)
     # one worker per thread, each with one buffer for all its blocks: a buffer for
-    # each block cost as much as its RK4 (fresh pages of several MB every time)
+    # each block cost more than its RK4 (fresh pages of several MB every time)
     for w in prange(workers):
         buf = np.empty((lanes, n_steps + 1, 4))
         start = np.zeros((lanes, 4))
