@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import contextlib
-import importlib
 import os
 import sys
 
 __all__ = [
     "NUMBA_EXTRAS",
     "numba_import_extras",
-    "import_light",
     "without",
     "cached_kernels",
     "quick_kernels",
@@ -39,21 +37,6 @@ def numba_import_extras() -> tuple:
         Module names for :func:`without`.
     """
     return ("coverage",) if os.path.isfile(".numba_config.yaml") else ("coverage", "yaml")
-
-
-def import_light(name: str):
-    """Import the module ``name`` for a command that runs its cached kernels once:
-    numba (if it is not loaded yet) without :func:`numba_import_extras`
-    (:func:`without`), and OpenMP's idle threads set to sleep unless
-    ``OMP_WAIT_POLICY`` says otherwise. Return the module.
-
-    By default OpenMP's threads spin for a while after a parallel loop; on the
-    reference machine's 2 cores that slowed the single-threaded rest of a sweep
-    command by about 0.15 s (measured with ``OMP_WAIT_POLICY=passive``: 0.60 s to the
-    end of its work, against 0.79 s)."""
-    os.environ.setdefault("OMP_WAIT_POLICY", "passive")  # read when OpenMP loads
-    with without(numba_import_extras()):
-        return importlib.import_module(name)
 
 
 @contextlib.contextmanager
@@ -123,12 +106,21 @@ def cached_kernels():
 
 @contextlib.contextmanager
 def quick_kernels():
-    """Run cached numba kernels with the least start-up: :func:`cached_kernels`
-    with :data:`NUMBA_EXTRAS` kept out (:func:`without`).
+    """Run cached numba kernels once with the least start-up: numba imported (if it
+    is not loaded yet) without :func:`numba_import_extras`, its first dispatch
+    without :data:`NUMBA_EXTRAS` (:func:`without`, for both), the kernels read by
+    :func:`cached_kernels`, and OpenMP's idle threads set to sleep unless
+    ``OMP_WAIT_POLICY`` says otherwise.
+
+    By default OpenMP's threads spin for a while after a parallel loop; on the
+    reference machine's 2 cores that slowed the single-threaded rest of a sweep
+    command by about 0.15 s (measured with ``OMP_WAIT_POLICY=passive``: 0.60 s to the
+    end of its work, against 0.79 s).
 
     Yields
     ------
     None
     """
-    with without(NUMBA_EXTRAS), cached_kernels():
+    os.environ.setdefault("OMP_WAIT_POLICY", "passive")  # read when OpenMP loads
+    with without(NUMBA_EXTRAS + numba_import_extras()), cached_kernels():
         yield

@@ -128,14 +128,15 @@ def _inference_line(item) -> str:
 
 
 def _sweep(args) -> int:
-    from ._imports import import_light, quick_kernels  # noqa: PLC0415
+    from ._imports import quick_kernels  # noqa: PLC0415
 
-    sweep = import_light("bouncing.sweep").sweep  # numba without what the kernels never use
     try:
         k2 = parse_range(args.k2)
         _check_writable("out", args.out)
         step = {} if args.dt is None else {"dt": args.dt}  # None: the thesis's step
-        with quick_kernels():  # the sweep's kernels need no cffi, BLAS or compiler
+        with quick_kernels():  # numba and the sweep's kernels, with the least start-up
+            from .sweep import sweep  # noqa: PLC0415
+
             result = sweep(k2, args.h, duration=args.duration, **step, **_batching(k2, args))
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -313,8 +314,7 @@ def _range_arguments(parser, duration):
 
 
 def _batching(k2, args) -> dict:
-    """On a terminal (unless --quiet) chunks of about 5 % and a progress bar; else one
-    batch, which the cores share evenly."""
+    """Chunks of about 5 % and a bar on a terminal (unless --quiet); else one batch."""
     show = sys.stderr.isatty() and not args.quiet
     return {
         "chunk": max(1, min(64, k2.size // 20 or 1)) if show else None,
