@@ -28,8 +28,8 @@ def numba_import_extras() -> tuple:
     in progress has imported coverage already, and :func:`without` leaves it), and
     PyYAML, to read a ``.numba_config.yaml`` in the working directory (kept only
     when there is one). With both installed, as in the book's environment (nbval
-    needs coverage, jupyter-book PyYAML), they cost about 0.15 s of a 1.3 s sweep
-    command on the 2-core reference machine.
+    needs coverage, jupyter-book PyYAML), they cost 0.09 s of a 1.14 s sweep
+    command on the 2-core reference machine (ten interleaved runs).
 
     Returns
     -------
